@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(evovox VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(EVOVOX_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(EVOVOX_NATIVE "Optimise for this CPU (-march=native)" ON)
+option(EVOVOX_TESTS "Build the tests" ON)
+option(EVOVOX_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Werror)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(EVOVOX_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(EVOVOX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+
+# One library per module folder under src/.
+function(evovox_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(evovox_${name} STATIC ${sources})
+  target_include_directories(evovox_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(evovox_${name} PUBLIC ${ARGN})
+endfunction()
+
+evovox_module(physics)
+evovox_module(io evovox_physics pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)
+evovox_module(develop evovox_physics evovox_io nlohmann_json::nlohmann_json)
+
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
+add_executable(evovox ${app_sources})
+target_link_libraries(evovox PRIVATE evovox_physics evovox_io evovox_develop CLI11::CLI11)
+
+if(EVOVOX_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One test program per module folder under tests/.
+  foreach(module physics io develop cli)
+    file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*.cpp)
+    if(test_sources)
+      add_executable(test_${module} ${test_sources})
+      target_link_libraries(test_${module} PRIVATE evovox_physics evovox_io evovox_develop GTest::gtest_main)
+      target_compile_definitions(test_${module} PRIVATE
+        EVOVOX_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+        EVOVOX_BINARY="$<TARGET_FILE:evovox>"
+        EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+      add_dependencies(test_${module} evovox)
+      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    endif()
+  endforeach()
+endif()
+
+if(EVOVOX_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  if(bench_sources)
+    add_executable(evovox_microbench ${bench_sources})
+    target_link_libraries(evovox_microbench PRIVATE evovox_physics evovox_io evovox_develop benchmark::benchmark)
+    target_compile_definitions(evovox_microbench PRIVATE EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endif()
+endif()

@@ -1,0 +1,71 @@
+// Co-rotational kinematics of one link (MODEL.md 2.2), shared by the force stage and the energy
+// measure so both see the same u, theta1, theta2.
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+#include "vec.h"
+
+namespace evovox::physics {
+
+// The link axis is permuted onto +x: x-link unchanged, y-link (x,y,z)->(y,-x,z),
+// z-link (x,y,z)->(z,y,-x). Both are proper rotations, so quaternion vector parts map the same.
+inline Vec3 to_link_axis(int axis, Vec3 v) {
+  if (axis == 1) return {v.y, -v.x, v.z};
+  if (axis == 2) return {v.z, v.y, -v.x};
+  return v;
+}
+inline Vec3 from_link_axis(int axis, Vec3 v) {
+  if (axis == 1) return {-v.y, v.x, v.z};
+  if (axis == 2) return {-v.z, v.y, v.x};
+  return v;
+}
+inline Quat to_link_axis(int axis, Quat q) {
+  const Vec3 v = to_link_axis(axis, Vec3{q.x, q.y, q.z});
+  return {q.w, v.x, v.y, v.z};
+}
+
+// Small-angle mode thresholds with hysteresis.
+inline constexpr double kSmallTurnEnter = 0.05, kSmallTurnLeave = 0.06;
+inline constexpr double kExtendEnter = 0.5, kExtendLeave = 0.6;
+
+struct LinkFrame {
+  Vec3 u, theta1, theta2;
+  Quat to_neg_frame;  // link frame -> neg voxel frame is the inverse of this (q_a)
+  Quat to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
+};
+
+// Returns the mode after hysteresis (1 small-angle, 0 large-angle) through `small_angle`.
+inline LinkFrame link_frame(int axis, Vec3 pos_neg, Quat q_neg, Vec3 pos_pos, Quat q_pos,
+                            double rest_length, uint8_t& small_angle) {
+  const Quat q_neg_inv = conjugate(q_neg);
+  const Vec3 d = to_link_axis(axis, rotate(q_neg_inv, pos_pos - pos_neg));
+  const Quat q_rel = to_link_axis(axis, q_neg_inv * q_pos);
+
+  const double turn = d.x > 0 ? (std::abs(d.y) + std::abs(d.z)) / d.x : INFINITY;
+  const double extend = std::abs(1.0 - d.x / rest_length);
+  if (!small_angle && turn < kSmallTurnEnter && extend < kExtendEnter)
+    small_angle = 1;
+  else if (small_angle && (turn > kSmallTurnLeave || extend > kExtendLeave))
+    small_angle = 0;
+
+  LinkFrame f;
+  if (small_angle) {
+    f.u = {d.x - rest_length, d.y, d.z};
+    f.theta1 = {};
+    f.theta2 = rotation_vector(q_rel);
+    f.to_neg_frame = Quat{};
+    f.to_pos_frame = q_rel;
+  } else {
+    const Quat q_a = rotation_onto_x(d);
+    const Quat q2 = q_a * q_rel;
+    f.u = {length(d) - rest_length, 0.0, 0.0};
+    f.theta1 = rotation_vector(q_a);
+    f.theta2 = rotation_vector(q2);
+    f.to_neg_frame = q_a;
+    f.to_pos_frame = q2;
+  }
+  return f;
+}
+
+}  // namespace evovox::physics

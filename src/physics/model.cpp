@@ -1,0 +1,223 @@
+// compile_model: validate a SceneDef and lay it out as flat arrays.
+#include "model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace evovox::physics {
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
+
+void validate(const SceneDef& scene) {
+  const Settings& st = scene.settings;
+  if (!(st.voxel_size > 0)) fail("voxel size must be > 0, got " + std::to_string(st.voxel_size));
+  if (!(st.dt_frac > 0)) fail("DtFrac must be > 0, got " + std::to_string(st.dt_frac));
+  if (st.bond_damping < 0 || st.collision_damping < 0 || st.global_damping < 0)
+    fail("damping ratios must be >= 0");
+  if (!(st.temp_period > 0)) fail("temperature period must be > 0");
+  if (!(st.collision_margin > 0)) fail("collision margin must be > 0");
+  for (int a = 0; a < 3; ++a)
+    if (scene.lattice[a] < 1) fail("lattice dimensions must be >= 1");
+  for (size_t m = 0; m < scene.materials.size(); ++m) {
+    const Material& mat = scene.materials[m];
+    const std::string where = "material " + std::to_string(m) + " (" + mat.name + ")";
+    if (!(mat.youngs_modulus > 0)) fail(where + ": Young's modulus must be > 0");
+    if (!(mat.density > 0)) fail(where + ": density must be > 0");
+    if (mat.poisson_ratio != 0.0)
+      fail(where + ": Poisson ratio must be 0 (volume effects are not modelled), got " +
+           std::to_string(mat.poisson_ratio));
+    if (mat.mu_static < 0 || mat.mu_kinetic < 0) fail(where + ": friction must be >= 0");
+  }
+  if (scene.voxels.empty()) fail("the scene has no voxels");
+}
+
+void find_bodies(Model& m) {
+  // Union of link-connected voxels by flood fill; voxel order is ascending lattice index, so the
+  // first unvisited voxel is its body's lowest index.
+  m.body.assign(m.n_voxels, -1);
+  std::vector<int> stack;
+  for (int seed = 0; seed < m.n_voxels; ++seed) {
+    if (m.body[seed] >= 0) continue;
+    const int id = m.n_bodies++;
+    m.body[seed] = id;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (int f = 0; f < 6; ++f) {
+        const int l = m.voxel_link[6 * v + f];
+        if (l == kNoLink) continue;
+        const int o = (f % 2 == 0) ? m.link_pos[l] : m.link_neg[l];
+        if (m.body[o] < 0) {
+          m.body[o] = id;
+          stack.push_back(o);
+        }
+      }
+    }
+  }
+}
+
+// Voxels fewer than 6 link hops apart in one body never collide (MODEL.md 2.5).
+void find_near_voxels(Model& m) {
+  constexpr int kHops = 5;
+  m.near_begin.assign(m.n_voxels + 1, 0);
+  std::vector<int> depth(m.n_voxels, -1), frontier, next, reached;
+  for (int v = 0; v < m.n_voxels; ++v) {
+    m.near_begin[v] = static_cast<int32_t>(m.near_voxels.size());
+    if (!m.is_surface[v]) continue;
+    reached.clear();
+    frontier.assign(1, v);
+    depth[v] = 0;
+    reached.push_back(v);
+    for (int d = 1; d <= kHops && !frontier.empty(); ++d) {
+      next.clear();
+      for (int u : frontier)
+        for (int f = 0; f < 6; ++f) {
+          const int l = m.voxel_link[6 * u + f];
+          if (l == kNoLink) continue;
+          const int o = (f % 2 == 0) ? m.link_pos[l] : m.link_neg[l];
+          if (depth[o] < 0) {
+            depth[o] = d;
+            next.push_back(o);
+            reached.push_back(o);
+          }
+        }
+      frontier.swap(next);
+    }
+    std::sort(reached.begin(), reached.end());
+    for (int o : reached) {
+      if (o != v && m.is_surface[o]) m.near_voxels.push_back(o);
+      depth[o] = -1;
+    }
+  }
+  m.near_begin[m.n_voxels] = static_cast<int32_t>(m.near_voxels.size());
+}
+
+}  // namespace
+
+double recommended_dt(const Model& m) {
+  double omega2 = 0.0;
+  for (int l = 0; l < m.n_links(); ++l) {
+    const double k = m.link_modulus[l] * m.s;
+    omega2 = std::max(omega2, k / std::min(m.mass[m.link_neg[l]], m.mass[m.link_pos[l]]));
+  }
+  for (int v = 0; v < m.n_voxels; ++v) {  // a voxel with no link: its own E s / m
+    bool lone = true;
+    for (int f = 0; f < 6; ++f) lone = lone && m.voxel_link[6 * v + f] == kNoLink;
+    if (lone) omega2 = std::max(omega2, m.youngs[v] * m.s / m.mass[v]);
+  }
+  return 1.0 / (2.0 * std::numbers::pi * std::sqrt(omega2));
+}
+
+Model compile_model(const SceneDef& scene) {
+  validate(scene);
+  Model m;
+  m.settings = scene.settings;
+  m.s = scene.settings.voxel_size;
+  const double s = m.s;
+  const auto [X, Y, Z] = scene.lattice;
+
+  // Voxels in ascending lattice index.
+  std::vector<int> order(scene.voxels.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  auto index_of = [&](const VoxelDef& v) { return v.cell[0] + X * (v.cell[1] + Y * v.cell[2]); };
+  for (size_t i = 0; i < scene.voxels.size(); ++i) {
+    const VoxelDef& v = scene.voxels[i];
+    for (int a = 0; a < 3; ++a)
+      if (v.cell[a] < 0 || v.cell[a] >= scene.lattice[a])
+        fail("voxel " + std::to_string(i) + ": cell (" + std::to_string(v.cell[0]) + "," +
+             std::to_string(v.cell[1]) + "," + std::to_string(v.cell[2]) +
+             ") is outside the lattice");
+    if (v.material < 0 || v.material >= static_cast<int>(scene.materials.size()))
+      fail("voxel " + std::to_string(i) + ": material index " + std::to_string(v.material) +
+           " is beyond the palette of " + std::to_string(scene.materials.size()));
+  }
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return index_of(scene.voxels[a]) < index_of(scene.voxels[b]); });
+  for (size_t i = 1; i < order.size(); ++i)
+    if (index_of(scene.voxels[order[i]]) == index_of(scene.voxels[order[i - 1]]))
+      fail("two voxels share the cell with lattice index " +
+           std::to_string(index_of(scene.voxels[order[i]])));
+
+  const int n = m.n_voxels = static_cast<int>(order.size());
+  std::unordered_map<int, int> voxel_at;  // lattice index -> voxel
+  voxel_at.reserve(n * 2);
+  const double zeta_g = scene.settings.global_damping, zeta_c = scene.settings.collision_damping;
+  for (int i = 0; i < n; ++i) {
+    const VoxelDef& v = scene.voxels[order[i]];
+    const Material& mat = scene.materials[v.material];
+    const double mass = mat.density * s * s * s, inertia = mass * s * s / 6.0, E = mat.youngs_modulus;
+    m.cell.push_back(v.cell);
+    m.lattice_index.push_back(index_of(v));
+    voxel_at[index_of(v)] = i;
+    m.material.push_back(v.material);
+    m.mass.push_back(mass);
+    m.inv_mass.push_back(1.0 / mass);
+    m.inertia.push_back(inertia);
+    m.inv_inertia.push_back(1.0 / inertia);
+    m.youngs.push_back(E);
+    m.cte.push_back(mat.cte);
+    m.mu_static.push_back(mat.mu_static);
+    m.mu_kinetic.push_back(mat.mu_kinetic);
+    m.amplitude.push_back(v.amplitude);
+    m.fixed.push_back(mat.fixed ? 1 : 0);
+    m.initial_position.push_back({v.cell[0] * s, v.cell[1] * s, v.cell[2] * s});
+    m.initial_velocity.push_back({v.velocity[0], v.velocity[1], v.velocity[2]});
+    m.ext_force.push_back({v.ext_force[0], v.ext_force[1], v.ext_force[2]});
+    m.ext_moment.push_back({v.ext_moment[0], v.ext_moment[1], v.ext_moment[2]});
+    m.global_damp_lin.push_back(zeta_g * 2.0 * std::sqrt(mass * E * s));
+    m.global_damp_ang.push_back(zeta_g * 2.0 * std::sqrt(inertia * E * s * s * s));
+    m.floor_stiffness.push_back(2.0 * E * s);
+    m.contact_damping.push_back(zeta_c * 2.0 * std::sqrt(mass * E * s));
+    const double temp_bound = std::abs(scene.settings.temp_offset) + std::abs(v.amplitude);
+    m.max_rest_size = std::max(m.max_rest_size, s * (1.0 + std::abs(mat.cte) * temp_bound));
+  }
+
+  // Links between face-adjacent voxels of the same group, grouped by axis.
+  m.voxel_link.assign(6 * n, kNoLink);
+  for (int axis = 0; axis < 3; ++axis) {
+    m.axis_begin[axis] = m.n_links();
+    for (int i = 0; i < n; ++i) {
+      std::array<int, 3> c = m.cell[i];
+      if (++c[axis] >= scene.lattice[axis]) continue;
+      const auto it = voxel_at.find(c[0] + X * (c[1] + Y * c[2]));
+      if (it == voxel_at.end()) continue;
+      const int j = it->second;
+      if (scene.voxels[order[i]].group != scene.voxels[order[j]].group) continue;
+      const int l = m.n_links();
+      const double e1 = m.youngs[i], e2 = m.youngs[j];
+      m.link_neg.push_back(i);
+      m.link_pos.push_back(j);
+      m.link_modulus.push_back(2.0 * e1 * e2 / (e1 + e2));
+      m.voxel_link[6 * i + 2 * axis] = l;      // i is the neg end: its + face
+      m.voxel_link[6 * j + 2 * axis + 1] = l;  // j is the pos end: its - face
+    }
+  }
+  m.axis_begin[3] = m.n_links();
+  (void)Z;
+
+  find_bodies(m);
+  m.is_surface.assign(n, 0);
+  for (int i = 0; i < n; ++i)
+    for (int f = 0; f < 6; ++f)
+      if (m.voxel_link[6 * i + f] == kNoLink) {
+        m.is_surface[i] = 1;
+        m.exposed_face_voxel.push_back(i);
+        m.exposed_face_dir.push_back(static_cast<uint8_t>(f));
+      }
+  for (int i = 0; i < n; ++i)
+    if (m.is_surface[i]) m.surface_voxels.push_back(i);
+  if (scene.settings.collisions) find_near_voxels(m);
+
+  m.dt = scene.settings.dt_frac * recommended_dt(m);
+  const double zeta_int = scene.settings.bond_damping;
+  for (int i = 0; i < n; ++i) m.bond_damp_mult.push_back(2.0 * zeta_int * std::sqrt(m.mass[i]) / m.dt);
+  return m;
+}
+
+}  // namespace evovox::physics

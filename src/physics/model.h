@@ -1,0 +1,64 @@
+// The compiled, immutable description of one scene: voxels, links, surfaces, constants.
+// Built once by compile_model() and shared read-only by every simulation of that body.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "scene.h"
+#include "vec.h"
+
+namespace evovox::physics {
+
+// Face directions of a voxel, in the order of its six link slots.
+enum Face : int { PosX = 0, NegX = 1, PosY = 2, NegY = 3, PosZ = 4, NegZ = 5 };
+inline constexpr int kNoLink = -1;
+
+struct Model {
+  Settings settings;
+  double s = 0.01;   // voxel edge (m)
+  double dt = 0.0;   // the fixed time step (s)
+  int n_voxels = 0;
+
+  // Per voxel (index order = ascending global lattice index).
+  std::vector<std::array<int, 3>> cell;
+  std::vector<int> lattice_index;  // x + X*y + X*Y*z
+  std::vector<int> material;
+  std::vector<int> body;           // connected component, numbered by lowest lattice index
+  int n_bodies = 0;
+  std::vector<double> mass, inv_mass, inertia, inv_inertia, youngs, cte, mu_static, mu_kinetic;
+  std::vector<double> amplitude;        // actuation amplitude (degC)
+  std::vector<uint8_t> fixed;
+  std::vector<Vec3> initial_position, initial_velocity, ext_force, ext_moment;
+  std::vector<double> global_damp_lin;  // zeta_g * 2 sqrt(m E s)
+  std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3)
+  std::vector<double> floor_stiffness;  // 2 E s
+  std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
+  std::vector<double> bond_damp_mult;   // 2 zeta_int sqrt(m) / dt
+  std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink
+
+  // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
+  std::array<int, 4> axis_begin = {0, 0, 0, 0};
+  std::vector<int32_t> link_neg, link_pos;  // neg: lower lattice coordinate along the axis
+  std::vector<double> link_modulus;         // E_L, springs in series
+  int n_links() const { return static_cast<int>(link_neg.size()); }
+
+  // Surfaces: voxels with a free face, and the free faces themselves (for fluid drag).
+  std::vector<uint8_t> is_surface;
+  std::vector<int32_t> surface_voxels;
+  std::vector<int32_t> exposed_face_voxel;
+  std::vector<uint8_t> exposed_face_dir;  // Face
+
+  // Voxel contacts: for each voxel, the sorted voxels of its body fewer than 6 link hops away
+  // (CSR), which never collide. Filled only when collisions are enabled.
+  std::vector<int32_t> near_begin, near_voxels;
+  double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
+};
+
+// Validates the scene and compiles it. Throws std::invalid_argument naming what is wrong.
+Model compile_model(const SceneDef& scene);
+
+// The recommended step 1/(2 pi omega_max) before DtFrac (MODEL.md 2.8).
+double recommended_dt(const Model& model);
+
+}  // namespace evovox::physics

@@ -1,0 +1,69 @@
+// The definition of a scene: what the user (a VXA file, a task) asks to simulate.
+// Plain data with the model's defaults (MODEL.md); compile_model() turns it into a Model.
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+namespace evovox::physics {
+
+struct Material {
+  std::string name = "material";
+  double youngs_modulus = 1e6;  // Pa
+  double density = 1000.0;      // kg/m^3
+  double poisson_ratio = 0.0;   // must be 0: volume effects are not modelled
+  double cte = 0.0;             // 1/degC
+  double mu_static = 0.0;
+  double mu_kinetic = 0.0;
+  bool fixed = false;           // all 6 DOF held at the initial pose
+  std::array<float, 4> rgba = {0.5f, 0.5f, 0.5f, 1.0f};
+};
+
+struct VoxelDef {
+  std::array<int, 3> cell = {0, 0, 0};  // lattice coordinates, >= 0 and < SceneDef::lattice
+  int material = 0;                     // index into SceneDef::materials
+  int group = 0;        // links join face-adjacent voxels of the same group only (robot vs box)
+  double amplitude = 0.0;  // actuation amplitude in degC; 0 = not actuated
+  double phase = 0.0;      // actuation phase in radians
+  std::array<double, 3> velocity = {0, 0, 0};      // initial linear velocity, m/s
+  std::array<double, 3> ext_force = {0, 0, 0};     // constant world-frame force, N
+  std::array<double, 3> ext_moment = {0, 0, 0};    // constant world-frame moment, N m
+};
+
+enum class DragMode { TwoSided, OneSided };
+
+struct Fluid {
+  bool enabled = false;
+  double density = 0.0;           // kg/m^3
+  double drag_coefficient = 1.0;  // per face [reading]
+  DragMode drag_mode = DragMode::TwoSided;
+};
+
+struct Settings {
+  double voxel_size = 0.01;        // m, lattice pitch and nominal voxel edge
+  double dt_frac = 0.9;            // dt = dt_frac * recommended step
+  double bond_damping = 1.0;       // zeta_int
+  double collision_damping = 0.5;  // zeta_c (floor and voxel contacts)
+  double global_damping = 0.0;     // zeta_g
+  bool gravity = true;
+  double gravity_acc = -9.80665;   // m/s^2 along z
+  bool floor = true;
+  bool collisions = false;         // voxel-voxel contacts
+  double temp_period = 0.02;       // s, period of the actuation waveform
+  double temp_offset = 0.0;        // degC added to every voxel's temperature
+  bool expansion = true;           // false: temperatures are clamped to <= 0 (contraction only)
+  double max_speed = 100.0;        // m/s; faster means diverged
+  double max_strain = 100.0;       // |strain| beyond this means diverged
+  double collision_margin = 0.25;  // voxel edges a voxel may move before contacts are re-found
+  double duration = 1.0;           // s, the stop condition
+  Fluid fluid;
+};
+
+struct SceneDef {
+  Settings settings;
+  std::vector<Material> materials;
+  std::vector<VoxelDef> voxels;
+  std::array<int, 3> lattice = {1, 1, 1};  // X, Y, Z; global voxel index = x + X*y + X*Y*z
+};
+
+}  // namespace evovox::physics

@@ -1,0 +1,20 @@
+// The stages of one step, in the order step() calls them (MODEL.md 2.8). Each reads the Model
+// and the State and writes its own State arrays; none allocates.
+#pragma once
+#include "model.h"
+#include "state.h"
+
+namespace evovox::physics {
+
+void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
+void stage_links(const Model& m, State& st);         // beam forces into per-link slots
+void stage_voxel_forces(const Model& m, State& st);  // gather slots, gravity, damping, loads
+void stage_fluid(const Model& m, State& st);         // buoyancy and drag (MODEL.md 2.7)
+void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
+void stage_floor(const Model& m, State& st);         // floor contact and friction forces
+void stage_integrate(const Model& m, State& st);     // momenta, positions, friction fix-up, checks
+
+// Reports a diverged simulation (first reason wins).
+void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));
+
+}  // namespace evovox::physics

@@ -1,0 +1,42 @@
+// step(): the named stages in order (MODEL.md 2.8).
+#include "step.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "stages.h"
+
+namespace evovox::physics {
+
+void report_divergence(State& st, const char* format, ...) {
+  if (st.divergence.diverged) return;
+  st.divergence.diverged = true;
+  st.divergence.step = st.step;
+  st.divergence.t = st.t;
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(st.divergence.reason, sizeof st.divergence.reason, format, args);
+  va_end(args);
+}
+
+bool step(const Model& m, State& st) {
+  if (st.divergence.diverged) return false;
+  stage_actuation(m, st);
+  stage_links(m, st);
+  stage_voxel_forces(m, st);
+  stage_fluid(m, st);
+  stage_collisions(m, st);
+  stage_floor(m, st);
+  stage_integrate(m, st);
+  st.t += m.dt;
+  ++st.step;
+  return !st.divergence.diverged;
+}
+
+bool run_until(const Model& m, State& st, double t_end) {
+  while (st.t < t_end)
+    if (!step(m, st)) return false;
+  return true;
+}
+
+}  // namespace evovox::physics

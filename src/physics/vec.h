@@ -1,0 +1,80 @@
+// Small 3-vector and quaternion value types for the engine (header-only, inlined).
+#pragma once
+#include <cmath>
+
+namespace evovox::physics {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
+inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Vec3 operator*(Vec3 a, double s) { return {s * a.x, s * a.y, s * a.z}; }
+inline Vec3& operator+=(Vec3& a, Vec3 b) { a = a + b; return a; }
+inline Vec3& operator-=(Vec3& a, Vec3 b) { a = a - b; return a; }
+inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+
+// Unit quaternion w + (x, y, z); rotates body -> world.
+struct Quat {
+  double w = 1, x = 0, y = 0, z = 0;
+};
+
+inline Quat operator*(Quat a, Quat b) {
+  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+          a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+          a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+}
+inline Quat conjugate(Quat q) { return {q.w, -q.x, -q.y, -q.z}; }
+
+inline Vec3 rotate(Quat q, Vec3 v) {
+  // v' = v + 2w (u x v) + 2 u x (u x v), u the vector part.
+  const Vec3 u{q.x, q.y, q.z};
+  const Vec3 t = 2.0 * cross(u, v);
+  return v + q.w * t + cross(u, t);
+}
+inline Vec3 rotate_inv(Quat q, Vec3 v) { return rotate(conjugate(q), v); }
+
+inline Quat normalized(Quat q) {
+  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {q.w / n, q.x / n, q.y / n, q.z / n};
+}
+
+// Rotation vector (axis * angle) of q, taking the shorter of q and -q.
+inline Vec3 rotation_vector(Quat q) {
+  if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
+  const double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  // angle = 2 atan2(s, w); angle / s -> 2 / w as s -> 0.
+  const double k = s < 1e-9 ? 2.0 / q.w : 2.0 * std::atan2(s, q.w) / s;
+  return {k * q.x, k * q.y, k * q.z};
+}
+
+// Quaternion of the rotation by vector r (axis * angle).
+inline Quat from_rotation_vector(Vec3 r) {
+  const double a = length(r);
+  if (a < 1e-12) return normalized(Quat{1.0, 0.5 * r.x, 0.5 * r.y, 0.5 * r.z});
+  const double s = std::sin(0.5 * a) / a;
+  return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
+}
+
+// The shortest rotation taking direction d onto +x.
+inline Quat rotation_onto_x(Vec3 d) {
+  const double n = length(d);
+  const Vec3 u = (1.0 / n) * d;
+  // axis = u x (1,0,0) = (0, u.z, -u.y); cos(angle) = u.x
+  const double c = u.x;
+  if (c > 1.0 - 1e-15) return Quat{};
+  if (c < -1.0 + 1e-15) return Quat{0, 0, 0, 1};  // 180 degrees about z
+  const double half = std::sqrt(0.5 * (1.0 + c));  // cos(angle/2)
+  const double k = 1.0 / (2.0 * half);              // sin(angle/2) / sin(angle)
+  return {half, 0.0, k * u.z, -k * u.y};
+}
+
+}  // namespace evovox::physics
