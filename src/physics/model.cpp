@@ -44,6 +44,7 @@ void find_bodies(Model& m) {
   for (int seed = 0; seed < m.n_voxels; ++seed) {
     if (m.body[seed] >= 0) continue;
     const int id = m.n_bodies++;
+    m.body_label.push_back(m.lattice_index[seed]);
     m.body[seed] = id;
     stack.push_back(seed);
     while (!stack.empty()) {

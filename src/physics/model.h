@@ -26,6 +26,7 @@ struct Model {
   std::vector<int> material;
   std::vector<int> body;           // connected component, numbered by lowest lattice index
   int n_bodies = 0;
+  std::vector<int> body_label;     // per body: its lowest lattice index (its name in outputs)
   std::vector<double> mass, inv_mass, inertia, inv_inertia, youngs, cte, mu_static, mu_kinetic;
   std::vector<double> amplitude;        // actuation amplitude (degC)
   std::vector<uint8_t> fixed;

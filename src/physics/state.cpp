@@ -20,7 +20,10 @@ State make_state(const Model& m) {
   for (int i = 0; i < n; ++i) st.rest_size[i] = m.s * (1.0 + m.cte[i] * m.settings.temp_offset);
   st.force.assign(n, Vec3{});
   st.moment.assign(n, Vec3{});
-  st.stuck.assign(n, 1);  // every voxel starts stuck (MODEL.md 2.4)
+  // Every voxel at rest starts stuck (MODEL.md 2.4); one given a horizontal velocity, slipping.
+  st.stuck.assign(n, 1);
+  for (int i = 0; i < n; ++i)
+    if (m.initial_velocity[i].x != 0 || m.initial_velocity[i].y != 0) st.stuck[i] = 0;
   st.in_contact.assign(n, 0);
   st.friction.assign(n, Vec3{});
 

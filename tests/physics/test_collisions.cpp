@@ -1,0 +1,153 @@
+// Voxel-voxel contacts (MODEL.md 2.5): stacking, pushing, and self-contact beyond the hop limit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "helpers.h"
+#include "physics/measure.h"
+
+namespace evovox::test {
+namespace {
+
+physics::Settings contact_settings() {
+  physics::Settings s = reference_settings();
+  s.gravity = true;
+  s.floor = true;
+  s.collisions = true;
+  s.bond_damping = 1.0;
+  s.collision_damping = 0.8;
+  s.global_damping = 0.01;
+  return s;
+}
+
+physics::Material rubber() {
+  physics::Material m = material(1e6, 1000);
+  m.mu_static = 0.6;
+  m.mu_kinetic = 0.5;
+  return m;
+}
+
+// Adds an a*b*c block of group g with its lowest cell at (x0, y0, z0).
+void add_block(physics::SceneDef& scene, int x0, int y0, int z0, int a, int b, int c, int g) {
+  for (int z = z0; z < z0 + c; ++z)
+    for (int y = y0; y < y0 + b; ++y)
+      for (int x = x0; x < x0 + a; ++x) {
+        physics::VoxelDef v;
+        v.cell = {x, y, z};
+        v.group = g;
+        scene.voxels.push_back(v);
+      }
+}
+
+double min_distance_between_bodies(const physics::Model& m, const physics::State& st, int b1, int b2) {
+  double best = INFINITY;
+  for (int i = 0; i < m.n_voxels; ++i)
+    for (int j = 0; j < m.n_voxels; ++j)
+      if (m.body[i] == b1 && m.body[j] == b2) best = std::min(best, length(st.position[i] - st.position[j]));
+  return best;
+}
+
+TEST(Collisions, DroppedBodiesComeToRestStacked) {
+  physics::SceneDef scene;
+  scene.settings = contact_settings();
+  scene.materials = {rubber()};
+  scene.lattice = {3, 3, 8};
+  add_block(scene, 0, 0, 0, 3, 3, 2, 0);  // lower block on the floor
+  add_block(scene, 0, 0, 5, 3, 3, 2, 1);  // upper block, 3 cells above, falls onto it
+  const physics::Model m = physics::compile_model(scene);
+  ASSERT_EQ(m.n_bodies, 2);
+  physics::State st = physics::make_state(m);
+  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << st.divergence.reason;
+  const auto com = physics::body_centres(m, st);
+  // Resting on contact spheres (radius 0.625 s each): centres ~1.25 s apart, never closer than a
+  // lattice pitch, and at rest.
+  const double gap = min_distance_between_bodies(m, st, 0, 1);
+  EXPECT_GT(gap, 1.0 * m.s);
+  EXPECT_LT(gap, 1.3 * m.s);
+  EXPECT_GT(com[1].z - com[0].z, 2.0 * m.s);
+  EXPECT_LT(physics::kinetic_energy(m, st), 1e-9);
+  EXPECT_GT(st.contact_rebuilds, 1);  // the falling block moved beyond the margin
+}
+
+TEST(Collisions, WithoutContactsTheBodiesInterpenetrate) {
+  // The same scene with collisions off: the check above is not vacuous.
+  physics::SceneDef scene;
+  scene.settings = contact_settings();
+  scene.settings.collisions = false;
+  scene.materials = {rubber()};
+  scene.lattice = {3, 3, 8};
+  add_block(scene, 0, 0, 0, 3, 3, 2, 0);
+  add_block(scene, 0, 0, 5, 3, 3, 2, 1);
+  const physics::Model m = physics::compile_model(scene);
+  physics::State st = physics::make_state(m);
+  ASSERT_TRUE(physics::run_until(m, st, 0.3));
+  EXPECT_LT(min_distance_between_bodies(m, st, 0, 1), 0.9 * m.s);
+}
+
+TEST(Collisions, PushedBodyMovesARestingBlock) {
+  physics::SceneDef scene;
+  scene.settings = contact_settings();
+  scene.materials = {rubber()};
+  scene.settings.global_damping = 0.0;  // 0.01 would stop the pusher within ~2 cm
+  scene.lattice = {12, 3, 3};
+  add_block(scene, 0, 0, 0, 3, 3, 3, 0);  // pusher
+  add_block(scene, 5, 0, 0, 3, 3, 3, 1);  // resting block, 2 cells away
+  for (auto& v : scene.voxels)
+    if (v.group == 0) v.velocity = {1.0, 0, 0};  // slides ~10 cm on its own before friction stops it
+  const physics::Model m = physics::compile_model(scene);
+  physics::State st = physics::make_state(m);
+  const auto before = physics::body_centres(m, st);
+  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << st.divergence.reason;
+  const auto after = physics::body_centres(m, st);
+  EXPECT_GT(after[1].x - before[1].x, 0.5 * m.s);  // the block was pushed along
+  EXPECT_GT(min_distance_between_bodies(m, st, 0, 1), 0.9 * m.s);
+}
+
+// A U-shaped body whose arm tips are 16 link hops apart; one arm is thrown at the other.
+physics::SceneDef folded_u(bool collisions) {
+  physics::SceneDef scene;
+  scene.settings = contact_settings();
+  scene.settings.gravity = scene.settings.floor = false;
+  scene.settings.collisions = collisions;
+  scene.materials = {material(1e5, 1000)};  // floppy, so the arm reaches the other one
+  scene.lattice = {3, 1, 8};
+  add_block(scene, 0, 0, 0, 3, 1, 1, 0);  // base
+  add_block(scene, 0, 0, 1, 1, 1, 7, 0);  // left arm
+  add_block(scene, 2, 0, 1, 1, 1, 7, 0);  // right arm
+  for (auto& v : scene.voxels)
+    if (v.cell[0] == 2 && v.cell[2] >= 3) v.velocity = {-1.0, 0, 0};
+  return scene;
+}
+
+double min_tip_gap(bool collisions) {
+  const physics::Model m = physics::compile_model(folded_u(collisions));
+  EXPECT_EQ(m.n_bodies, 1);
+  physics::State st = physics::make_state(m);
+  double gap = INFINITY;
+  int left = -1, right = -1;
+  for (int i = 0; i < m.n_voxels; ++i) {
+    if (m.cell[i] == std::array<int, 3>{0, 0, 7}) left = i;
+    if (m.cell[i] == std::array<int, 3>{2, 0, 7}) right = i;
+  }
+  while (st.t < 0.1) {
+    EXPECT_TRUE(physics::step(m, st));
+    gap = std::min(gap, length(st.position[left] - st.position[right]));
+  }
+  return gap;
+}
+
+TEST(Collisions, SelfContactBeyondTheHopLimitRepels) {
+  EXPECT_LT(min_tip_gap(false), 0.5 * 0.01);  // without contacts the arms pass through
+  EXPECT_GT(min_tip_gap(true), 0.8 * 0.01);   // with contacts the tips bounce apart
+}
+
+TEST(Collisions, NeighboursWithinFiveHopsAreExcluded) {
+  physics::Settings s = contact_settings();
+  const physics::Model m = physics::compile_model(physics::block_scene(8, 1, 1, rubber(), s));
+  // Voxel 0 is near 1..5 (fewer than 6 hops), not 6 or 7.
+  const std::vector<int32_t> near(m.near_voxels.begin() + m.near_begin[0], m.near_voxels.begin() + m.near_begin[1]);
+  EXPECT_EQ(near, (std::vector<int32_t>{1, 2, 3, 4, 5}));
+}
+
+}  // namespace
+}  // namespace evovox::test

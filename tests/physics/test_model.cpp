@@ -1,0 +1,222 @@
+// Compiling a scene into a Model, the link kinematics, divergence and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "helpers.h"
+#include "physics/link_frame.h"
+#include "physics/measure.h"
+
+namespace evovox::test {
+namespace {
+
+TEST(Model, LinksAreGroupedByAxis) {
+  const physics::Model m = physics::compile_model(physics::block_scene(2, 3, 4, material(1e6, 1000), reference_settings()));
+  EXPECT_EQ(m.n_voxels, 24);
+  EXPECT_EQ(m.axis_begin[1] - m.axis_begin[0], 1 * 3 * 4);  // x-links
+  EXPECT_EQ(m.axis_begin[2] - m.axis_begin[1], 2 * 2 * 4);  // y-links
+  EXPECT_EQ(m.axis_begin[3] - m.axis_begin[2], 2 * 3 * 3);  // z-links
+  for (int a = 0; a < 3; ++a)
+    for (int l = m.axis_begin[a]; l < m.axis_begin[a + 1]; ++l) {
+      auto c = m.cell[m.link_neg[l]];
+      ++c[a];
+      EXPECT_EQ(c, m.cell[m.link_pos[l]]);
+    }
+}
+
+TEST(Model, SurfacesBodiesAndModulus) {
+  physics::SceneDef scene = physics::block_scene(3, 3, 3, material(1e7, 1000), reference_settings());
+  scene.materials.push_back(material(1e6, 1000));
+  scene.voxels[1].material = 1;
+  physics::VoxelDef lone;
+  lone.cell = {0, 0, 5};
+  scene.voxels.push_back(lone);
+  scene.lattice = {3, 3, 6};
+  const physics::Model m = physics::compile_model(scene);
+  EXPECT_EQ(m.n_bodies, 2);
+  EXPECT_EQ(m.body_label, (std::vector<int>{0, 45}));
+  EXPECT_EQ(m.surface_voxels.size(), 27u);  // 26 of the cube + the lone voxel
+  EXPECT_FALSE(m.is_surface[13]);           // the cube's centre
+  EXPECT_EQ(m.exposed_face_voxel.size(), 6u * 9 + 6);
+  // Springs in series: 2 E1 E2 / (E1 + E2) between voxel 0 (1e7) and voxel 1 (1e6).
+  EXPECT_NEAR(m.link_modulus[m.voxel_link[6 * 0 + physics::PosX]], 2e13 / 1.1e7, 1e-3);
+}
+
+TEST(Model, GroupsKeepTouchingBodiesApart) {
+  physics::SceneDef scene = physics::block_scene(2, 1, 1, material(1e6, 1000), reference_settings());
+  scene.voxels[1].group = 1;
+  const physics::Model m = physics::compile_model(scene);
+  EXPECT_EQ(m.n_links(), 0);
+  EXPECT_EQ(m.n_bodies, 2);
+}
+
+TEST(Model, RejectsBadScenes) {
+  physics::SceneDef scene = physics::block_scene(2, 1, 1, material(1e6, 1000), reference_settings());
+  auto message = [](const physics::SceneDef& s) {
+    try {
+      physics::compile_model(s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  physics::SceneDef bad = scene;
+  bad.materials[0].poisson_ratio = 0.3;
+  EXPECT_NE(message(bad).find("Poisson ratio must be 0"), std::string::npos);
+  bad = scene;
+  bad.voxels[1].material = 4;
+  EXPECT_NE(message(bad).find("beyond the palette"), std::string::npos);
+  bad = scene;
+  bad.voxels[1].cell = {0, 0, 0};
+  EXPECT_NE(message(bad).find("share the cell"), std::string::npos);
+  bad = scene;
+  bad.voxels[1].cell = {5, 0, 0};
+  EXPECT_NE(message(bad).find("outside the lattice"), std::string::npos);
+  bad = scene;
+  bad.materials[0].density = 0;
+  EXPECT_NE(message(bad).find("density"), std::string::npos);
+  bad = scene;
+  bad.voxels.clear();
+  EXPECT_NE(message(bad).find("no voxels"), std::string::npos);
+}
+
+TEST(Model, TimeStepFollowsTheStiffestLink) {
+  // blob110's materials: the stiff-stiff link (E 1e7, m 2e-3 kg) sets dt = 2.251e-5 s.
+  physics::SceneDef scene = physics::block_scene(2, 1, 1, material(1e7, 2000), reference_settings());
+  scene.materials.push_back(material(1e6, 900));
+  scene.voxels.push_back({});
+  scene.voxels.back().cell = {2, 0, 0};
+  scene.voxels.back().material = 1;
+  scene.lattice = {3, 1, 1};
+  EXPECT_NEAR(physics::compile_model(scene).dt, 2.2508e-5, 1e-9);
+  scene.settings.dt_frac = 0.5;
+  EXPECT_NEAR(physics::compile_model(scene).dt, 0.5 * 2.2508e-5, 1e-9);
+}
+
+// Positions and orientations of a rigidly rotated lattice.
+void rotate_rigidly(const physics::Model& m, physics::State& st, physics::Quat q) {
+  for (int i = 0; i < m.n_voxels; ++i) {
+    st.position[i] = physics::rotate(q, m.initial_position[i]);
+    st.orientation[i] = q;
+  }
+}
+
+TEST(Links, RigidRotationGivesNoForceInEitherMode) {
+  const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, material(1e6, 1000), reference_settings()));
+  const physics::Quat q = physics::from_rotation_vector({0.7, -1.1, 0.4});
+  for (uint8_t mode : {uint8_t{1}, uint8_t{0}}) {
+    for (int l = 0; l < m.n_links(); ++l) {
+      physics::State st = physics::make_state(m);
+      rotate_rigidly(m, st, q);
+      const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2;
+      uint8_t current = mode;
+      const physics::LinkFrame f = physics::link_frame(axis, st.position[m.link_neg[l]], q,
+                                                       st.position[m.link_pos[l]], q, 0.01, current);
+      EXPECT_LT(length(f.u), 1e-15);
+      EXPECT_LT(length(f.theta1) + length(f.theta2), 1e-12);
+    }
+  }
+}
+
+TEST(Links, BendingAndTwistSigns) {
+  // A pos voxel displaced +y relative to an x-link pulls the neg voxel toward +y, and a twist
+  // of the pos voxel about the axis twists the neg voxel the same way.
+  physics::Settings s = reference_settings();
+  const physics::Model m = physics::compile_model(physics::block_scene(2, 1, 1, material(1e6, 1000), s));
+  physics::State st = physics::make_state(m);
+  st.position[1].y += 1e-4;
+  st.orientation[1] = physics::from_rotation_vector({0.01, 0, 0});
+  physics::step(m, st);
+  EXPECT_GT(st.f_neg[0].y, 0);
+  EXPECT_LT(st.f_pos[0].y, 0);
+  EXPECT_GT(st.m_neg[0].x, 0);
+  EXPECT_LT(st.m_pos[0].x, 0);
+}
+
+TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
+  physics::Settings s = reference_settings();
+  const physics::Model m = physics::compile_model(physics::block_scene(2, 1, 1, material(1e6, 1000), s));
+  physics::State st = physics::make_state(m);
+  uint8_t mode = 1;
+  auto frame_at = [&](double length_factor) {
+    return physics::link_frame(0, {0, 0, 0}, {}, {0.01 * length_factor, 0, 0}, {}, 0.01, mode);
+  };
+  frame_at(1.55);  // extension 0.55: between the enter (0.5) and leave (0.6) thresholds
+  EXPECT_EQ(mode, 1);
+  frame_at(1.65);
+  EXPECT_EQ(mode, 0);
+  frame_at(1.55);
+  EXPECT_EQ(mode, 0);
+  frame_at(1.45);
+  EXPECT_EQ(mode, 1);
+  // A sideways offset beyond the turn threshold uses the large-angle frame: u along the link.
+  frame_at(1.0);
+  const physics::LinkFrame f = physics::link_frame(0, {0, 0, 0}, {}, {0.01, 0.001, 0}, {}, 0.01, mode);
+  EXPECT_EQ(mode, 0);
+  EXPECT_NEAR(f.u.x, std::hypot(0.01, 0.001) - 0.01, 1e-15);
+  EXPECT_NEAR(f.theta1.z, -std::atan2(0.001, 0.01), 1e-12);  // q_a turns d back onto +x
+  (void)st;
+}
+
+TEST(Divergence, IsReportedWithStepAndReason) {
+  physics::Settings s = reference_settings();
+  physics::SceneDef scene = physics::block_scene(2, 1, 1, material(1e6, 1000), s);
+  scene.voxels[1].ext_force = {50.0, 0, 0};  // tears the link apart within a few steps
+  const physics::Model m = physics::compile_model(scene);
+  physics::State st = physics::make_state(m);
+  EXPECT_FALSE(physics::run_until(m, st, 1.0));
+  EXPECT_TRUE(st.divergence.diverged);
+  EXPECT_GT(st.divergence.step, 0);
+  EXPECT_LT(st.t, 1.0);
+  EXPECT_NE(std::strstr(st.divergence.reason, "exceeds the limit"), nullptr) << st.divergence.reason;
+  const long stopped = st.step;
+  EXPECT_FALSE(physics::step(m, st));  // a diverged state is not stepped again
+  EXPECT_EQ(st.step, stopped);
+}
+
+TEST(Divergence, SpeedLimit) {
+  physics::Settings s = reference_settings();
+  s.max_speed = 1.0;
+  physics::SceneDef scene = physics::block_scene(1, 1, 1, material(1e6, 1000), s);
+  scene.voxels[0].velocity = {2.0, 0, 0};
+  const physics::Model m = physics::compile_model(scene);
+  physics::State st = physics::make_state(m);
+  EXPECT_FALSE(physics::step(m, st));
+  EXPECT_NE(std::strstr(st.divergence.reason, "speed"), nullptr) << st.divergence.reason;
+}
+
+// An actuated block with floor, friction and self-collisions, run twice: bit-identical states.
+TEST(Determinism, SameSceneTwiceIsBitIdentical) {
+  physics::Settings s = reference_settings();
+  s.gravity = s.floor = s.collisions = true;
+  s.bond_damping = 1.0;
+  s.collision_damping = 0.8;
+  s.global_damping = 0.01;
+  physics::Material mat = material(1e6, 1100);
+  mat.cte = 0.01;
+  mat.mu_static = 0.6;
+  mat.mu_kinetic = 0.5;
+  physics::SceneDef scene = physics::block_scene(4, 3, 2, mat, s);
+  for (size_t i = 0; i < scene.voxels.size(); ++i) {
+    scene.voxels[i].amplitude = 7.0;
+    scene.voxels[i].phase = 0.3 * static_cast<double>(i);
+  }
+  const physics::Model m = physics::compile_model(scene);
+  auto run = [&] {
+    physics::State st = physics::make_state(m);
+    for (int i = 0; i < m.n_voxels; ++i) physics::set_phase(st, i, scene.voxels[i].phase);
+    EXPECT_TRUE(physics::run_until(m, st, 0.3));
+    return st;
+  };
+  const physics::State a = run(), b = run();
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), a.position.size() * sizeof(physics::Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.orientation.data(), b.orientation.data(), a.orientation.size() * sizeof(physics::Quat)), 0);
+  EXPECT_EQ(std::memcmp(a.lin_mom.data(), b.lin_mom.data(), a.lin_mom.size() * sizeof(physics::Vec3)), 0);
+  // and the actuation did something
+  EXPECT_GT(physics::kinetic_energy(m, a), 0.0);
+}
+
+}  // namespace
+}  // namespace evovox::test
