@@ -1,0 +1,303 @@
+#include "io/robot_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.h"
+#include "io/error.h"
+
+namespace evovox::io {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+int cell_order(const RobotCell& c, const std::array<int, 3>& design_space) {
+  return c.x + design_space[0] * (c.y + design_space[1] * c.z);
+}
+
+void sort_cells(std::vector<RobotCell>& cells, const std::array<int, 3>& design_space) {
+  std::sort(cells.begin(), cells.end(), [&](const RobotCell& a, const RobotCell& b) {
+    return cell_order(a, design_space) < cell_order(b, design_space);
+  });
+}
+
+namespace {
+
+// The splitmix64 finaliser: a bijection on 64-bit words with good avalanche.
+std::uint64_t mix64(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t pack16(int value) { return static_cast<std::uint64_t>(value) & 0xffffULL; }
+
+}  // namespace
+
+std::uint64_t body_hash(const std::vector<RobotCell>& sorted_cells) {
+  std::uint64_t h = mix64(0xcbf29ce484222325ULL ^ sorted_cells.size());
+  for (const RobotCell& c : sorted_cells) {
+    const std::uint64_t word =
+        pack16(c.x) | pack16(c.y) << 16 | pack16(c.z) << 32 | pack16(c.material) << 48;
+    h = mix64(h ^ word);
+  }
+  return h;
+}
+
+std::string hash_hex(std::uint64_t hash) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+std::vector<int> material_counts(const Robot& robot) {
+  std::vector<int> counts(robot.palette.size(), 0);
+  for (const RobotCell& c : robot.cells) {
+    if (c.material >= 0 && c.material < static_cast<int>(counts.size())) ++counts[c.material];
+  }
+  return counts;
+}
+
+ordered_json robot_to_json(const Robot& robot) {
+  ordered_json palette = ordered_json::array();
+  for (const RobotMaterial& m : robot.palette) {
+    palette.push_back({{"name", m.name},
+                       {"rgba", m.rgba},
+                       {"youngs_modulus", m.youngs_modulus},
+                       {"density", m.density},
+                       {"poisson_ratio", m.poisson_ratio},
+                       {"cte", m.cte},
+                       {"mu_static", m.mu_static},
+                       {"mu_kinetic", m.mu_kinetic},
+                       {"actuated", m.actuated},
+                       {"amplitude", m.amplitude},
+                       {"period", m.period}});
+  }
+  std::vector<RobotCell> cells = robot.cells;
+  sort_cells(cells, robot.design_space);
+  ordered_json cell_rows = ordered_json::array();
+  for (const RobotCell& c : cells) cell_rows.push_back({c.x, c.y, c.z, c.material});
+  ordered_json counts = ordered_json::object();
+  const std::vector<int> per_material = material_counts(robot);
+  for (std::size_t i = 0; i < robot.palette.size(); ++i) counts[robot.palette[i].name] = per_material[i];
+
+  ordered_json j = {{"format", kRobotFormat},
+                    {"version", kRobotVersion},
+                    {"voxel_size", robot.voxel_size},
+                    {"design_space", robot.design_space},
+                    {"voxel_count", cells.size()},
+                    {"counts", counts},
+                    {"body_hash", hash_hex(body_hash(cells))},
+                    {"palette", palette},
+                    {"cells", cell_rows}};
+  if (!robot.genome.empty()) j["genome"] = robot.genome;
+  return j;
+}
+
+namespace {
+
+// Reads fields of one JSON object, naming the file and the key path in every error.
+class Reader {
+ public:
+  Reader(const std::string& source, std::string path) : source_(source), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(source_ + ": " + where(key) + ": " + what);
+  }
+  std::string where(const std::string& key) const {
+    if (path_.empty()) return key;
+    if (key.empty()) return path_;
+    return path_ + "." + key;
+  }
+  const json& field(const json& object, const std::string& key) const {
+    auto it = object.find(key);
+    if (it == object.end()) fail(key, "missing");
+    return *it;
+  }
+  double number(const json& object, const std::string& key) const {
+    const json& v = field(object, key);
+    if (!v.is_number()) fail(key, "expected a number, got " + std::string(v.type_name()));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(key, "expected a finite number");
+    return d;
+  }
+  double positive(const json& object, const std::string& key) const {
+    const double d = number(object, key);
+    if (!(d > 0)) fail(key, "expected a positive number, got " + std::to_string(d));
+    return d;
+  }
+  double non_negative(const json& object, const std::string& key) const {
+    const double d = number(object, key);
+    if (d < 0) fail(key, "expected a number >= 0, got " + std::to_string(d));
+    return d;
+  }
+  int integer(const json& v, const std::string& key) const {
+    if (!v.is_number_integer()) fail(key, "expected an integer, got " + v.dump());
+    return v.get<int>();
+  }
+  bool boolean(const json& object, const std::string& key) const {
+    const json& v = field(object, key);
+    if (!v.is_boolean()) fail(key, "expected true or false, got " + v.dump());
+    return v.get<bool>();
+  }
+  std::string string(const json& object, const std::string& key) const {
+    const json& v = field(object, key);
+    if (!v.is_string()) fail(key, "expected a string, got " + v.dump());
+    return v.get<std::string>();
+  }
+  const json& array(const json& object, const std::string& key) const {
+    const json& v = field(object, key);
+    if (!v.is_array()) fail(key, "expected an array, got " + std::string(v.type_name()));
+    return v;
+  }
+
+ private:
+  const std::string& source_;
+  std::string path_;
+};
+
+RobotMaterial material_from_json(const json& j, const Reader& r) {
+  if (!j.is_object()) r.fail("", "expected an object");
+  RobotMaterial m;
+  m.name = r.string(j, "name");
+  if (m.name.empty()) r.fail("name", "expected a non-empty name");
+  if (j.contains("rgba")) {
+    const json& rgba = r.array(j, "rgba");
+    if (rgba.size() != 4) r.fail("rgba", "expected 4 numbers in [0, 1]");
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (!rgba[i].is_number() || rgba[i].get<double>() < 0 || rgba[i].get<double>() > 1) {
+        r.fail("rgba", "expected 4 numbers in [0, 1]");
+      }
+      m.rgba[i] = rgba[i].get<float>();
+    }
+  }
+  m.youngs_modulus = r.positive(j, "youngs_modulus");
+  m.density = r.positive(j, "density");
+  m.poisson_ratio = r.number(j, "poisson_ratio");
+  if (m.poisson_ratio != 0.0) r.fail("poisson_ratio", "must be 0 (volume effects are not modelled)");
+  m.cte = r.number(j, "cte");
+  m.mu_static = r.non_negative(j, "mu_static");
+  m.mu_kinetic = r.non_negative(j, "mu_kinetic");
+  m.actuated = r.boolean(j, "actuated");
+  m.amplitude = r.non_negative(j, "amplitude");
+  m.period = r.non_negative(j, "period");
+  if (m.actuated && !(m.period > 0)) r.fail("period", "an actuated material needs a period > 0");
+  return m;
+}
+
+}  // namespace
+
+Robot robot_from_json(const json& j, const std::string& source) {
+  const Reader top(source, "");
+  if (!j.is_object()) throw InputError(source + ": expected a JSON object (an evovox robot file)");
+  if (top.string(j, "format") != kRobotFormat) {
+    top.fail("format", std::string("expected \"") + kRobotFormat + "\", got " + j["format"].dump());
+  }
+  const int version = top.integer(top.field(j, "version"), "version");
+  if (version != kRobotVersion) {
+    top.fail("version", "this program reads version " + std::to_string(kRobotVersion) + ", got " +
+                            std::to_string(version));
+  }
+  Robot robot;
+  robot.voxel_size = top.positive(j, "voxel_size");
+  const json& space = top.array(j, "design_space");
+  if (space.size() != 3) top.fail("design_space", "expected 3 positive integers [X, Y, Z]");
+  for (int a = 0; a < 3; ++a) {
+    robot.design_space[a] = top.integer(space[a], "design_space");
+    if (robot.design_space[a] < 1 || robot.design_space[a] > 1000) {
+      top.fail("design_space", "expected 3 integers from 1 to 1000");
+    }
+  }
+
+  const json& palette = top.array(j, "palette");
+  if (palette.empty()) top.fail("palette", "expected at least one material");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < palette.size(); ++i) {
+    const Reader r(source, "palette[" + std::to_string(i) + "]");
+    robot.palette.push_back(material_from_json(palette[i], r));
+    if (!names.insert(robot.palette.back().name).second) {
+      r.fail("name", "\"" + robot.palette.back().name + "\" is used by an earlier material");
+    }
+  }
+
+  const json& cells = top.array(j, "cells");
+  std::set<int> seen;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::string key = "cells[" + std::to_string(i) + "]";
+    const json& row = cells[i];
+    if (!row.is_array() || row.size() != 4) top.fail(key, "expected [x, y, z, material]");
+    RobotCell c{top.integer(row[0], key), top.integer(row[1], key), top.integer(row[2], key),
+                top.integer(row[3], key)};
+    const int xyz[3] = {c.x, c.y, c.z};
+    for (int a = 0; a < 3; ++a) {
+      if (xyz[a] < 0 || xyz[a] >= robot.design_space[a]) {
+        top.fail(key, "cell " + row.dump() + " lies outside the design space");
+      }
+    }
+    if (c.material < 0 || c.material >= static_cast<int>(robot.palette.size())) {
+      top.fail(key, "material " + std::to_string(c.material) + " is not a palette index (0.." +
+                        std::to_string(robot.palette.size() - 1) + ")");
+    }
+    if (!seen.insert(cell_order(c, robot.design_space)).second) {
+      top.fail(key, "cell " + row.dump() + " is listed twice");
+    }
+    robot.cells.push_back(c);
+  }
+  sort_cells(robot.cells, robot.design_space);
+
+  if (j.contains("genome")) {
+    const json& genome = top.array(j, "genome");
+    for (const json& w : genome) {
+      if (!w.is_number() || !std::isfinite(w.get<double>())) top.fail("genome", "expected numbers");
+      robot.genome.push_back(w.get<double>());
+    }
+  }
+  return robot;
+}
+
+std::string robot_text(const Robot& robot) {
+  // One palette entry or cell per line, so that files are readable and diff well.
+  const ordered_json j = robot_to_json(robot);
+  std::ostringstream out;
+  out << "{";
+  bool first = true;
+  for (const auto& [key, value] : j.items()) {
+    out << (first ? "\n" : ",\n") << "  " << ordered_json(key).dump() << ": ";
+    first = false;
+    if (value.is_array() && !value.empty() && value.front().is_structured()) {
+      out << "[";
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        out << (i ? ",\n    " : "\n    ") << value[i].dump();
+      }
+      out << "\n  ]";
+    } else {
+      out << value.dump();
+    }
+  }
+  out << "\n}\n";
+  return out.str();
+}
+
+void write_robot(const Robot& robot, const std::string& path) {
+  write_file_atomic(path, robot_text(robot));
+}
+
+Robot read_robot(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the robot file");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  return robot_from_json(j, path);
+}
+
+}  // namespace evovox::io
