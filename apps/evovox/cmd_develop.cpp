@@ -1,0 +1,124 @@
+// `evovox develop`: grows the body of one genome (a file, or a seed's random genome) and writes it
+// as a robot file and/or a VXA scene; `--stats N` summarises the bodies of N random genomes.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.h"
+#include "develop/body.h"
+#include "develop/grow.h"
+#include "develop/materials.h"
+#include "develop/random_robot.h"
+#include "develop/robot_scene.h"
+#include "develop/stats.h"
+#include "io/error.h"
+#include "io/robot_json.h"
+#include "io/vxa_write.h"
+
+namespace evovox::app {
+
+namespace {
+
+struct DevelopOptions {
+  std::string genome_path;
+  std::optional<std::uint64_t> seed;
+  std::string robot_path;
+  std::string vxa_path;
+  bool trace = false;
+  bool first = false;
+  int stats = 0;
+};
+
+void print_stats(const DevelopOptions& o) {
+  const develop::RandomGenomeStats stats = develop::random_genome_stats(o.seed.value_or(1), o.stats);
+  std::fputs(develop::format_stats(stats).c_str(), stdout);
+}
+
+void run_develop(const DevelopOptions& o) {
+  if (o.stats > 0) return print_stats(o);
+  if (o.genome_path.empty() == !o.seed.has_value()) {
+    throw io::InputError("develop: give either --genome FILE.json or --seed N");
+  }
+  develop::Grower grower;
+  develop::Genome genome;
+  develop::GrowthResult growth;
+  if (!o.genome_path.empty()) {
+    genome = develop::read_genome(o.genome_path);
+    growth = grower.grow(genome, o.trace);
+    std::printf("genome: %s\n", o.genome_path.c_str());
+  } else if (o.first) {
+    genome = develop::random_genome(*o.seed);
+    growth = grower.grow(genome, o.trace);
+    std::printf("genome: seed %llu, first genome\n", static_cast<unsigned long long>(*o.seed));
+  } else {
+    // MODEL.md §4.5: a random genome that grows an invalid body is replaced by the next one.
+    develop::Rng rng(*o.seed);
+    const develop::RandomRobot robot = develop::grow_random_valid(rng, grower);
+    genome = robot.genome;
+    growth = o.trace ? grower.grow(genome, true) : robot.growth;
+    std::printf("genome: seed %llu, genome %d of the seed's stream (%d invalid before it)\n",
+                static_cast<unsigned long long>(*o.seed), robot.attempts, robot.attempts - 1);
+  }
+
+  for (std::size_t n = 0; n < growth.sizes.size(); ++n) {
+    std::printf("step %3zu: %d voxels\n", n + 1, growth.sizes[n]);
+  }
+  const develop::Body& body = growth.body;
+  const std::array<int, 4> counts = develop::material_counts(body);
+  std::printf("voxels: %zu (", body.cells.size());
+  for (int m = 0; m < develop::kMaterialCount; ++m) {
+    std::printf("%s%s %d", m ? ", " : "", develop::material_name(m), counts[m]);
+  }
+  std::printf(")\n");
+  if (growth.settled_at == 0) {
+    std::printf("growth stopped changing: no step changed the seed voxel\n");
+  } else {
+    std::printf("growth stopped changing after step %d of %d\n", growth.settled_at,
+                grower.config().steps);
+  }
+  const develop::Validity validity = develop::check_validity(body);
+  std::printf("valid: %s\n", validity == develop::Validity::Valid
+                                 ? "yes"
+                                 : (std::string("no (") + develop::validity_name(validity) + ")").c_str());
+  std::printf("body hash: %s\n", io::hash_hex(develop::body_hash(body)).c_str());
+
+  const io::Robot robot = develop::make_robot(body, &genome);
+  if (!o.robot_path.empty()) {
+    io::write_robot(robot, o.robot_path);
+    std::printf("wrote %s\n", o.robot_path.c_str());
+  }
+  if (!o.vxa_path.empty()) {
+    develop::RobotSceneOptions export_options;
+    export_options.zero_passive_cte = true;
+    io::write_vxa(develop::robot_scene(robot, export_options), o.vxa_path);
+    std::printf("wrote %s\n", o.vxa_path.c_str());
+  }
+}
+
+}  // namespace
+
+void add_develop_command(CLI::App& app) {
+  auto options = std::make_shared<DevelopOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "develop", "Grow the body of a genome (MODEL.md §4) and write it as a robot file or VXA");
+  auto* genome = cmd->add_option("--genome", options->genome_path,
+                                 "genome file: {\"weights\": [245 numbers in [-1, 1]]}");
+  auto* seed = cmd->add_option("--seed", options->seed,
+                               "grow a random genome from this seed (invalid bodies are replaced by "
+                               "the seed's next genome, MODEL.md §4.5)");
+  genome->excludes(seed);
+  cmd->add_option("-o,--output", options->robot_path, "write the robot file (JSON)");
+  cmd->add_option("--vxa", options->vxa_path, "write the robot as a VXA scene (VoxCAD, voxcraft-viz)");
+  cmd->add_flag("--trace", options->trace, "print the body size after every step");
+  cmd->add_flag("--first", options->first,
+                "with --seed: grow the seed's first genome even if its body is invalid");
+  cmd->add_option("--stats", options->stats,
+                  "print size and material statistics of the first genomes of N seeds "
+                  "(from --seed, default 1)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(genome);
+  cmd->callback([options] { run_develop(*options); });
+}
+
+}  // namespace evovox::app

@@ -1,0 +1,66 @@
+#include "develop/body.h"
+
+#include "develop/lattice.h"
+#include "develop/materials.h"
+#include "io/error.h"
+
+namespace evovox::develop {
+
+std::array<int, 4> material_counts(const Body& body) {
+  std::array<int, 4> counts = {0, 0, 0, 0};
+  for (const io::RobotCell& c : body.cells) ++counts[c.material];
+  return counts;
+}
+
+const char* validity_name(Validity v) {
+  switch (v) {
+    case Validity::Valid: return "valid";
+    case Validity::NoMuscle: return "no muscle voxel";
+    case Validity::Disconnected: return "more than one body";
+    case Validity::Empty: return "empty";
+  }
+  return "unknown";
+}
+
+Validity check_validity(const Body& body) {
+  if (body.cells.empty()) return Validity::Empty;
+  bool muscle = false;
+  for (const io::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
+  if (!muscle) return Validity::NoMuscle;
+  // Growth keeps the body connected; checked anyway (defensively, MODEL.md §4.5).
+  Lattice lattice(body.design_size);
+  for (const io::RobotCell& c : body.cells) lattice.set(lattice.index(c.x, c.y, c.z), c.material);
+  return lattice.component_count() == 1 ? Validity::Valid : Validity::Disconnected;
+}
+
+std::uint64_t body_hash(const Body& body) { return io::body_hash(body.cells); }
+
+io::Robot make_robot(const Body& body, const Genome* genome, double voxel_size) {
+  io::Robot robot;
+  robot.voxel_size = voxel_size;
+  robot.design_space = {body.design_size, body.design_size, body.design_size};
+  robot.palette = paper_palette();
+  robot.cells = body.cells;
+  if (genome) robot.genome.assign(genome->begin(), genome->end());
+  return robot;
+}
+
+Body body_of(const io::Robot& robot) {
+  const auto& d = robot.design_space;
+  if (d[0] != d[1] || d[1] != d[2]) {
+    throw io::InputError("robot: \"design_space\" must be a cube for development, got [" +
+                         std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
+                         std::to_string(d[2]) + "]");
+  }
+  Body body{d[0], robot.cells};
+  for (const io::RobotCell& c : body.cells) {
+    if (c.material < 0 || c.material >= kMaterialCount) {
+      throw io::InputError("robot: material " + std::to_string(c.material) +
+                           " is not one of the four development materials (0..3)");
+    }
+  }
+  io::sort_cells(body.cells, robot.design_space);
+  return body;
+}
+
+}  // namespace evovox::develop

@@ -1,0 +1,60 @@
+// Every setting of development (MODEL.md §4.1–4.3, §4.5), with MODEL.md's defaults. The values
+// marked [reading] are choices MODEL.md makes where the paper is silent; docs/develop.md lists them.
+#pragma once
+#include <array>
+
+#include "develop/materials.h"
+
+namespace evovox::develop {
+
+// What a voxel does in one step, chosen by its (xadd, yadd, zadd) bits.
+enum class Action : int { None, Remove, AddPosX, AddNegX, AddPosY, AddNegY, AddPosZ, AddNegZ };
+
+// Which surrounding cells the two morphogen inputs look at; each morphogen is a count of matching
+// voxels divided by the number of cells in the neighbourhood.
+enum class Neighbourhood : int {
+  Moore26,  // the 26 cells sharing a face, edge or corner (default) [reading]
+  Face6,    // the 6 face neighbours
+};
+
+// How a cell coordinate i in 0..D-1 becomes a network input.
+enum class PositionInput : int {
+  Centred,  // (i - c) / c with c = (D - 1) / 2: in [-1, 1], 0 at the centre (default) [reading]
+  Unit,     // i / (D - 1): in [0, 1]
+};
+
+// The action table of MODEL.md §4.2, indexed by 4*xadd + 2*yadd + zadd.
+inline constexpr std::array<Action, 8> kPaperActions = {
+    Action::None,     // 000
+    Action::AddPosZ,  // 001
+    Action::AddPosY,  // 010
+    Action::AddNegX,  // 011
+    Action::AddPosX,  // 100
+    Action::AddNegY,  // 101
+    Action::AddNegZ,  // 110
+    Action::Remove,   // 111
+};
+
+// Material chosen by 2*m1 + m2 (m1 = actuated, m2 = stiff): 00 fat, 01 bone, 10 soft, 11 hard.
+inline constexpr std::array<int, 4> kPaperMaterialBits = {kFat, kBone, kSoftMuscle, kHardMuscle};
+
+struct DevelopConfig {
+  int design_size = 11;   // cells per side of the cubic design space; odd, seed at the centre
+  int steps = 100;        // N_dev: synchronous development steps; input t = n / steps, n = 0..steps-1
+  int max_voxels = 1331;  // cap: additions beyond it are skipped
+  double threshold = 0.5;  // an output's bit is 1 if the output exceeds this [reading]
+  Neighbourhood neighbourhood = Neighbourhood::Moore26;  // morphogen neighbourhood [reading]
+  PositionInput position_input = PositionInput::Centred;  // x, y, z inputs [reading]
+  std::array<Action, 8> actions = kPaperActions;          // action table [reading]
+  std::array<int, 4> material_bits = kPaperMaterialBits;  // (m1, m2) -> material [reading]
+  int max_attempts = 1000;  // §4.5: random genomes tried for a valid body before giving up
+};
+
+// Throws io::InputError naming the setting ("develop.<name>") when a value is out of range.
+void validate(const DevelopConfig& config);
+
+const char* action_name(Action action);  // "none", "remove", "+x", "-x", "+y", "-y", "+z", "-z"
+const char* neighbourhood_name(Neighbourhood n);   // "moore26", "face6"
+const char* position_input_name(PositionInput p);  // "centred", "unit"
+
+}  // namespace evovox::develop

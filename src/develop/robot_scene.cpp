@@ -1,0 +1,55 @@
+#include "develop/robot_scene.h"
+
+#include <algorithm>
+#include <climits>
+
+#include "io/error.h"
+
+namespace evovox::develop {
+
+physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& options) {
+  physics::SceneDef scene;
+  scene.settings.voxel_size = robot.voxel_size;
+  scene.settings.duration = options.duration;
+  scene.settings.collisions = true;  // the robot touches itself and, in a task, the box
+  scene.lattice = robot.design_space;
+
+  double period = 0.0;
+  for (const io::RobotMaterial& m : robot.palette) {
+    physics::Material material;
+    material.name = m.name;
+    material.youngs_modulus = m.youngs_modulus;
+    material.density = m.density;
+    material.poisson_ratio = m.poisson_ratio;
+    material.cte = (options.zero_passive_cte && !m.actuated) ? 0.0 : m.cte;
+    material.mu_static = m.mu_static;
+    material.mu_kinetic = m.mu_kinetic;
+    material.rgba = m.rgba;
+    scene.materials.push_back(material);
+    if (!m.actuated) continue;
+    if (period != 0.0 && m.period != period) {
+      throw io::InputError("robot: palette material \"" + m.name + "\" has period " +
+                           std::to_string(m.period) + " s; a scene has one actuation period (" +
+                           std::to_string(period) + " s)");
+    }
+    period = m.period;
+  }
+  if (period > 0.0) scene.settings.temp_period = period;
+
+  int lowest = 0;
+  if (options.place_on_floor && !robot.cells.empty()) {
+    lowest = INT_MAX;
+    for (const io::RobotCell& c : robot.cells) lowest = std::min(lowest, c.z);
+  }
+  for (const io::RobotCell& c : robot.cells) {
+    physics::VoxelDef v;
+    v.cell = {c.x, c.y, c.z - lowest};
+    v.material = c.material;
+    const io::RobotMaterial& m = robot.palette.at(c.material);
+    v.amplitude = m.actuated ? m.amplitude : 0.0;
+    scene.voxels.push_back(v);
+  }
+  return scene;
+}
+
+}  // namespace evovox::develop
