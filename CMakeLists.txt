@@ -15,6 +15,9 @@ option(EVOVOX_TESTS "Build the tests" ON)
 option(EVOVOX_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Werror)
+# sqrt as a plain instruction (no errno branch) and if-conversion of divisions, so the link loop
+# vectorises; neither changes a result.
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=fast)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(EVOVOX_NATIVE)
   add_compile_options(-march=native)
@@ -44,7 +47,13 @@ evovox_module(io evovox_physics pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohm
 evovox_module(develop evovox_physics evovox_io nlohmann_json::nlohmann_json)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
-add_executable(evovox ${app_sources})
+# The benchmark scene is compiled in, so `evovox bench` runs from any folder.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/blob110.vxa)
+file(READ ${CMAKE_SOURCE_DIR}/bench/blob110.vxa EVOVOX_BLOB110_VXA)
+configure_file(${CMAKE_SOURCE_DIR}/apps/evovox/bench_blob110.cpp.in
+               ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp @ONLY)
+add_executable(evovox ${app_sources} ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp)
+target_include_directories(evovox PRIVATE ${CMAKE_SOURCE_DIR}/apps/evovox)
 target_link_libraries(evovox PRIVATE evovox_physics evovox_io evovox_develop CLI11::CLI11)
 
 if(EVOVOX_TESTS)

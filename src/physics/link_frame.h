@@ -35,20 +35,33 @@ struct LinkFrame {
   Quat to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
 };
 
-// Returns the mode after hysteresis (1 small-angle, 0 large-angle) through `small_angle`.
-inline LinkFrame link_frame(int axis, Vec3 pos_neg, Quat q_neg, Vec3 pos_pos, Quat q_pos,
-                            double rest_length, uint8_t& small_angle) {
+// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame.
+struct LinkRelative {
+  Vec3 d;
+  Quat q_rel;
+};
+
+[[gnu::always_inline]] inline LinkRelative link_relative(int axis, Vec3 offset_world, Quat q_neg, Quat q_pos) {
   const Quat q_neg_inv = conjugate(q_neg);
-  const Vec3 d = to_link_axis(axis, rotate(q_neg_inv, pos_pos - pos_neg));
-  const Quat q_rel = to_link_axis(axis, q_neg_inv * q_pos);
+  return {to_link_axis(axis, rotate(q_neg_inv, offset_world)), to_link_axis(axis, q_neg_inv * q_pos)};
+}
 
-  const double turn = d.x > 0 ? (std::abs(d.y) + std::abs(d.z)) / d.x : INFINITY;
+// The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with
+// bitwise logic so that the vectorised link loop has no branches.
+[[gnu::always_inline]] inline bool next_link_mode(bool small_angle, Vec3 d, double rest_length) {
+  const double turn = (std::abs(d.y) + std::abs(d.z)) / d.x;  // only meaningful for d.x > 0
   const double extend = std::abs(1.0 - d.x / rest_length);
-  if (!small_angle && turn < kSmallTurnEnter && extend < kExtendEnter)
-    small_angle = 1;
-  else if (small_angle && (turn > kSmallTurnLeave || extend > kExtendLeave))
-    small_angle = 0;
+  const bool ahead = d.x > 0;
+  const bool enter = ahead & (turn < kSmallTurnEnter) & (extend < kExtendEnter);
+  const bool leave = !ahead | (turn > kSmallTurnLeave) | (extend > kExtendLeave);
+  return (small_angle & !leave) | (!small_angle & enter);
+}
 
+// Updates `small_angle` by the hysteresis test and returns the link's frame in that mode.
+[[gnu::always_inline]] inline LinkFrame link_frame(int axis, Vec3 pos_neg, Quat q_neg, Vec3 pos_pos, Quat q_pos,
+                                                   double rest_length, Flag& small_angle) {
+  const auto [d, q_rel] = link_relative(axis, pos_pos - pos_neg, q_neg, q_pos);
+  small_angle = next_link_mode(small_angle, d, rest_length);
   LinkFrame f;
   if (small_angle) {
     f.u = {d.x - rest_length, d.y, d.z};

@@ -195,6 +195,7 @@ Model compile_model(const SceneDef& scene) {
       m.link_neg.push_back(i);
       m.link_pos.push_back(j);
       m.link_modulus.push_back(2.0 * e1 * e2 / (e1 + e2));
+      m.link_modulus_sqrt.push_back(std::sqrt(m.link_modulus.back()));
       m.voxel_link[6 * i + 2 * axis] = l;      // i is the neg end: its + face
       m.voxel_link[6 * j + 2 * axis + 1] = l;  // j is the pos end: its - face
     }

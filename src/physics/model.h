@@ -42,6 +42,7 @@ struct Model {
   std::array<int, 4> axis_begin = {0, 0, 0, 0};
   std::vector<int32_t> link_neg, link_pos;  // neg: lower lattice coordinate along the axis
   std::vector<double> link_modulus;         // E_L, springs in series
+  std::vector<double> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
   int n_links() const { return static_cast<int>(link_neg.size()); }
 
   // Surfaces: voxels with a free face, and the free faces themselves (for fluid drag).

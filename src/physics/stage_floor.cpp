@@ -21,10 +21,10 @@ void stage_floor(const Model& m, State& st) {
     const double normal = m.floor_stiffness[i] * pen;  // the spring part carries friction
     f.z += normal - m.contact_damping[i] * m.inv_mass[i] * st.lin_mom[i].z;
     if (st.stuck[i]) {
-      if (std::hypot(f.x, f.y) > m.mu_static[i] * normal) st.stuck[i] = 0;  // breaks loose
+      if (std::sqrt(f.x * f.x + f.y * f.y) > m.mu_static[i] * normal) st.stuck[i] = 0;  // breaks loose
       continue;
     }
-    const double px = st.lin_mom[i].x, py = st.lin_mom[i].y, ph = std::hypot(px, py);
+    const double px = st.lin_mom[i].x, py = st.lin_mom[i].y, ph = std::sqrt(px * px + py * py);
     if (ph > 0) {
       const double k = -m.mu_kinetic[i] * normal / ph;
       st.friction[i] = {k * px, k * py, 0.0};

@@ -8,12 +8,9 @@ void stage_voxel_forces(const Model& m, State& st) {
   const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
   for (int i = 0; i < m.n_voxels; ++i) {
     Vec3 f{}, mo{};
-    const int32_t* slot = &m.voxel_link[6 * i];
-    for (int face = 0; face < 6; face += 2) {  // + faces: this voxel is the link's neg end
-      const int l = slot[face];
-      if (l != kNoLink) { f += st.f_neg[l]; mo += st.m_neg[l]; }
-      const int k = slot[face + 1];
-      if (k != kNoLink) { f += st.f_pos[k]; mo += st.m_pos[k]; }
+    for (int face = 0; face < 6; ++face) {
+      f += st.slot_force[6 * i + face];
+      mo += st.slot_moment[6 * i + face];
     }
     const Quat q = st.orientation[i];
     f = rotate(q, f) + m.ext_force[i];

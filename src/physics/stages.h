@@ -6,6 +6,11 @@
 
 namespace evovox::physics {
 
+// stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
+inline constexpr int kLinkBlock = 64;
+inline constexpr int kLinkColumns = 40;
+inline constexpr int kLinkWorkSize = kLinkBlock * kLinkColumns;
+
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into per-link slots
 void stage_voxel_forces(const Model& m, State& st);  // gather slots, gravity, damping, loads

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "stages.h"
+
 namespace evovox::physics {
 
 State make_state(const Model& m) {
@@ -32,10 +34,9 @@ State make_state(const Model& m) {
   st.prev_u.assign(nl, Vec3{});
   st.prev_theta1.assign(nl, Vec3{});
   st.prev_theta2.assign(nl, Vec3{});
-  st.f_neg.assign(nl, Vec3{});
-  st.m_neg.assign(nl, Vec3{});
-  st.f_pos.assign(nl, Vec3{});
-  st.m_pos.assign(nl, Vec3{});
+  st.slot_force.assign(6 * n, Vec3{});
+  st.slot_moment.assign(6 * n, Vec3{});
+  st.link_work.assign(kLinkWorkSize, 0.0);
 
   if (m.settings.collisions) {
     // Bound on candidate pairs: voxels cannot pack more densely than a few per cutoff sphere;

@@ -25,14 +25,18 @@ struct State {
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
   std::vector<Vec3> force, moment;           // world-frame sums of the current step
-  std::vector<uint8_t> stuck, in_contact;    // floor friction state
+  std::vector<Flag> stuck, in_contact;    // floor friction state
   std::vector<Vec3> friction;                // kinetic friction force of the current step
 
   // Per link.
-  std::vector<uint8_t> small_angle, damping_valid;
+  std::vector<Flag> small_angle, damping_valid;
   std::vector<Vec3> prev_u, prev_theta1, prev_theta2;
-  std::vector<Vec3> f_neg, m_neg, f_pos, m_pos;  // in each end voxel's body frame
   double max_abs_strain = 0.0;
+  std::vector<double> link_work;  // SoA scratch of stage_links, one block of links at a time
+
+  // Link forces on each voxel, one slot per face (Face order, 6 per voxel), in the voxel's
+  // body frame. Each link writes its two slots; a face without a link keeps a zero slot.
+  std::vector<Vec3> slot_force, slot_moment;
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;

@@ -1,8 +1,13 @@
 // Small 3-vector and quaternion value types for the engine (header-only, inlined).
 #pragma once
 #include <cmath>
+#include <cstdint>
 
 namespace evovox::physics {
+
+// State flags are int32_t, not uint8_t: a store through a char type may alias anything, which
+// stops the compiler from keeping array pointers in registers across the hot loops.
+using Flag = int32_t;
 
 struct Vec3 {
   double x = 0, y = 0, z = 0;
@@ -50,16 +55,30 @@ inline Quat normalized(Quat q) {
 // Rotation vector (axis * angle) of q, taking the shorter of q and -q.
 inline Vec3 rotation_vector(Quat q) {
   if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
-  const double s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
-  // angle = 2 atan2(s, w); angle / s -> 2 / w as s -> 0.
-  const double k = s < 1e-9 ? 2.0 / q.w : 2.0 * std::atan2(s, q.w) / s;
+  const double s2 = q.x * q.x + q.y * q.y + q.z * q.z;
+  // angle = 2 atan2(s, w) and we need angle / s. Link rotations are nearly always small, where
+  // the series of atan(r)/r in r = s/w (error below r^10/11 < 1e-11 for r < 0.1) replaces a
+  // costly atan2.
+  double k;
+  const double r2 = s2 / (q.w * q.w);
+  if (r2 < 0.01) {
+    k = (2.0 / q.w) * (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
+  } else {
+    const double s = std::sqrt(s2);
+    k = 2.0 * std::atan2(s, q.w) / s;
+  }
   return {k * q.x, k * q.y, k * q.z};
 }
 
 // Quaternion of the rotation by vector r (axis * angle).
 inline Quat from_rotation_vector(Vec3 r) {
-  const double a = length(r);
-  if (a < 1e-12) return normalized(Quat{1.0, 0.5 * r.x, 0.5 * r.y, 0.5 * r.z});
+  const double a2 = dot(r, r);
+  if (a2 < 1e-6) {  // a < 1e-3 rad, as in every integration step: Taylor terms to a^4 are exact
+    const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;   // cos(a/2)
+    const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;  // sin(a/2) / a
+    return {c, s * r.x, s * r.y, s * r.z};
+  }
+  const double a = std::sqrt(a2);
   const double s = std::sin(0.5 * a) / a;
   return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
 }

@@ -105,12 +105,12 @@ void rotate_rigidly(const physics::Model& m, physics::State& st, physics::Quat q
 TEST(Links, RigidRotationGivesNoForceInEitherMode) {
   const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, material(1e6, 1000), reference_settings()));
   const physics::Quat q = physics::from_rotation_vector({0.7, -1.1, 0.4});
-  for (uint8_t mode : {uint8_t{1}, uint8_t{0}}) {
+  for (physics::Flag mode : {1, 0}) {
     for (int l = 0; l < m.n_links(); ++l) {
       physics::State st = physics::make_state(m);
       rotate_rigidly(m, st, q);
       const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2;
-      uint8_t current = mode;
+      physics::Flag current = mode;
       const physics::LinkFrame f = physics::link_frame(axis, st.position[m.link_neg[l]], q,
                                                        st.position[m.link_pos[l]], q, 0.01, current);
       EXPECT_LT(length(f.u), 1e-15);
@@ -128,17 +128,17 @@ TEST(Links, BendingAndTwistSigns) {
   st.position[1].y += 1e-4;
   st.orientation[1] = physics::from_rotation_vector({0.01, 0, 0});
   physics::step(m, st);
-  EXPECT_GT(st.f_neg[0].y, 0);
-  EXPECT_LT(st.f_pos[0].y, 0);
-  EXPECT_GT(st.m_neg[0].x, 0);
-  EXPECT_LT(st.m_pos[0].x, 0);
+  EXPECT_GT(st.slot_force[6 * 0 + physics::PosX].y, 0);
+  EXPECT_LT(st.slot_force[6 * 1 + physics::NegX].y, 0);
+  EXPECT_GT(st.slot_moment[6 * 0 + physics::PosX].x, 0);
+  EXPECT_LT(st.slot_moment[6 * 1 + physics::NegX].x, 0);
 }
 
 TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   physics::Settings s = reference_settings();
   const physics::Model m = physics::compile_model(physics::block_scene(2, 1, 1, material(1e6, 1000), s));
   physics::State st = physics::make_state(m);
-  uint8_t mode = 1;
+  physics::Flag mode = 1;
   auto frame_at = [&](double length_factor) {
     return physics::link_frame(0, {0, 0, 0}, {}, {0.01 * length_factor, 0, 0}, {}, 0.01, mode);
   };

@@ -1,0 +1,19 @@
+#include "bench_scenes.h"
+
+#include "io/vxa_read.h"
+#include "physics/shapes.h"
+
+namespace evovox::app {
+
+extern const char* const kBlob110Vxa;  // generated from bench/blob110.vxa at build time
+
+physics::SceneDef blob110_scene() { return io::read_vxa_string(kBlob110Vxa, "bench/blob110.vxa"); }
+
+physics::SceneDef cube10_scene() {
+  const physics::SceneDef blob = blob110_scene();
+  physics::SceneDef cube = physics::block_scene(10, 10, 10, blob.materials[0], blob.settings);
+  for (auto& v : cube.voxels) v.amplitude = blob.voxels[0].amplitude;
+  return cube;
+}
+
+}  // namespace evovox::app

@@ -1,0 +1,77 @@
+// evovox bench: single-threaded throughput of the standard scenes, against Voxelyze.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "bench_scenes.h"
+#include "commands.h"
+#include "physics/model.h"
+#include "physics/step.h"
+
+namespace evovox::app {
+namespace {
+
+// Voxelyze on this machine kind (2-core AMD EPYC, g++ 12 -O3 -march=native, one thread).
+constexpr double kVoxelyzeVoxelStepsPerSecond = 6.8e6;
+
+struct BenchOptions {
+  double seconds = 1.0;  // simulated seconds per repetition
+  int repeats = 3;
+};
+
+struct BenchResult {
+  double best = 0, median = 0;  // voxel-steps per second
+  long steps = 0;
+  bool diverged = false;
+};
+
+BenchResult time_scene(const physics::SceneDef& scene, const BenchOptions& opt) {
+  const physics::Model model = physics::compile_model(scene);
+  std::vector<double> rates;
+  BenchResult r;
+  for (int k = 0; k < opt.repeats; ++k) {
+    physics::State st = physics::make_state(model);
+    const auto start = std::chrono::steady_clock::now();
+    r.diverged = !physics::run_until(model, st, opt.seconds) || r.diverged;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rates.push_back(static_cast<double>(st.step) * model.n_voxels / wall);
+    r.steps = st.step;
+  }
+  std::sort(rates.begin(), rates.end());
+  r.best = rates.back();
+  r.median = rates[rates.size() / 2];
+  return r;
+}
+
+void run_bench(const BenchOptions& opt) {
+  struct Named {
+    const char* name;
+    physics::SceneDef scene;
+  };
+  const Named scenes[] = {{"blob110", blob110_scene()}, {"cube10", cube10_scene()}};
+  std::printf("%-10s %8s %10s %14s %14s %10s\n", "scene", "voxels", "steps", "best Mvox-st/s",
+              "median", "x Voxelyze");
+  for (const auto& s : scenes) {
+    const BenchResult r = time_scene(s.scene, opt);
+    std::printf("%-10s %8zu %10ld %14.2f %14.2f %10.2f%s\n", s.name, s.scene.voxels.size(), r.steps,
+                r.best / 1e6, r.median / 1e6, r.best / kVoxelyzeVoxelStepsPerSecond,
+                r.diverged ? "  (diverged!)" : "");
+  }
+  std::printf("(one thread, %.2f simulated s per repetition, best of %d; Voxelyze: %.1f M voxel-steps/s)\n",
+              opt.seconds, opt.repeats, kVoxelyzeVoxelStepsPerSecond / 1e6);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto opt = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "Time the standard scenes on one thread");
+  cmd->add_option("--seconds", opt->seconds, "Simulated seconds per repetition")->check(CLI::PositiveNumber);
+  cmd->add_option("--repeats", opt->repeats, "Repetitions per scene (the best is reported)")
+      ->check(CLI::Range(1, 100));
+  cmd->callback([opt] { run_bench(*opt); });
+}
+
+}  // namespace evovox::app

@@ -1,0 +1,126 @@
+// evovox simulate SCENE.vxa: run a VXA scene, optionally recording body and voxel trajectories.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "io/atomic_file.h"
+#include "io/error.h"
+#include "io/vxa_read.h"
+#include "physics/measure.h"
+#include "physics/model.h"
+#include "physics/step.h"
+
+namespace evovox::app {
+namespace {
+
+struct SimulateOptions {
+  std::string scene;
+  std::vector<std::string> vxd;
+  double duration = -1;  // < 0: the scene's stop condition
+  double dt_frac = -1;   // < 0: the scene's DtFrac
+  std::string record, record_voxels;
+  double record_every = 0.01;
+};
+
+// Writes the rows of --record and --record-voxels (DESIGN.md 2).
+struct Recorders {
+  std::unique_ptr<io::AtomicFile> bodies, voxels;
+
+  void sample(const physics::Model& m, const physics::State& st) {
+    if (bodies) {
+      const auto com = physics::body_centres(m, st);
+      for (int b = 0; b < m.n_bodies; ++b)
+        std::fprintf(bodies->get(), "%.9f,%d,%.9e,%.9e,%.9e\n", st.t, m.body_label[b], com[b].x,
+                     com[b].y, com[b].z);
+    }
+    if (voxels)
+      for (int i = 0; i < m.n_voxels; ++i)
+        std::fprintf(voxels->get(), "%.9f,%d,%.9e,%.9e,%.9e\n", st.t, m.lattice_index[i],
+                     st.position[i].x, st.position[i].y, st.position[i].z);
+  }
+};
+
+int run_simulate(const SimulateOptions& opt) {
+  std::vector<std::string> warnings;
+  physics::SceneDef scene = io::read_vxa(opt.scene, opt.vxd, &warnings);
+  for (const auto& w : warnings) std::fprintf(stderr, "evovox: warning: %s\n", w.c_str());
+  if (opt.dt_frac >= 0) scene.settings.dt_frac = opt.dt_frac;
+  const double duration = opt.duration >= 0 ? opt.duration : scene.settings.duration;
+  if (!(opt.record_every > 0)) throw io::InputError("--record-every: expected a positive number of seconds");
+
+  physics::Model model;
+  try {
+    model = physics::compile_model(scene);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(opt.scene + ": " + e.what());
+  }
+  physics::State st = physics::make_state(model);
+
+  Recorders rec;
+  if (!opt.record.empty()) {
+    rec.bodies = std::make_unique<io::AtomicFile>(opt.record);
+    rec.bodies->write("t,body,com_x,com_y,com_z\n");
+  }
+  if (!opt.record_voxels.empty()) {
+    rec.voxels = std::make_unique<io::AtomicFile>(opt.record_voxels);
+    rec.voxels->write("t,voxel,x,y,z\n");
+  }
+  const bool recording = rec.bodies || rec.voxels;
+  if (recording) rec.sample(model, st);
+  long next_sample = 1;  // rows at the first step at or after each multiple of the interval
+
+  const auto start = std::chrono::steady_clock::now();
+  bool ok = true;
+  while (st.t < duration) {
+    if (!(ok = physics::step(model, st))) break;
+    if (recording && st.t >= next_sample * opt.record_every) {
+      rec.sample(model, st);
+      while (next_sample * opt.record_every <= st.t) ++next_sample;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (rec.bodies) rec.bodies->commit();
+  if (rec.voxels) rec.voxels->commit();
+
+  const double voxel_steps = static_cast<double>(st.step) * model.n_voxels;
+  std::printf("scene        %s\n", opt.scene.c_str());
+  std::printf("voxels       %d (%d links, %d bodies)\n", model.n_voxels, model.n_links(), model.n_bodies);
+  std::printf("steps        %ld\n", st.step);
+  std::printf("dt           %.6e s\n", model.dt);
+  std::printf("simulated    %.6f s\n", st.t);
+  std::printf("wall         %.3f s\n", wall);
+  std::printf("throughput   %.3f M voxel-steps/s\n", voxel_steps / wall / 1e6);
+  if (!ok) {
+    const auto& d = st.divergence;
+    std::fprintf(stderr, "evovox: simulation diverged at step %ld (t = %.6f s): %s\n", d.step, d.t, d.reason);
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto opt = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Run a VXA scene and report its throughput");
+  cmd->add_option("scene", opt->scene, "The VXA scene file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--vxd", opt->vxd, "VXD files overlaid on the scene, in order")->check(CLI::ExistingFile);
+  cmd->add_option("--duration", opt->duration, "Simulated seconds (default: the scene's stop condition)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--dt-frac", opt->dt_frac, "Fraction of the recommended time step (default: the scene's DtFrac)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--record", opt->record, "Write body centres of mass: t,body,com_x,com_y,com_z");
+  cmd->add_option("--record-every", opt->record_every, "Sampling interval of the records in seconds")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--record-voxels", opt->record_voxels, "Write voxel positions: t,voxel,x,y,z");
+  cmd->callback([opt] {
+    const int rc = run_simulate(*opt);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace evovox::app
