@@ -1,0 +1,34 @@
+#include "environment.h"
+
+#include <stdexcept>
+
+namespace evovox::physics {
+
+std::vector<std::string> environment_names() { return {"ground", "water"}; }
+
+Environment environment_preset(const std::string& name) {
+  Environment env;
+  env.name = name;
+  if (name == "ground") {
+    env.fluid_density = 1.2;  // air
+    env.global_damping = 1.8e-5;
+  } else if (name == "water") {
+    env.fluid_density = 995.0;  // [reading] the paper's 9.95e3 is a typo; water at 30 degC
+    env.global_damping = 8.9e-4;
+  } else {
+    throw std::invalid_argument("unknown environment '" + name + "' (expected ground or water)");
+  }
+  return env;
+}
+
+void apply_environment(const Environment& env, Settings& settings) {
+  settings.gravity = true;
+  settings.floor = true;
+  settings.global_damping = env.global_damping;
+  settings.fluid.enabled = env.fluid;
+  settings.fluid.density = env.fluid_density;
+  settings.fluid.drag_coefficient = env.drag_coefficient;
+  settings.fluid.drag_mode = env.drag_mode;
+}
+
+}  // namespace evovox::physics
