@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds evovox and runs every test.
+# Environment: BUILD_DIR (default build), CMAKE_ARGS (extra configure arguments).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build=${BUILD_DIR:-build}
+# shellcheck disable=SC2086
+cmake -S . -B "$build" -G Ninja ${CMAKE_ARGS:-}
+cmake --build "$build"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
