@@ -48,7 +48,7 @@ double elastic_energy(const Model& m, const State& st) {
     for (int l = m.axis_begin[axis]; l < m.axis_begin[axis + 1]; ++l) {
       const int n = m.link_neg[l], p = m.link_pos[l];
       const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-      Flag mode = st.small_angle[l];
+      Flag mode = link_small_angle(st, l);
       const LinkFrame f = link_frame(axis, st.position[n], st.orientation[n], st.position[p],
                                      st.orientation[p], rest, mode);
       const double E = m.link_modulus[l];

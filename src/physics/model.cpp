@@ -8,6 +8,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "fluid_model.h"
+
 namespace evovox::physics {
 namespace {
 
@@ -201,6 +203,11 @@ Model compile_model(const SceneDef& scene) {
     }
   }
   m.axis_begin[3] = m.n_links();
+  m.face_row = m.voxel_link;
+  for (int32_t& r : m.face_row)
+    if (r == kNoLink) r = m.n_links();
+  for (int i = 0; i < n; ++i)
+    if (m.fixed[i]) m.fixed_voxels.push_back(i);
   (void)Z;
 
   find_bodies(m);
@@ -219,6 +226,7 @@ Model compile_model(const SceneDef& scene) {
   m.dt = scene.settings.dt_frac * recommended_dt(m);
   const double zeta_int = scene.settings.bond_damping;
   for (int i = 0; i < n; ++i) m.bond_damp_mult.push_back(2.0 * zeta_int * std::sqrt(m.mass[i]) / m.dt);
+  compile_fluid(m);  // Fluid: face lists for the drag stage (fluid_model.cpp)
   return m;
 }
 

@@ -30,6 +30,7 @@ struct Model {
   std::vector<double> mass, inv_mass, inertia, inv_inertia, youngs, cte, mu_static, mu_kinetic;
   std::vector<double> amplitude;        // actuation amplitude (degC)
   std::vector<uint8_t> fixed;
+  std::vector<int32_t> fixed_voxels;    // the voxels with fixed[i]
   std::vector<Vec3> initial_position, initial_velocity, ext_force, ext_moment;
   std::vector<double> global_damp_lin;  // zeta_g * 2 sqrt(m E s)
   std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3)
@@ -37,6 +38,7 @@ struct Model {
   std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
   std::vector<double> bond_damp_mult;   // 2 zeta_int sqrt(m) / dt
   std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink
+  std::vector<int32_t> face_row;        // the same with n_links (State's zero row) for kNoLink
 
   // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
   std::array<int, 4> axis_begin = {0, 0, 0, 0};
@@ -55,6 +57,14 @@ struct Model {
   // (CSR), which never collide. Filled only when collisions are enabled.
   std::vector<int32_t> near_begin, near_voxels;
   double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
+
+  // Fluid (MODEL.md 2.7; filled by compile_fluid in fluid_model.cpp). The voxels with at least
+  // one exposed face, ascending; per such voxel, the number (0 or 1) of exposed faces on the + and
+  // the - side of each body axis ([axis][k], SoA), and the cap on its drag's damping coefficient
+  // per axis, max(m/dt - global_damp_lin, 0) in N s/m.
+  std::vector<int32_t> fluid_voxel;
+  std::array<std::vector<double>, 3> fluid_faces_pos, fluid_faces_neg;
+  std::vector<double> fluid_drag_cap;
 };
 
 // Validates the scene and compiles it. Throws std::invalid_argument naming what is wrong.

@@ -54,7 +54,7 @@ struct Settings {
   bool expansion = true;           // false: temperatures are clamped to <= 0 (contraction only)
   double max_speed = 100.0;        // m/s; faster means diverged
   double max_strain = 100.0;       // |strain| beyond this means diverged
-  double collision_margin = 0.25;  // voxel edges a voxel may move before contacts are re-found
+  double collision_margin = 0.5;   // voxel edges a voxel may move before contacts are re-found
   double duration = 1.0;           // s, the stop condition
   Fluid fluid;
 };

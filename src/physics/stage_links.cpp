@@ -1,11 +1,11 @@
-// Beam forces of every link (MODEL.md 2.2-2.3), written to the two face slots of its end voxels
-// in their body frames. Links are independent, so the order does not matter.
+// Beam forces of every link (MODEL.md 2.2-2.3), in each end voxel's body frame, into the SoA
+// link_force columns that stage_voxel_forces gathers. Links are independent: order is irrelevant.
 //
-// For speed, links go in blocks through three passes: gather their inputs into SoA columns;
-// compute the small-angle case for the whole block in one branch-free loop the compiler
-// vectorises; then store the results, or, for the few links that are (or switch to) large-angle
-// or rotate more than the series allows, redo them on the scalar path. Both paths evaluate the
-// same formulas (link_frame.h, beam.h).
+// For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; one
+// branch-free loop, which the compiler vectorises, computes the small-angle case for the whole
+// block straight into the output and history columns; then the few links that are (or switch
+// to) large-angle, or rotate more than the series allows, are redone on the scalar path. Both
+// paths evaluate the same formulas (link_frame.h, beam.h).
 #include <algorithm>
 #include <cmath>
 
@@ -16,85 +16,103 @@
 namespace evovox::physics {
 namespace {
 
-// SoA columns of the link work buffer.
-enum Column {
-  kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kMode, kCneg, kCpos,
-  kPux, kPuy, kPuz, kPt2x, kPt2y, kPt2z,
-  kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z,
-  kUx, kUy, kUz, kT2x, kT2y, kT2z, kScalar,
-  kColumnCount
-};
-static_assert(kColumnCount == kLinkColumns);
+// Columns of the block scratch: the end voxels' data, and the flag for the scalar path.
+enum Gathered { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kCneg, kCpos, kScalar, kGatheredColumns };
+static_assert(kGatheredColumns <= kLinkColumns);
 
 // The largest squared tan(angle/2) that rotation_vector's series covers.
 constexpr double kSeriesLimit = 0.01;
 
-struct Columns {
-  double* c;
-  double* operator[](Column k) const { return c + k * kLinkBlock; }
-};
-
 template <int Axis>
-void write_slots(State& st, int n, int p, Vec3 f1, Vec3 m1, Vec3 f2, Vec3 m2) {
-  st.slot_force[6 * n + 2 * Axis] = from_link_axis(Axis, f1);
-  st.slot_moment[6 * n + 2 * Axis] = from_link_axis(Axis, m1);
-  st.slot_force[6 * p + 2 * Axis + 1] = from_link_axis(Axis, f2);
-  st.slot_moment[6 * p + 2 * Axis + 1] = from_link_axis(Axis, m2);
+void store_forces(LinkColumns& out, int l, const BeamForces& b, Quat to_neg, Quat to_pos, bool rotate_neg) {
+  const Vec3 f1 = from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.f1) : b.f1);
+  const Vec3 m1 = from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.m1) : b.m1);
+  const Vec3 f2 = from_link_axis(Axis, rotate_inv(to_pos, b.f2));
+  const Vec3 m2 = from_link_axis(Axis, rotate_inv(to_pos, b.m2));
+  const Vec3 v[4] = {f1, m1, f2, m2};
+  for (int k = 0; k < 4; ++k) {
+    out[kF1x + 3 * k][l] = v[k].x;
+    out[kF1x + 3 * k + 1][l] = v[k].y;
+    out[kF1x + 3 * k + 2][l] = v[k].z;
+  }
+}
+
+Vec3 load3(const LinkColumns& c, int column, int l) { return {c[column][l], c[column + 1][l], c[column + 2][l]}; }
+void store3(LinkColumns& c, int column, int l, Vec3 v) {
+  c[column][l] = v.x;
+  c[column + 1][l] = v.y;
+  c[column + 2][l] = v.z;
 }
 
 // The full scalar path: either mode, with the switch and its damping skip.
 template <int Axis>
-double link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
+void link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
+  const LinkColumns& prev = st.history[st.current];
+  LinkColumns& next = st.history[1 - st.current];
   const int n = m.link_neg[l], p = m.link_pos[l];
   const double rest_length = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-  Flag small = st.small_angle[l];
+  const Flag was_small = prev[kSmallAngle][l] != 0.0;
+  Flag small = was_small;
   const LinkFrame f = link_frame(Axis, st.position[n], st.orientation[n], st.position[p],
                                  st.orientation[p], rest_length, small);
-  const bool damp = st.damping_valid[l] && small == st.small_angle[l];
-  const Vec3 du = 0.5 * (f.u - st.prev_u[l]);
-  const Vec3 d1 = 0.5 * (f.theta1 - st.prev_theta1[l]), d2 = 0.5 * (f.theta2 - st.prev_theta2[l]);
+  const bool damp = prev[kDampingValid][l] != 0.0 && small == was_small;
+  const Vec3 du = 0.5 * (f.u - load3(prev, kUx, l));
+  const Vec3 d1 = 0.5 * (f.theta1 - load3(prev, kT1x, l)), d2 = 0.5 * (f.theta2 - load3(prev, kT2x, l));
   const double cn = damp ? m.bond_damp_mult[n] : 0.0, cp = damp ? m.bond_damp_mult[p] : 0.0;
-  BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], rest_length, f.u, f.theta1,
-                             f.theta2, du, d1, d2, cn, cp);
-  if (!small) {  // in small-angle mode the link frame is the neg voxel's frame
-    b.f1 = rotate_inv(f.to_neg_frame, b.f1);
-    b.m1 = rotate_inv(f.to_neg_frame, b.m1);
-  }
-  write_slots<Axis>(st, n, p, b.f1, b.m1, rotate_inv(f.to_pos_frame, b.f2), rotate_inv(f.to_pos_frame, b.m2));
-  st.small_angle[l] = small;
-  st.damping_valid[l] = 1;
-  st.prev_u[l] = f.u;
-  st.prev_theta1[l] = f.theta1;
-  st.prev_theta2[l] = f.theta2;
-  return std::abs(f.u.x / rest_length);
+  const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], rest_length, f.u, f.theta1,
+                                   f.theta2, du, d1, d2, cn, cp);
+  store_forces<Axis>(st.link_force, l, b, f.to_neg_frame, f.to_pos_frame, !small);
+  store3(next, kUx, l, f.u);
+  store3(next, kT1x, l, f.theta1);
+  store3(next, kT2x, l, f.theta2);
+  next[kSmallAngle][l] = small;
+  next[kDampingValid][l] = 1.0;
+  st.link_strain[l] = std::abs(f.u.x / rest_length);
 }
 
 template <int Axis>
-void gather(const Model& m, const State& st, Columns w, int first, int count) {
+void gather(const Model& m, const State& st, double* __restrict c, int first, int count) {
+  // Raw pointers: the column stores cannot alias them, so nothing is reloaded per link.
+  const int32_t* __restrict neg = m.link_neg.data() + first;
+  const int32_t* __restrict pos = m.link_pos.data() + first;
+  const Vec3* __restrict x = st.position.data();
+  const Quat* __restrict q = st.orientation.data();
+  const double* __restrict rest = st.rest_size.data();
+  const double* __restrict damp_mult = m.bond_damp_mult.data();
+  const double* __restrict valid = st.history[st.current][kDampingValid] + first;
   for (int k = 0; k < count; ++k) {
-    const int l = first + k, n = m.link_neg[l], p = m.link_pos[l];
-    const Vec3 d = st.position[p] - st.position[n];
-    const Quat qn = st.orientation[n], qp = st.orientation[p];
-    w[kDx][k] = d.x, w[kDy][k] = d.y, w[kDz][k] = d.z;
-    w[kQnW][k] = qn.w, w[kQnX][k] = qn.x, w[kQnY][k] = qn.y, w[kQnZ][k] = qn.z;
-    w[kQpW][k] = qp.w, w[kQpX][k] = qp.x, w[kQpY][k] = qp.y, w[kQpZ][k] = qp.z;
-    w[kRest][k] = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-    // Small-angle links that were small last step too; others take the scalar path anyway.
-    w[kMode][k] = st.small_angle[l];
-    const bool damp = st.damping_valid[l];
-    w[kCneg][k] = damp ? m.bond_damp_mult[n] : 0.0;
-    w[kCpos][k] = damp ? m.bond_damp_mult[p] : 0.0;
-    const Vec3 pu = st.prev_u[l], pt = st.prev_theta2[l];
-    w[kPux][k] = pu.x, w[kPuy][k] = pu.y, w[kPuz][k] = pu.z;
-    w[kPt2x][k] = pt.x, w[kPt2y][k] = pt.y, w[kPt2z][k] = pt.z;
+    const int n = neg[k], p = pos[k];
+    const Vec3 d = x[p] - x[n];
+    const Quat qn = q[n], qp = q[p];
+    c[kDx * kLinkBlock + k] = d.x;
+    c[kDy * kLinkBlock + k] = d.y;
+    c[kDz * kLinkBlock + k] = d.z;
+    c[kQnW * kLinkBlock + k] = qn.w;
+    c[kQnX * kLinkBlock + k] = qn.x;
+    c[kQnY * kLinkBlock + k] = qn.y;
+    c[kQnZ * kLinkBlock + k] = qn.z;
+    c[kQpW * kLinkBlock + k] = qp.w;
+    c[kQpX * kLinkBlock + k] = qp.x;
+    c[kQpY * kLinkBlock + k] = qp.y;
+    c[kQpZ * kLinkBlock + k] = qp.z;
+    c[kRest * kLinkBlock + k] = 0.5 * (rest[n] + rest[p]);
+    c[kCneg * kLinkBlock + k] = valid[k] * damp_mult[n];
+    c[kCpos * kLinkBlock + k] = valid[k] * damp_mult[p];
   }
 }
+
+// Output and history columns of one block, as raw pointers for the vectorised loop.
+struct BlockOut {
+  double* __restrict f[12];
+  double* __restrict next[kHistoryColumns];
+  const double* __restrict prev[kHistoryColumns];
+  double* __restrict strain;
+};
 
 template <int Axis>
 void compute_small_angle(const double* __restrict modulus, const double* __restrict modulus_sqrt,
-                         const BeamConstants& kc, Columns w, int count) {
-  double* __restrict c = w.c;
-  auto col = [c](Column k) { return c + k * kLinkBlock; };
+                         const BeamConstants& kc, double* __restrict c, const BlockOut& o, int count) {
+  auto col = [c](int k) { return c + k * kLinkBlock; };
 #pragma GCC ivdep
   for (int k = 0; k < count; ++k) {
     const Vec3 offset{col(kDx)[k], col(kDy)[k], col(kDz)[k]};
@@ -102,74 +120,71 @@ void compute_small_angle(const double* __restrict modulus, const double* __restr
     const Quat qp{col(kQpW)[k], col(kQpX)[k], col(kQpY)[k], col(kQpZ)[k]};
     const double rest = col(kRest)[k];
     const auto [d, q_rel] = link_relative(Axis, offset, qn, qp);
-    const bool was_small = col(kMode)[k] != 0.0;
+    const bool was_small = o.prev[kSmallAngle][k] != 0.0;
     const bool small = next_link_mode(was_small, d, rest);
     // rotation_vector's series branch, written without branches.
-    const double sign = q_rel.w < 0 ? -1.0 : 1.0;
+    const double sign = std::copysign(1.0, q_rel.w);
     const double w_abs = sign * q_rel.w;
     const double r2 = (q_rel.x * q_rel.x + q_rel.y * q_rel.y + q_rel.z * q_rel.z) / (w_abs * w_abs);
     const double kk = sign * (2.0 / w_abs) *
                       (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
     const Vec3 t2{kk * q_rel.x, kk * q_rel.y, kk * q_rel.z};
-    const Vec3 t1{};
     const Vec3 u{d.x - rest, d.y, d.z};
-    const Vec3 pu{col(kPux)[k], col(kPuy)[k], col(kPuz)[k]};
-    const Vec3 pt2{col(kPt2x)[k], col(kPt2y)[k], col(kPt2z)[k]};
-    const BeamForces b = beam_forces(kc, modulus[k], modulus_sqrt[k], rest, u, t1, t2, 0.5 * (u - pu),
-                                     Vec3{}, 0.5 * (t2 - pt2), col(kCneg)[k], col(kCpos)[k]);
-    const Vec3 f2 = rotate_inv(q_rel, b.f2), m2 = rotate_inv(q_rel, b.m2);
-    col(kF1x)[k] = b.f1.x, col(kF1y)[k] = b.f1.y, col(kF1z)[k] = b.f1.z;
-    col(kM1x)[k] = b.m1.x, col(kM1y)[k] = b.m1.y, col(kM1z)[k] = b.m1.z;
-    col(kF2x)[k] = f2.x, col(kF2y)[k] = f2.y, col(kF2z)[k] = f2.z;
-    col(kM2x)[k] = m2.x, col(kM2y)[k] = m2.y, col(kM2z)[k] = m2.z;
-    col(kUx)[k] = u.x, col(kUy)[k] = u.y, col(kUz)[k] = u.z;
-    col(kT2x)[k] = t2.x, col(kT2y)[k] = t2.y, col(kT2z)[k] = t2.z;
+    const Vec3 pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
+    const Vec3 pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
+    const BeamForces b = beam_forces(kc, modulus[k], modulus_sqrt[k], rest, u, Vec3{}, t2, 0.5 * (u - pu), Vec3{},
+                                     0.5 * (t2 - pt2), col(kCneg)[k], col(kCpos)[k]);
+    const Vec3 f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
+    const Vec3 f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
+    o.f[0][k] = f1.x, o.f[1][k] = f1.y, o.f[2][k] = f1.z;
+    o.f[3][k] = m1.x, o.f[4][k] = m1.y, o.f[5][k] = m1.z;
+    o.f[6][k] = f2.x, o.f[7][k] = f2.y, o.f[8][k] = f2.z;
+    o.f[9][k] = m2.x, o.f[10][k] = m2.y, o.f[11][k] = m2.z;
+    o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
+    o.next[kT1x][k] = 0.0, o.next[kT1y][k] = 0.0, o.next[kT1z][k] = 0.0;
+    o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
+    o.next[kSmallAngle][k] = 1.0;
+    o.next[kDampingValid][k] = 1.0;
+    o.strain[k] = std::abs(u.x / rest);
     // Not small-angle before and after, or beyond the series: the scalar path redoes it.
-    col(kScalar)[k] = (!was_small | !small | !(r2 < kSeriesLimit)) ? 1.0 : 0.0;
+    col(kScalar)[k] = static_cast<double>(!was_small | !small | !(r2 < kSeriesLimit));
   }
 }
 
 template <int Axis>
-double scatter(const Model& m, State& st, const BeamConstants& k, Columns w, int first, int count) {
-  double max_strain = 0;
-  for (int j = 0; j < count; ++j) {
-    const int l = first + j;
-    if (w[kScalar][j] != 0.0) {
-      max_strain = std::max(max_strain, link_scalar<Axis>(m, st, k, l));
-      continue;
-    }
-    write_slots<Axis>(st, m.link_neg[l], m.link_pos[l], {w[kF1x][j], w[kF1y][j], w[kF1z][j]},
-                      {w[kM1x][j], w[kM1y][j], w[kM1z][j]}, {w[kF2x][j], w[kF2y][j], w[kF2z][j]},
-                      {w[kM2x][j], w[kM2y][j], w[kM2z][j]});
-    st.damping_valid[l] = 1;
-    st.prev_u[l] = {w[kUx][j], w[kUy][j], w[kUz][j]};
-    st.prev_theta1[l] = {};
-    st.prev_theta2[l] = {w[kT2x][j], w[kT2y][j], w[kT2z][j]};
-    max_strain = std::max(max_strain, std::abs(w[kUx][j] / w[kRest][j]));
-  }
-  return max_strain;
-}
-
-template <int Axis>
-double links_of_axis(const Model& m, State& st, const BeamConstants& k) {
-  const Columns w{st.link_work.data()};
-  double max_strain = 0;
+void links_of_axis(const Model& m, State& st, const BeamConstants& k) {
+  double* c = st.link_work.data();
+  LinkColumns& prev = st.history[st.current];
+  LinkColumns& next = st.history[1 - st.current];
   for (int first = m.axis_begin[Axis]; first < m.axis_begin[Axis + 1]; first += kLinkBlock) {
     const int count = std::min(kLinkBlock, m.axis_begin[Axis + 1] - first);
-    gather<Axis>(m, st, w, first, count);
-    compute_small_angle<Axis>(m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first, k, w, count);
-    max_strain = std::max(max_strain, scatter<Axis>(m, st, k, w, first, count));
+    gather<Axis>(m, st, c, first, count);
+    BlockOut o;
+    for (int j = 0; j < 12; ++j) o.f[j] = st.link_force[j] + first;
+    for (int j = 0; j < kHistoryColumns; ++j) {
+      o.next[j] = next[j] + first;
+      o.prev[j] = prev[j] + first;
+    }
+    o.strain = st.link_strain.data() + first;
+    compute_small_angle<Axis>(m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first, k, c, o, count);
+    for (int j = 0; j < count; ++j)
+      if (c[kScalar * kLinkBlock + j] != 0.0) link_scalar<Axis>(m, st, k, first + j);
   }
-  return max_strain;
 }
 
 }  // namespace
 
 void stage_links(const Model& m, State& st) {
   const BeamConstants k(m.s);
-  st.max_abs_strain = std::max({links_of_axis<0>(m, st, k), links_of_axis<1>(m, st, k), links_of_axis<2>(m, st, k)});
-  if (!(st.max_abs_strain <= m.settings.max_strain))
-    report_divergence(st, "link strain %g exceeds the limit %g", st.max_abs_strain, m.settings.max_strain);
+  links_of_axis<0>(m, st, k);
+  links_of_axis<1>(m, st, k);
+  links_of_axis<2>(m, st, k);
+  st.current = 1 - st.current;
+  double worst = 0;
+  for (double e : st.link_strain) worst = e > worst ? e : worst;
+  st.max_abs_strain = worst;
+  if (!(worst <= m.settings.max_strain))
+    report_divergence(st, "link strain %g exceeds the limit %g", worst, m.settings.max_strain);
 }
 
 }  // namespace evovox::physics

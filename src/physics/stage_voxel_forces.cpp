@@ -6,11 +6,14 @@ namespace evovox::physics {
 
 void stage_voxel_forces(const Model& m, State& st) {
   const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
+  const LinkColumns& lf = st.link_force;
   for (int i = 0; i < m.n_voxels; ++i) {
     Vec3 f{}, mo{};
-    for (int face = 0; face < 6; ++face) {
-      f += st.slot_force[6 * i + face];
-      mo += st.slot_moment[6 * i + face];
+    const int32_t* row = &m.face_row[6 * i];
+    for (int face = 0; face < 6; ++face) {  // + faces: this voxel is the neg end (F1, M1)
+      const int c = face % 2 == 0 ? kF1x : kF2x, l = row[face];
+      f += Vec3{lf[c][l], lf[c + 1][l], lf[c + 2][l]};
+      mo += Vec3{lf[c + 3][l], lf[c + 4][l], lf[c + 5][l]};
     }
     const Quat q = st.orientation[i];
     f = rotate(q, f) + m.ext_force[i];

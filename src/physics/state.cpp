@@ -1,6 +1,7 @@
 // make_state: the initial conditions of a compiled scene.
 #include "state.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stages.h"
@@ -29,13 +30,13 @@ State make_state(const Model& m) {
   st.in_contact.assign(n, 0);
   st.friction.assign(n, Vec3{});
 
-  st.small_angle.assign(nl, 1);
-  st.damping_valid.assign(nl, 0);  // no previous step to difference against yet
-  st.prev_u.assign(nl, Vec3{});
-  st.prev_theta1.assign(nl, Vec3{});
-  st.prev_theta2.assign(nl, Vec3{});
-  st.slot_force.assign(6 * n, Vec3{});
-  st.slot_moment.assign(6 * n, Vec3{});
+  for (LinkColumns& h : st.history) {
+    h.resize(kHistoryColumns, nl);
+    std::fill_n(h[kSmallAngle], nl, 1.0);  // links start in small-angle mode
+    // kDampingValid stays 0: there is no previous step to difference against yet.
+  }
+  st.link_force.resize(kForceColumns, nl + 1);
+  st.link_strain.assign(nl, 0.0);
   st.link_work.assign(kLinkWorkSize, 0.0);
 
   if (m.settings.collisions) {
@@ -51,6 +52,20 @@ State make_state(const Model& m) {
   }
   return st;
 }
+
+bool link_small_angle(const State& st, int l) { return st.history[st.current][kSmallAngle][l] != 0.0; }
+
+namespace {
+Vec3 face_value(const Model& m, const State& st, int v, int face, int first_column) {
+  const int l = m.voxel_link[6 * v + face];
+  if (l == kNoLink) return {};
+  const int c = first_column + (face % 2 == 0 ? 0 : kF2x - kF1x);  // + faces: v is the neg end
+  return {st.link_force[c][l], st.link_force[c + 1][l], st.link_force[c + 2][l]};
+}
+}  // namespace
+
+Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kF1x); }
+Vec3 face_moment(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kM1x); }
 
 void set_phase(State& st, int i, double phase) {
   st.phase_cos[i] = std::cos(phase);

@@ -15,6 +15,21 @@ struct Divergence {
   char reason[160] = {};
 };
 
+// Columns of per-link arrays.
+enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
+enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z, kForceColumns };
+
+struct LinkColumns {
+  std::vector<double> data;
+  int stride = 0;
+  double* operator[](int column) { return data.data() + static_cast<size_t>(column) * stride; }
+  const double* operator[](int column) const { return data.data() + static_cast<size_t>(column) * stride; }
+  void resize(int columns, int rows) {
+    stride = rows;
+    data.assign(static_cast<size_t>(columns) * rows, 0.0);
+  }
+};
+
 struct State {
   double t = 0.0;  // accumulated in double (MODEL.md 1)
   long step = 0;
@@ -28,15 +43,16 @@ struct State {
   std::vector<Flag> stuck, in_contact;    // floor friction state
   std::vector<Vec3> friction;                // kinetic friction force of the current step
 
-  // Per link.
-  std::vector<Flag> small_angle, damping_valid;
-  std::vector<Vec3> prev_u, prev_theta1, prev_theta2;
+  // Per link, SoA (one column of doubles per quantity; see LinkColumns). The history of the
+  // previous step is double-buffered: stage_links reads history[current] and writes the other,
+  // then flips `current`, so the vector pass and the scalar pass never see each other's writes.
+  LinkColumns history[2];
+  int current = 0;
+  LinkColumns link_force;           // this step's beam forces, in each end voxel's body frame;
+                                    // one extra zero row that faces without a link point at
+  std::vector<double> link_strain;  // |axial strain| of this step
   double max_abs_strain = 0.0;
-  std::vector<double> link_work;  // SoA scratch of stage_links, one block of links at a time
-
-  // Link forces on each voxel, one slot per face (Face order, 6 per voxel), in the voxel's
-  // body frame. Each link writes its two slots; a face without a link keeps a zero slot.
-  std::vector<Vec3> slot_force, slot_moment;
+  std::vector<double> link_work;    // SoA scratch of stage_links, one block of links at a time
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;
@@ -56,6 +72,12 @@ struct State {
 
 // A state at the scene's initial conditions: lattice positions, at rest, every voxel stuck.
 State make_state(const Model& model);
+
+// Whether link l is in small-angle mode, and the beam force and moment on voxel v through its
+// face f (in v's body frame; zero for a face without a link).
+bool link_small_angle(const State& state, int l);
+Vec3 face_force(const Model& model, const State& state, int v, int face);
+Vec3 face_moment(const Model& model, const State& state, int v, int face);
 
 // Sets voxel i's actuation phase (radians).
 void set_phase(State& state, int i, double phase);

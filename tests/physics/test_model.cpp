@@ -128,10 +128,10 @@ TEST(Links, BendingAndTwistSigns) {
   st.position[1].y += 1e-4;
   st.orientation[1] = physics::from_rotation_vector({0.01, 0, 0});
   physics::step(m, st);
-  EXPECT_GT(st.slot_force[6 * 0 + physics::PosX].y, 0);
-  EXPECT_LT(st.slot_force[6 * 1 + physics::NegX].y, 0);
-  EXPECT_GT(st.slot_moment[6 * 0 + physics::PosX].x, 0);
-  EXPECT_LT(st.slot_moment[6 * 1 + physics::NegX].x, 0);
+  EXPECT_GT(physics::face_force(m, st, 0, physics::PosX).y, 0);
+  EXPECT_LT(physics::face_force(m, st, 1, physics::NegX).y, 0);
+  EXPECT_GT(physics::face_moment(m, st, 0, physics::PosX).x, 0);
+  EXPECT_LT(physics::face_moment(m, st, 1, physics::NegX).x, 0);
 }
 
 TEST(Links, LargeStretchSwitchesModeWithHysteresis) {

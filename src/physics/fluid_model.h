@@ -1,0 +1,12 @@
+// The Model's precomputed fluid data (MODEL.md 2.7): which voxels carry exposed faces, how many
+// exposed faces each has on either side of each of its body axes, and the drag limit.
+#pragma once
+#include "model.h"
+
+namespace evovox::physics {
+
+// Fills the Model's "Fluid" block from exposed_face_voxel/_dir, mass, dt and global_damp_lin.
+// The medium (density, C_D, drag mode) is read from Model::settings by the stage.
+void compile_fluid(Model& m);
+
+}  // namespace evovox::physics
