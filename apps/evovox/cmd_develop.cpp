@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.h"
 #include "develop/body.h"
@@ -15,6 +16,8 @@
 #include "io/error.h"
 #include "io/robot_json.h"
 #include "io/vxa_write.h"
+#include "physics/environment.h"
+#include "task/evaluate.h"
 
 namespace evovox::app {
 
@@ -28,6 +31,7 @@ struct DevelopOptions {
   bool trace = false;
   bool first = false;
   int stats = 0;
+  std::vector<std::string> evaluate_envs;  // --evaluate: score the robot in these environments
 };
 
 void print_stats(const DevelopOptions& o) {
@@ -94,6 +98,10 @@ void run_develop(const DevelopOptions& o) {
     io::write_vxa(develop::robot_scene(robot, export_options), o.vxa_path);
     std::printf("wrote %s\n", o.vxa_path.c_str());
   }
+  for (const std::string& env : o.evaluate_envs) {
+    const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), task::TaskConfig{});
+    std::printf("%s\n", task::result_text(r).c_str());
+  }
 }
 
 }  // namespace
@@ -110,6 +118,10 @@ void add_develop_command(CLI::App& app) {
   genome->excludes(seed);
   cmd->add_option("-o,--output", options->robot_path, "write the robot file (JSON)");
   cmd->add_option("--vxa", options->vxa_path, "write the robot as a VXA scene (VoxCAD, voxcraft-viz)");
+  cmd->add_option("--evaluate", options->evaluate_envs,
+                  "then score the robot on the paper's task (evovox evaluate) in ground, water or ground,water")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"ground", "water"}));
   cmd->add_flag("--trace", options->trace, "print the body size after every step");
   cmd->add_flag("--first", options->first,
                 "with --seed: grow the seed's first genome even if its body is invalid");

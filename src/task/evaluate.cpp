@@ -1,0 +1,200 @@
+#include "task/evaluate.h"
+
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "develop/body.h"
+#include "task/simulation.h"
+
+namespace evovox::task {
+
+using physics::Vec3;
+
+Score score(Vec3 box_start, Vec3 box_end, Vec3 robot_end, double voxel_size) {
+  Score s;
+  s.d_box = physics::length(box_end - box_start) / voxel_size;
+  s.d_robot = physics::length(box_end - robot_end) / voxel_size;
+  s.fitness = fitness_value(s.d_box, s.d_robot);
+  return s;
+}
+
+EvaluationResult evaluate(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  TaskSimulation sim(robot, env, config);
+  sim.run();
+  EvaluationResult r = sim.result();
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+// ---- hashing ------------------------------------------------------------------------------------
+
+namespace {
+
+// Version of what the key covers; bump it when the meaning of an evaluation changes.
+constexpr std::uint64_t kKeyVersion = 1;
+
+std::uint64_t mix(std::uint64_t z) {  // splitmix64 finaliser
+  z ^= z >> 30;
+  z *= 0xbf58476d1ce4e5b9ULL;
+  z ^= z >> 27;
+  z *= 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return z;
+}
+
+// Integer and bit-pattern arithmetic only: the same key on every platform.
+struct Hasher {
+  std::uint64_t h;
+  explicit Hasher(std::uint64_t seed) : h(mix(0xcbf29ce484222325ULL ^ seed)) {}
+  void add(std::uint64_t v) { h = mix(h ^ v) + 0x9e3779b97f4a7c15ULL; }
+  void add(double v) { add(std::bit_cast<std::uint64_t>(v == 0.0 ? 0.0 : v)); }  // -0 == +0
+  void add(int v) { add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
+  void add(bool v) { add(std::uint64_t{v ? 1u : 0u}); }
+  void add(const std::string& s) {
+    add(static_cast<std::uint64_t>(s.size()));
+    std::uint64_t word = 0;
+    for (size_t i = 0; i < s.size(); ++i) {
+      word |= static_cast<std::uint64_t>(static_cast<unsigned char>(s[i])) << (8 * (i % 8));
+      if (i % 8 == 7 || i + 1 == s.size()) add(word), word = 0;
+    }
+  }
+};
+
+void add_material(Hasher& h, const physics::Material& m) {
+  h.add(m.name);
+  h.add(m.youngs_modulus);
+  h.add(m.density);
+  h.add(m.poisson_ratio);
+  h.add(m.cte);
+  h.add(m.mu_static);
+  h.add(m.mu_kinetic);
+  h.add(m.fixed);
+  for (float c : m.rgba) h.add(static_cast<double>(c));
+}
+
+}  // namespace
+
+std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& c) {
+  Hasher h(kKeyVersion);
+  h.add(env.name);
+  h.add(env.fluid_density);
+  h.add(env.drag_coefficient);
+  h.add(static_cast<int>(env.drag_mode));
+  h.add(env.global_damping);
+  h.add(env.fluid);
+  h.add(c.duration);
+  h.add(c.phase_update_interval);
+  for (int a : c.box_size) h.add(a);
+  add_material(h, c.box_material);
+  h.add(static_cast<int>(c.boxes.size()));
+  for (const BoxSpec& b : c.boxes) h.add(b.centre[0]), h.add(b.centre[1]);
+  h.add(static_cast<int>(c.targets.size()));
+  for (const TargetEntry& e : c.targets) h.add(e.t_start), h.add(e.box);
+  h.add(c.scored_box);
+  h.add(c.dt_frac);
+  h.add(c.bond_damping);
+  h.add(c.collision_damping);
+  h.add(c.max_speed);
+  h.add(c.max_strain);
+  return h.h;
+}
+
+std::uint64_t robot_settings_hash(const io::Robot& robot) {
+  Hasher h(kKeyVersion);
+  h.add(robot.voxel_size);
+  for (int d : robot.design_space) h.add(d);
+  h.add(static_cast<int>(robot.palette.size()));
+  for (const io::RobotMaterial& m : robot.palette) {
+    h.add(m.youngs_modulus);
+    h.add(m.density);
+    h.add(m.poisson_ratio);
+    h.add(m.cte);
+    h.add(m.mu_static);
+    h.add(m.mu_kinetic);
+    h.add(m.actuated);
+    h.add(m.amplitude);
+    h.add(m.period);
+  }
+  return h.h;
+}
+
+namespace {
+
+std::uint64_t combine(std::uint64_t body, std::uint64_t robot_settings, std::uint64_t task) {
+  Hasher h(kKeyVersion);
+  h.add(body);
+  h.add(robot_settings);
+  h.add(task);
+  return h.h;
+}
+
+}  // namespace
+
+std::uint64_t cache_key(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
+  return combine(io::body_hash(robot.cells), robot_settings_hash(robot), task_hash(env, config));
+}
+
+std::uint64_t cache_key(std::uint64_t body_hash, const physics::Environment& env, const TaskConfig& config) {
+  static const std::uint64_t kPaperRobot = robot_settings_hash(develop::make_robot(develop::Body{}, nullptr));
+  return combine(body_hash, kPaperRobot, task_hash(env, config));
+}
+
+// ---- output -------------------------------------------------------------------------------------
+
+namespace {
+
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json vec(Vec3 v) { return {number(v.x), number(v.y), number(v.z)}; }
+
+}  // namespace
+
+std::string result_json(const EvaluationResult& r) {
+  nlohmann::ordered_json j;
+  j["env"] = r.env;
+  j["fitness"] = number(r.fitness);
+  j["d_box"] = number(r.d_box);
+  j["d_robot"] = number(r.d_robot);
+  j["diverged"] = r.diverged;
+  j["reason"] = r.reason;
+  j["steps"] = r.steps;
+  j["dt"] = r.dt;
+  j["voxels"] = r.voxels;
+  j["wall_s"] = r.wall_s;
+  j["scene_voxels"] = r.scene_voxels;
+  j["t_end"] = r.t_end;
+  j["scored_box"] = r.scored_box;
+  j["robot_start"] = vec(r.robot_start);
+  j["robot_end"] = vec(r.robot_end);
+  j["box_start"] = nlohmann::ordered_json::array();
+  for (const Vec3& b : r.box_start) j["box_start"].push_back(vec(b));
+  j["box_end"] = nlohmann::ordered_json::array();
+  for (const Vec3& b : r.box_end) j["box_end"].push_back(vec(b));
+  return j.dump();
+}
+
+std::string result_text(const EvaluationResult& r) {
+  char buf[512];
+  if (r.diverged) {
+    std::snprintf(buf, sizeof buf, "%s: diverged, no fitness (%s); %d voxels, %ld steps of %.4g s, wall %.2f s",
+                  r.env.c_str(), r.reason.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
+  } else if (!std::isfinite(r.fitness)) {
+    std::snprintf(buf, sizeof buf, "%s: no box to score; %d voxels, %ld steps of %.4g s, wall %.2f s",
+                  r.env.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "%s: fitness %.6f (D_box %.4f, D_robot %.4f voxels); %d voxels, %.3f s simulated in "
+                  "%ld steps of %.4g s, wall %.2f s",
+                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.voxels, r.t_end, r.steps, r.dt, r.wall_s);
+  }
+  return buf;
+}
+
+}  // namespace evovox::task
