@@ -1,6 +1,7 @@
 #include "bench_scenes.h"
 
 #include "io/vxa_read.h"
+#include "physics/environment.h"
 #include "physics/shapes.h"
 
 namespace evovox::app {
@@ -8,6 +9,12 @@ namespace evovox::app {
 extern const char* const kBlob110Vxa;  // generated from bench/blob110.vxa at build time
 
 physics::SceneDef blob110_scene() { return io::read_vxa_string(kBlob110Vxa, "bench/blob110.vxa"); }
+
+physics::SceneDef blob110_in(const char* environment) {
+  physics::SceneDef scene = blob110_scene();
+  physics::apply_environment(physics::environment_preset(environment), scene.settings);
+  return scene;
+}
 
 physics::SceneDef cube10_scene() {
   const physics::SceneDef blob = blob110_scene();

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "bench_scenes.h"
@@ -50,15 +51,22 @@ void run_bench(const BenchOptions& opt) {
     const char* name;
     physics::SceneDef scene;
   };
-  const Named scenes[] = {{"blob110", blob110_scene()}, {"cube10", cube10_scene()}};
-  std::printf("%-10s %8s %10s %14s %14s %10s\n", "scene", "voxels", "steps", "best Mvox-st/s",
+  const Named scenes[] = {{"blob110", blob110_scene()},
+                          {"blob110-ground", blob110_in("ground")},
+                          {"blob110-water", blob110_in("water")},
+                          {"cube10", cube10_scene()}};
+  std::printf("%-14s %8s %10s %14s %14s %10s\n", "scene", "voxels", "steps", "best Mvox-st/s",
               "median", "x Voxelyze");
+  double ground = 0, water = 0;  // best rates of blob110 in the two presets
   for (const auto& s : scenes) {
     const BenchResult r = time_scene(s.scene, opt);
-    std::printf("%-10s %8zu %10ld %14.2f %14.2f %10.2f%s\n", s.name, s.scene.voxels.size(), r.steps,
+    std::printf("%-14s %8zu %10ld %14.2f %14.2f %10.2f%s\n", s.name, s.scene.voxels.size(), r.steps,
                 r.best / 1e6, r.median / 1e6, r.best / kVoxelyzeVoxelStepsPerSecond,
                 r.diverged ? "  (diverged!)" : "");
+    if (std::string_view(s.name) == "blob110-ground") ground = r.best;
+    if (std::string_view(s.name) == "blob110-water") water = r.best;
   }
+  std::printf("blob110 in water vs on ground: %+.1f %% time per voxel-step\n", (ground / water - 1) * 100);
   std::printf("(one thread, %.2f simulated s per repetition, best of %d; Voxelyze: %.1f M voxel-steps/s)\n",
               opt.seconds, opt.repeats, kVoxelyzeVoxelStepsPerSecond / 1e6);
 }

@@ -2,11 +2,11 @@
 // fluid is off.
 //
 // Drag acts on every exposed face: outward normal n (rotated by q), area s^2, face-centre velocity
-// v_f = v + w x (b/2 n), normal speed w = v_f . n. Since (w x n) . n = 0, the normal speed is
-// v . n, and since the force is along n and applied at b/2 n, its torque (b/2 n) x F about the
-// voxel centre is zero: the rotation enters through n only. With n = q e_a (e_a a body axis),
-// v . n = (q^-1 v)_a, the body-frame velocity component, so a voxel's drag is computed in its
-// body frame, one component per axis, and rotated to world once.
+// v_f = v + omega x (b/2 n), normal speed w = v_f . n. Since (omega x n) . n = 0, w = v . n; and
+// since the force is along n and applied at b/2 n, its torque (b/2 n) x F about the voxel centre
+// is zero: rotation enters through n only. With n = q e_a (e_a a body axis), v . n = (q^-1 v)_a,
+// the body-frame velocity component, so a voxel's drag is computed in its body frame, one
+// component per axis, and rotated to world once.
 //
 // Per body axis a, u = (q^-1 v)_a, and c = the number of exposed faces that resist motion along
 // it: two-sided, every exposed face on that axis (0, 1 or 2); one-sided, the + face if u > 0 and
@@ -14,7 +14,8 @@
 // k = rho_f C_D s^2 / 2. Limit: one step of drag alone changes u by f_a dt / m, so the drag's
 // damping coefficient k c |u| is capped at m / dt, which at most brings u to zero, never past it.
 // The cap is lowered by the voxel's global damping coefficient c_g (stage_voxel_forces applies
-// -c_g v, the same on every axis), so that drag and global damping together never reverse u.
+// -c_g v, the same on every axis), so that drag and global damping together never reverse u
+// (Model::fluid_drag_cap = max(m/dt - c_g, 0), from compile_fluid).
 #include <algorithm>
 #include <cmath>
 
@@ -26,12 +27,11 @@ namespace {
 // Voxels per block: the block's columns (7 of them) stay in the L1 cache and on the stack.
 constexpr int kFluidBlock = 64;
 
-// One block of fluid voxels [first, first + count): gather (q, v) into columns, compute the
-// body-frame drag in a loop the compiler vectorises, scatter the world-frame forces.
-template <bool kTwoSided>
-void drag_block(const Model& m, State& st, double k, int first, int count) {
-  alignas(64) double qw[kFluidBlock], qx[kFluidBlock], qy[kFluidBlock], qz[kFluidBlock];
-  alignas(64) double vx[kFluidBlock], vy[kFluidBlock], vz[kFluidBlock];
+// Gathers (q, v) of fluid voxels [first, first + count) into columns.
+inline void gather_fluid_block(const Model& m, const State& st, int first, int count,
+                               double* __restrict qw, double* __restrict qx, double* __restrict qy,
+                               double* __restrict qz, double* __restrict vx, double* __restrict vy,
+                               double* __restrict vz) {
   const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
   const Quat* __restrict orientation = st.orientation.data();
   const Vec3* __restrict lin_mom = st.lin_mom.data();
@@ -44,6 +44,15 @@ void drag_block(const Model& m, State& st, double k, int first, int count) {
     qw[b] = q.w, qx[b] = q.x, qy[b] = q.y, qz[b] = q.z;
     vx[b] = im * p.x, vy[b] = im * p.y, vz[b] = im * p.z;
   }
+}
+
+// One block of fluid voxels [first, first + count): gather (q, v) into columns, compute the
+// body-frame drag in a loop the compiler vectorises, scatter the world-frame forces.
+template <bool kTwoSided>
+void drag_block(const Model& m, State& st, double k, int first, int count) {
+  alignas(64) double qw[kFluidBlock], qx[kFluidBlock], qy[kFluidBlock], qz[kFluidBlock];
+  alignas(64) double vx[kFluidBlock], vy[kFluidBlock], vz[kFluidBlock];
+  gather_fluid_block(m, st, first, count, qw, qx, qy, qz, vx, vy, vz);
 
   const double* __restrict px = m.fluid_faces_pos[0].data() + first;
   const double* __restrict py = m.fluid_faces_pos[1].data() + first;
@@ -77,6 +86,7 @@ void drag_block(const Model& m, State& st, double k, int first, int count) {
     vz[b] = r20 * fx + r21 * fy + r22 * fz;
   }
 
+  const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
   Vec3* __restrict force = st.force.data();
   for (int b = 0; b < count; ++b) {
     const int i = voxel[b];

@@ -57,7 +57,7 @@ void stage_integrate(const Model& m, State& st) {
     const double Lx = ang[i].x + dt * moment[i].x, Ly = ang[i].y + dt * moment[i].y, Lz = ang[i].z + dt * moment[i].z;
     ang[i].x = Lx, ang[i].y = Ly, ang[i].z = Lz;
     const double r = dt * inv_inertia[i];
-    const Quat q = normalized(from_rotation_vector({r * Lx, r * Ly, r * Lz}) * ori[i]);
+    const Quat q = renormalized(from_rotation_vector({r * Lx, r * Ly, r * Lz}) * ori[i]);
     ori[i].w = q.w, ori[i].x = q.x, ori[i].y = q.y, ori[i].z = q.z;
 
     const double v2 = (px * px + py * py + pz * pz) * inv_mass[i] * inv_mass[i];

@@ -52,6 +52,13 @@ inline Quat normalized(Quat q) {
   return {q.w / n, q.x / n, q.y / n, q.z / n};
 }
 
+// Normalises a quaternion that is already unit to rounding error (a product of unit ones): one
+// Newton step for 1/|q| instead of a square root and a division. Error O((|q|^2 - 1)^2).
+inline Quat renormalized(Quat q) {
+  const double k = 1.5 - 0.5 * (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  return {k * q.w, k * q.x, k * q.y, k * q.z};
+}
+
 // Rotation vector (axis * angle) of q, taking the shorter of q and -q.
 inline Vec3 rotation_vector(Quat q) {
   if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
