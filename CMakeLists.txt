@@ -45,6 +45,12 @@ endfunction()
 evovox_module(physics)
 evovox_module(io evovox_physics pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)
 evovox_module(develop evovox_physics evovox_io nlohmann_json::nlohmann_json)
+evovox_module(task evovox_physics evovox_io evovox_develop nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+find_package(Threads REQUIRED)
+evovox_module(exec Threads::Threads)
+evovox_module(evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+evovox_module(report evovox_io evovox_develop PkgConfig::CAIRO)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
 # The benchmark scene is compiled in, so `evovox bench` runs from any folder.
@@ -54,18 +60,18 @@ configure_file(${CMAKE_SOURCE_DIR}/apps/evovox/bench_blob110.cpp.in
                ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp @ONLY)
 add_executable(evovox ${app_sources} ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp)
 target_include_directories(evovox PRIVATE ${CMAKE_SOURCE_DIR}/apps/evovox)
-target_link_libraries(evovox PRIVATE evovox_physics evovox_io evovox_develop CLI11::CLI11)
+target_link_libraries(evovox PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve evovox_report CLI11::CLI11)
 
 if(EVOVOX_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   # One test program per module folder under tests/.
-  foreach(module physics io develop cli)
+  foreach(module physics io develop cli task evolve exec report)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*.cpp)
     if(test_sources)
       add_executable(test_${module} ${test_sources})
-      target_link_libraries(test_${module} PRIVATE evovox_physics evovox_io evovox_develop GTest::gtest_main)
+      target_link_libraries(test_${module} PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve evovox_report GTest::gtest_main)
       target_compile_definitions(test_${module} PRIVATE
         EVOVOX_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
         EVOVOX_BINARY="$<TARGET_FILE:evovox>"
@@ -81,7 +87,7 @@ if(EVOVOX_BENCH)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   if(bench_sources)
     add_executable(evovox_microbench ${bench_sources})
-    target_link_libraries(evovox_microbench PRIVATE evovox_physics evovox_io evovox_develop benchmark::benchmark)
+    target_link_libraries(evovox_microbench PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve benchmark::benchmark)
     target_compile_definitions(evovox_microbench PRIVATE EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()

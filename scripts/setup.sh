@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential g++ cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev
+  libcairo2-dev gnuplot-nox nodejs chromium
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -18,3 +19,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# The report's 3D replay (viewer/): three.js, and playwright-core for its test in chromium, from npm.
+if ! command -v npm >/dev/null; then
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends npm
+fi
+(cd "$(dirname "$0")/../viewer" && npm ci --no-audit --no-fund --loglevel=error)

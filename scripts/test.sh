@@ -9,3 +9,5 @@ build=${BUILD_DIR:-build}
 cmake -S . -B "$build" -G Ninja ${CMAKE_ARGS:-}
 cmake --build "$build"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+# The report's 3D replay in headless chromium (viewer/, node's test runner).
+EVOVOX_BINARY="$(cd "$build" && pwd)/evovox" npm --prefix viewer test

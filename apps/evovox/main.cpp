@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
   evovox::app::add_simulate_command(app);
   evovox::app::add_bench_command(app);
   evovox::app::add_develop_command(app);
+  evovox::app::add_evolve_command(app);
+  evovox::app::add_evaluate_command(app);
+  evovox::app::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,100 @@
+// `evovox evolve`: runs an experiment of Age-Fitness Pareto Optimization (docs/evolve.md). With no
+// arguments it runs the quick experiment (configs/quick.toml; built in, if that file is not there)
+// into results/quick.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "evolve/config.h"
+#include "evolve/experiment.h"
+#include "evolve/quick_config.h"
+#include "io/error.h"
+
+namespace evovox::app {
+
+namespace {
+
+struct EvolveOptions {
+  std::string config;
+  std::vector<std::string> sets;
+  int runs = 0;
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+  std::vector<int> run_index;
+  int parallel_runs = 0;
+  bool print_config = false;
+  bool list_keys = false;
+};
+
+void list_keys() {
+  for (const evolve::KeyInfo& k : evolve::config_keys()) {
+    std::printf("%s = %s\n    %s; %s. %s\n", k.key.c_str(), k.fallback.c_str(), k.type.c_str(), k.range.c_str(),
+                k.doc.c_str());
+  }
+}
+
+void run_evolve(const EvolveOptions& o) {
+  if (o.list_keys) return list_keys();
+  std::vector<std::string> overrides = o.sets;
+  if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
+
+  evolve::ExperimentConfig config;
+  std::string name;
+  if (!o.config.empty()) {
+    config = evolve::load_experiment(o.config, overrides);
+    name = std::filesystem::path(o.config).stem().string();
+  } else if (std::filesystem::exists(evolve::kQuickConfigPath)) {
+    config = evolve::load_experiment(evolve::kQuickConfigPath, overrides);
+    name = "quick";
+  } else {
+    config = evolve::parse_experiment(evolve::kQuickConfig, "(built-in quick.toml)", overrides);
+    name = "quick";
+  }
+  if (o.print_config) {
+    std::fputs(evolve::resolved_toml(config).c_str(), stdout);
+    return;
+  }
+  evolve::ExperimentOptions options;
+  options.out = o.out.empty() ? "results/" + name : o.out;
+  options.threads = o.threads;
+  options.resume = o.resume;
+  options.run_indices = o.run_index;
+  options.parallel_runs = o.parallel_runs;
+  evolve::run_experiment(config, options);
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app) {
+  auto options = std::make_shared<EvolveOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "evolve", "Evolve robots with Age-Fitness Pareto Optimization (MODEL.md §6); no arguments: the quick "
+                "experiment into results/quick");
+  cmd->add_option("--config", options->config, "experiment file (TOML); default configs/quick.toml");
+  cmd->add_option("--set", options->sets, "override a config key: KEY=VALUE (repeatable), e.g. --set task.duration=1")
+      ->allow_extra_args(false);
+  cmd->add_option("--runs", options->runs, "runs per condition (the same as --set experiment.runs=R)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out", options->out, "results folder; default results/<config name>");
+  cmd->add_option("--threads", options->threads, "evaluation threads; default: every hardware thread")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--resume", options->resume,
+                "continue the runs in --out from their checkpoints (runs without one start afresh)");
+  cmd->add_option("--run-index", options->run_index,
+                  "run only this run (0-based) of each condition, e.g. from a job array; repeatable")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--parallel-runs", options->parallel_runs,
+                  "runs in progress at once, sharing the threads; default min(runs, 4 x threads)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--print-config", options->print_config, "print the resolved config and exit");
+  cmd->add_flag("--list-keys", options->list_keys, "list every config key with its default and range, and exit");
+  cmd->callback([options] { run_evolve(*options); });
+}
+
+}  // namespace evovox::app

@@ -1,0 +1,42 @@
+// An experiment (DESIGN.md §2–3): every condition × run of a config. Several runs proceed side by
+// side, their evaluations sharing one thread pool (a generation of 31 robots of very different
+// sizes cannot keep many cores busy alone); each run's files depend only on its own config and
+// seed. Results in DIR/<condition>/run-NNN/ (run.h), the resolved config in DIR/config.toml.
+// Progress goes to a terminal as one updating line and elsewhere as one plain line per generation.
+#pragma once
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "evolve/config.h"
+#include "evolve/objectives.h"
+
+namespace evovox::evolve {
+
+struct ExperimentOptions {
+  std::string out = "results/quick";
+  int threads = 0;               // 0: every hardware thread
+  bool resume = false;
+  std::vector<int> run_indices;  // only these runs of each condition (empty: all)
+  int parallel_runs = 0;         // runs in progress at once; 0: min(runs, 4 x threads)
+  std::FILE* log = stdout;       // progress and summary
+  int progress = -1;             // 1: a terminal's updating line, 0: plain lines, -1: isatty(log)
+};
+
+// Makes the problem of one condition (default: RobotProblem).
+using ProblemFactory = std::function<std::unique_ptr<Problem>(const ExperimentConfig&, const std::string& condition)>;
+
+struct ExperimentSummary {
+  int runs_computed = 0, runs_resumed = 0, runs_complete = 0;  // complete: nothing left to do
+  int generations_computed = 0;
+  double wall_s = 0.0;
+};
+
+// Checks everything that can be checked before any work (existing results, checkpoints), then
+// runs. Throws io::InputError.
+ExperimentSummary run_experiment(const ExperimentConfig& config, const ExperimentOptions& options,
+                                 const ProblemFactory& factory = {});
+
+}  // namespace evovox::evolve

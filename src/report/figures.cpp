@@ -1,0 +1,238 @@
+#include "report/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.h"
+
+namespace evovox::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string condition_colour(const std::string& condition) {
+  if (condition == "ground") return "#a0522d";
+  if (condition == "water") return "#1f77b4";
+  if (condition == "both") return "#2ca02c";
+  static const char* kOthers[] = {"#9467bd", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return kOthers[std::hash<std::string>{}(condition) % 5];
+}
+
+using Value = std::function<double(const EnvGeneration&)>;
+
+// Statistics per generation of value(row) over the runs of `condition` in `env`.
+std::vector<Band> bands(const Results& results, const std::string& condition, const std::string& env,
+                        const Value& value) {
+  std::map<int, std::vector<double>> by_gen;
+  for (const RunData& run : results.runs) {
+    if (run.condition != condition) continue;
+    const int e = run.env_index(env);
+    if (e < 0) continue;
+    for (const GenerationRow& row : run.rows) {
+      const double v = value(row.env[e]);
+      if (std::isfinite(v)) by_gen[row.generation].push_back(v);
+    }
+  }
+  std::vector<Band> out;
+  for (const auto& [g, values] : by_gen) {
+    Band b;
+    b.generation = g;
+    b.runs = static_cast<int>(values.size());
+    double sum = 0.0;
+    for (double v : values) sum += v;
+    b.mean = sum / b.runs;
+    double sq = 0.0;
+    for (double v : values) sq += (v - b.mean) * (v - b.mean);
+    b.sd = b.runs > 1 ? std::sqrt(sq / (b.runs - 1)) : 0.0;
+    b.min = *std::min_element(values.begin(), values.end());
+    b.max = *std::max_element(values.begin(), values.end());
+    out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<std::string> conditions_with(const Results& results, const std::string& env) {
+  std::vector<std::string> out;
+  for (const std::string& c : results.conditions)
+    for (const RunData& run : results.runs)
+      if (run.condition == c && run.env_index(env) >= 0) {
+        out.push_back(c);
+        break;
+      }
+  return out;
+}
+
+std::string quoted(const std::string& s) {  // a gnuplot double-quoted string
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+}  // namespace
+
+int Figure::width() const { return std::max(800, 420 * static_cast<int>(panels.size())); }
+int Figure::height() const { return 480; }
+
+std::vector<Figure> build_figures(const Results& results) {
+  std::vector<Figure> figures;
+  const std::vector<std::string> envs = results.environments();
+  for (const std::string& env : envs) {
+    Figure f;
+    f.name = "fitness_" + env;
+    f.title = "Best fitness per generation, " + env + " (mean over runs, band: min-max)";
+    f.xlabel = "generation";
+    f.ylabel = "best fitness";
+    Panel p;
+    for (const std::string& c : conditions_with(results, env))
+      p.series.push_back({c, condition_colour(c), bands(results, c, env, [](const EnvGeneration& g) { return g.best; })});
+    f.panels.push_back(p);
+    if (!p.series.empty()) figures.push_back(f);
+  }
+  for (const std::string& env : envs) {
+    Figure f;
+    f.name = "voxels_" + env;
+    f.title = "Voxels of the best robot, " + env + " (mean over runs, band: min-max)";
+    f.xlabel = "generation";
+    f.ylabel = "voxels";
+    for (const std::string& c : conditions_with(results, env)) {
+      Panel p;
+      p.title = "condition: " + c;
+      p.series.push_back({"total", "#000000", bands(results, c, env, [](const EnvGeneration& g) { return g.counts[0]; })});
+      p.series.push_back({"muscle", "#d62728", bands(results, c, env, [](const EnvGeneration& g) { return muscle(g.counts); })});
+      p.series.push_back({"passive", "#1f77b4", bands(results, c, env, [](const EnvGeneration& g) { return passive(g.counts); })});
+      f.panels.push_back(p);
+    }
+    if (!f.panels.empty()) figures.push_back(f);
+  }
+  Figure share;
+  share.name = "muscle_share";
+  share.title = "Share of muscle voxels in the best robot (mean over runs, band: min-max)";
+  share.xlabel = "generation";
+  share.ylabel = "muscle voxels (%)";
+  for (const std::string& env : envs) {
+    Panel p;
+    p.title = "environment: " + env;
+    for (const std::string& c : conditions_with(results, env))
+      p.series.push_back({c, condition_colour(c), bands(results, c, env, [](const EnvGeneration& g) {
+                            return g.counts[0] > 0 ? 100.0 * muscle(g.counts) / g.counts[0] : std::nan("");
+                          })});
+    share.panels.push_back(p);
+  }
+  if (!share.panels.empty()) figures.push_back(share);
+  return figures;
+}
+
+std::string dat_text(const Figure& figure) {
+  std::ostringstream out;
+  out << "# " << figure.title << "\n";
+  bool first = true;
+  for (const Panel& p : figure.panels)
+    for (const Series& s : p.series) {
+      if (!first) out << "\n\n";
+      first = false;
+      out << "# panel: " << p.title << "; series: " << s.title << "\n";
+      out << "# generation mean sd min max runs\n";
+      for (const Band& b : s.points)
+        out << b.generation << ' ' << num(b.mean) << ' ' << num(b.sd) << ' ' << num(b.min) << ' '
+            << num(b.max) << ' ' << b.runs << "\n";
+    }
+  return out.str();
+}
+
+std::string gnuplot_script(const Figure& figure) {
+  std::ostringstream body;
+  const std::string dat = quoted(figure.name + ".dat");
+  const bool multi = figure.panels.size() > 1;
+  if (multi) body << "set multiplot layout 1," << figure.panels.size() << " title " << quoted(figure.title) << "\n";
+  int index = 0;
+  for (const Panel& p : figure.panels) {
+    body << "set title " << quoted(multi ? p.title : figure.title) << "\n";
+    std::vector<std::string> parts;
+    for (const Series& s : p.series) {
+      if (s.points.empty()) {
+        ++index;
+        continue;
+      }
+      const std::string colour = quoted(s.colour);
+      parts.push_back(dat + " index " + std::to_string(index) +
+                      " using 1:4:5 with filledcurves fillcolor rgb " + colour +
+                      " fillstyle transparent solid 0.2 noborder notitle");
+      parts.push_back(dat + " index " + std::to_string(index) + " using 1:2 with linespoints pointtype 7 pointsize 0.4 linewidth 2 linecolor rgb " +
+                      colour + " title " + quoted(s.title));
+      ++index;
+    }
+    if (parts.empty()) {
+      body << "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n";
+      continue;
+    }
+    body << "plot ";
+    for (std::size_t i = 0; i < parts.size(); ++i) body << (i ? ", \\\n     " : "") << parts[i];
+    body << "\n";
+  }
+  if (multi) body << "unset multiplot\n";
+
+  std::ostringstream script;
+  script << "# gnuplot script written by evovox report; reads " << figure.name << ".dat\n"
+         << "set datafile missing \"NaN\"\n"
+         << "set key top left\nset grid\n"
+         << "set xlabel " << quoted(figure.xlabel) << "\nset ylabel " << quoted(figure.ylabel) << "\n";
+  script << "set terminal pngcairo noenhanced size " << figure.width() << "," << figure.height()
+         << " font \"sans,10\" background rgb \"white\"\n"
+         << "set output " << quoted(figure.name + ".png") << "\n"
+         << body.str() << "set output\n";
+  script << "set terminal svg noenhanced size " << figure.width() << "," << figure.height()
+         << " dynamic font \"sans,10\" background rgb \"white\"\n"
+         << "set output " << quoted(figure.name + ".svg") << "\n"
+         << body.str() << "set output\n";
+  return script.str();
+}
+
+void draw_figure(const Figure& figure, const std::string& dir) {
+  io::write_file_atomic((fs::path(dir) / (figure.name + ".dat")).string(), dat_text(figure));
+  io::write_file_atomic((fs::path(dir) / (figure.name + ".gp")).string(), gnuplot_script(figure));
+  const std::string log = figure.name + ".gnuplot.log";
+  const std::string command = "cd " + shell_quoted(dir) + " && gnuplot " + shell_quoted(figure.name + ".gp") +
+                              " > " + shell_quoted(log) + " 2>&1";
+  const int status = std::system(command.c_str());
+  const fs::path log_path = fs::path(dir) / log;
+  if (status != 0) {
+    std::ifstream in(log_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::error_code ec;
+    fs::remove(log_path, ec);
+    throw std::runtime_error("gnuplot failed on " + (fs::path(dir) / (figure.name + ".gp")).string() +
+                             " (is gnuplot installed? scripts/setup.sh installs it): " + text.str());
+  }
+  std::error_code ec;
+  fs::remove(log_path, ec);
+  for (const char* ext : {".png", ".svg"})
+    if (!fs::is_regular_file(fs::path(dir) / (figure.name + ext)))
+      throw std::runtime_error("gnuplot did not write " + (fs::path(dir) / (figure.name + ext)).string());
+}
+
+}  // namespace evovox::report

@@ -1,0 +1,51 @@
+// The paper's plots (MODEL.md §7, Figs. 4–7) from a results folder: the numbers (mean, sd,
+// min and max over runs per generation), their .dat files and gnuplot scripts, and the
+// PNG + SVG that gnuplot draws from them.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "report/results_reader.h"
+
+namespace evovox::report {
+
+// One generation's statistics over the runs that have a value there.
+struct Band {
+  int generation = 0;
+  double mean = 0.0, sd = 0.0, min = 0.0, max = 0.0;
+  int runs = 0;
+};
+
+struct Series {
+  std::string title;
+  std::string colour;  // "#rrggbb"
+  std::vector<Band> points;
+};
+
+struct Panel {
+  std::string title;
+  std::vector<Series> series;
+};
+
+struct Figure {
+  std::string name;   // file stem: NAME.png, NAME.svg, NAME.dat, NAME.gp
+  std::string title, xlabel, ylabel;
+  std::vector<Panel> panels;  // side by side
+  int width() const;          // pixels of the PNG
+  int height() const;
+};
+
+// Fig. 4: fitness_<env>; Figs. 5–6: voxels_<env>; Fig. 7: muscle_share. Only figures with data.
+std::vector<Figure> build_figures(const Results& results);
+
+// The .dat file: one gnuplot data block (index) per series, panel by panel, with columns
+// generation, mean, sd, min, max, runs.
+std::string dat_text(const Figure& figure);
+// A gnuplot script that reads NAME.dat in its folder and writes NAME.png (pngcairo) and NAME.svg.
+std::string gnuplot_script(const Figure& figure);
+
+// Writes NAME.dat and NAME.gp into `dir` and runs gnuplot there; throws std::runtime_error
+// (with gnuplot's message) if gnuplot cannot be run or fails.
+void draw_figure(const Figure& figure, const std::string& dir);
+
+}  // namespace evovox::report

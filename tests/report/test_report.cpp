@@ -1,0 +1,222 @@
+// The figures (their numbers, .dat files and images), report.html, `evovox report` and its errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "io/base64.h"
+#include "io/error.h"
+#include "report/figures.h"
+#include "report/report.h"
+#include "report_test_util.h"
+
+namespace evovox::report {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ScratchResults;
+
+const std::vector<std::string> kFigures = {"fitness_ground", "fitness_water", "voxels_ground", "voxels_water",
+                                           "muscle_share"};
+
+TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
+  const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  const std::vector<Figure> figures = build_figures(results);
+  std::vector<std::string> names;
+  for (const Figure& f : figures) names.push_back(f.name);
+  EXPECT_EQ(names, kFigures);
+
+  const Figure& fit = figures[0];
+  ASSERT_EQ(fit.panels.size(), 1u);
+  ASSERT_EQ(fit.panels[0].series.size(), 2u);  // conditions ground and both
+  EXPECT_EQ(fit.panels[0].series[0].title, "ground");
+  const Band& g1 = fit.panels[0].series[0].points[1];
+  EXPECT_EQ(g1.generation, 1);
+  EXPECT_DOUBLE_EQ(g1.mean, 0.15);
+  EXPECT_DOUBLE_EQ(g1.min, 0.1);
+  EXPECT_DOUBLE_EQ(g1.max, 0.2);
+  EXPECT_NEAR(g1.sd, 0.0707106781, 1e-9);
+  EXPECT_EQ(g1.runs, 2);
+  EXPECT_DOUBLE_EQ(fit.panels[0].series[1].points[1].mean, 0.2);
+  ASSERT_EQ(figures[1].panels[0].series.size(), 1u);  // water: only "both"
+  EXPECT_DOUBLE_EQ(figures[1].panels[0].series[0].points[2].mean, 0.25);
+
+  const Figure& vox = figures[2];
+  ASSERT_EQ(vox.panels.size(), 2u);
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[0].points[2].mean, 6.5);  // total: (3 + 10) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[1].points[2].mean, 4.0);  // muscle: (2 + 6) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[2].points[2].mean, 2.5);  // passive: (1 + 4) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[1].series[0].points[0].mean, 25.0); // both: (20 + 30) / 2
+
+  const Figure& share = figures[4];
+  ASSERT_EQ(share.panels.size(), 2u);
+  EXPECT_DOUBLE_EQ(share.panels[0].series[0].points[0].mean, 55.0);  // (50 % + 60 %) / 2
+  EXPECT_DOUBLE_EQ(share.panels[1].series[0].points[0].mean, 50.0);  // water, both: 4/8 and 2/4
+}
+
+TEST(Report, WritesFiguresDataAndAPage) {
+  ScratchResults dir("full");
+  const ReportFiles files = make_report(dir.str());
+  EXPECT_EQ(files.dir, (dir.path / "report").string());
+  for (const std::string& name : kFigures) {
+    const test::Pixels px = test::read_png(dir.report(name + ".png"));
+    const int panels = name == "fitness_ground" || name == "fitness_water" || name == "voxels_water" ? 1 : 2;
+    EXPECT_EQ(px.width, panels == 1 ? 800 : 840) << name;
+    EXPECT_EQ(px.height, 480) << name;
+    EXPECT_GT(px.distinct(), 20u) << name;                              // lines, bands, text
+    EXPECT_GT(px.not_background(), std::size_t(800 * 480 / 50)) << name;  // more than 2 %
+    const std::string svg = test::slurp(dir.report(name + ".svg"));
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << name;
+    EXPECT_TRUE(fs::exists(dir.report(name + ".gp"))) << name;
+  }
+  // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max runs.
+  const auto fit = test::dat_blocks(test::slurp(dir.report("fitness_ground.dat")));
+  ASSERT_EQ(fit.size(), 2u);
+  ASSERT_EQ(fit[0].size(), 3u);
+  EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2}));
+  EXPECT_DOUBLE_EQ(fit[1][1][1], 0.2);
+  const auto vox = test::dat_blocks(test::slurp(dir.report("voxels_ground.dat")));
+  ASSERT_EQ(vox.size(), 6u);  // 2 conditions × total, muscle, passive
+  EXPECT_DOUBLE_EQ(vox[0][2][1], 6.5);
+  EXPECT_DOUBLE_EQ(vox[1][2][1], 4.0);
+  EXPECT_DOUBLE_EQ(vox[3][0][1], 25.0);
+  const auto share = test::dat_blocks(test::slurp(dir.report("muscle_share.dat")));
+  ASSERT_EQ(share.size(), 3u);  // ground: ground, both; water: both
+  EXPECT_DOUBLE_EQ(share[0][0][1], 55.0);
+
+  const std::string html = test::slurp(dir.report("report.html"));
+  std::size_t images = 0;
+  for (std::size_t p = 0; (p = html.find("src=\"data:image/png;base64,", p)) != std::string::npos; ++p) ++images;
+  EXPECT_EQ(images, kFigures.size() + 1);  // the figures and the one morphology panel
+  for (const std::string& name : kFigures) EXPECT_NE(html.find("id=\"" + name + ".png\""), std::string::npos) << name;
+  EXPECT_NE(html.find("id=\"morphology_ground_ground.png\""), std::string::npos);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);  // self-contained
+  EXPECT_NE(html.find("<table id=\"runs\">"), std::string::npos);
+  // Rows: condition, run, generations, final best ground, final best water, voxels per environment.
+  EXPECT_NE(html.find("<tr><td class=\"l\">ground</td><td>000</td><td>2</td><td>0.3000</td><td></td>"
+                      "<td>3 (2 / 1)</td><td></td></tr>"), std::string::npos) << html.substr(0, 3000);
+  EXPECT_NE(html.find("<tr><td class=\"l\">both</td><td>001</td><td>2</td><td>0.1000</td><td>0.3000</td>"
+                      "<td>30 (12 / 18)</td><td>4 (2 / 2)</td></tr>"), std::string::npos);
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path))
+    EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
+}
+
+TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
+  ScratchResults dir("replace");
+  make_report(dir.str());
+  std::ofstream(dir.report("stale.txt")) << "old";
+  make_report(dir.str());
+  EXPECT_FALSE(fs::exists(dir.report("stale.txt")));  // replaced as a whole
+  std::ofstream(dir.report("stale.txt")) << "old";
+
+  // A broken robot file fails the morphology panel, after the figures were drawn.
+  const std::string robot = (dir.path / "ground/run-000/best/ground/gen-0002.json").string();
+  std::ofstream(robot) << "{\"format\": \"evovox-robot\"";
+  try {
+    make_report(dir.str());
+    FAIL() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(robot), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(dir.report("stale.txt")));  // the old report is untouched
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path))
+    EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
+}
+
+TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
+  ScratchResults dir("replay");
+  ReportOptions options;
+  options.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
+  options.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
+  make_report(dir.str(), options);
+  const std::string html = test::slurp(dir.report("report.html"));
+  EXPECT_NE(html.find("<canvas id=\"replay-canvas\""), std::string::npos);
+  EXPECT_NE(html.find("trajectory.json (ground, 4 frames)"), std::string::npos);
+  EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-0\">"
+                      "{\"format\":\"evovox-trajectory\""), std::string::npos);
+  const std::string three = test::slurp(options.three);
+  const std::string b64 = io::base64_encode({reinterpret_cast<const unsigned char*>(three.data()), three.size()});
+  EXPECT_NE(html.find("<script type=\"text/plain\" id=\"three-module\">" + b64 + "</script>"), std::string::npos);
+  EXPECT_NE(html.find("<script type=\"module\">"), std::string::npos);
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  // Without replays the page has no player and needs no three.js.
+  make_report(dir.str());
+  EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+}
+
+TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
+  ScratchResults dir("replay-errors");
+  const auto message = [&](const ReportOptions& o) {
+    try {
+      make_report(dir.str(), o);
+    } catch (const io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  ReportOptions o;
+  o.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
+  o.replays = {"/nonexistent/traj.json"};
+  EXPECT_NE(message(o).find("/nonexistent/traj.json: cannot read the trajectory file"), std::string::npos) << message(o);
+  const std::string robot = (dir.path / "ground/run-000/best/ground/gen-0000.json").string();
+  o.replays = {robot};
+  EXPECT_NE(message(o).find(robot + ": not a trajectory file"), std::string::npos) << message(o);
+  o.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
+  o.three = "/nonexistent/three.module.min.js";
+  EXPECT_NE(message(o).find("/nonexistent/three.module.min.js: three.js module not found (run `npm ci` in viewer/)"),
+            std::string::npos) << message(o);
+  EXPECT_FALSE(fs::exists(dir.path / "report"));
+}
+
+struct Command {
+  int exit_code = -1;
+  std::string output;
+};
+
+Command run_evovox(const std::string& args) {
+  Command r;
+  FILE* pipe = popen((std::string(EVOVOX_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(ReportCommand, WritesTheReportAndSaysWhere) {
+  ScratchResults dir("cli");
+  const Command r = run_evovox("report " + dir.str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("open " + dir.report("report.html")), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir.report("report.html")));
+  EXPECT_TRUE(fs::exists(dir.report("fitness_ground.png")));
+  const Command replay = run_evovox("report " + dir.str() + " --replay " + EVOVOX_TEST_DATA +
+                                    "/report/trajectory.json --three " + EVOVOX_TEST_DATA + "/report/fake_three.js");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+}
+
+TEST(ReportCommand, BadInputsGiveAClearError) {
+  const Command missing = run_evovox("report /nonexistent/evovox-results");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("evovox: error: /nonexistent/evovox-results: no such results folder"),
+            std::string::npos) << missing.output;
+  ScratchResults dir("cli-empty");
+  fs::remove_all(dir.path / "ground");
+  fs::remove_all(dir.path / "both");
+  const Command empty = run_evovox("report " + dir.str());
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.output.find(dir.str() + ": no runs found"), std::string::npos) << empty.output;
+  EXPECT_FALSE(fs::exists(dir.path / "report"));
+  const Command none = run_evovox("report");
+  EXPECT_NE(none.exit_code, 0);
+  EXPECT_NE(none.output.find("DIR"), std::string::npos) << none.output;
+}
+
+}  // namespace
+}  // namespace evovox::report
