@@ -6,6 +6,9 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja
 cmake --build build
-./build/evovox evolve --out results/quick
+# A second run continues (or finds complete) the runs already in results/quick.
+resume=()
+[ -f results/quick/config.toml ] && resume=(--resume)
+./build/evovox evolve --out results/quick "${resume[@]}"
 ./build/evovox report results/quick
 echo "open results/quick/report/report.html"
