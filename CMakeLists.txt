@@ -23,7 +23,8 @@ if(EVOVOX_NATIVE)
   add_compile_options(-march=native)
 endif()
 if(EVOVOX_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1: quick to build, and the sanitizers still see every access (CI builds this tree too).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
