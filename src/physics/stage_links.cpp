@@ -1,5 +1,5 @@
 // Beam forces of every link (MODEL.md 2.2-2.3), in each end voxel's body frame, into the SoA
-// link_force columns that stage_voxel_forces gathers. Links are independent: order is irrelevant.
+// link_force columns that stage_voxels gathers. Links are independent: order is irrelevant.
 //
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; one
 // branch-free loop, which the compiler vectorises, computes the small-angle case for the whole

@@ -12,12 +12,11 @@ inline constexpr int kLinkColumns = 40;
 inline constexpr int kLinkWorkSize = kLinkBlock * kLinkColumns;
 
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
-void stage_links(const Model& m, State& st);         // beam forces into per-link slots
-void stage_voxel_forces(const Model& m, State& st);  // gather slots, gravity, damping, loads
+void stage_links(const Model& m, State& st);         // beam forces into the link force columns
+void stage_clear_forces(const Model& m, State& st);  // zero the fluid and contact accumulators
 void stage_fluid(const Model& m, State& st);         // buoyancy and drag (MODEL.md 2.7)
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
-void stage_floor(const Model& m, State& st);         // floor contact and friction forces
-void stage_integrate(const Model& m, State& st);     // momenta, positions, friction fix-up, checks
+void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
 
 // Reports a diverged simulation (first reason wins).
 void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));

@@ -27,8 +27,6 @@ State make_state(const Model& m) {
   st.stuck.assign(n, 1);
   for (int i = 0; i < n; ++i)
     if (m.initial_velocity[i].x != 0 || m.initial_velocity[i].y != 0) st.stuck[i] = 0;
-  st.in_contact.assign(n, 0);
-  st.friction.assign(n, Vec3{});
 
   for (LinkColumns& h : st.history) {
     h.resize(kHistoryColumns, nl);

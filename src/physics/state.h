@@ -39,9 +39,8 @@ struct State {
   std::vector<Quat> orientation;
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
-  std::vector<Vec3> force, moment;           // world-frame sums of the current step
-  std::vector<Flag> stuck, in_contact;    // floor friction state
-  std::vector<Vec3> friction;                // kinetic friction force of the current step
+  std::vector<Vec3> force, moment;           // fluid and contact forces of the current step (world)
+  std::vector<Flag> stuck;                // floor friction state (1: static friction holds)
 
   // Per link, SoA (one column of doubles per quantity; see LinkColumns). The history of the
   // previous step is double-buffered: stage_links reads history[current] and writes the other,

@@ -23,11 +23,10 @@ bool step(const Model& m, State& st) {
   if (st.divergence.diverged) return false;
   stage_actuation(m, st);
   stage_links(m, st);
-  stage_voxel_forces(m, st);
+  stage_clear_forces(m, st);
   stage_fluid(m, st);
   stage_collisions(m, st);
-  stage_floor(m, st);
-  stage_integrate(m, st);
+  stage_voxels(m, st);
   st.t += m.dt;
   ++st.step;
   return !st.divergence.diverged;
