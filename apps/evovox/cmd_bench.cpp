@@ -8,6 +8,11 @@
 
 #include "bench_scenes.h"
 #include "commands.h"
+#include "develop/body.h"
+#include "develop/grow.h"
+#include "develop/random_robot.h"
+#include "physics/environment.h"
+#include "task/evaluate.h"
 #include "physics/model.h"
 #include "physics/step.h"
 
@@ -20,6 +25,7 @@ constexpr double kVoxelyzeVoxelStepsPerSecond = 6.8e6;
 struct BenchOptions {
   double seconds = 1.0;  // simulated seconds per repetition
   int repeats = 3;
+  double paper_seconds = 10.0;  // simulated seconds of the paper evaluation; 0 skips it
 };
 
 struct BenchResult {
@@ -46,6 +52,25 @@ BenchResult time_scene(const physics::SceneDef& scene, const BenchOptions& opt) 
   return r;
 }
 
+// One paper evaluation (MODEL.md 5): the developed robot of seed 77 (114 voxels, the first valid
+// genome of that seed's stream) pushing the box, on the ground and in water.
+void paper_evaluation(double seconds) {
+  develop::Grower grower;
+  develop::Rng rng(77);
+  const develop::RandomRobot grown = develop::grow_random_valid(rng, grower);
+  const io::Robot robot = develop::make_robot(grown.growth.body, &grown.genome);
+  task::TaskConfig cfg;
+  cfg.duration = seconds;
+  std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);
+  // Voxelyze: 7.1 s of wall time per 10 s for 110 voxels on the ground, scaled by voxels and time.
+  const double voxelyze = 7.1 * (seconds / 10.0) * static_cast<double>(robot.cells.size()) / 110.0;
+  for (const char* env : {"ground", "water"}) {
+    const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), cfg);
+    std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s); Voxelyze for the robot alone: ~%.1f s\n", env,
+                r.wall_s, r.steps, r.fitness, r.diverged ? ", diverged" : "", voxelyze);
+  }
+}
+
 void run_bench(const BenchOptions& opt) {
   struct Named {
     const char* name;
@@ -69,6 +94,7 @@ void run_bench(const BenchOptions& opt) {
   std::printf("blob110 in water vs on ground: %+.1f %% time per voxel-step\n", (ground / water - 1) * 100);
   std::printf("(one thread, %.2f simulated s per repetition, best of %d; Voxelyze: %.1f M voxel-steps/s)\n",
               opt.seconds, opt.repeats, kVoxelyzeVoxelStepsPerSecond / 1e6);
+  if (opt.paper_seconds > 0) paper_evaluation(opt.paper_seconds);
 }
 
 }  // namespace
@@ -79,6 +105,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--seconds", opt->seconds, "Simulated seconds per repetition")->check(CLI::PositiveNumber);
   cmd->add_option("--repeats", opt->repeats, "Repetitions per scene (the best is reported)")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--paper-seconds", opt->paper_seconds,
+                  "Simulated seconds of the paper evaluation (robot + box, ground and water); 0 skips it")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opt] { run_bench(*opt); });
 }
 

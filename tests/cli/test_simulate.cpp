@@ -82,11 +82,14 @@ TEST(Simulate, MissingFileAndBadFlag) {
 }
 
 TEST(Bench, PrintsVoxelStepsPerSecondAndTheRatio) {
-  const CommandResult r = run_evovox("bench --seconds 0.01 --repeats 1");
+  const CommandResult r = run_evovox("bench --seconds 0.01 --repeats 1 --paper-seconds 0.01");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("blob110"), std::string::npos);
   EXPECT_NE(r.output.find("cube10"), std::string::npos);
   EXPECT_NE(r.output.find("x Voxelyze"), std::string::npos);
+  EXPECT_NE(r.output.find("one paper evaluation: seed-77 robot (114 voxels)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ground"), std::string::npos);
+  EXPECT_NE(r.output.find("water"), std::string::npos);
 }
 
 }  // namespace
