@@ -11,6 +11,8 @@
 #include "io/vxa_read.h"
 #include "temp_dir.h"
 
+#include "../cli/run_command.h"
+
 namespace evovox::develop {
 namespace {
 
@@ -20,15 +22,8 @@ struct CommandResult {
 };
 
 CommandResult run(const std::string& args) {
-  CommandResult r;
-  const std::string command = std::string(EVOVOX_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const evovox::test::CommandResult r = evovox::test::run_evovox(args);
+  return {r.exit_code, r.output};
 }
 
 bool contains(const std::string& text, const std::string& part) {

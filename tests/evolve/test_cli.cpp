@@ -20,6 +20,8 @@
 #include "io/robot_json.h"
 #include "temp_dir.h"
 
+#include "../cli/run_command.h"
+
 namespace evovox::evolve {
 namespace {
 
@@ -27,19 +29,12 @@ namespace fs = std::filesystem;
 
 struct CommandResult {
   int status = -1;
-  std::string output;
+  std::string output;  // stdout and stderr
 };
 
 CommandResult run(const std::string& args) {
-  CommandResult r;
-  const std::string command = std::string(EVOVOX_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const evovox::test::CommandResult r = evovox::test::run_evovox(args);
+  return {r.exit_code, r.output};
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
