@@ -55,15 +55,18 @@ test('report.html replays a trajectory with three.js', {skip: !existsSync(browse
       assert.ok(counts.red > 20, `hard muscle pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.blue > 20, `bone pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.yellow > 200, `box pixels: ${JSON.stringify(counts)}`);
-      // Playing moves time on; the slider seeks.
-      const t0 = await page.locator('#replay-label').textContent();
-      await page.evaluate(() => {
-        const s = document.getElementById('replay-time');
-        s.value = '2';
-        s.dispatchEvent(new Event('input'));
-      });
-      const t1 = await page.locator('#replay-label').textContent();
-      assert.notEqual(t0, t1);
+      // The slider seeks (and pauses playback, so the label cannot move on between the reads).
+      const seek = async (frame) => {
+        await page.evaluate((f) => {
+          const s = document.getElementById('replay-time');
+          s.value = String(f);
+          s.dispatchEvent(new Event('input'));
+        }, frame);
+        return page.locator('#replay-label').textContent();
+      };
+      const t0 = await seek(0);
+      const t1 = await seek(2);
+      assert.match(t0, /^t = 0\.000 s/);
       assert.match(t1, /^t = 0\.06[67] s/);
     } finally {
       await b.close();
