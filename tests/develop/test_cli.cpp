@@ -16,15 +16,8 @@
 namespace evovox::develop {
 namespace {
 
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  const evovox::test::CommandResult r = evovox::test::run_evovox(args);
-  return {r.exit_code, r.output};
-}
+using evovox::test::CommandResult;
+CommandResult run(const std::string& args) { return evovox::test::run_evovox(args); }
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -36,7 +29,7 @@ TEST(DevelopCommand, Seed1PrintsAValidBodyAndWritesIt) {
   const testing::TempDir dir;
   const std::string json = dir.file("robot.json"), vxa = dir.file("robot.vxa");
   const CommandResult r = run("develop --seed 1 -o " + json + " --vxa " + vxa);
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "valid: yes")) << r.output;
   EXPECT_TRUE(contains(r.output, "hard muscle")) << r.output;
   EXPECT_TRUE(contains(r.output, "growth stopped changing after step")) << r.output;
@@ -50,7 +43,7 @@ TEST(DevelopCommand, Seed1PrintsAValidBodyAndWritesIt) {
 
 TEST(DevelopCommand, GenomeFileAndTrace) {
   const CommandResult r = run("develop --genome " + kData + "genome_plus_x.json --trace");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "step   1: 2 voxels")) << r.output;
   EXPECT_TRUE(contains(r.output, "step 100: 6 voxels")) << r.output;
   EXPECT_TRUE(contains(r.output, "voxels: 6 (hard muscle 6, soft muscle 0, bone 0, fat 0)")) << r.output;
@@ -59,32 +52,32 @@ TEST(DevelopCommand, GenomeFileAndTrace) {
 
 TEST(DevelopCommand, InvalidFirstGenomeIsReplacedUnlessAskedNotTo) {
   CommandResult r = run("develop --seed 2");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "genome 2 of the seed's stream")) << r.output;
   EXPECT_TRUE(contains(r.output, "valid: yes")) << r.output;
   r = run("develop --seed 2 --first");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "valid: no (no muscle voxel)")) << r.output;
 }
 
 TEST(DevelopCommand, Errors) {
   CommandResult r = run("develop");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "--genome FILE.json or --seed N")) << r.output;
   r = run("develop --genome " + kData + "genome_short.json");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "genome_short.json: \"weights\" has 244 values, expected 245"))
       << r.output;
   r = run("develop --genome " + kData + "missing.json");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "missing.json: cannot open")) << r.output;
   r = run("develop --genome " + kData + "genome_plus_x.json --seed 3");
-  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.exit_code, 0);
 }
 
 TEST(DevelopCommand, Stats) {
   const CommandResult r = run("develop --stats 20 --seed 5");
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "Random genomes: 20 (the first genome of seeds 5..24)")) << r.output;
   EXPECT_TRUE(contains(r.output, "Invalid bodies:")) << r.output;
 }

@@ -21,39 +21,20 @@
 #include "temp_dir.h"
 
 #include "../cli/run_command.h"
+#include "results_files.h"
 
 namespace evovox::evolve {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  const evovox::test::CommandResult r = evovox::test::run_evovox(args);
-  return {r.exit_code, r.output};
-}
+using evovox::test::CommandResult;
+CommandResult run(const std::string& args) { return evovox::test::run_evovox(args); }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::map<std::string, std::string> files_of(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().filename() == "timing.csv") continue;
-    out[fs::relative(e.path(), dir).string()] = read(e.path());
-  }
-  return out;
-}
+std::string read(const fs::path& path) { return testing::read_file(path); }
+std::map<std::string, std::string> files_of(const fs::path& dir) { return testing::results_files(dir); }
 
 void expect_same_files(const fs::path& a, const fs::path& b) {
   const auto fa = files_of(a), fb = files_of(b);
@@ -76,7 +57,7 @@ std::string tiny(int generations, int runs = 1) {
 TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
   const testing::TempDir dir;
   const CommandResult a = run(tiny(3) + " --threads 1 --parallel-runs 1 --out " + dir.file("a"));
-  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(a.exit_code, 0) << a.output;
   EXPECT_TRUE(contains(a.output, "[ground run 1/1] gen 3/3")) << a.output;
   EXPECT_TRUE(contains(a.output, "eval/s")) << a.output;
   EXPECT_TRUE(contains(a.output, "ETA")) << a.output;
@@ -101,7 +82,7 @@ TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
   EXPECT_TRUE(contains(gens, "best_water_fat,mean_water,voxel_steps\n0,4,4,8,0,")) << gens;
 
   const CommandResult b = run(tiny(3) + " --threads 2 --out " + dir.file("b"));
-  ASSERT_EQ(b.status, 0) << b.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
   expect_same_files(dir.file("a"), dir.file("b"));
   const std::string timing = read(fs::path(dir.file("b")) / "both" / "run-000" / "timing.csv");
   EXPECT_TRUE(contains(timing, "generation,wall_s,simulations,simulations_per_s,voxel_steps_per_s,threads,host\n"));
@@ -109,33 +90,33 @@ TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
 
   // Without --resume, existing results are not touched.
   const CommandResult again = run(tiny(3) + " --out " + dir.file("b"));
-  EXPECT_EQ(again.status, 1);
+  EXPECT_EQ(again.exit_code, 1);
   EXPECT_TRUE(contains(again.output, "already holds a run")) << again.output;
   EXPECT_TRUE(contains(again.output, "--resume")) << again.output;
 
   // Stopping after generation 1 and resuming to 3 gives the same files.
   const CommandResult first = run(tiny(1) + " --out " + dir.file("c"));
-  ASSERT_EQ(first.status, 0) << first.output;
+  ASSERT_EQ(first.exit_code, 0) << first.output;
   const CommandResult rest = run(tiny(3) + " --resume --out " + dir.file("c"));
-  ASSERT_EQ(rest.status, 0) << rest.output;
+  ASSERT_EQ(rest.exit_code, 0) << rest.output;
   EXPECT_TRUE(contains(rest.output, "resuming after generation 1")) << rest.output;
   expect_same_files(dir.file("a"), dir.file("c"));
   // Resuming a finished experiment does nothing.
   const CommandResult done = run(tiny(3) + " --resume --out " + dir.file("c"));
-  ASSERT_EQ(done.status, 0) << done.output;
+  ASSERT_EQ(done.exit_code, 0) << done.output;
   EXPECT_TRUE(contains(done.output, "already complete")) << done.output;
   expect_same_files(dir.file("a"), dir.file("c"));
 
   // A mismatched or corrupt checkpoint is refused before any work.
   CommandResult bad = run(tiny(4) + " --set evolution.blx_alpha=0.3 --resume --out " + dir.file("c"));
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.exit_code, 1);
   EXPECT_TRUE(contains(bad.output, "different config (evolution.blx_alpha)")) << bad.output;
   {
     std::ofstream f(fs::path(dir.file("c")) / "both" / "run-000" / "checkpoint.json", std::ios::trunc);
     f << "{\"format\": \"evovox-checkpoint\"";
   }
   bad = run(tiny(4) + " --resume --out " + dir.file("c"));
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.exit_code, 1);
   EXPECT_TRUE(contains(bad.output, "checkpoint.json: corrupt checkpoint")) << bad.output;
   EXPECT_FALSE(contains(bad.output, "gen 4/4")) << bad.output;  // nothing ran, not even the ground run
 }
@@ -144,9 +125,9 @@ TEST(EvolveCommand, ARunOfAJobArrayEqualsTheSameRunOfTheWholeExperiment) {
   const testing::TempDir dir;
   const std::string args = tiny(1, 2) + " --set experiment.conditions=ground ";
   const CommandResult whole = run(args + "--out " + dir.file("whole"));
-  ASSERT_EQ(whole.status, 0) << whole.output;
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const CommandResult one = run(args + "--run-index 1 --out " + dir.file("one"));
-  ASSERT_EQ(one.status, 0) << one.output;
+  ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_FALSE(fs::exists(fs::path(dir.file("one")) / "ground" / "run-000"));
   expect_same_files(fs::path(dir.file("whole")) / "ground" / "run-001", fs::path(dir.file("one")) / "ground" / "run-001");
   // Runs differ from each other.
@@ -158,7 +139,7 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
   const testing::TempDir dir;
   const std::string args = tiny(6) + " --set experiment.conditions=ground --threads 1 ";
   const CommandResult whole = run(args + "--out " + dir.file("whole"));
-  ASSERT_EQ(whole.status, 0) << whole.output;
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
   // Start the same experiment, kill -9 it once its first checkpoint is there, resume.
   const fs::path cp = fs::path(dir.file("killed")) / "ground" / "run-000" / "checkpoint.json";
@@ -180,7 +161,7 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
   ASSERT_TRUE(fs::exists(cp));
   const Checkpoint at_kill = read_checkpoint(cp.string());
   const CommandResult resumed = run(args + "--resume --out " + dir.file("killed"));
-  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   if (WIFSIGNALED(status)) {
     EXPECT_LT(at_kill.generation, 6);
   }
@@ -200,24 +181,24 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
 TEST(EvolveCommand, BadConfigsFailBeforeAnyWork) {
   const testing::TempDir dir;
   CommandResult r = run("evolve --config /nonexistent.toml --out " + dir.file("x"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "/nonexistent.toml: cannot open the config file")) << r.output;
 
   r = run("evolve --config " + kConfig + " --set evolution.population=1 --out " + dir.file("x"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "evolution.population: expected an integer from 2 to 100000, got 1")) << r.output;
 
   r = run("evolve --config " + kConfig + " --set evolution.popsize=3 --out " + dir.file("x"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "unknown key 'evolution.popsize'")) << r.output;
 
   r = run("evolve --config " + kConfig + " --set task.duration=fast --out " + dir.file("x"));
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "duration")) << r.output;
   EXPECT_FALSE(fs::exists(dir.file("x")));  // nothing written
 
   r = run("evolve --config " + kConfig + " --print-config --set evolution.generations=3");
-  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(contains(r.output, "\ngenerations = 3  #")) << r.output;
   EXPECT_TRUE(contains(r.output, "# --set evolution.generations=3")) << r.output;
 }

@@ -16,6 +16,7 @@
 #include "io/error.h"
 #include "synthetic.h"
 #include "temp_dir.h"
+#include "results_files.h"
 
 namespace evovox::evolve {
 namespace {
@@ -23,22 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::SmoothProblem;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Every file under `dir` but timing.csv, by relative path.
-std::map<std::string, std::string> files_of(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().filename() == "timing.csv") continue;
-    out[fs::relative(e.path(), dir).string()] = read(e.path());
-  }
-  return out;
-}
+std::string read(const fs::path& path) { return testing::read_file(path); }
+std::map<std::string, std::string> files_of(const fs::path& dir) { return testing::results_files(dir); }
 
 RunSpec spec_for(const std::string& dir, int generations, const std::string& config = "") {
   RunSpec s;
