@@ -9,7 +9,8 @@ PACKAGES=(
   build-essential g++ cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev
-  libcairo2-dev gnuplot-nox nodejs chromium
+  libcairo2-dev gnuplot-nox ffmpeg nodejs chromium
+  openmpi-bin libopenmpi-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
