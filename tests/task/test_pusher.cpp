@@ -1,10 +1,13 @@
-// A robot that reaches the box and pushes it (MODEL.md 5) on the ground.
+// A robot that reaches the box and pushes it (MODEL.md 5) on the ground within the paper's 10 s.
 //
-// tests/data/task/pusher.json is not hand-designed: it is the best ground robot of the quick
-// experiment (configs/quick.toml, ground, run 0, generation 10), kept as a fixed body. In the
-// Release build it pushes the box 18 voxels in 2 s and ends with f = 2.89; in the -O1 sanitizer
-// build (other rounding) it pushes it 9.4 voxels and ends 20 voxels away (f = 0.49): after the
-// contact the trajectory is chaotic, so only the push itself is asserted, not f > 1.
+// tests/data/task/pusher.json is a hand-made body: a "fork" lying on the floor, a bar of three
+// bone voxels across y (cells x = 3, y = 4..6) with two hard-muscle tines toward the box (x = 4,
+// y = 4 and 6). The tines' +x faces point at the box, so both pulse with phase ≈ 0, in step; the
+// body is mirror-symmetric about y = 5, so it does not turn, and it shuffles along +x into the box
+// and keeps pushing it. It was picked from a family of such mirror-symmetric bodies for keeping
+// f > 1 when the run is perturbed (dt_frac 0.80-0.95, phase interval 0.5-2 ms, bond damping 0.9:
+// f 6.2-6.7 in every case), so the test does not hang on one chaotic trajectory: in the default
+// scenario it ends with D_box ≈ 22.7, D_robot ≈ 2.7 voxels, f ≈ 6.35.
 #include <gtest/gtest.h>
 
 #include "io/robot_json.h"
@@ -14,14 +17,25 @@
 namespace evovox::test {
 namespace {
 
-TEST(Pusher, ReachesAndMovesTheBoxOnTheGround) {
+task::EvaluationResult push(double dt_frac) {
   const io::Robot robot = io::read_robot(std::string(EVOVOX_TEST_DATA) + "/task/pusher.json");
-  task::TaskConfig cfg;
-  cfg.duration = 2.0;
-  const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset("ground"), cfg);
+  task::TaskConfig cfg;  // the paper's task: one box 15 voxels along +x, 10 s
+  cfg.dt_frac = dt_frac;
+  return task::evaluate(robot, physics::environment_preset("ground"), cfg);
+}
+
+TEST(Pusher, ReachesAndMovesTheBoxOnTheGroundWithinTenSeconds) {
+  const task::EvaluationResult r = push(task::TaskConfig{}.dt_frac);
   ASSERT_FALSE(r.diverged) << r.reason;
-  EXPECT_GT(r.d_box, 5.0);  // voxel lengths: pushed, not just settled (alone it moves < 0.01)
-  EXPECT_GT(r.fitness, 1.0 / 16.0);  // better than a robot that never moves
+  EXPECT_GT(r.fitness, 1.0);  // the box moved farther than the robot ended from it
+  EXPECT_GT(r.d_box, 10.0);   // voxel lengths (alone the box settles by < 0.01)
+  EXPECT_LT(r.d_robot, 4.0);  // still against the box: 1.5 (half the box) + the robot's half length
+}
+
+TEST(Pusher, PushesJustAsWellWithAnotherTimeStep) {
+  const task::EvaluationResult r = push(0.8);
+  ASSERT_FALSE(r.diverged) << r.reason;
+  EXPECT_GT(r.fitness, 1.0);
 }
 
 }  // namespace
