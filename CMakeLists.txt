@@ -51,7 +51,7 @@ find_package(Threads REQUIRED)
 evovox_module(exec Threads::Threads)
 evovox_module(evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-evovox_module(report evovox_io evovox_develop PkgConfig::CAIRO)
+evovox_module(report evovox_io evovox_develop evovox_task evovox_evolve PkgConfig::CAIRO)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
 # The benchmark scene is compiled in, so `evovox bench` runs from any folder.

@@ -1,6 +1,9 @@
 // `evovox evaluate`: one robot file, scored on the box-pushing task (MODEL.md §5) in one or more
-// environments; optionally recording the trajectory for the viewer.
+// environments; optionally recording the trajectory for the viewer, or a video of it.
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +13,8 @@
 #include "io/error.h"
 #include "io/robot_json.h"
 #include "physics/environment.h"
+#include "report/trajectory_file.h"
+#include "report/video.h"
 #include "task/evaluate.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
@@ -26,6 +31,9 @@ struct EvaluateOptions {
   bool json = false;
   std::string record_path;
   double frame_rate = task::kDefaultFrameRate;
+  std::string video_path;
+  double video_fps = 30.0;
+  std::string video_size = "640x480";
 };
 
 physics::Environment environment(const std::string& name) {
@@ -36,6 +44,28 @@ physics::Environment environment(const std::string& name) {
   }
 }
 
+report::VideoOptions video_options(const EvaluateOptions& o) {
+  report::VideoOptions v;
+  v.fps = o.video_fps;
+  int w = 0, h = 0;
+  char end = 0;
+  if (std::sscanf(o.video_size.c_str(), "%dx%d%c", &w, &h, &end) != 2)
+    throw io::InputError("--video-size: expected WIDTHxHEIGHT (e.g. 640x480), got '" + o.video_size + "'");
+  v.width = w, v.height = h;
+  report::check_video_options(v);
+  return v;
+}
+
+// The trajectory that a video is made from when no --record file is asked for: removed at the end.
+struct TempTrajectory {
+  std::string path = (std::filesystem::temp_directory_path() /
+                      ("evovox-video-" + std::to_string(::getpid()) + ".json")).string();
+  ~TempTrajectory() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+};
+
 void run_evaluate(const EvaluateOptions& o) {
   const io::Robot robot = io::read_robot(o.robot_path);
   task::TaskConfig config = task::load_scenario(o.scenario);
@@ -45,6 +75,13 @@ void run_evaluate(const EvaluateOptions& o) {
   }
   if (!o.record_path.empty() && o.envs.size() != 1)
     throw io::InputError("--record: give exactly one --env (one trajectory per file)");
+  const bool video = !o.video_path.empty();
+  report::VideoOptions vo;
+  if (video) {
+    if (o.envs.size() != 1) throw io::InputError("--video: give exactly one --env (one video per file)");
+    vo = video_options(o);
+    report::find_ffmpeg();  // before simulating: a missing ffmpeg is an error at once
+  }
   std::vector<physics::Environment> envs;
   for (const std::string& name : o.envs) envs.push_back(environment(name));
 
@@ -52,14 +89,24 @@ void run_evaluate(const EvaluateOptions& o) {
     std::printf("robot: %s (%zu voxels, body hash %s)\n", o.robot_path.c_str(), robot.cells.size(),
                 io::hash_hex(io::body_hash(robot.cells)).c_str());
   }
+  TempTrajectory temp;
+  // The video is drawn from a recording: the --record file if asked for, else a temporary one at
+  // the video's frame rate.
+  const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp.path : std::string();
+  const double frame_rate = !o.record_path.empty() ? o.frame_rate : vo.fps;
   for (const physics::Environment& env : envs) {
-    const task::EvaluationResult r =
-        o.record_path.empty() ? task::evaluate(robot, env, config)
-                              : task::evaluate_and_record(robot, env, config, o.record_path, o.frame_rate);
+    const task::EvaluationResult r = record_path.empty()
+                                         ? task::evaluate(robot, env, config)
+                                         : task::evaluate_and_record(robot, env, config, record_path, frame_rate);
     std::printf("%s\n", o.json ? task::result_json(r).c_str() : task::result_text(r).c_str());
     std::fflush(stdout);
   }
   if (!o.record_path.empty() && !o.json) std::printf("wrote %s\n", o.record_path.c_str());
+  if (video) {
+    const int frames = report::write_video(report::read_trajectory(record_path), o.video_path, vo);
+    if (!o.json)
+      std::printf("wrote %s (%d frames, %dx%d, %g fps)\n", o.video_path.c_str(), frames, vo.width, vo.height, vo.fps);
+  }
 }
 
 }  // namespace
@@ -80,6 +127,11 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--record", options->record_path,
                   "write the trajectory of every voxel (JSON, for the viewer)");
   cmd->add_option("--frame-rate", options->frame_rate, "frames per simulated second in --record (default 60)");
+  cmd->add_option("--video", options->video_path,
+                  "write a video of the run (H.264 via ffmpeg; e.g. out.mp4): the deformed robot, box and floor, "
+                  "the camera following the robot, the simulated time on each frame");
+  cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)");
+  cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
   cmd->callback([options] { run_evaluate(*options); });
 }
 

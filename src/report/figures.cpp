@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "report/gnuplot.h"
 
 namespace evovox::report {
 
@@ -71,26 +72,8 @@ std::vector<std::string> conditions_with(const Results& results, const std::stri
   return out;
 }
 
-std::string quoted(const std::string& s) {  // a gnuplot double-quoted string
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
+std::string num(double v) { return gnuplot_number(v); }
 
 }  // namespace
 
@@ -214,25 +197,7 @@ std::string gnuplot_script(const Figure& figure) {
 void draw_figure(const Figure& figure, const std::string& dir) {
   io::write_file_atomic((fs::path(dir) / (figure.name + ".dat")).string(), dat_text(figure));
   io::write_file_atomic((fs::path(dir) / (figure.name + ".gp")).string(), gnuplot_script(figure));
-  const std::string log = figure.name + ".gnuplot.log";
-  const std::string command = "cd " + shell_quoted(dir) + " && gnuplot " + shell_quoted(figure.name + ".gp") +
-                              " > " + shell_quoted(log) + " 2>&1";
-  const int status = std::system(command.c_str());
-  const fs::path log_path = fs::path(dir) / log;
-  if (status != 0) {
-    std::ifstream in(log_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::error_code ec;
-    fs::remove(log_path, ec);
-    throw std::runtime_error("gnuplot failed on " + (fs::path(dir) / (figure.name + ".gp")).string() +
-                             " (is gnuplot installed? scripts/setup.sh installs it): " + text.str());
-  }
-  std::error_code ec;
-  fs::remove(log_path, ec);
-  for (const char* ext : {".png", ".svg"})
-    if (!fs::is_regular_file(fs::path(dir) / (figure.name + ext)))
-      throw std::runtime_error("gnuplot did not write " + (fs::path(dir) / (figure.name + ext)).string());
+  run_gnuplot(dir, figure.name);
 }
 
 }  // namespace evovox::report

@@ -11,8 +11,12 @@
 #include "io/atomic_file.h"
 #include "io/base64.h"
 #include "io/error.h"
+#include "report/frame_render.h"
+#include "report/paths.h"
+#include "report/recordings.h"
 #include "report/render.h"
 #include "report/replay.h"
+#include "report/trajectory_file.h"
 
 namespace evovox::report {
 
@@ -66,8 +70,7 @@ struct TempDir {
 
 }  // namespace
 
-std::string report_html(const Results& results, const std::vector<EmbeddedImage>& figures,
-                        const std::vector<EmbeddedImage>& morphologies, const std::string& replay) {
+std::string report_html(const Results& results, const PageSections& sections) {
   const std::vector<std::string> envs = results.environments();
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -118,19 +121,67 @@ std::string report_html(const Results& results, const std::vector<EmbeddedImage>
       h << "</figcaption></figure>\n";
     }
   };
-  section("Figures", figures, true);
-  section("Morphologies of the best robot", morphologies, false);
-  h << replay;
+  section("Figures", sections.figures, true);
+  section("Morphologies of the best robot", sections.morphologies, false);
+  if (!sections.recordings.empty() || !sections.paths.empty()) {
+    h << "<h2>Trajectories of the best robots</h2>\n" << sections.recordings;
+    section("Paths (top view)", sections.paths, true);
+  }
+  section("Last frame of each recording", sections.frames, false);
+  h << sections.replay;
   h << "<p>Written by <code>evovox report</code>.</p>\n</body>\n</html>\n";
   return h.str();
 }
 
+namespace {
+
+// The table of the recorded robots: which robot, its settings, and what the recording scored.
+std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results) {
+  std::ostringstream h;
+  h << "<p>The final best robot of each condition in each of its environments (from the run with the highest "
+       "final best fitness), re-evaluated with its run's task settings and recorded; the multi-target test "
+       "(paper Fig. 12) with the best ground robot. Trajectory files: <code>trajectories/</code>.</p>\n"
+       "<table id=\"recordings\">\n<tr><th>recording</th><th>condition</th><th>environment</th><th>run</th>"
+       "<th>generation</th><th>robot file</th><th>voxels</th><th>simulated (s)</th><th>fitness</th>"
+       "<th>D_box</th><th>D_robot</th><th>task settings</th></tr>\n";
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Recording& r = plan[i];
+    const task::EvaluationResult& e = results[i];
+    char run[16];
+    std::snprintf(run, sizeof run, "%03d", r.best.run);
+    h << "<tr><td class=\"l\">" << escape(r.name) << "</td><td class=\"l\">" << escape(r.best.condition)
+      << "</td><td class=\"l\">" << escape(r.env.name) << (r.multi_target ? " (multi-target)" : "") << "</td><td>"
+      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << escape(r.best.robot_path)
+      << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
+      << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
+      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << escape(r.config_source)
+      << "</code></td></tr>\n";
+  }
+  h << "</table>\n";
+  return h.str();
+}
+
+}  // namespace
+
 ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   const Results results = read_results(dir);
-  std::vector<Replay> replays;
-  for (const std::string& path : options.replays) replays.push_back(read_replay(path));
-  std::string three;
-  if (!replays.empty()) three = read_binary(find_three(options.three));
+  std::vector<Replay> given;
+  for (const std::string& path : options.replays) given.push_back(read_replay(path));
+  RecordingOptions recording_options;
+  recording_options.multi_target_duration = options.multi_target_duration;
+  const std::vector<Recording> plan = options.record ? plan_recordings(results, recording_options) : std::vector<Recording>{};
+  ReportFiles files;
+  std::string three, no_three;  // the module, or why there is none
+  if (!given.empty() || !options.three.empty()) {
+    three = read_binary(find_three(options.three));
+  } else if (!plan.empty()) {
+    try {
+      three = read_binary(find_three(""));
+    } catch (const io::InputError& e) {
+      no_three = e.what();
+      files.warnings.push_back("no 3D replay in report.html: " + no_three);
+    }
+  }
   const fs::path out = fs::path(dir) / "report";
   TempDir tmp{fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()))};
   std::error_code ec;
@@ -138,25 +189,91 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   if (!fs::create_directories(tmp.path, ec) || ec)
     throw io::InputError(tmp.path.string() + ": cannot create the folder (" + ec.message() + ")");
 
-  ReportFiles files;
   files.dir = out.string();
-  std::vector<EmbeddedImage> figure_images, morphology_images;
+  PageSections page;
   for (const Figure& f : build_figures(results)) {
     draw_figure(f, tmp.path.string());
-    figure_images.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
+    page.figures.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
     for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
   }
   for (const std::string& c : results.conditions)
     for (const std::string& e : results.environments()) {
       const std::string name = "morphology_" + c + "_" + e + ".png";
       if (!write_morphology_panel(results, c, e, (tmp.path / name).string())) continue;
-      morphology_images.push_back({name, read_binary(tmp.path / name),
+      page.morphologies.push_back({name, read_binary(tmp.path / name),
                                    "Best robot in " + e + " at evenly spaced generations, condition " + c +
                                        " (rows: runs, up to five)"});
       files.files.push_back(name);
     }
-  io::write_file_atomic((tmp.path / "report.html").string(), report_html(results, figure_images, morphology_images,
-                                                                        replays.empty() ? std::string() : replay_section(replays, three)));
+
+  std::vector<Replay> replays;
+  if (!plan.empty()) {
+    const fs::path traj_dir = tmp.path / "trajectories";
+    fs::create_directories(traj_dir, ec);
+    if (ec) throw io::InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
+    const std::vector<task::EvaluationResult> evaluated = record(plan, traj_dir.string(), options.threads);
+    page.recordings = recordings_table(plan, evaluated);
+    std::vector<TrajectoryFile> trajectories;
+    for (const Recording& r : plan) {
+      const std::string path = (traj_dir / (r.name + ".json")).string();
+      files.files.push_back("trajectories/" + r.name + ".json");
+      Replay replay = read_replay(path);
+      replay.name = r.name + ".json";
+      replays.push_back(std::move(replay));
+      trajectories.push_back(read_trajectory(path));
+    }
+    // Figs. 10–11: one figure per environment, one panel per condition.
+    for (const std::string& env : results.environments()) {
+      PathFigure f;
+      f.name = "trajectories_" + env;
+      f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
+      for (std::size_t i = 0; i < plan.size(); ++i)
+        if (!plan[i].multi_target && plan[i].env.name == env)
+          f.panels.push_back(path_panel("condition " + plan[i].best.condition + " (run " +
+                                            std::to_string(plan[i].best.run) + ", gen " +
+                                            std::to_string(plan[i].best.generation) + ")",
+                                        trajectories[i], plan[i].density()));
+      if (f.panels.empty()) continue;
+      draw_path_figure(f, tmp.path.string());
+      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
+      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
+    }
+    // Fig. 12: the multi-target test.
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (!plan[i].multi_target) continue;
+      PathFigure f;
+      f.name = "multi_target";
+      char title[160];
+      std::snprintf(title, sizeof title, "Multi-target test (%.3g s), best ground robot of condition %s", plan[i].task.duration,
+                    plan[i].best.condition.c_str());
+      f.title = title;
+      f.panels.push_back(path_panel("", trajectories[i], plan[i].density(), true));
+      draw_path_figure(f, tmp.path.string());
+      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")),
+                            f.title + ": robot and box paths, the targets marked in the order of the schedule"});
+      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
+    }
+    // The last frame of each recording, in its deformed pose.
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      const TrajectoryFile& t = trajectories[i];
+      const int last = static_cast<int>(t.frames.size()) - 1;
+      const std::string name = "frame_" + plan[i].name + ".png";
+      const int w = 640, h = 480;
+      write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
+                      plan[i].best.condition + " / " + frame_label(t, last), (tmp.path / name).string());
+      page.frames.push_back({name, read_binary(tmp.path / name), "Last frame: " + plan[i].title});
+      files.files.push_back(name);
+    }
+  }
+  for (Replay& r : given) replays.push_back(std::move(r));
+  if (!replays.empty()) {
+    if (no_three.empty())
+      page.replay = replay_section(replays, three);
+    else
+      page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(no_three) +
+                    ". The trajectory files are in <code>trajectories/</code>.</p>\n";
+  }
+  io::write_file_atomic((tmp.path / "report.html").string(), report_html(results, page));
   files.files.push_back("report.html");
 
   // Swap the complete folder into place.

@@ -1,7 +1,9 @@
-// `evovox report DIR`: the figures (figures.h), morphology panels (render.h) and a self-contained
-// report.html (every image embedded as a data URI, and a table of the runs) in DIR/report/.
-// Everything is written into a temporary folder first and moved into place only when complete,
-// so a failure leaves DIR/report as it was.
+// `evovox report DIR`: the figures (figures.h), morphology panels (render.h), the recordings of
+// the final best robots (recordings.h) with their top-view path figures (paths.h), frame renders
+// (frame_render.h) and 3D replay (replay.h), and a self-contained report.html (every image
+// embedded as a data URI, and a table of the runs) in DIR/report/. Everything is written into a
+// temporary folder first and moved into place only when complete, so a failure leaves DIR/report
+// as it was.
 #pragma once
 #include <string>
 #include <vector>
@@ -12,25 +14,38 @@
 namespace evovox::report {
 
 struct ReportFiles {
-  std::string dir;                 // DIR/report
-  std::vector<std::string> files;  // names inside it, in the order written
+  std::string dir;                    // DIR/report
+  std::vector<std::string> files;     // names inside it, in the order written
+  std::vector<std::string> warnings;  // what was left out and why (e.g. no three.js for the replay)
 };
 
-// The HTML page; `images` are (file name, PNG bytes, caption) to embed.
+// An image to embed: file name, PNG bytes, caption.
 struct EmbeddedImage {
   std::string name, png, caption;
 };
-// `replay` is the replay section (replay.h), or "".
-std::string report_html(const Results& results, const std::vector<EmbeddedImage>& figures,
-                        const std::vector<EmbeddedImage>& morphologies, const std::string& replay = "");
+
+// What the page shows besides the run table; empty parts are left out.
+struct PageSections {
+  std::vector<EmbeddedImage> figures;       // Figs. 4–7 (with .svg and .dat next to them)
+  std::vector<EmbeddedImage> morphologies;  // Figs. 8–9
+  std::string recordings;                   // the table of recorded robots (HTML)
+  std::vector<EmbeddedImage> paths;         // Figs. 10–12 (with .svg and .dat)
+  std::vector<EmbeddedImage> frames;        // the last frame of each recording
+  std::string replay;                       // the replay section (replay.h)
+};
+std::string report_html(const Results& results, const PageSections& sections);
 
 struct ReportOptions {
-  std::vector<std::string> replays;  // trajectory files (evovox evaluate --record) to replay in 3D
+  std::vector<std::string> replays;  // trajectory files (evovox evaluate --record) to replay in 3D as well
   std::string three;                 // three.module.min.js to inline; "": find_three's search
+  bool record = true;                // record the final best robots (false: --no-replays)
+  double multi_target_duration = -1; // s of the multi-target test; < 0: the default; 0: none
+  int threads = 0;                   // for the recordings; 0: the hardware's
 };
 
-// Throws io::InputError for a missing folder, one without runs, a bad trajectory file or a
-// missing three.js (with replays), naming the path; all before anything is written.
+// Throws io::InputError for a missing folder, one without runs, a bad robot, config or trajectory
+// file, or a missing three.js (when --replay or --three is given), naming the path. Without
+// three.js the recordings are still made and drawn, and the page says why it has no replay.
 ReportFiles make_report(const std::string& dir, const ReportOptions& options = {});
 
 }  // namespace evovox::report

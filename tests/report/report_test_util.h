@@ -1,11 +1,14 @@
 // Helpers for the report tests: a scratch copy of the fixed results folder, PNG pixels via
 // cairo's PNG reader, and .dat blocks.
 #pragma once
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cairo.h>
 
+#include <array>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -98,6 +101,23 @@ inline std::vector<std::vector<std::vector<double>>> dat_blocks(const std::strin
     blocks.back().push_back(row);
   }
   return blocks;
+}
+
+struct Command {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs a shell command line.
+inline Command run(const std::string& command) {
+  Command r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 }  // namespace evovox::test

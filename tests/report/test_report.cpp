@@ -57,9 +57,15 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   EXPECT_DOUBLE_EQ(share.panels[1].series[0].points[0].mean, 50.0);  // water, both: 4/8 and 2/4
 }
 
+ReportOptions no_recordings() {
+  ReportOptions o;
+  o.record = false;
+  return o;
+}
+
 TEST(Report, WritesFiguresDataAndAPage) {
   ScratchResults dir("full");
-  const ReportFiles files = make_report(dir.str());
+  const ReportFiles files = make_report(dir.str(), no_recordings());
   EXPECT_EQ(files.dir, (dir.path / "report").string());
   for (const std::string& name : kFigures) {
     const test::Pixels px = test::read_png(dir.report(name + ".png"));
@@ -107,9 +113,9 @@ TEST(Report, WritesFiguresDataAndAPage) {
 
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
   ScratchResults dir("replace");
-  make_report(dir.str());
+  make_report(dir.str(), no_recordings());
   std::ofstream(dir.report("stale.txt")) << "old";
-  make_report(dir.str());
+  make_report(dir.str(), no_recordings());
   EXPECT_FALSE(fs::exists(dir.report("stale.txt")));  // replaced as a whole
   std::ofstream(dir.report("stale.txt")) << "old";
 
@@ -117,7 +123,7 @@ TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
   const std::string robot = (dir.path / "ground/run-000/best/ground/gen-0002.json").string();
   std::ofstream(robot) << "{\"format\": \"evovox-robot\"";
   try {
-    make_report(dir.str());
+    make_report(dir.str(), no_recordings());
     FAIL() << "no error";
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(robot), std::string::npos) << e.what();
@@ -129,7 +135,7 @@ TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
 
 TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
   ScratchResults dir("replay");
-  ReportOptions options;
+  ReportOptions options = no_recordings();
   options.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
   options.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
   make_report(dir.str(), options);
@@ -144,7 +150,7 @@ TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
   EXPECT_NE(html.find("<script type=\"module\">"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   // Without replays the page has no player and needs no three.js.
-  make_report(dir.str());
+  make_report(dir.str(), no_recordings());
   EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
 }
 
@@ -158,7 +164,7 @@ TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
     }
     return std::string("no error");
   };
-  ReportOptions o;
+  ReportOptions o = no_recordings();
   o.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
   o.replays = {"/nonexistent/traj.json"};
   EXPECT_NE(message(o).find("/nonexistent/traj.json: cannot read the trajectory file"), std::string::npos) << message(o);
@@ -190,12 +196,19 @@ Command run_evovox(const std::string& args) {
 
 TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   ScratchResults dir("cli");
-  const Command r = run_evovox("report " + dir.str());
+  const Command r = run_evovox("report " + dir.str() + " --multi-target-duration 0.2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("open " + dir.report("report.html")), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("report.html")));
   EXPECT_TRUE(fs::exists(dir.report("fitness_ground.png")));
-  const Command replay = run_evovox("report " + dir.str() + " --replay " + EVOVOX_TEST_DATA +
+  EXPECT_NE(r.output.find("wrote " + dir.report("trajectories/ground_ground.json")), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir.report("trajectories/multi_target_ground.json")));
+  EXPECT_NE(test::slurp(dir.report("report.html")).find("id=\"replay-data-0\""), std::string::npos);
+  const Command none = run_evovox("report " + dir.str() + " --no-replays");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_FALSE(fs::exists(dir.report("trajectories")));
+  EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+  const Command replay = run_evovox("report " + dir.str() + " --no-replays --replay " + EVOVOX_TEST_DATA +
                                     "/report/trajectory.json --three " + EVOVOX_TEST_DATA + "/report/fake_three.js");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
   EXPECT_NE(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);

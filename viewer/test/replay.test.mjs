@@ -1,12 +1,15 @@
-// The 3D replay of report.html in headless Chromium: `evovox report --replay` on the fixed test
-// results folder, then the page must load three.js from its inlined copy, play the trajectory
-// without errors and draw the robot (red, blue) and the box (yellow) on the canvas.
+// The 3D replay of report.html in headless Chromium: `evovox report` on the fixed test results
+// folder (which records its best robot itself) with one more trajectory given by --replay. The
+// page must load three.js from its inlined copy without console errors, draw on the canvas, change
+// the picture when play is pressed, draw the robot (red, blue) and the box (yellow) of the given
+// trajectory, and seek with the slider. Screenshots are saved as test artifacts.
 // Run: npm ci && npm test (in viewer/); EVOVOX_BINARY (default ../build/evovox) and CHROMIUM
-// (default /usr/bin/chromium) locate the programs.
+// (default /usr/bin/chromium) locate the programs; EVOVOX_ARTIFACTS (default: test-artifacts/ next
+// to the binary, i.e. in the build folder) receives the screenshots.
 import {test} from 'node:test';
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
-import {cpSync, existsSync, mkdtempSync, rmSync} from 'node:fs';
+import {cpSync, existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync} from 'node:fs';
 import {tmpdir} from 'node:os';
 import {dirname, join, resolve} from 'node:path';
 import {fileURLToPath} from 'node:url';
@@ -16,12 +19,46 @@ const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..', '..');
 const binary = process.env.EVOVOX_BINARY || join(root, 'build', 'evovox');
 const browser = process.env.CHROMIUM || '/usr/bin/chromium';
+const artifacts = process.env.EVOVOX_ARTIFACTS || join(dirname(binary), 'test-artifacts');
 
-test('report.html replays a trajectory with three.js', {skip: !existsSync(browser) && `no ${browser}`}, async () => {
+// Pixel statistics of a PNG (base64), decoded in the page.
+async function pixels(page, png) {
+  return page.evaluate(async (data) => {
+    const img = new Image();
+    img.src = 'data:image/png;base64,' + data;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const [br, bg, bb] = [d[0], d[1], d[2]];  // a corner: the background
+    let red = 0, blue = 0, yellow = 0, foreground = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const [r, gr, bl] = [d[i], d[i + 1], d[i + 2]];
+      if (r > 120 && gr < 60 && bl < 60) ++red;
+      if (bl > 120 && r < 60 && gr < 80) ++blue;
+      if (r > 120 && gr > 100 && bl < 60) ++yellow;
+      if (Math.abs(r - br) + Math.abs(gr - bg) + Math.abs(bl - bb) > 30) ++foreground;
+    }
+    return {red, blue, yellow, foreground, total: d.length / 4};
+  }, png);
+}
+
+function differing(a, b) {
+  let n = 0;
+  for (let i = 0; i < Math.min(a.length, b.length); ++i) n += a[i] !== b[i];
+  return n + Math.abs(a.length - b.length);
+}
+
+test('report.html replays the recorded best robots and given trajectories with three.js',
+     {skip: !existsSync(browser) && `no ${browser}`}, async () => {
   const dir = mkdtempSync(join(tmpdir(), 'evovox-replay-'));
+  mkdirSync(artifacts, {recursive: true});
   try {
     cpSync(join(root, 'tests/data/report/experiment'), dir, {recursive: true});
-    execFileSync(binary, ['report', dir, '--replay', join(root, 'tests/data/report/trajectory.json'),
+    execFileSync(binary, ['report', dir, '--multi-target-duration', '0.3',
+                          '--replay', join(root, 'tests/data/report/trajectory.json'),
                           '--three', join(here, '..', 'node_modules/three/build/three.module.min.js')]);
     const b = await chromium.launch({executablePath: browser, args: ['--use-angle=swiftshader', '--enable-unsafe-swiftshader']});
     try {
@@ -33,25 +70,44 @@ test('report.html replays a trajectory with three.js', {skip: !existsSync(browse
       await page.waitForFunction(() => document.getElementById('replay-label').textContent.startsWith('t = '));
       await page.waitForTimeout(500);
       assert.deepEqual(errors, []);
-      const shot = (await page.locator('#replay-canvas').screenshot()).toString('base64');
-      const counts = await page.evaluate(async (png) => {
-        const img = new Image();
-        img.src = 'data:image/png;base64,' + png;
-        await img.decode();
-        const c = document.createElement('canvas');
-        c.width = img.width; c.height = img.height;
-        const g = c.getContext('2d');
-        g.drawImage(img, 0, 0);
-        const d = g.getImageData(0, 0, c.width, c.height).data;
-        let red = 0, blue = 0, yellow = 0;
-        for (let i = 0; i < d.length; i += 4) {
-          const [r, gr, bl] = [d[i], d[i + 1], d[i + 2]];
-          if (r > 120 && gr < 60 && bl < 60) ++red;
-          if (bl > 120 && r < 60 && gr < 80) ++blue;
-          if (r > 120 && gr > 100 && bl < 60) ++yellow;
-        }
-        return {red, blue, yellow};
-      }, shot);
+      // The recordings of `evovox report` come first in the menu, then the --replay file.
+      const options = await page.locator('#replay-pick option').allTextContents();
+      assert.equal(options.length, 3, options.join(' | '));
+      assert.match(options[0], /^ground_ground\.json \(ground, 7 frames\)$/);
+      assert.match(options[1], /^multi_target_ground\.json \(ground, /);
+      assert.match(options[2], /^trajectory\.json \(ground, 4 frames\)$/);
+
+      // The recorded robot is drawn: the canvas is not just background.
+      const canvas = page.locator('#replay-canvas');
+      const first = await pixels(page, (await canvas.screenshot()).toString('base64'));
+      assert.ok(first.foreground > 500, `drawn pixels: ${JSON.stringify(first)}`);
+
+      // Paused at frame 0, then play: the picture changes.
+      await page.click('#replay-play');
+      assert.equal(await page.locator('#replay-play').textContent(), 'play');
+      await page.evaluate(() => {
+        const s = document.getElementById('replay-time');
+        s.value = '0';
+        s.dispatchEvent(new Event('input'));
+      });
+      await page.waitForTimeout(200);
+      const paused = await canvas.screenshot();
+      // The slowest speed: the 0.1 s recording then lasts 2 s, so playback cannot wrap around to
+      // frame 0 while we look.
+      await page.selectOption('#replay-speed', '0.05');
+      await page.click('#replay-play');
+      assert.equal(await page.locator('#replay-play').textContent(), 'pause');
+      await page.waitForTimeout(700);
+      const playing = await canvas.screenshot();
+      assert.ok(differing(paused, playing) > 0, 'the canvas did not change after pressing play');
+      writeFileSync(join(artifacts, 'replay-canvas.png'), playing);
+      writeFileSync(join(artifacts, 'replay-page.png'), await page.screenshot({fullPage: false}));
+      assert.doesNotMatch(await page.locator('#replay-label').textContent(), /^t = 0\.000 s/);
+
+      // The given trajectory: robot and box in their colours.
+      await page.selectOption('#replay-pick', '2');
+      await page.waitForTimeout(300);
+      const counts = await pixels(page, (await canvas.screenshot()).toString('base64'));
       assert.ok(counts.red > 20, `hard muscle pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.blue > 20, `bone pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.yellow > 200, `box pixels: ${JSON.stringify(counts)}`);
@@ -68,6 +124,7 @@ test('report.html replays a trajectory with three.js', {skip: !existsSync(browse
       const t1 = await seek(2);
       assert.match(t0, /^t = 0\.000 s/);
       assert.match(t1, /^t = 0\.06[67] s/);
+      assert.deepEqual(errors, []);
     } finally {
       await b.close();
     }

@@ -1,0 +1,170 @@
+#include "report/recordings.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "evolve/config.h"
+#include "io/error.h"
+#include "task/scenario_toml.h"
+#include "task/trajectory.h"
+
+namespace evovox::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kPaperDuration = 10.0;  // s, MODEL.md §5: the length the multi-target schedule is made for
+
+physics::Environment environment_of(const evolve::ExperimentConfig& c, const std::string& env, const std::string& source) {
+  if (env == "ground") return c.ground;
+  if (env == "water") return c.water;
+  try {
+    return physics::environment_preset(env);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(source + ": environment '" + env + "': " + e.what());
+  }
+}
+
+}  // namespace
+
+std::vector<BestRobot> final_best_robots(const Results& results) {
+  std::vector<BestRobot> out;
+  for (const std::string& condition : results.conditions) {
+    std::vector<std::string> envs;
+    for (const RunData& run : results.runs)
+      if (run.condition == condition)
+        for (const std::string& e : run.envs)
+          if (std::find(envs.begin(), envs.end(), e) == envs.end()) envs.push_back(e);
+    for (const std::string& env : envs) {
+      bool found = false;
+      BestRobot best;
+      for (const RunData& run : results.runs) {
+        const int e = run.env_index(env);
+        if (run.condition != condition || e < 0 || run.rows.empty()) continue;
+        const double fitness = run.rows.back().env[e].best;
+        if (!std::isfinite(fitness) || (found && !(fitness > best.fitness))) continue;
+        const std::string path = best_robot_path(run, env, run.rows.back().generation);
+        if (path.empty()) continue;
+        found = true;
+        best = {condition, env, run.index, run.path, run.rows.back().generation, fitness, path};
+      }
+      if (found) out.push_back(best);
+    }
+  }
+  return out;
+}
+
+RunTask run_task(const Results& results, const std::string& run_dir, const std::string& env) {
+  for (const fs::path& p : {fs::path(run_dir) / "config.toml", fs::path(results.dir) / "config.toml"}) {
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) continue;
+    const evolve::ExperimentConfig c = evolve::load_experiment(p.string());
+    return {environment_of(c, env, p.string()), c.task, p.string()};
+  }
+  return {environment_of(evolve::ExperimentConfig(), env, results.dir), task::TaskConfig(), "defaults"};
+}
+
+task::TaskConfig multi_target_task(const task::TaskConfig& run, double duration) {
+  const task::TaskConfig scenario = task::load_scenario("multi-target");
+  task::TaskConfig c = run;  // the run's engine settings, box size and material, sensing interval
+  c.boxes = scenario.boxes;
+  c.scored_box = scenario.scored_box;
+  const double scale = duration / scenario.duration;
+  c.duration = duration;
+  c.targets = scenario.targets;
+  for (task::TargetEntry& e : c.targets) e.t_start *= scale;
+  task::validate(c, "multi-target test");
+  return c;
+}
+
+double default_multi_target_duration(const task::TaskConfig& run) {
+  return task::load_scenario("multi-target").duration * run.duration / kPaperDuration;
+}
+
+std::vector<double> Recording::density() const {
+  std::vector<double> d;
+  for (const io::RobotMaterial& m : robot.palette) d.push_back(m.density);
+  d.push_back(task.box_material.density);
+  return d;
+}
+
+std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options) {
+  std::vector<Recording> plan;
+  const std::vector<BestRobot> best = final_best_robots(results);
+  for (const BestRobot& b : best) {
+    Recording r;
+    r.name = b.condition + "_" + b.env;
+    r.title = "condition " + b.condition + ", " + b.env + " (run " + std::to_string(b.run) + ", generation " +
+              std::to_string(b.generation) + ")";
+    r.best = b;
+    r.robot = io::read_robot(b.robot_path);
+    const RunTask t = run_task(results, b.run_dir, b.env);
+    r.env = t.env;
+    r.task = t.task;
+    r.config_source = t.source;
+    plan.push_back(std::move(r));
+  }
+  if (options.multi_target_duration == 0.0) return plan;
+  for (const char* condition : {"ground", "both"}) {
+    const auto it = std::find_if(plan.begin(), plan.end(), [&](const Recording& r) {
+      return !r.multi_target && r.best.condition == condition && r.best.env == "ground";
+    });
+    if (it == plan.end()) continue;
+    Recording m = *it;
+    const double duration = options.multi_target_duration > 0 ? options.multi_target_duration
+                                                              : default_multi_target_duration(it->task);
+    m.task = multi_target_task(it->task, duration);
+    m.name = "multi_target_" + m.best.condition;
+    m.title = "multi-target test, best ground robot of condition " + m.best.condition + " (run " +
+              std::to_string(m.best.run) + ", generation " + std::to_string(m.best.generation) + ")";
+    m.multi_target = true;
+    // Enough frames for the paths and the replay, but a bounded file: at most about 300.
+    m.frame_rate = std::min(15.0, 300.0 / duration);
+    plan.push_back(std::move(m));
+    break;
+  }
+  return plan;
+}
+
+std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, const std::string& dir, int threads) {
+  std::vector<task::EvaluationResult> results(plan.size());
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // The longest first, so that the multi-target test does not start last.
+  std::vector<std::size_t> order(plan.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return plan[a].task.duration > plan[b].task.duration;
+  });
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (std::size_t k; (k = next++) < order.size();) {
+      const Recording& r = plan[order[k]];
+      try {
+        results[order[k]] = task::evaluate_and_record(r.robot, r.env, r.task,
+                                                      (fs::path(dir) / (r.name + ".json")).string(), r.frame_rate);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = order.size();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  const int n = std::min<int>(threads, static_cast<int>(plan.size()));
+  for (int i = 1; i < n; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+}  // namespace evovox::report

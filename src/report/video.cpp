@@ -1,0 +1,144 @@
+#include "report/video.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/error.h"
+#include "report/frame_render.h"
+
+namespace evovox::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Ignores SIGPIPE while alive: an ffmpeg that exits early must give an error, not kill us.
+struct IgnoreSigpipe {
+  struct sigaction old {};
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &old);
+  }
+  ~IgnoreSigpipe() { sigaction(SIGPIPE, &old, nullptr); }
+};
+
+struct RemoveOnExit {
+  std::vector<fs::path> paths;
+  ~RemoveOnExit() {
+    std::error_code ec;
+    for (const fs::path& p : paths) fs::remove(p, ec);
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+int video_frame_count(double t_end, double fps) {
+  // The allowance absorbs rounding: 0.5 s at 30 fps is 15 frames.
+  return std::max(1, static_cast<int>(std::floor(t_end * fps + 1e-6)));
+}
+
+int recorded_frame_at(const TrajectoryFile& t, double time) {
+  const auto& f = t.frames;
+  const auto it = std::lower_bound(f.begin(), f.end(), time,
+                                   [](const TrajectoryFrame& a, double v) { return a.t < v; });
+  if (it == f.begin()) return 0;
+  if (it == f.end()) return static_cast<int>(f.size()) - 1;
+  const auto before = it - 1;
+  return static_cast<int>((time - before->t <= it->t - time ? before : it) - f.begin());
+}
+
+std::string find_ffmpeg() {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    if (dir.empty()) continue;
+    const fs::path candidate = fs::path(dir) / "ffmpeg";
+    if (::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate)) return candidate.string();
+  }
+  throw io::InputError("--video: ffmpeg not found on PATH (scripts/setup.sh installs it: apt-get install ffmpeg)");
+}
+
+void check_video_options(const VideoOptions& o) {
+  if (!(o.fps > 0) || !std::isfinite(o.fps) || o.fps > 1000)
+    throw io::InputError("--video-fps: expected a number of frames per second in (0, 1000]");
+  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320 || o.width % 2 || o.height % 2)
+    throw io::InputError("--video-size: expected WIDTHxHEIGHT, even numbers from 16x16 to 7680x4320 (H.264, yuv420p)");
+}
+
+int write_video(const TrajectoryFile& trajectory, const std::string& path, const VideoOptions& o) {
+  check_video_options(o);
+  const std::string ffmpeg = find_ffmpeg();
+  const fs::path out(path);
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(dir)) throw io::InputError(path + ": no such folder " + dir.string());
+  const std::string ext = out.extension().string();
+  std::string base = ".";
+  base += out.stem().string();
+  base += ".tmp-";
+  base += std::to_string(::getpid());
+  const fs::path tmp = dir / fs::path(base).concat(ext);
+  const fs::path log = dir / fs::path(base).concat(".log");
+  RemoveOnExit cleanup{{tmp, log}};
+
+  // The run's length, not the time of the last step, which overshoots it by up to one step.
+  double t_end = trajectory.frames.back().t;
+  if (trajectory.duration > 0) t_end = std::min(t_end, trajectory.duration);
+  const int frames = video_frame_count(t_end, o.fps);
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.10g", o.fps);
+  const std::string command = shell_quoted(ffmpeg) + " -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
+                              std::to_string(o.width) + "x" + std::to_string(o.height) + " -r " + rate +
+                              " -i - -c:v libx264 -pix_fmt yuv420p" + (ext.empty() ? " -f mp4" : "") + " " +
+                              shell_quoted(tmp.string()) + " 2> " + shell_quoted(log.string());
+  const IgnoreSigpipe guard;
+  FILE* pipe = ::popen(command.c_str(), "w");
+  if (!pipe) throw io::InputError(path + ": cannot start ffmpeg (" + ffmpeg + ")");
+  const FrameCamera start = fit_camera(trajectory, o.width, o.height);
+  bool written = true;
+  for (int k = 0; k < frames && written; ++k) {
+    const int f = recorded_frame_at(trajectory, k / o.fps);
+    char text[64];
+    std::snprintf(text, sizeof text, "t = %.3f s", k / o.fps);
+    const std::string rgb =
+        frame_rgb(trajectory, f, follow_camera(start, trajectory, f), o.width, o.height, text);
+    written = std::fwrite(rgb.data(), 1, rgb.size(), pipe) == rgb.size();
+  }
+  const int status = ::pclose(pipe);
+  if (!written || status != 0 || !fs::is_regular_file(tmp)) {
+    std::string message = slurp(log);
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
+    throw io::InputError(path + ": ffmpeg failed" +
+                         (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
+                         (message.empty() ? std::string() : ": " + message));
+  }
+  std::error_code ec;
+  fs::rename(tmp, out, ec);
+  if (ec) throw io::InputError(path + ": cannot write the video (" + ec.message() + ")");
+  return frames;
+}
+
+}  // namespace evovox::report

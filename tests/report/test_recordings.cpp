@@ -1,0 +1,128 @@
+// The report's own recordings: which robot is recorded, with which task settings, the multi-target
+// schedule, and the top-view paths computed from a recording.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "report/paths.h"
+#include "report/recordings.h"
+#include "report/trajectory_file.h"
+#include "report_test_util.h"
+
+namespace evovox::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Recordings, TheFinalBestRobotComesFromTheRunWithTheHighestFinalFitness) {
+  test::ScratchResults dir("best");
+  const std::vector<BestRobot> best = final_best_robots(read_results(dir.str()));
+  ASSERT_EQ(best.size(), 1u);  // only ground/run-000 has robot files
+  EXPECT_EQ(best[0].condition, "ground");
+  EXPECT_EQ(best[0].env, "ground");
+  EXPECT_EQ(best[0].run, 0);  // final best 0.3 (run-001: 0.25)
+  EXPECT_EQ(best[0].generation, 2);
+  EXPECT_DOUBLE_EQ(best[0].fitness, 0.3);
+  EXPECT_EQ(fs::path(best[0].robot_path).filename(), "gen-0002.json");
+
+  // A run without its robot file is passed over for the next best one that has it.
+  fs::create_directories(dir.path / "ground/run-001/best/ground");
+  fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0000.json", dir.path / "ground/run-001/best/ground/gen-0001.json");
+  fs::remove_all(dir.path / "ground/run-000/best");
+  const std::vector<BestRobot> other = final_best_robots(read_results(dir.str()));
+  ASSERT_EQ(other.size(), 1u);
+  EXPECT_EQ(other[0].run, 1);
+  EXPECT_EQ(fs::path(other[0].robot_path).filename(), "gen-0001.json");  // the latest file up to generation 2
+}
+
+TEST(Recordings, TaskSettingsComeFromTheRunsResolvedConfig) {
+  test::ScratchResults dir("task");
+  const Results results = read_results(dir.str());
+  const RunTask t = run_task(results, (dir.path / "ground/run-000").string(), "ground");
+  EXPECT_DOUBLE_EQ(t.task.duration, 0.1);
+  EXPECT_EQ(t.env.name, "ground");
+  EXPECT_EQ(t.source, (dir.path / "ground/run-000/config.toml").string());
+  // No config in the run: the experiment's; none at all: the paper's defaults.
+  const RunTask none = run_task(results, (dir.path / "ground/run-001").string(), "water");
+  EXPECT_EQ(none.source, "defaults");
+  EXPECT_DOUBLE_EQ(none.task.duration, 10.0);
+  EXPECT_EQ(none.env.name, "water");
+  std::ofstream(dir.path / "config.toml") << "[task]\nduration = 0.5\n";
+  EXPECT_DOUBLE_EQ(run_task(results, (dir.path / "ground/run-001").string(), "water").task.duration, 0.5);
+  // A bad config names its file.
+  std::ofstream(dir.path / "config.toml") << "[task]\nduration = \"long\"\n";
+  try {
+    run_task(results, (dir.path / "ground/run-001").string(), "water");
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find((dir.path / "config.toml").string()), std::string::npos) << e.what();
+  }
+}
+
+TEST(Recordings, TheMultiTargetScheduleIsScaledToItsLength) {
+  task::TaskConfig run;
+  run.duration = 2.0;
+  run.dt_frac = 0.8;
+  EXPECT_DOUBLE_EQ(default_multi_target_duration(run), 18.0);  // 90 s × 2 s / 10 s
+  const task::TaskConfig m = multi_target_task(run, 18.0);
+  EXPECT_DOUBLE_EQ(m.duration, 18.0);
+  ASSERT_EQ(m.boxes.size(), 5u);
+  ASSERT_EQ(m.targets.size(), 5u);
+  const double starts[] = {0, 2, 6, 10, 14};
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_NEAR(m.targets[k].t_start, starts[k], 1e-12) << k;
+    EXPECT_EQ(m.targets[k].box, k);
+  }
+  EXPECT_DOUBLE_EQ(m.dt_frac, 0.8);  // the run's engine settings
+}
+
+TEST(Recordings, PlansTheBestRobotsAndTheMultiTargetTest) {
+  test::ScratchResults dir("plan");
+  const Results results = read_results(dir.str());
+  const std::vector<Recording> plan = plan_recordings(results);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].name, "ground_ground");
+  EXPECT_DOUBLE_EQ(plan[0].task.duration, 0.1);
+  EXPECT_EQ(plan[1].name, "multi_target_ground");
+  EXPECT_TRUE(plan[1].multi_target);
+  EXPECT_NEAR(plan[1].task.duration, 0.9, 1e-12);
+  RecordingOptions none;
+  none.multi_target_duration = 0;
+  EXPECT_EQ(plan_recordings(results, none).size(), 1u);
+}
+
+TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
+  test::ScratchResults dir("paths");
+  const Results results = read_results(dir.str());
+  RecordingOptions o;
+  o.multi_target_duration = 0.2;
+  const std::vector<Recording> plan = plan_recordings(results, o);
+  ASSERT_EQ(plan.size(), 2u);
+  const std::vector<task::EvaluationResult> r = record(plan, dir.str());
+  const TrajectoryFile t = read_trajectory((dir.path / "ground_ground.json").string());
+  const double s = t.voxel_size;
+  const Path robot = robot_path(t, plan[0].density());
+  ASSERT_EQ(robot.size(), t.frames.size());
+  // Positions are written to 1 µm = 1e-4 voxel lengths.
+  EXPECT_NEAR(robot.front().x, r[0].robot_start.x / s, 2e-4);
+  EXPECT_NEAR(robot.front().y, r[0].robot_start.y / s, 2e-4);
+  EXPECT_NEAR(robot.back().x, r[0].robot_end.x / s, 2e-4);
+  EXPECT_NEAR(robot.back().y, r[0].robot_end.y / s, 2e-4);
+  EXPECT_DOUBLE_EQ(robot.front().t, 0.0);
+  const Path box = box_path(t, 0);
+  EXPECT_NEAR(box.front().x, 15.0, 1e-4);
+  EXPECT_NEAR(box.back().x, r[0].box_end[0].x / s, 2e-4);
+
+  const TrajectoryFile m = read_trajectory((dir.path / "multi_target_ground.json").string());
+  const PathPanel panel = path_panel("", m, plan[1].density(), true);
+  ASSERT_EQ(panel.boxes.size(), 5u);
+  ASSERT_EQ(panel.targets.size(), 5u);
+  EXPECT_NEAR(panel.targets[1].x, 5.0, 1e-4);  // box 1 at (5, 14)
+  EXPECT_NEAR(panel.targets[1].y, 14.0, 1e-4);
+  EXPECT_EQ(panel.targets[0].label, "1: box 0 from 0 s");
+}
+
+}  // namespace
+}  // namespace evovox::report
