@@ -168,13 +168,7 @@ std::string gnuplot_script(const Figure& figure) {
                       colour + " title " + quoted(s.title));
       ++index;
     }
-    if (parts.empty()) {
-      body << "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n";
-      continue;
-    }
-    body << "plot ";
-    for (std::size_t i = 0; i < parts.size(); ++i) body << (i ? ", \\\n     " : "") << parts[i];
-    body << "\n";
+    body << gnuplot_plot(parts);
   }
   if (multi) body << "unset multiplot\n";
 
@@ -183,21 +177,12 @@ std::string gnuplot_script(const Figure& figure) {
          << "set datafile missing \"NaN\"\n"
          << "set key top left\nset grid\n"
          << "set xlabel " << quoted(figure.xlabel) << "\nset ylabel " << quoted(figure.ylabel) << "\n";
-  script << "set terminal pngcairo noenhanced size " << figure.width() << "," << figure.height()
-         << " font \"sans,10\" background rgb \"white\"\n"
-         << "set output " << quoted(figure.name + ".png") << "\n"
-         << body.str() << "set output\n";
-  script << "set terminal svg noenhanced size " << figure.width() << "," << figure.height()
-         << " dynamic font \"sans,10\" background rgb \"white\"\n"
-         << "set output " << quoted(figure.name + ".svg") << "\n"
-         << body.str() << "set output\n";
+  script << gnuplot_outputs(figure.name, figure.width(), figure.height(), body.str());
   return script.str();
 }
 
 void draw_figure(const Figure& figure, const std::string& dir) {
-  io::write_file_atomic((fs::path(dir) / (figure.name + ".dat")).string(), dat_text(figure));
-  io::write_file_atomic((fs::path(dir) / (figure.name + ".gp")).string(), gnuplot_script(figure));
-  run_gnuplot(dir, figure.name);
+  draw_gnuplot(dir, figure.name, dat_text(figure), gnuplot_script(figure));
 }
 
 }  // namespace evovox::report

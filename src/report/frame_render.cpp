@@ -11,20 +11,12 @@
 #include <vector>
 
 #include "io/robot_json.h"
+#include "report/cairo_handles.h"
 #include "report/render.h"
 
 namespace evovox::report {
 
 namespace {
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
 struct Basis {
   double right[3], up[3], toward[3];

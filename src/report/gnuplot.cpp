@@ -7,11 +7,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/atomic_file.h"
+
 namespace evovox::report {
 
 namespace fs = std::filesystem;
-
-namespace {
 
 std::string shell_quoted(const std::string& s) {
   std::string out = "'";
@@ -19,7 +19,31 @@ std::string shell_quoted(const std::string& s) {
   return out + "'";
 }
 
-}  // namespace
+std::string gnuplot_plot(const std::vector<std::string>& parts) {
+  if (parts.empty()) return "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n";
+  std::string out = "plot ";
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? ", \\\n     " : "") + parts[i];
+  return out + "\n";
+}
+
+void draw_gnuplot(const std::string& dir, const std::string& name, const std::string& dat, const std::string& script) {
+  io::write_file_atomic((fs::path(dir) / (name + ".dat")).string(), dat);
+  io::write_file_atomic((fs::path(dir) / (name + ".gp")).string(), script);
+  run_gnuplot(dir, name);
+}
+
+std::string gnuplot_outputs(const std::string& name, int width, int height, const std::string& body) {
+  std::ostringstream script;
+  script << "set terminal pngcairo noenhanced size " << width << "," << height
+         << " font \"sans,10\" background rgb \"white\"\n"
+         << "set output " << gnuplot_quoted(name + ".png") << "\n"
+         << body << "set output\n";
+  script << "set terminal svg noenhanced size " << width << "," << height
+         << " dynamic font \"sans,10\" background rgb \"white\"\n"
+         << "set output " << gnuplot_quoted(name + ".svg") << "\n"
+         << body << "set output\n";
+  return script.str();
+}
 
 std::string gnuplot_quoted(const std::string& s) {
   std::string out = "\"";

@@ -133,13 +133,7 @@ std::string path_gnuplot_script(const PathFigure& figure) {
       parts.push_back(dat + i + " using 1:2 with points pointtype 4 pointsize 3 linewidth 1.5 linecolor rgb \"#555555\" title \"targets, in order\"");
       parts.push_back(dat + i + " using 1:2:3 with labels offset 0,2 font \"sans,9\" notitle");
     }
-    if (parts.empty()) {
-      body << "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n";
-      continue;
-    }
-    body << "plot ";
-    for (std::size_t i = 0; i < parts.size(); ++i) body << (i ? ", \\\n     " : "") << parts[i];
-    body << "\n";
+    body << gnuplot_plot(parts);
   }
   if (multi) body << "unset multiplot\n";
 
@@ -149,21 +143,12 @@ std::string path_gnuplot_script(const PathFigure& figure) {
          << "set datafile missing \"NaN\"\nset key below horizontal\nset grid\nset size ratio -1\n"
          << "set offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n"
          << "set xlabel \"x (voxels)\"\nset ylabel \"y (voxels)\"\n";
-  script << "set terminal pngcairo noenhanced size " << figure.width() << "," << figure.height()
-         << " font \"sans,10\" background rgb \"white\"\n"
-         << "set output " << gnuplot_quoted(figure.name + ".png") << "\n"
-         << body.str() << "set output\n";
-  script << "set terminal svg noenhanced size " << figure.width() << "," << figure.height()
-         << " dynamic font \"sans,10\" background rgb \"white\"\n"
-         << "set output " << gnuplot_quoted(figure.name + ".svg") << "\n"
-         << body.str() << "set output\n";
+  script << gnuplot_outputs(figure.name, figure.width(), figure.height(), body.str());
   return script.str();
 }
 
 void draw_path_figure(const PathFigure& figure, const std::string& dir) {
-  io::write_file_atomic((fs::path(dir) / (figure.name + ".dat")).string(), path_dat_text(figure));
-  io::write_file_atomic((fs::path(dir) / (figure.name + ".gp")).string(), path_gnuplot_script(figure));
-  run_gnuplot(dir, figure.name);
+  draw_gnuplot(dir, figure.name, path_dat_text(figure), path_gnuplot_script(figure));
 }
 
 }  // namespace evovox::report

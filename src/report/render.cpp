@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "report/cairo_handles.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 // The labels use cairo's text API, which loads fonts through fontconfig; fontconfig keeps its
@@ -23,15 +24,6 @@ namespace evovox::report {
 namespace {
 
 constexpr double kCos30 = 0.86602540378443864676;
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
 Surface white_surface(int width, int height, Context& cr) {
   Surface s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));

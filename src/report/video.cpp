@@ -14,18 +14,13 @@
 
 #include "io/error.h"
 #include "report/frame_render.h"
+#include "report/gnuplot.h"
 
 namespace evovox::report {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string shell_quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // Ignores SIGPIPE while alive: an ffmpeg that exits early must give an error, not kill us.
 struct IgnoreSigpipe {

@@ -17,8 +17,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
-inline CommandResult run_evovox(const std::string& args) {
-  const std::string command = std::string(EVOVOX_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line.
+inline CommandResult run_command(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;
@@ -29,6 +30,8 @@ inline CommandResult run_evovox(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline CommandResult run_evovox(const std::string& args) { return run_command(std::string(EVOVOX_BINARY) + " " + args); }
 
 // A fresh folder for one test, removed when the test ends.
 struct ScratchDir {

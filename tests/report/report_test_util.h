@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "../cli/run_command.h"
+
 namespace evovox::test {
 
 // A scratch copy of tests/data/report/experiment, removed at the end of the test.
@@ -103,21 +105,7 @@ inline std::vector<std::vector<std::vector<double>>> dat_blocks(const std::strin
   return blocks;
 }
 
-struct Command {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// Runs a shell command line.
-inline Command run(const std::string& command) {
-  Command r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Command = CommandResult;
+inline Command run(const std::string& command) { return run_command(command); }
 
 }  // namespace evovox::test

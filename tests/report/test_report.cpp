@@ -17,6 +17,8 @@ namespace evovox::report {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Command;
+using test::run_evovox;
 using test::ScratchResults;
 
 const std::vector<std::string> kFigures = {"fitness_ground", "fitness_water", "voxels_ground", "voxels_water",
@@ -176,22 +178,6 @@ TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
   EXPECT_NE(message(o).find("/nonexistent/three.module.min.js: three.js module not found (run `npm ci` in viewer/)"),
             std::string::npos) << message(o);
   EXPECT_FALSE(fs::exists(dir.path / "report"));
-}
-
-struct Command {
-  int exit_code = -1;
-  std::string output;
-};
-
-Command run_evovox(const std::string& args) {
-  Command r;
-  FILE* pipe = popen((std::string(EVOVOX_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
 }
 
 TEST(ReportCommand, WritesTheReportAndSaysWhere) {
