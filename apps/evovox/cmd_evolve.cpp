@@ -1,6 +1,7 @@
 // `evovox evolve`: runs an experiment of Age-Fitness Pareto Optimization (docs/evolve.md). With no
 // arguments it runs the quick experiment (configs/quick.toml; built in, if that file is not there)
-// into results/quick.
+// into results/quick. Under mpirun (docs/cluster.md) rank 0 does all of that and the other ranks
+// only evaluate its jobs.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "evolve/config.h"
 #include "evolve/experiment.h"
 #include "evolve/quick_config.h"
+#include "exec/mpi_backend.h"
 #include "io/error.h"
 
 namespace evovox::app {
@@ -30,6 +32,7 @@ struct EvolveOptions {
   int parallel_runs = 0;
   bool print_config = false;
   bool list_keys = false;
+  double mpi_timeout = 600.0;
 };
 
 void list_keys() {
@@ -40,6 +43,16 @@ void list_keys() {
 }
 
 void run_evolve(const EvolveOptions& o) {
+  const exec::MpiWorld world = exec::mpi_world();
+  if (world.rank != 0) {
+    // An MPI worker: the config and the jobs come from rank 0, which also reports every error.
+    evolve::serve_experiment_worker(o.threads);
+    return;
+  }
+  // Rank 0 of an MPI job releases the waiting workers on every way out (done, error, --print-config).
+  struct StopWorkers {
+    ~StopWorkers() { exec::mpi_stop_workers(); }
+  } stop_workers;
   if (o.list_keys) return list_keys();
   std::vector<std::string> overrides = o.sets;
   if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
@@ -66,6 +79,7 @@ void run_evolve(const EvolveOptions& o) {
   options.resume = o.resume;
   options.run_indices = o.run_index;
   options.parallel_runs = o.parallel_runs;
+  options.mpi_timeout = o.mpi_timeout;
   evolve::run_experiment(config, options);
 }
 
@@ -91,6 +105,10 @@ void add_evolve_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--parallel-runs", options->parallel_runs,
                   "runs in progress at once, sharing the threads; default min(runs, 4 x threads)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--mpi-timeout", options->mpi_timeout,
+                  "under mpirun: seconds rank 0 waits for one result before it names the rank and ends the job "
+                  "(default 600)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--print-config", options->print_config, "print the resolved config and exit");
   cmd->add_flag("--list-keys", options->list_keys, "list every config key with its default and range, and exit");

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "evolve/checkpoint.h"
@@ -15,6 +17,7 @@
 #include "evolve/run.h"
 #include "evolve/text.h"
 #include "exec/evaluation.h"
+#include "exec/mpi_backend.h"
 #include "exec/thread_pool.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
@@ -146,14 +149,19 @@ class Progress : public RunObserver {
   std::chrono::steady_clock::time_point start_;
 };
 
+ProblemFactory or_default(const ProblemFactory& factory) {
+  if (factory) return factory;
+  return [](const ExperimentConfig& c, const std::string& condition) {
+    return std::unique_ptr<Problem>(std::make_unique<RobotProblem>(c, condition));
+  };
+}
+
 }  // namespace
 
 ExperimentSummary run_experiment(const ExperimentConfig& config, const ExperimentOptions& options,
                                  const ProblemFactory& factory) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ProblemFactory make = factory ? factory : [](const ExperimentConfig& c, const std::string& condition) {
-    return std::unique_ptr<Problem>(std::make_unique<RobotProblem>(c, condition));
-  };
+  const ProblemFactory make = or_default(factory);
   std::vector<int> runs = options.run_indices;
   if (runs.empty()) {
     for (int r = 0; r < config.runs; ++r) runs.push_back(r);
@@ -171,12 +179,15 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   struct Planned {
     RunSpec spec;
     std::shared_ptr<Problem> problem;
+    int problem_index = 0;  // the condition's index: names the problem to MPI workers
   };
   std::vector<Planned> plan;
-  for (const std::string& condition : config.conditions) {
+  for (std::size_t c = 0; c < config.conditions.size(); ++c) {
+    const std::string& condition = config.conditions[c];
     std::shared_ptr<Problem> problem = make(config, condition);
     for (const int r : runs) {
       Planned p;
+      p.problem_index = static_cast<int>(c);
       p.spec.dir = (fs::path(options.out) / condition / run_folder_name(r)).string();
       p.spec.condition = condition;
       p.spec.index = r;
@@ -215,19 +226,39 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     throw io::InputError(top + ": cannot write file");
   }
 
+  // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
+  // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.
+  const exec::MpiWorld world = exec::mpi_world();
   const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
-  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()),
-                                            options.parallel_runs > 0 ? options.parallel_runs : 4 * threads));
+  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
+                                                                               ? options.parallel_runs
+                                                                               : 4 * threads * world.size));
   exec::ThreadPool pool(threads);
-  const bool terminal = options.progress < 0 ? ::isatty(::fileno(options.log)) != 0 : options.progress == 1;
+  std::unique_ptr<exec::MpiDispatcher> dispatcher;
+  std::vector<exec::JobRunner*> job_runners(config.conditions.size(), nullptr);  // per condition
+  if (world.size > 1) {
+    dispatcher = std::make_unique<exec::MpiDispatcher>(threads, options.mpi_timeout);
+    std::vector<std::vector<std::string>> objectives;  // for messages; the plan is condition by condition
+    for (std::size_t c = 0; c < config.conditions.size(); ++c) {
+      objectives.push_back(plan[c * runs.size()].problem->objective_names());
+    }
+    dispatcher->start(resolved, config.conditions, objectives);
+    for (std::size_t c = 0; c < job_runners.size(); ++c) job_runners[c] = &dispatcher->runner(static_cast<int>(c));
+  }
+  // Under mpirun, rank 0's output is a pseudo-terminal even when the job's log is a file: plain lines.
+  const bool terminal = options.progress < 0 ? world.size == 1 && ::isatty(::fileno(options.log)) != 0
+                                             : options.progress == 1;
   std::map<std::string, int> weights;
   for (const Planned& p : plan) weights[p.spec.dir] = static_cast<int>(p.problem->objective_names().size());
   Progress progress(options.log, terminal, config.runs, config.generations, weights);
+  const std::string workers = world.size > 1 ? std::to_string(world.size) + " MPI ranks x " +
+                                                   std::to_string(threads) + " thread(s)"
+                                             : std::to_string(threads) + " thread(s)";
   std::fprintf(options.log,
                "evovox evolve: %zu condition(s) x %zu run(s), population %d, %d generations, %g s per evaluation; "
-               "%d thread(s), %d run(s) at a time; results in %s\n",
+               "%s, %d run(s) at a time; results in %s\n",
                config.conditions.size(), runs.size(), config.afp.population, config.generations,
-               config.task.duration, threads, parallel, options.out.c_str());
+               config.task.duration, workers.c_str(), parallel, options.out.c_str());
   std::fflush(options.log);
 
   // Runs in plan order, `parallel` at a time; the first error stops the others after their
@@ -236,20 +267,25 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   std::vector<std::exception_ptr> errors(plan.size());
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
+  std::atomic<int> finished{0};
   const auto runner = [&] {
     for (std::size_t i; !stop.load() && (i = next++) < plan.size();) {
       try {
-        exec::EvaluationService service(pool);
+        exec::EvaluationService service(pool, job_runners[static_cast<std::size_t>(plan[i].problem_index)]);
         outcomes[i] = run_evolution(plan[i].spec, *plan[i].problem, service, options.resume, &progress, &stop);
       } catch (...) {
         errors[i] = std::current_exception();
         stop = true;
       }
     }
+    ++finished;
   };
-  std::vector<std::thread> runners;
-  for (int t = 0; t < parallel; ++t) runners.emplace_back(runner);
-  for (std::thread& t : runners) t.join();
+  std::vector<std::thread> threads_of_runs;
+  for (int t = 0; t < parallel; ++t) threads_of_runs.emplace_back(runner);
+  // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
+  if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
+  for (std::thread& t : threads_of_runs) t.join();
+  dispatcher.reset();
   progress.finish();
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
@@ -291,6 +327,35 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
                summary.runs_resumed, summary.runs_complete, options.out.c_str());
   std::fflush(options.log);
   return summary;
+}
+
+void serve_experiment_worker(int threads, const ProblemFactory& factory) {
+  const ProblemFactory make = or_default(factory);
+  const auto setup = [&make](const std::string& resolved) {
+    // Rank 0's resolved config, not this rank's command line: the ranks cannot disagree.
+    const ExperimentConfig config = parse_experiment(resolved, "(the resolved config of MPI rank 0)");
+    auto problems = std::make_shared<std::vector<std::unique_ptr<Problem>>>();
+    for (const std::string& condition : config.conditions) problems->push_back(make(config, condition));
+    return exec::RemoteEvaluator([problems](const exec::RemoteJob& job) {
+      if (job.problem < 0 || static_cast<std::size_t>(job.problem) >= problems->size()) {
+        throw std::runtime_error("no problem " + std::to_string(job.problem) + " on this rank");
+      }
+      const Problem& problem = *(*problems)[static_cast<std::size_t>(job.problem)];
+      if (job.objective < 0 || static_cast<std::size_t>(job.objective) >= problem.objective_names().size()) {
+        throw std::runtime_error("no objective " + std::to_string(job.objective) + " on this rank");
+      }
+      const std::unique_ptr<Phenotype> p = problem.develop(job.genes);
+      // The same genes must grow the same body with the same key as on rank 0 (the same build of
+      // evovox on the same kind of machine); anything else would silently change the results.
+      if (!p->valid || problem.cache_key(*p, job.objective) != job.key) {
+        throw std::runtime_error("this rank grows another body from the job's genes than rank 0 (" +
+                                 (p->valid ? "another cache key" : p->invalid_reason) +
+                                 "): run the same build of evovox on the same kind of machine on every rank");
+      }
+      return problem.evaluate(*p, job.objective);
+    });
+  };
+  exec::mpi_serve_worker(threads > 0 ? threads : exec::hardware_threads(), setup);
 }
 
 }  // namespace evovox::evolve

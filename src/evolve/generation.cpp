@@ -46,8 +46,9 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < objectives; ++k) {
       const Phenotype* p = phenotypes[i].get();
+      // The genes too: a worker in another process (MPI) grows the same phenotype from them.
       jobs.push_back({problem.cache_key(*p, k), [&problem, p, k] { return problem.evaluate(*p, k); },
-                      problem.cost(*p)});
+                      problem.cost(*p), k, candidates[i].genes});
     }
   }
   const exec::BatchResult batch = service.evaluate(jobs);

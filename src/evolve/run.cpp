@@ -291,7 +291,7 @@ void Run::write_rows(int g, const std::vector<Individual>& candidates, const Gen
   const double sims_per_s = wall_s > 0 ? counts.simulations / wall_s : 0.0;
   const double vs_per_s = wall_s > 0 ? static_cast<double>(counts.voxel_steps) / wall_s : 0.0;
   std::snprintf(timing, sizeof timing, "%d,%.3f,%d,%.3f,%.0f,%d", g, wall_s, counts.simulations, sims_per_s,
-                vs_per_s, service_.pool().threads());
+                vs_per_s, service_.threads());
   CsvRow trow;
   trow.add(timing).add(csv_field(host_));
   files_[3].append(trow.line());

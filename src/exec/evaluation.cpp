@@ -46,10 +46,14 @@ BatchResult EvaluationService::evaluate(const std::vector<Job>& jobs) {
   std::vector<std::size_t> order = to_run;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return jobs[a].cost > jobs[b].cost; });
-  pool_.run(order.size(), [&](std::size_t k) {
-    const std::size_t i = order[k];
-    batch.results[i] = jobs[i].run();
-  });
+  if (runner_) {
+    runner_->run(jobs, order, batch.results);
+  } else {
+    pool_.run(order.size(), [&](std::size_t k) {
+      const std::size_t i = order[k];
+      batch.results[i] = jobs[i].run();
+    });
+  }
 
   for (const std::size_t i : to_run) {
     cache_.insert(jobs[i].key, batch.results[i]);

@@ -2,7 +2,8 @@
 // generation — on a thread pool and puts each result into the job's slot, so results never depend
 // on the thread count or the finishing order. A job carries a cache key (the developed body's hash
 // and everything else its result depends on): a key evaluated before, in this batch or an earlier
-// one, is served from the cache and counted as a hit; no key is ever evaluated twice.
+// one, is served from the cache and counted as a hit; no key is ever evaluated twice. The jobs that
+// do run go to the thread pool, or to another JobRunner (MPI worker ranks, exec/mpi_backend.h).
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -28,6 +29,24 @@ struct Job {
   std::uint64_t key = 0;
   std::function<Evaluation()> run;  // a pure function of key; called on some worker thread
   double cost = 0.0;  // expected run time, any unit: the costliest jobs are started first
+  // The same job as plain data, for a worker in another process that holds the same problem (MPI):
+  // objective `objective` of the phenotype grown from `genes`. Empty genes: it can only run here.
+  int objective = 0;
+  std::vector<double> genes{};
+};
+
+// Runs the jobs that the service decided to run. Thread-safe: the batches of several callers (runs
+// side by side) share its workers.
+class JobRunner {
+ public:
+  virtual ~JobRunner() = default;
+  // Starts jobs[order[0]], jobs[order[1]], ... as workers come free, stores the result of jobs[i]
+  // in results[i] and waits for all of them. If some throw, the others still run, and the
+  // exception of the lowest position in `order` is rethrown (as ThreadPool::run does).
+  virtual void run(const std::vector<Job>& jobs, const std::vector<std::size_t>& order,
+                   std::vector<Evaluation>& results) = 0;
+  // Threads that evaluate, in all (for timing.csv).
+  virtual int threads() const = 0;
 };
 
 // Results by key, in the order they were first stored (so a saved cache is deterministic).
@@ -57,7 +76,8 @@ struct BatchResult {
 
 class EvaluationService {
  public:
-  explicit EvaluationService(ThreadPool& pool) : pool_(pool) {}
+  // The pool develops phenotypes (callers use pool()); jobs run on `runner` if given, else on it.
+  explicit EvaluationService(ThreadPool& pool, JobRunner* runner = nullptr) : pool_(pool), runner_(runner) {}
 
   // Runs every job whose key is neither in the cache nor held by an earlier job of this batch,
   // in parallel (costliest first), and stores the new results in the cache in job order. Which jobs count as hits is
@@ -68,6 +88,8 @@ class EvaluationService {
   EvaluationCache& cache() { return cache_; }
   const EvaluationCache& cache() const { return cache_; }
   ThreadPool& pool() { return pool_; }
+  // The threads that run jobs: the runner's, else the pool's.
+  int threads() const { return runner_ ? runner_->threads() : pool_.threads(); }
 
   // Totals over the service's life (not saved in checkpoints).
   std::size_t total_runs() const { return total_runs_; }
@@ -75,6 +97,7 @@ class EvaluationService {
 
  private:
   ThreadPool& pool_;
+  JobRunner* runner_;
   EvaluationCache cache_;
   std::size_t total_runs_ = 0, total_hits_ = 0;
 };
