@@ -109,3 +109,13 @@ if(EVOVOX_BENCH)
     target_compile_definitions(evovox_microbench PRIVATE EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
+
+# AFP against NSGA-II on ZDT1 (bench/nsga2/, docs/evolve.md): a comparison program, off by
+# default because pagmo (libpagmo-dev) pulls in Boost; scripts/afp_vs_nsga2.sh turns it on.
+option(EVOVOX_PAGMO "Build the AFP vs NSGA-II comparison (needs libpagmo-dev)" OFF)
+if(EVOVOX_PAGMO)
+  find_package(Pagmo REQUIRED)
+  add_executable(afp_vs_nsga2 bench/nsga2/afp_vs_nsga2.cpp)
+  target_include_directories(afp_vs_nsga2 PRIVATE ${CMAKE_SOURCE_DIR}/tests/evolve)
+  target_link_libraries(afp_vs_nsga2 PRIVATE evovox_evolve evovox_exec Pagmo::pagmo)
+endif()
