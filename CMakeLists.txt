@@ -17,7 +17,12 @@ option(EVOVOX_BENCH "Build the Google Benchmark programs" ON)
 add_compile_options(-Wall -Wextra -Werror)
 # sqrt as a plain instruction (no errno branch) and if-conversion of divisions, so the link loop
 # vectorises; neither changes a result.
-add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=fast)
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# Fused multiply-adds where the compiler sees fit ("fast") change roundings with the optimisation
+# level and the instruction set; "off" keeps every build (Release, -O1 sanitizer, any -march)
+# computing the same bits (docs/engine.md, "Determinism").
+set(EVOVOX_FP_CONTRACT "fast" CACHE STRING "-ffp-contract= value: off (identical across builds) or fast")
+add_compile_options(-ffp-contract=${EVOVOX_FP_CONTRACT})
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(EVOVOX_NATIVE)
   add_compile_options(-march=native)
