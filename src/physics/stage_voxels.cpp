@@ -1,8 +1,11 @@
-// The per-voxel update (MODEL.md 2.8 step 3), one pass over the voxels: the sum of the six faces'
-// link forces (body frame, rotated once to world), external loads, gravity, global damping, the
-// fluid and contact forces already accumulated this step, then floor contact and friction
-// (MODEL.md 2.4, which needs every other force), semi-implicit Euler with the friction fix-up,
-// fixed voxels, and the divergence checks.
+// The per-voxel update (MODEL.md 2.8 step 3): the sum of the six faces' link forces (body frame,
+// rotated once to world), external loads, gravity, global damping, the fluid and contact forces
+// already accumulated this step, then floor contact and friction (MODEL.md 2.4, which needs every
+// other force), semi-implicit Euler with the friction fix-up, fixed voxels, and the divergence
+// checks. Three passes, so that the middle one, nearly all of the work, vectorises: the face sums
+// (index loads) into SoA scratch; everything else branch-free across voxels; then the rare
+// orientation update too large for the small-rotation series, and the checks.
+#include <algorithm>
 #include <cmath>
 
 #include "stages.h"
@@ -30,89 +33,142 @@ void stage_clear_forces(const Model& m, State& st) {
   for (int i = 0; i < m.n_voxels; ++i) st.force[i] = st.moment[i] = Vec3{};
 }
 
+namespace {
+
+// Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
+// columns (+ faces, even, see this voxel as the neg end: F1, M1). Index loads; not vectorised.
+void sum_link_forces(const Model& m, State& st) {
+  const LinkColumns& lf = st.link_force;
+  const double *__restrict f1x = lf[kF1x], *__restrict f1y = lf[kF1y], *__restrict f1z = lf[kF1z];
+  const double *__restrict m1x = lf[kM1x], *__restrict m1y = lf[kM1y], *__restrict m1z = lf[kM1z];
+  const double *__restrict f2x = lf[kF2x], *__restrict f2y = lf[kF2y], *__restrict f2z = lf[kF2z];
+  const double *__restrict m2x = lf[kM2x], *__restrict m2y = lf[kM2y], *__restrict m2z = lf[kM2z];
+  double* __restrict out[6];
+  for (int c = 0; c < 6; ++c) out[c] = st.voxel_work.data() + static_cast<std::size_t>(c) * m.n_voxels;
+  const int32_t* __restrict rows = m.face_row.data();
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const int32_t* row = rows + 6 * i;
+    double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+    for (int face = 0; face < 6; face += 2) {
+      const int a = row[face], b = row[face + 1];
+      fx += f1x[a], fy += f1y[a], fz += f1z[a], mx += m1x[a], my += m1y[a], mz += m1z[a];
+      fx += f2x[b], fy += f2y[b], fz += f2z[b], mx += m2x[b], my += m2y[b], mz += m2z[b];
+    }
+    out[0][i] = fx, out[1][i] = fy, out[2][i] = fz, out[3][i] = mx, out[4][i] = my, out[5][i] = mz;
+  }
+}
+
+}  // namespace
+
 void stage_voxels(const Model& m, State& st) {
+  sum_link_forces(m, st);
   const double dt = m.dt, max_speed2 = m.settings.max_speed * m.settings.max_speed;
   const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
-  const bool floor = m.settings.floor;
-  const LinkColumns& lf = st.link_force;
+  const double floor_on = m.settings.floor ? 1.0 : 0.0;
+  const int n = m.n_voxels;
   // Raw pointers and component-wise stores: no aliasing reloads, no partial-struct copies.
-  Vec3* __restrict pos = st.position.data();
-  Vec3* __restrict mom = st.lin_mom.data();
-  Vec3* __restrict ang = st.ang_mom.data();
-  Quat* __restrict ori = st.orientation.data();
+  double* __restrict pos = &st.position.data()->x;
+  double* __restrict mom = &st.lin_mom.data()->x;
+  double* __restrict ang = &st.ang_mom.data()->x;
+  double* __restrict ori = &st.orientation.data()->w;
   Flag* __restrict stuck = st.stuck.data();
-  const Vec3* __restrict acc_force = st.force.data();
-  const Vec3* __restrict acc_moment = st.moment.data();
+  const double* __restrict acc_force = &st.force.data()->x;
+  const double* __restrict acc_moment = &st.moment.data()->x;
+  const double* __restrict ext_force = &m.ext_force.data()->x;
+  const double* __restrict ext_moment = &m.ext_moment.data()->x;
   const double* __restrict rest = st.rest_size.data();
+  const double* __restrict mass = m.mass.data();
   const double* __restrict inv_mass = m.inv_mass.data();
   const double* __restrict inv_inertia = m.inv_inertia.data();
-  double worst = 0.0;   // largest v^2
-  double finite = 0.0;  // NaN or Inf in any voxel sticks here
-  for (int i = 0; i < m.n_voxels; ++i) {
-    // Link forces through the six faces: + faces (even) see this voxel as the neg end (F1, M1).
-    Vec3 fb{}, mb{};
-    const int32_t* row = &m.face_row[6 * i];
-    for (int face = 0; face < 6; ++face) {
-      const int c = face % 2 == 0 ? kF1x : kF2x, l = row[face];
-      fb += Vec3{lf[c][l], lf[c + 1][l], lf[c + 2][l]};
-      mb += Vec3{lf[c + 3][l], lf[c + 4][l], lf[c + 5][l]};
-    }
-    const Quat q = ori[i];
-    const Vec3 p0 = mom[i], L0 = ang[i];
-    Vec3 f = rotate(q, fb) + m.ext_force[i] + acc_force[i] - (m.global_damp_lin[i] * inv_mass[i]) * p0;
-    const Vec3 mo = rotate(q, mb) + m.ext_moment[i] + acc_moment[i] - (m.global_damp_ang[i] * inv_inertia[i]) * L0;
-    f.z += m.mass[i] * g;
+  const double* __restrict damp_lin = m.global_damp_lin.data();
+  const double* __restrict damp_ang = m.global_damp_ang.data();
+  const double* __restrict k_floor = m.floor_stiffness.data();
+  const double* __restrict c_floor = m.contact_damping.data();
+  const double* __restrict mu_s = m.mu_static.data();
+  const double* __restrict mu_k = m.mu_kinetic.data();
+  const double* __restrict fbx = st.voxel_work.data();
+  const double *__restrict fby = fbx + n, *__restrict fbz = fbx + 2 * n;
+  const double *__restrict mbx = fbx + 3 * n, *__restrict mby = fbx + 4 * n, *__restrict mbz = fbx + 5 * n;
+  double* __restrict check = st.voxel_work.data() + 6 * n;     // v^2, or NaN
+  double* __restrict big_turn = st.voxel_work.data() + 7 * n;  // 1: beyond the rotation series
+  const double s = m.s;
+  // Pass 2, branch-free so that it vectorises: rotate to world, loads, floor and friction,
+  // semi-implicit Euler, the orientation update by the small-rotation series. (ivdep: the arrays
+  // never overlap, which GCC cannot see through local restrict pointers.)
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) {
+    const double qw = ori[4 * i], qx = ori[4 * i + 1], qy = ori[4 * i + 2], qz = ori[4 * i + 3];
+    const Quat q{qw, qx, qy, qz};
+    const Vec3 p0{mom[3 * i], mom[3 * i + 1], mom[3 * i + 2]};
+    const Vec3 L0{ang[3 * i], ang[3 * i + 1], ang[3 * i + 2]};
+    const Vec3 x0{pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]};
+    const Vec3 fw = rotate(q, Vec3{fbx[i], fby[i], fbz[i]});
+    const Vec3 mw = rotate(q, Vec3{mbx[i], mby[i], mbz[i]});
+    const double dl = damp_lin[i] * inv_mass[i], da = damp_ang[i] * inv_inertia[i];
+    double fx = fw.x + ext_force[3 * i] + acc_force[3 * i] - dl * p0.x;
+    double fy = fw.y + ext_force[3 * i + 1] + acc_force[3 * i + 1] - dl * p0.y;
+    double fz = fw.z + ext_force[3 * i + 2] + acc_force[3 * i + 2] - dl * p0.z;
+    const double mx = mw.x + ext_moment[3 * i] + acc_moment[3 * i] - da * L0.x;
+    const double my = mw.y + ext_moment[3 * i + 1] + acc_moment[3 * i + 1] - da * L0.y;
+    const double mz = mw.z + ext_moment[3 * i + 2] + acc_moment[3 * i + 2] - da * L0.z;
+    fz += mass[i] * g;
 
-    // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state.
-    bool contact = false;
-    double fric_x = 0, fric_y = 0;
-    if (floor) {
-      const double pen = 0.5 * (rest[i] - m.s) - pos[i].z;
-      contact = pen >= 0;
-      if (contact) {
-        const double normal = m.floor_stiffness[i] * pen;  // the spring part carries friction
-        f.z += normal - m.contact_damping[i] * inv_mass[i] * p0.z;
-        if (stuck[i]) {
-          if (std::sqrt(f.x * f.x + f.y * f.y) > m.mu_static[i] * normal) stuck[i] = 0;  // breaks loose
-        } else {
-          const double ph = std::sqrt(p0.x * p0.x + p0.y * p0.y);
-          if (ph > 0) {
-            const double k = -m.mu_kinetic[i] * normal / ph;
-            fric_x = k * p0.x, fric_y = k * p0.y;
-            f.x += fric_x, f.y += fric_y;
-          }
-        }
-      } else {
-        stuck[i] = 0;  // out of contact: slipping
-      }
-    }
+    // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state. The
+    // conditions are 0/1 doubles: GCC vectorises those, not bools mixed with 32-bit flags.
+    const double pen = 0.5 * (rest[i] - s) - x0.z;
+    const double contact = pen >= 0 ? floor_on : 0.0;
+    const double normal = contact * (k_floor[i] * pen);  // the spring part carries friction
+    fz += contact * (normal - c_floor[i] * inv_mass[i] * p0.z);
+    const double was_stuck = contact * static_cast<double>(stuck[i]);
+    const double breaks = std::sqrt(fx * fx + fy * fy) > mu_s[i] * normal ? 1.0 : 0.0;
+    const double holds = was_stuck * (1.0 - breaks);
+    const double ph = std::sqrt(p0.x * p0.x + p0.y * p0.y);
+    const double slips = contact * (1.0 - was_stuck) * (ph > 0 ? 1.0 : 0.0);
+    const double kf = slips * (-mu_k[i] * normal / (ph > 0 ? ph : 1.0));
+    const double fric_x = kf * p0.x, fric_y = kf * p0.y;
+    fx += fric_x, fy += fric_y;
 
     // Semi-implicit Euler.
-    double px = p0.x + dt * f.x, py = p0.y + dt * f.y;
-    const double pz = p0.z + dt * f.z;
+    double px = p0.x + dt * fx, py = p0.y + dt * fy;
+    const double pz = p0.z + dt * fz;
     const double k = dt * inv_mass[i];
-    double mx = k * px, my = k * py;
-    if (contact) {
-      // Friction that would reverse the horizontal motion this step sticks the voxel instead.
-      const double work = fric_x * mx + fric_y * my;
-      const double ke = 0.5 * inv_mass[i] * (px * px + py * py);
-      const Flag now_stuck = stuck[i] | (ke + work <= 0);
-      stuck[i] = now_stuck;
-      const double keep = now_stuck ? 0.0 : 1.0;
-      px *= keep, py *= keep, mx *= keep, my *= keep;
-    }
-    mom[i].x = px, mom[i].y = py, mom[i].z = pz;
-    pos[i].x += mx, pos[i].y += my, pos[i].z += k * pz;
+    double dx = k * px, dy = k * py;
+    // Friction that would reverse the horizontal motion this step sticks the voxel instead.
+    const double work = fric_x * dx + fric_y * dy;
+    const double ke = 0.5 * inv_mass[i] * (px * px + py * py);
+    const double now_stuck = contact * std::max(holds, ke + work <= 0 ? 1.0 : 0.0);
+    stuck[i] = static_cast<Flag>(now_stuck);
+    const double keep = 1.0 - now_stuck;
+    px *= keep, py *= keep, dx *= keep, dy *= keep;
+    mom[3 * i] = px, mom[3 * i + 1] = py, mom[3 * i + 2] = pz;
+    const double x = x0.x + dx, y = x0.y + dy, z = x0.z + k * pz;
+    pos[3 * i] = x, pos[3 * i + 1] = y, pos[3 * i + 2] = z;
 
-    const double Lx = L0.x + dt * mo.x, Ly = L0.y + dt * mo.y, Lz = L0.z + dt * mo.z;
-    ang[i].x = Lx, ang[i].y = Ly, ang[i].z = Lz;
+    const double Lx = L0.x + dt * mx, Ly = L0.y + dt * my, Lz = L0.z + dt * mz;
+    ang[3 * i] = Lx, ang[3 * i + 1] = Ly, ang[3 * i + 2] = Lz;
+    // q <- quat(L dt / I) q by from_rotation_vector's series; a larger turn keeps q here and is
+    // redone below with sin and cos.
     const double r = dt * inv_inertia[i];
-    const Quat qn = renormalized(from_rotation_vector({r * Lx, r * Ly, r * Lz}) * q);
-    ori[i].w = qn.w, ori[i].x = qn.x, ori[i].y = qn.y, ori[i].z = qn.z;
+    const Vec3 turn{r * Lx, r * Ly, r * Lz};
+    const double a2 = dot(turn, turn);
+    const bool series = a2 < kRotationSeriesLimit;
+    const Quat qn = renormalized(rotation_series(turn, a2) * q);
+    ori[4 * i] = series ? qn.w : qw, ori[4 * i + 1] = series ? qn.x : qx;
+    ori[4 * i + 2] = series ? qn.y : qy, ori[4 * i + 3] = series ? qn.z : qz;
+    big_turn[i] = series ? 0.0 : 1.0;
 
     const double v2 = (px * px + py * py + pz * pz) * inv_mass[i] * inv_mass[i];
-    worst = v2 > worst ? v2 : worst;
-    finite += (pos[i].x + pos[i].y + pos[i].z) + (Lx + Ly + Lz) + v2;
+    const double sum = (x + y + z) + (Lx + Ly + Lz) + v2;
+    check[i] = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
+  }
+  bool bad = false;  // a voxel too fast, or a NaN or Inf anywhere
+  for (int i = 0; i < n; ++i) {
+    bad |= !(check[i] <= max_speed2);
+    if (big_turn[i] != 0.0) {  // left as it was above
+      const double r = dt * inv_inertia[i];
+      const Vec3 L = st.ang_mom[i];
+      st.orientation[i] = renormalized(from_rotation_vector({r * L.x, r * L.y, r * L.z}) * st.orientation[i]);
+    }
   }
   for (int i : m.fixed_voxels) {  // held at the initial pose
     st.position[i] = m.initial_position[i];
@@ -120,7 +176,7 @@ void stage_voxels(const Model& m, State& st) {
     st.lin_mom[i] = {};
     st.ang_mom[i] = {};
   }
-  if (!(worst <= max_speed2) || !std::isfinite(finite)) report_bad_voxel(m, st);
+  if (bad) report_bad_voxel(m, st);
 }
 
 }  // namespace evovox::physics

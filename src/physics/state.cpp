@@ -36,6 +36,7 @@ State make_state(const Model& m) {
   st.link_force.resize(kForceColumns, nl + 1);
   st.link_strain.assign(nl, 0.0);
   st.link_work.assign(kLinkWorkSize, 0.0);
+  st.voxel_work.assign(8 * static_cast<std::size_t>(m.n_voxels), 0.0);
 
   if (m.settings.collisions) {
     // Bound on candidate pairs: voxels cannot pack more densely than a few per cutoff sphere;

@@ -52,6 +52,7 @@ struct State {
   std::vector<double> link_strain;  // |axial strain| of this step
   double max_abs_strain = 0.0;
   std::vector<double> link_work;    // SoA scratch of stage_links, one block of links at a time
+  std::vector<double> voxel_work;   // SoA scratch of stage_voxels: 8 columns x voxels
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;

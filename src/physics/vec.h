@@ -78,13 +78,18 @@ inline Vec3 rotation_vector(Quat q) {
 }
 
 // Quaternion of the rotation by vector r (axis * angle).
+// Below this squared angle (a < 1e-3 rad) a rotation vector's quaternion is its series.
+inline constexpr double kRotationSeriesLimit = 1e-6;
+// The quaternion of rotation vector r with a2 = |r|^2 < kRotationSeriesLimit: Taylor terms to a^4
+// are exact there (a < 1e-3 rad, as in every integration step).
+inline Quat rotation_series(Vec3 r, double a2) {
+  const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;   // cos(a/2)
+  const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;  // sin(a/2) / a
+  return {c, s * r.x, s * r.y, s * r.z};
+}
 inline Quat from_rotation_vector(Vec3 r) {
   const double a2 = dot(r, r);
-  if (a2 < 1e-6) {  // a < 1e-3 rad, as in every integration step: Taylor terms to a^4 are exact
-    const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;   // cos(a/2)
-    const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;  // sin(a/2) / a
-    return {c, s * r.x, s * r.y, s * r.z};
-  }
+  if (a2 < kRotationSeriesLimit) return rotation_series(r, a2);
   const double a = std::sqrt(a2);
   const double s = std::sin(0.5 * a) / a;
   return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
