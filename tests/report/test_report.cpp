@@ -81,6 +81,10 @@ TEST(Report, WritesFiguresDataAndAPage) {
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir.report(name + ".gp"))) << name;
   }
+  // Kept for people to look at, next to the browser test's screenshots.
+  const fs::path artifacts = fs::path(EVOVOX_BINARY).parent_path() / "test-artifacts";
+  fs::create_directories(artifacts);
+  fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png", fs::copy_options::overwrite_existing);
   // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max runs.
   const auto fit = test::dat_blocks(test::slurp(dir.report("fitness_ground.dat")));
   ASSERT_EQ(fit.size(), 2u);
