@@ -11,4 +11,3 @@ resume=()
 [ -f results/quick/config.toml ] && resume=(--resume)
 ./build/evovox evolve --out results/quick "${resume[@]}"
 ./build/evovox report results/quick
-echo "open results/quick/report/report.html"
