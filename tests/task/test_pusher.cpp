@@ -7,7 +7,7 @@
 // and keeps pushing it. It was picked from a family of such mirror-symmetric bodies for keeping
 // f > 1 when the run is perturbed (dt_frac 0.80-0.95, phase interval 0.5-2 ms, bond damping 0.9:
 // f 6.2-6.7 in every case), so the test does not hang on one chaotic trajectory: in the default
-// scenario it ends with D_box ≈ 22.7, D_robot ≈ 2.7 voxels, f ≈ 6.35.
+// scenario it ends with D_box ≈ 22.6, D_robot ≈ 2.7 voxels, f ≈ 6.4.
 #include <gtest/gtest.h>
 
 #include "io/robot_json.h"
