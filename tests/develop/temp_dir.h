@@ -1,9 +1,11 @@
-// A fresh temporary folder for one test, removed with everything in it when the test ends.
+// A scratch folder per test (mkdtemp under the system's temp folder), deleted with its contents
+// when the object goes out of scope. The one TempDir of every test suite (tests/evolve/temp_dir.h
+// re-exports it).
 #pragma once
-#include <unistd.h>
+#include <stdlib.h>
 
-#include <atomic>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace evovox::develop::testing {
@@ -11,22 +13,22 @@ namespace evovox::develop::testing {
 class TempDir {
  public:
   TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("evovox_test_develop_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    std::filesystem::create_directories(path_);
+    std::string pattern = (std::filesystem::temp_directory_path() / "evovox_test_XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    root_ = pattern;
   }
   ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
+    std::error_code ec;
+    std::filesystem::remove_all(root_, ec);
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
 
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  // A path inside the folder (not created).
+  std::string file(const std::string& name) const { return (root_ / name).string(); }
 
  private:
-  std::filesystem::path path_;
+  std::filesystem::path root_;
 };
 
 }  // namespace evovox::develop::testing
