@@ -20,13 +20,13 @@ struct BeamForces {
   Vec3 f1, m1, f2, m2;  // on the neg (1) and pos (2) ends, in the link frame
 };
 
-// u, t1, t2: displacement and end rotations; du, d1, d2: half their change since the previous
+// inv_rest: 1 / rest length; u, t1, t2: displacement and end rotations; du, d1, d2: half their change since the previous
 // step; c_neg, c_pos: each end's 2 zeta sqrt(m) / dt, already zero when damping is skipped.
 [[gnu::always_inline]] inline BeamForces beam_forces(const BeamConstants& k, double E, double sqrt_e,
-                                                     double rest_length, Vec3 u, Vec3 t1, Vec3 t2, Vec3 du,
+                                                     double inv_rest, Vec3 u, Vec3 t1, Vec3 t2, Vec3 du,
                                                      Vec3 d1, Vec3 d2, double c_neg, double c_pos) {
   const double a2 = E * k.a2, b1 = E * k.b1, b2 = E * k.b2, b3 = E * k.b3;
-  const double strain = u.x / rest_length;
+  const double strain = u.x * inv_rest;
   BeamForces r;
   r.f1 = {E * strain * k.area, b1 * u.y - b2 * (t1.z + t2.z), b1 * u.z + b2 * (t1.y + t2.y)};
   r.m1 = {a2 * (t2.x - t1.x), -b2 * u.z - b3 * (2 * t1.y + t2.y), b2 * u.y - b3 * (2 * t1.z + t2.z)};

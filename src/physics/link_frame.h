@@ -47,13 +47,14 @@ struct LinkRelative {
 }
 
 // The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with
-// bitwise logic so that the vectorised link loop has no branches.
+// bitwise logic so that the vectorised link loop has no branches, and without divisions (slow
+// in SIMD): turn = lateral / d.x and extend = stretch / rest, with d.x > 0 and rest > 0.
 [[gnu::always_inline]] inline bool next_link_mode(bool small_angle, Vec3 d, double rest_length) {
-  const double turn = (std::abs(d.y) + std::abs(d.z)) / d.x;  // only meaningful for d.x > 0
-  const double extend = std::abs(1.0 - d.x / rest_length);
+  const double lateral = std::abs(d.y) + std::abs(d.z);
+  const double stretch = std::abs(rest_length - d.x);
   const bool ahead = d.x > 0;
-  const bool enter = ahead & (turn < kSmallTurnEnter) & (extend < kExtendEnter);
-  const bool leave = !ahead | (turn > kSmallTurnLeave) | (extend > kExtendLeave);
+  const bool enter = ahead & (lateral < kSmallTurnEnter * d.x) & (stretch < kExtendEnter * rest_length);
+  const bool leave = !ahead | (lateral > kSmallTurnLeave * d.x) | (stretch > kExtendLeave * rest_length);
   return (small_angle & !leave) | (!small_angle & enter);
 }
 

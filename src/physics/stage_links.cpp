@@ -1,13 +1,16 @@
 // Beam forces of every link (MODEL.md 2.2-2.3), in each end voxel's body frame, into the SoA
 // link_force columns that stage_voxels gathers. Links are independent: order is irrelevant.
 //
-// For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; one
-// branch-free loop, which the compiler vectorises, computes the small-angle case for the whole
-// block straight into the output and history columns; then the few links that are (or switch
-// to) large-angle, or rotate more than the series allows, are redone on the scalar path. Both
-// paths evaluate the same formulas (link_frame.h, beam.h).
+// For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
+// branch-free loops, which the compiler vectorises, compute the small-angle case for the whole
+// block (kinematics, then forces) straight into the output and history columns; then the few
+// links that are (or switch to) large-angle, or rotate more than the series allows, are redone
+// on the scalar path, only in blocks that have one. Both paths evaluate the same formulas
+// (link_frame.h, beam.h); neither divides more than it must (a SIMD division costs ~8 cycles).
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "beam.h"
 #include "link_frame.h"
@@ -45,8 +48,9 @@ void store3(LinkColumns& c, int column, int l, Vec3 v) {
 }
 
 // The full scalar path: either mode, with the switch and its damping skip.
+// Returns the link's |axial strain|, also kept in link_strain.
 template <int Axis>
-void link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
+double link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   const LinkColumns& prev = st.history[st.current];
   LinkColumns& next = st.history[1 - st.current];
   const int n = m.link_neg[l], p = m.link_pos[l];
@@ -59,7 +63,8 @@ void link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   const Vec3 du = 0.5 * (f.u - load3(prev, kUx, l));
   const Vec3 d1 = 0.5 * (f.theta1 - load3(prev, kT1x, l)), d2 = 0.5 * (f.theta2 - load3(prev, kT2x, l));
   const double cn = damp ? m.bond_damp_mult[n] : 0.0, cp = damp ? m.bond_damp_mult[p] : 0.0;
-  const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], rest_length, f.u, f.theta1,
+  const double inv_rest = 1.0 / rest_length;
+  const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, f.u, f.theta1,
                                    f.theta2, du, d1, d2, cn, cp);
   store_forces<Axis>(st.link_force, l, b, f.to_neg_frame, f.to_pos_frame, !small);
   store3(next, kUx, l, f.u);
@@ -67,7 +72,7 @@ void link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   store3(next, kT2x, l, f.theta2);
   next[kSmallAngle][l] = small;
   next[kDampingValid][l] = 1.0;
-  st.link_strain[l] = std::abs(f.u.x / rest_length);
+  return st.link_strain[l] = std::abs(f.u.x * inv_rest);
 }
 
 template <int Axis>
@@ -109,9 +114,12 @@ struct BlockOut {
   double* __restrict strain;
 };
 
+// Pass 1 of the small-angle case: the link's kinematics (MODEL.md 2.2) in double, since u is a
+// small difference of voxel positions. Overwrites the gathered offset with u, q_n with q_rel and
+// the rest length with its inverse. Two passes instead of one keep each loop within the vector
+// registers (no spills). The strain of a link that changes mode is left to the scalar path.
 template <int Axis>
-void compute_small_angle(const double* __restrict modulus, const double* __restrict modulus_sqrt,
-                         const BeamConstants& kc, double* __restrict c, const BlockOut& o, int count) {
+void small_angle_kinematics(double* __restrict c, const BlockOut& o, int count) {
   auto col = [c](int k) { return c + k * kLinkBlock; };
 #pragma GCC ivdep
   for (int k = 0; k < count; ++k) {
@@ -122,17 +130,54 @@ void compute_small_angle(const double* __restrict modulus, const double* __restr
     const auto [d, q_rel] = link_relative(Axis, offset, qn, qp);
     const bool was_small = o.prev[kSmallAngle][k] != 0.0;
     const bool small = next_link_mode(was_small, d, rest);
+    const Vec3 u{d.x - rest, d.y, d.z};
+    const double inv_rest = 1.0 / rest;
+    const bool stays_small = was_small & small;
+    col(kRest)[k] = inv_rest;
+    col(kDx)[k] = u.x, col(kDy)[k] = u.y, col(kDz)[k] = u.z;
+    col(kQnW)[k] = q_rel.w, col(kQnX)[k] = q_rel.x, col(kQnY)[k] = q_rel.y, col(kQnZ)[k] = q_rel.z;
+    o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
+    o.next[kT1x][k] = 0.0, o.next[kT1y][k] = 0.0, o.next[kT1z][k] = 0.0;
+    o.next[kSmallAngle][k] = 1.0;
+    o.next[kDampingValid][k] = 1.0;
+    const double strain = stays_small ? std::abs(u.x * inv_rest) : 0.0;
+    o.strain[k] = strain;
+    col(kScalar)[k] = stays_small ? 0.0 : 1.0;
+  }
+}
+
+// What the vectorised pass leaves to the caller: links for the scalar path, a broken strain limit.
+struct BlockFlags {
+  bool scalar, over;
+};
+
+// Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
+// flags, as integer OR reductions (those vectorise; conditional ones do not).
+template <int Axis>
+BlockFlags small_angle_forces(const double* __restrict modulus, const double* __restrict modulus_sqrt,
+                              const BeamConstants& kc, double max_strain, double* __restrict c, const BlockOut& o,
+                              int count) {
+  auto col = [c](int k) { return c + k * kLinkBlock; };
+  uint64_t any_scalar = 0;  // the OR of the 0/1 flags' bits
+  // For doubles >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
+  // max_strain exactly when bits(max_strain) - bits(strain) is negative: the OR keeps that sign.
+  const int64_t max_bits = std::bit_cast<int64_t>(max_strain);
+  uint64_t any_over = 0;
+#pragma GCC ivdep
+  for (int k = 0; k < count; ++k) {
+    const Vec3 u{col(kDx)[k], col(kDy)[k], col(kDz)[k]};
+    const Quat q_rel{col(kQnW)[k], col(kQnX)[k], col(kQnY)[k], col(kQnZ)[k]};
+    const double inv_rest = col(kRest)[k];
     // rotation_vector's series branch, written without branches.
     const double sign = std::copysign(1.0, q_rel.w);
-    const double w_abs = sign * q_rel.w;
-    const double r2 = (q_rel.x * q_rel.x + q_rel.y * q_rel.y + q_rel.z * q_rel.z) / (w_abs * w_abs);
-    const double kk = sign * (2.0 / w_abs) *
+    const double inv_w = 1.0 / (sign * q_rel.w);
+    const double r2 = (q_rel.x * q_rel.x + q_rel.y * q_rel.y + q_rel.z * q_rel.z) * (inv_w * inv_w);
+    const double kk = sign * (2.0 * inv_w) *
                       (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
     const Vec3 t2{kk * q_rel.x, kk * q_rel.y, kk * q_rel.z};
-    const Vec3 u{d.x - rest, d.y, d.z};
     const Vec3 pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
     const Vec3 pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
-    const BeamForces b = beam_forces(kc, modulus[k], modulus_sqrt[k], rest, u, Vec3{}, t2, 0.5 * (u - pu), Vec3{},
+    const BeamForces b = beam_forces(kc, modulus[k], modulus_sqrt[k], inv_rest, u, Vec3{}, t2, 0.5 * (u - pu), Vec3{},
                                      0.5 * (t2 - pt2), col(kCneg)[k], col(kCpos)[k]);
     const Vec3 f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
     const Vec3 f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
@@ -140,19 +185,21 @@ void compute_small_angle(const double* __restrict modulus, const double* __restr
     o.f[3][k] = m1.x, o.f[4][k] = m1.y, o.f[5][k] = m1.z;
     o.f[6][k] = f2.x, o.f[7][k] = f2.y, o.f[8][k] = f2.z;
     o.f[9][k] = m2.x, o.f[10][k] = m2.y, o.f[11][k] = m2.z;
-    o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
-    o.next[kT1x][k] = 0.0, o.next[kT1y][k] = 0.0, o.next[kT1z][k] = 0.0;
     o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
-    o.next[kSmallAngle][k] = 1.0;
-    o.next[kDampingValid][k] = 1.0;
-    o.strain[k] = std::abs(u.x / rest);
     // Not small-angle before and after, or beyond the series: the scalar path redoes it.
-    col(kScalar)[k] = static_cast<double>(!was_small | !small | !(r2 < kSeriesLimit));
+    const double scalar = r2 < kSeriesLimit ? col(kScalar)[k] : 1.0;
+    col(kScalar)[k] = scalar;
+    any_scalar |= std::bit_cast<uint64_t>(scalar);
+    any_over |= static_cast<uint64_t>(max_bits - std::bit_cast<int64_t>(o.strain[k]));
   }
+  return {any_scalar != 0, (any_over >> 63) != 0};
 }
 
+// Returns whether a link of the axis broke the strain limit.
 template <int Axis>
-void links_of_axis(const Model& m, State& st, const BeamConstants& k) {
+bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
+  const double max_strain = m.settings.max_strain;
+  bool over = false;
   double* c = st.link_work.data();
   LinkColumns& prev = st.history[st.current];
   LinkColumns& next = st.history[1 - st.current];
@@ -166,25 +213,27 @@ void links_of_axis(const Model& m, State& st, const BeamConstants& k) {
       o.prev[j] = prev[j] + first;
     }
     o.strain = st.link_strain.data() + first;
-    compute_small_angle<Axis>(m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first, k, c, o, count);
+    small_angle_kinematics<Axis>(c, o, count);
+    const BlockFlags flags = small_angle_forces<Axis>(m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
+                                                      k, max_strain, c, o, count);
+    over |= flags.over;
+    if (!flags.scalar) continue;
     for (int j = 0; j < count; ++j)
-      if (c[kScalar * kLinkBlock + j] != 0.0) link_scalar<Axis>(m, st, k, first + j);
+      if (c[kScalar * kLinkBlock + j] != 0.0) over |= !(link_scalar<Axis>(m, st, k, first + j) <= max_strain);
   }
+  return over;
 }
 
 }  // namespace
 
 void stage_links(const Model& m, State& st) {
   const BeamConstants k(m.s);
-  links_of_axis<0>(m, st, k);
-  links_of_axis<1>(m, st, k);
-  links_of_axis<2>(m, st, k);
+  const bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
   st.current = 1 - st.current;
-  double worst = 0;
-  for (double e : st.link_strain) worst = e > worst ? e : worst;
-  st.max_abs_strain = worst;
-  if (!(worst <= m.settings.max_strain))
+  if (over) {
+    const double worst = largest_link_strain(st);
     report_divergence(st, "link strain %g exceeds the limit %g", worst, m.settings.max_strain);
+  }
 }
 
 }  // namespace evovox::physics

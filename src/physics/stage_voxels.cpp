@@ -4,9 +4,11 @@
 // other force), semi-implicit Euler with the friction fix-up, fixed voxels, and the divergence
 // checks. Three passes, so that the middle one, nearly all of the work, vectorises: the face sums
 // (index loads) into SoA scratch; everything else branch-free across voxels; then the rare
-// orientation update too large for the small-rotation series, and the checks.
+// orientation update too large for the small-rotation series, only when there is one.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "stages.h"
 
@@ -89,12 +91,14 @@ void stage_voxels(const Model& m, State& st) {
   const double* __restrict fbx = st.voxel_work.data();
   const double *__restrict fby = fbx + n, *__restrict fbz = fbx + 2 * n;
   const double *__restrict mbx = fbx + 3 * n, *__restrict mby = fbx + 4 * n, *__restrict mbz = fbx + 5 * n;
-  double* __restrict check = st.voxel_work.data() + 6 * n;     // v^2, or NaN
-  double* __restrict big_turn = st.voxel_work.data() + 7 * n;  // 1: beyond the rotation series
+  double* __restrict big_turn = st.voxel_work.data() + 6 * n;  // 1: beyond the rotation series
   const double s = m.s;
   // Pass 2, branch-free so that it vectorises: rotate to world, loads, floor and friction,
   // semi-implicit Euler, the orientation update by the small-rotation series. (ivdep: the arrays
-  // never overlap, which GCC cannot see through local restrict pointers.)
+  // never overlap, which GCC cannot see through local restrict pointers.) The two flags say
+  // whether pass 3 has anything to do; they are ORs of 0/1 doubles' bits (see any_set).
+  uint64_t any_bad = 0;   // some voxel too fast, or a NaN or Inf anywhere
+  uint64_t any_turn = 0;  // some voxel turned beyond the series
 #pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
     const double qw = ori[4 * i], qx = ori[4 * i + 1], qy = ori[4 * i + 2], qz = ori[4 * i + 3];
@@ -120,7 +124,8 @@ void stage_voxels(const Model& m, State& st) {
     const double normal = contact * (k_floor[i] * pen);  // the spring part carries friction
     fz += contact * (normal - c_floor[i] * inv_mass[i] * p0.z);
     const double was_stuck = contact * static_cast<double>(stuck[i]);
-    const double breaks = std::sqrt(fx * fx + fy * fy) > mu_s[i] * normal ? 1.0 : 0.0;
+    const double hold_limit = mu_s[i] * normal;  // >= 0: compared squared, no square root
+    const double breaks = fx * fx + fy * fy > hold_limit * hold_limit ? 1.0 : 0.0;
     const double holds = was_stuck * (1.0 - breaks);
     const double ph = std::sqrt(p0.x * p0.x + p0.y * p0.y);
     const double slips = contact * (1.0 - was_stuck) * (ph > 0 ? 1.0 : 0.0);
@@ -155,15 +160,17 @@ void stage_voxels(const Model& m, State& st) {
     const Quat qn = renormalized(rotation_series(turn, a2) * q);
     ori[4 * i] = series ? qn.w : qw, ori[4 * i + 1] = series ? qn.x : qx;
     ori[4 * i + 2] = series ? qn.y : qy, ori[4 * i + 3] = series ? qn.z : qz;
-    big_turn[i] = series ? 0.0 : 1.0;
+    const double turned = series ? 0.0 : 1.0;
+    big_turn[i] = turned;
+    any_turn |= std::bit_cast<uint64_t>(turned);
 
     const double v2 = (px * px + py * py + pz * pz) * inv_mass[i] * inv_mass[i];
     const double sum = (x + y + z) + (Lx + Ly + Lz) + v2;
-    check[i] = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
+    const double check = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
+    const double bad = check <= max_speed2 ? 0.0 : 1.0;
+    any_bad |= std::bit_cast<uint64_t>(bad);
   }
-  bool bad = false;  // a voxel too fast, or a NaN or Inf anywhere
-  for (int i = 0; i < n; ++i) {
-    bad |= !(check[i] <= max_speed2);
+  for (int i = 0; any_turn != 0 && i < n; ++i) {
     if (big_turn[i] != 0.0) {  // left as it was above
       const double r = dt * inv_inertia[i];
       const Vec3 L = st.ang_mom[i];
@@ -176,7 +183,7 @@ void stage_voxels(const Model& m, State& st) {
     st.lin_mom[i] = {};
     st.ang_mom[i] = {};
   }
-  if (bad) report_bad_voxel(m, st);
+  if (any_bad != 0) report_bad_voxel(m, st);
 }
 
 }  // namespace evovox::physics

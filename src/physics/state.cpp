@@ -34,9 +34,9 @@ State make_state(const Model& m) {
     // kDampingValid stays 0: there is no previous step to difference against yet.
   }
   st.link_force.resize(kForceColumns, nl + 1);
-  st.link_strain.assign(nl, 0.0);
   st.link_work.assign(kLinkWorkSize, 0.0);
-  st.voxel_work.assign(8 * static_cast<std::size_t>(m.n_voxels), 0.0);
+  st.link_strain.assign(nl, 0.0);
+  st.voxel_work.assign(7 * static_cast<std::size_t>(m.n_voxels), 0.0);
 
   if (m.settings.collisions) {
     // Bound on candidate pairs: voxels cannot pack more densely than a few per cutoff sphere;
@@ -65,6 +65,12 @@ Vec3 face_value(const Model& m, const State& st, int v, int face, int first_colu
 
 Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kF1x); }
 Vec3 face_moment(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kM1x); }
+
+double largest_link_strain(const State& st) {
+  double worst = 0;
+  for (double e : st.link_strain) worst = std::isnan(e) || e > worst ? e : worst;
+  return worst;
+}
 
 void set_phase(State& st, int i, double phase) {
   st.phase_cos[i] = std::cos(phase);

@@ -50,9 +50,8 @@ struct State {
   LinkColumns link_force;           // this step's beam forces, in each end voxel's body frame;
                                     // one extra zero row that faces without a link point at
   std::vector<double> link_strain;  // |axial strain| of this step
-  double max_abs_strain = 0.0;
   std::vector<double> link_work;    // SoA scratch of stage_links, one block of links at a time
-  std::vector<double> voxel_work;   // SoA scratch of stage_voxels: 8 columns x voxels
+  std::vector<double> voxel_work;   // SoA scratch of stage_voxels: 7 columns x voxels
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;
@@ -78,6 +77,8 @@ State make_state(const Model& model);
 bool link_small_angle(const State& state, int l);
 Vec3 face_force(const Model& model, const State& state, int v, int face);
 Vec3 face_moment(const Model& model, const State& state, int v, int face);
+// The largest |axial strain| of the links in the last step (NaN if one is NaN).
+double largest_link_strain(const State& state);
 
 // Sets voxel i's actuation phase (radians).
 void set_phase(State& state, int i, double phase);

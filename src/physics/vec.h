@@ -67,9 +67,10 @@ inline Vec3 rotation_vector(Quat q) {
   // the series of atan(r)/r in r = s/w (error below r^10/11 < 1e-11 for r < 0.1) replaces a
   // costly atan2.
   double k;
-  const double r2 = s2 / (q.w * q.w);
+  const double inv_w = 1.0 / q.w;  // one division, not two: they are slow in SIMD
+  const double r2 = s2 * (inv_w * inv_w);
   if (r2 < 0.01) {
-    k = (2.0 / q.w) * (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
+    k = (2.0 * inv_w) * (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
   } else {
     const double s = std::sqrt(s2);
     k = 2.0 * std::atan2(s, q.w) / s;
