@@ -225,7 +225,11 @@ Model compile_model(const SceneDef& scene) {
 
   m.dt = scene.settings.dt_frac * recommended_dt(m);
   const double zeta_int = scene.settings.bond_damping;
-  for (int i = 0; i < n; ++i) m.bond_damp_mult.push_back(2.0 * zeta_int * std::sqrt(m.mass[i]) / m.dt);
+  // Per link rather than per voxel, so that stage_links reads them in order.
+  for (int l = 0; l < m.n_links(); ++l) {
+    m.link_damp_neg.push_back(2.0 * zeta_int * std::sqrt(m.mass[m.link_neg[l]]) / m.dt);
+    m.link_damp_pos.push_back(2.0 * zeta_int * std::sqrt(m.mass[m.link_pos[l]]) / m.dt);
+  }
   compile_fluid(m);  // Fluid: face lists for the drag stage (fluid_model.cpp)
   return m;
 }

@@ -36,7 +36,6 @@ struct Model {
   std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3)
   std::vector<double> floor_stiffness;  // 2 E s
   std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
-  std::vector<double> bond_damp_mult;   // 2 zeta_int sqrt(m) / dt
   std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink
   std::vector<int32_t> face_row;        // the same with n_links (State's zero row) for kNoLink
 
@@ -45,6 +44,7 @@ struct Model {
   std::vector<int32_t> link_neg, link_pos;  // neg: lower lattice coordinate along the axis
   std::vector<double> link_modulus;         // E_L, springs in series
   std::vector<double> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
+  std::vector<double> link_damp_neg, link_damp_pos;  // 2 zeta_int sqrt(m) / dt of each end voxel
   int n_links() const { return static_cast<int>(link_neg.size()); }
 
   // Surfaces: voxels with a free face, and the free faces themselves (for fluid drag).

@@ -62,7 +62,7 @@ double link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   const bool damp = prev[kDampingValid][l] != 0.0 && small == was_small;
   const Vec3 du = 0.5 * (f.u - load3(prev, kUx, l));
   const Vec3 d1 = 0.5 * (f.theta1 - load3(prev, kT1x, l)), d2 = 0.5 * (f.theta2 - load3(prev, kT2x, l));
-  const double cn = damp ? m.bond_damp_mult[n] : 0.0, cp = damp ? m.bond_damp_mult[p] : 0.0;
+  const double cn = damp ? m.link_damp_neg[l] : 0.0, cp = damp ? m.link_damp_pos[l] : 0.0;
   const double inv_rest = 1.0 / rest_length;
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, f.u, f.theta1,
                                    f.theta2, du, d1, d2, cn, cp);
@@ -83,7 +83,8 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
   const Vec3* __restrict x = st.position.data();
   const Quat* __restrict q = st.orientation.data();
   const double* __restrict rest = st.rest_size.data();
-  const double* __restrict damp_mult = m.bond_damp_mult.data();
+  const double* __restrict damp_neg = m.link_damp_neg.data() + first;
+  const double* __restrict damp_pos = m.link_damp_pos.data() + first;
   const double* __restrict valid = st.history[st.current][kDampingValid] + first;
   for (int k = 0; k < count; ++k) {
     const int n = neg[k], p = pos[k];
@@ -101,8 +102,8 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
     c[kQpY * kLinkBlock + k] = qp.y;
     c[kQpZ * kLinkBlock + k] = qp.z;
     c[kRest * kLinkBlock + k] = 0.5 * (rest[n] + rest[p]);
-    c[kCneg * kLinkBlock + k] = valid[k] * damp_mult[n];
-    c[kCpos * kLinkBlock + k] = valid[k] * damp_mult[p];
+    c[kCneg * kLinkBlock + k] = valid[k] * damp_neg[k];
+    c[kCpos * kLinkBlock + k] = valid[k] * damp_pos[k];
   }
 }
 

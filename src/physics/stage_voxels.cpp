@@ -32,7 +32,8 @@ void report_bad_voxel(const Model& m, State& st) {
 }  // namespace
 
 void stage_clear_forces(const Model& m, State& st) {
-  for (int i = 0; i < m.n_voxels; ++i) st.force[i] = st.moment[i] = Vec3{};
+  std::fill_n(st.force.begin(), m.n_voxels, Vec3{});  // two plain fills, which become memsets
+  std::fill_n(st.moment.begin(), m.n_voxels, Vec3{});
 }
 
 namespace {
