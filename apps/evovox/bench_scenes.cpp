@@ -16,9 +16,9 @@ physics::SceneDef blob110_in(const char* environment) {
   return scene;
 }
 
-physics::SceneDef cube10_scene() {
+physics::SceneDef cube_scene(int n) {
   const physics::SceneDef blob = blob110_scene();
-  physics::SceneDef cube = physics::block_scene(10, 10, 10, blob.materials[0], blob.settings);
+  physics::SceneDef cube = physics::block_scene(n, n, n, blob.materials[0], blob.settings);
   for (auto& v : cube.voxels) v.amplitude = blob.voxels[0].amplitude;
   return cube;
 }

@@ -6,7 +6,7 @@
 namespace evovox::app {
 
 physics::SceneDef blob110_scene();  // bench/blob110.vxa: 110 voxels, 50 Hz, collisions on
-physics::SceneDef cube10_scene();   // 10x10x10 of blob110's active material, same settings
+physics::SceneDef cube_scene(int n);  // n x n x n of blob110's active material, same settings
 // blob110 in an environment preset (MODEL.md 3): "ground" (air) or "water". The pair measures
 // the fluid stage's cost on one scene (docs/fluid.md).
 physics::SceneDef blob110_in(const char* environment);

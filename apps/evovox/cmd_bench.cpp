@@ -1,4 +1,6 @@
 // evovox bench: single-threaded throughput of the standard scenes, against Voxelyze.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,7 +21,7 @@
 namespace evovox::app {
 namespace {
 
-// Voxelyze on this machine kind (2-core AMD EPYC, g++ 12 -O3 -march=native, one thread).
+// Voxelyze on this project's machine kind (DESIGN.md 4; g++ 12 -O3 -march=native, one thread).
 constexpr double kVoxelyzeVoxelStepsPerSecond = 6.8e6;
 
 struct BenchOptions {
@@ -71,6 +73,23 @@ void paper_evaluation(double seconds) {
   }
 }
 
+// Heap bytes of the compiled Model and of a State of an n^3 cube, measured by glibc's allocator
+// (what the engine really holds, vector slack included; the scene description is not counted).
+void engine_memory(int n) {
+  const physics::SceneDef scene = cube_scene(n);
+  const auto in_use = [] { return static_cast<double>(mallinfo2().uordblks); };
+  const double before = in_use();
+  const auto model = std::make_unique<physics::Model>(physics::compile_model(scene));
+  const double with_model = in_use();
+  const auto state = std::make_unique<physics::State>(physics::make_state(*model));
+  const double with_state = in_use();
+  const double model_b = with_model - before, state_b = with_state - with_model;
+  std::printf("\nengine memory, a %d^3 cube (%d voxels, %d links): Model %.0f KiB, State %.0f KiB, "
+              "%.0f bytes per voxel\n",
+              n, model->n_voxels, model->n_links(), model_b / 1024, state_b / 1024,
+              (model_b + state_b) / model->n_voxels);
+}
+
 void run_bench(const BenchOptions& opt) {
   struct Named {
     const char* name;
@@ -79,7 +98,7 @@ void run_bench(const BenchOptions& opt) {
   const Named scenes[] = {{"blob110", blob110_scene()},
                           {"blob110-ground", blob110_in("ground")},
                           {"blob110-water", blob110_in("water")},
-                          {"cube10", cube10_scene()}};
+                          {"cube10", cube_scene(10)}};
   std::printf("%-14s %8s %10s %14s %14s %10s\n", "scene", "voxels", "steps", "best Mvox-st/s",
               "median", "x Voxelyze");
   double ground = 0, water = 0;  // best rates of blob110 in the two presets
@@ -94,6 +113,7 @@ void run_bench(const BenchOptions& opt) {
   std::printf("blob110 in water vs on ground: %+.1f %% time per voxel-step\n", (ground / water - 1) * 100);
   std::printf("(one thread, %.2f simulated s per repetition, best of %d; Voxelyze: %.1f M voxel-steps/s)\n",
               opt.seconds, opt.repeats, kVoxelyzeVoxelStepsPerSecond / 1e6);
+  engine_memory(11);
   if (opt.paper_seconds > 0) paper_evaluation(opt.paper_seconds);
 }
 

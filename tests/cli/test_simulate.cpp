@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <vector>
 
@@ -90,6 +91,17 @@ TEST(Bench, PrintsVoxelStepsPerSecondAndTheRatio) {
   EXPECT_NE(r.output.find("one paper evaluation: seed-77 robot (114 voxels)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ground"), std::string::npos);
   EXPECT_NE(r.output.find("water"), std::string::npos);
+  // The engine's memory for 1331 voxels: both parts measured, of a plausible size (each is at
+  // least its per-voxel and per-link arrays, and far below a megabyte per voxel).
+  const std::size_t at = r.output.find("engine memory, a 11^3 cube (1331 voxels, 3630 links): ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  double model_kib = 0, state_kib = 0;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + r.output.find("Model ", at), "Model %lf KiB, State %lf KiB", &model_kib,
+                        &state_kib),
+            2);
+  EXPECT_GT(model_kib, 100);
+  EXPECT_GT(state_kib, 100);
+  EXPECT_LT(model_kib + state_kib, 100e3);
 }
 
 }  // namespace
