@@ -7,7 +7,7 @@
 namespace evovox::physics {
 
 // stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
-inline constexpr int kLinkBlock = 64;
+inline constexpr int kLinkBlock = 128;
 inline constexpr int kLinkColumns = 40;
 inline constexpr int kLinkWorkSize = kLinkBlock * kLinkColumns;
 
