@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "beam.h"
 #include "link_frame.h"
@@ -75,6 +76,29 @@ double link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   return st.link_strain[l] = std::abs(f.u.x * inv_rest);
 }
 
+// Four doubles as one value: GCC lowers these to whatever vector instructions the target has.
+using Double4 = double __attribute__((vector_size(32)));
+Double4 load4(const double* p) {
+  Double4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+void store4(double* p, Double4 v) { std::memcpy(p, &v, sizeof v); }
+
+// The orientations of the voxels idx[k..k+3] into the w, x, y, z columns at k: four whole
+// quaternion loads and a 4x4 transpose, where index loads would take one instruction or two
+// per number.
+void gather_quats(const Quat* __restrict q, const int32_t* __restrict idx, double* __restrict c, int column, int k) {
+  const Double4 a = load4(&q[idx[k]].w), b = load4(&q[idx[k + 1]].w);
+  const Double4 e = load4(&q[idx[k + 2]].w), d = load4(&q[idx[k + 3]].w);
+  const Double4 ab_wy = __builtin_shufflevector(a, b, 0, 4, 2, 6), ab_xz = __builtin_shufflevector(a, b, 1, 5, 3, 7);
+  const Double4 ed_wy = __builtin_shufflevector(e, d, 0, 4, 2, 6), ed_xz = __builtin_shufflevector(e, d, 1, 5, 3, 7);
+  store4(c + column * kLinkBlock + k, __builtin_shufflevector(ab_wy, ed_wy, 0, 1, 4, 5));
+  store4(c + (column + 1) * kLinkBlock + k, __builtin_shufflevector(ab_xz, ed_xz, 0, 1, 4, 5));
+  store4(c + (column + 2) * kLinkBlock + k, __builtin_shufflevector(ab_wy, ed_wy, 2, 3, 6, 7));
+  store4(c + (column + 3) * kLinkBlock + k, __builtin_shufflevector(ab_xz, ed_xz, 2, 3, 6, 7));
+}
+
 template <int Axis>
 void gather(const Model& m, const State& st, double* __restrict c, int first, int count) {
   // Raw pointers: the column stores cannot alias them, so nothing is reloaded per link.
@@ -86,13 +110,13 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
   const double* __restrict damp_neg = m.link_damp_neg.data() + first;
   const double* __restrict damp_pos = m.link_damp_pos.data() + first;
   const double* __restrict valid = st.history[st.current][kDampingValid] + first;
-  for (int k = 0; k < count; ++k) {
-    const int n = neg[k], p = pos[k];
-    const Vec3 d = x[p] - x[n];
-    const Quat qn = q[n], qp = q[p];
-    c[kDx * kLinkBlock + k] = d.x;
-    c[kDy * kLinkBlock + k] = d.y;
-    c[kDz * kLinkBlock + k] = d.z;
+  int k = 0;
+  for (; k + 4 <= count; k += 4) {
+    gather_quats(q, neg, c, kQnW, k);
+    gather_quats(q, pos, c, kQpW, k);
+  }
+  for (; k < count; ++k) {
+    const Quat qn = q[neg[k]], qp = q[pos[k]];
     c[kQnW * kLinkBlock + k] = qn.w;
     c[kQnX * kLinkBlock + k] = qn.x;
     c[kQnY * kLinkBlock + k] = qn.y;
@@ -101,6 +125,13 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
     c[kQpX * kLinkBlock + k] = qp.x;
     c[kQpY * kLinkBlock + k] = qp.y;
     c[kQpZ * kLinkBlock + k] = qp.z;
+  }
+  for (int k = 0; k < count; ++k) {
+    const int n = neg[k], p = pos[k];
+    const Vec3 d = x[p] - x[n];
+    c[kDx * kLinkBlock + k] = d.x;
+    c[kDy * kLinkBlock + k] = d.y;
+    c[kDz * kLinkBlock + k] = d.z;
     c[kRest * kLinkBlock + k] = 0.5 * (rest[n] + rest[p]);
     c[kCneg * kLinkBlock + k] = valid[k] * damp_neg[k];
     c[kCpos * kLinkBlock + k] = valid[k] * damp_pos[k];
