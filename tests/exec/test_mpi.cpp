@@ -134,7 +134,10 @@ TEST(MpiEvolve, AKilledWorkerEndsTheJobAndResumeCompletesTheRuns) {
   const Result killed = mpirun(dir, 3, args + " --out " + dir.file("killed"), "EVOVOX_MPI_TEST_FAULT=kill:1:8");
   EXPECT_NE(killed.exit_code, 0) << killed.out << killed.err;
   EXPECT_TRUE(contains(killed.err, "rank 1")) << killed.err;
-  EXPECT_FALSE(contains(killed.out, "[both run 1/1] complete")) << killed.out;
+  // The run whose job died with rank 1 cannot finish; the other may have (they run side by side,
+  // and a fast engine can complete one before mpirun has ended the job).
+  EXPECT_FALSE(contains(killed.out, "[both run 1/1] complete") && contains(killed.out, "[ground run 1/1] complete"))
+      << killed.out;
   expect_intact_checkpoints(dir.file("killed"));
 
   const Result resumed = mpirun(dir, 2, args + " --resume --out " + dir.file("killed"));
