@@ -84,6 +84,10 @@ void engine_memory(int n) {
   const auto state = std::make_unique<physics::State>(physics::make_state(*model));
   const double with_state = in_use();
   const double model_b = with_model - before, state_b = with_state - with_model;
+  if (model_b <= 0 || state_b <= 0) {  // e.g. AddressSanitizer, whose allocator mallinfo2 does not see
+    std::printf("\nengine memory: not measurable in this build (its allocator does not report to mallinfo2)\n");
+    return;
+  }
   std::printf("\nengine memory, a %d^3 cube (%d voxels, %d links): Model %.0f KiB, State %.0f KiB, "
               "%.0f bytes per voxel\n",
               n, model->n_voxels, model->n_links(), model_b / 1024, state_b / 1024,

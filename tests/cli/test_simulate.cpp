@@ -92,7 +92,11 @@ TEST(Bench, PrintsVoxelStepsPerSecondAndTheRatio) {
   EXPECT_NE(r.output.find("ground"), std::string::npos);
   EXPECT_NE(r.output.find("water"), std::string::npos);
   // The engine's memory for 1331 voxels: both parts measured, of a plausible size (each is at
-  // least its per-voxel and per-link arrays, and far below a megabyte per voxel).
+  // least its per-voxel and per-link arrays, and far below a megabyte per voxel). AddressSanitizer
+  // replaces the allocator that mallinfo2 reports on, and the command says so instead.
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_NE(r.output.find("engine memory: not measurable in this build"), std::string::npos) << r.output;
+#else
   const std::size_t at = r.output.find("engine memory, a 11^3 cube (1331 voxels, 3630 links): ");
   ASSERT_NE(at, std::string::npos) << r.output;
   double model_kib = 0, state_kib = 0;
@@ -102,6 +106,7 @@ TEST(Bench, PrintsVoxelStepsPerSecondAndTheRatio) {
   EXPECT_GT(model_kib, 100);
   EXPECT_GT(state_kib, 100);
   EXPECT_LT(model_kib + state_kib, 100e3);
+#endif
 }
 
 }  // namespace
