@@ -20,8 +20,9 @@ struct BeamForces {
   Vec3 f1, m1, f2, m2;  // on the neg (1) and pos (2) ends, in the link frame
 };
 
-// inv_rest: 1 / rest length; u, t1, t2: displacement and end rotations; du, d1, d2: half their change since the previous
-// step; c_neg, c_pos: each end's 2 zeta sqrt(m) / dt, already zero when damping is skipped.
+// inv_rest: 1 / rest length; u, t1, t2: displacement and end rotations; du, d1, d2: half their
+// change since the previous step; c_neg, c_pos: each end's 2 zeta sqrt(m) / dt, already zero when
+// damping is skipped.
 [[gnu::always_inline]] inline BeamForces beam_forces(const BeamConstants& k, double E, double sqrt_e,
                                                      double inv_rest, Vec3 u, Vec3 t1, Vec3 t2, Vec3 du,
                                                      Vec3 d1, Vec3 d2, double c_neg, double c_pos) {
