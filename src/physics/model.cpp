@@ -151,6 +151,8 @@ Model compile_model(const SceneDef& scene) {
   std::unordered_map<int, int> voxel_at;  // lattice index -> voxel
   voxel_at.reserve(n * 2);
   const double zeta_g = scene.settings.global_damping, zeta_c = scene.settings.collision_damping;
+  m.ext_force.assign(n, Vec3{});
+  m.ext_moment.assign(n, Vec3{});
   for (int i = 0; i < n; ++i) {
     const VoxelDef& v = scene.voxels[order[i]];
     const Material& mat = scene.materials[v.material];
@@ -171,8 +173,8 @@ Model compile_model(const SceneDef& scene) {
     m.fixed.push_back(mat.fixed ? 1 : 0);
     m.initial_position.push_back({v.cell[0] * s, v.cell[1] * s, v.cell[2] * s});
     m.initial_velocity.push_back({v.velocity[0], v.velocity[1], v.velocity[2]});
-    m.ext_force.push_back({v.ext_force[0], v.ext_force[1], v.ext_force[2]});
-    m.ext_moment.push_back({v.ext_moment[0], v.ext_moment[1], v.ext_moment[2]});
+    m.ext_force[i] = Vec3{v.ext_force[0], v.ext_force[1], v.ext_force[2]};
+    m.ext_moment[i] = Vec3{v.ext_moment[0], v.ext_moment[1], v.ext_moment[2]};
     m.global_damp_lin.push_back(zeta_g * 2.0 * std::sqrt(mass * E * s));
     m.global_damp_ang.push_back(zeta_g * 2.0 * std::sqrt(inertia * E * s * s * s));
     m.floor_stiffness.push_back(2.0 * E * s);

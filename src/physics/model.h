@@ -7,6 +7,7 @@
 
 #include "scene.h"
 #include "vec.h"
+#include "vec3_columns.h"
 
 namespace evovox::physics {
 
@@ -31,7 +32,8 @@ struct Model {
   std::vector<double> amplitude;        // actuation amplitude (degC)
   std::vector<uint8_t> fixed;
   std::vector<int32_t> fixed_voxels;    // the voxels with fixed[i]
-  std::vector<Vec3> initial_position, initial_velocity, ext_force, ext_moment;
+  std::vector<Vec3> initial_position, initial_velocity;
+  Vec3Columns ext_force, ext_moment;  // SoA, read across voxels each step
   std::vector<double> global_damp_lin;  // zeta_g * 2 sqrt(m E s)
   std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3)
   std::vector<double> floor_stiffness;  // 2 E s

@@ -43,7 +43,7 @@ void find_candidates(const Model& m, State& st) {
   const int ns = static_cast<int>(m.surface_voxels.size());
   for (int k = 0; k < ns; ++k) {
     const int v = m.surface_voxels[k];
-    const Vec3& x = st.position[v];
+    const Vec3 x = st.position[v];
     st.grid[k] = {cell_key(cell(x.x), cell(x.y), cell(x.z)), v};
     st.position_at_rebuild[v] = x;
   }
@@ -56,7 +56,7 @@ void find_candidates(const Model& m, State& st) {
   int n = 0;
   for (int k = 0; k < ns; ++k) {
     const int a = st.grid[k].voxel;
-    const Vec3& xa = st.position[a];
+    const Vec3 xa = st.position[a];
     const int64_t cx = cell(xa.x), cy = cell(xa.y), cz = cell(xa.z);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)

@@ -34,15 +34,14 @@ inline void gather_fluid_block(const Model& m, const State& st, int first, int c
                                double* __restrict vz) {
   const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
   const Quat* __restrict orientation = st.orientation.data();
-  const Vec3* __restrict lin_mom = st.lin_mom.data();
+  const double *__restrict px = st.lin_mom.x(), *__restrict py = st.lin_mom.y(), *__restrict pz = st.lin_mom.z();
   const double* __restrict inv_mass = m.inv_mass.data();
   for (int b = 0; b < count; ++b) {
     const int i = voxel[b];
     const Quat q = orientation[i];
-    const Vec3 p = lin_mom[i];
     const double im = inv_mass[i];
     qw[b] = q.w, qx[b] = q.x, qy[b] = q.y, qz[b] = q.z;
-    vx[b] = im * p.x, vy[b] = im * p.y, vz[b] = im * p.z;
+    vx[b] = im * px[i], vy[b] = im * py[i], vz[b] = im * pz[i];
   }
 }
 
@@ -87,10 +86,10 @@ void drag_block(const Model& m, State& st, double k, int first, int count) {
   }
 
   const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
-  Vec3* __restrict force = st.force.data();
+  double *__restrict fx = st.force.x(), *__restrict fy = st.force.y(), *__restrict fz = st.force.z();
   for (int b = 0; b < count; ++b) {
     const int i = voxel[b];
-    force[i].x += vx[b], force[i].y += vy[b], force[i].z += vz[b];
+    fx[i] += vx[b], fy[i] += vy[b], fz[i] += vz[b];
   }
 }
 
@@ -111,8 +110,8 @@ void stage_fluid(const Model& m, State& st) {
   if (m.settings.gravity) {
     const double lift = -fluid.density * m.settings.gravity_acc;  // gravity_acc < 0: upward
     const double* __restrict b = st.rest_size.data();
-    Vec3* __restrict force = st.force.data();
-    for (int i = 0; i < m.n_voxels; ++i) force[i].z += lift * (b[i] * b[i] * b[i]);
+    double* __restrict fz = st.force.z();
+    for (int i = 0; i < m.n_voxels; ++i) fz[i] += lift * (b[i] * b[i] * b[i]);
   }
 
   const double k = 0.5 * fluid.density * fluid.drag_coefficient * m.s * m.s;

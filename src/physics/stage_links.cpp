@@ -21,7 +21,7 @@ namespace evovox::physics {
 namespace {
 
 // Columns of the block scratch: the end voxels' data, and the flag for the scalar path.
-enum Gathered { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kCneg, kCpos, kScalar, kGatheredColumns };
+enum Gathered { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kScalar, kGatheredColumns };
 static_assert(kGatheredColumns <= kLinkColumns);
 
 // The largest squared tan(angle/2) that rotation_vector's series covers.
@@ -104,12 +104,9 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
   // Raw pointers: the column stores cannot alias them, so nothing is reloaded per link.
   const int32_t* __restrict neg = m.link_neg.data() + first;
   const int32_t* __restrict pos = m.link_pos.data() + first;
-  const Vec3* __restrict x = st.position.data();
+  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
   const Quat* __restrict q = st.orientation.data();
   const double* __restrict rest = st.rest_size.data();
-  const double* __restrict damp_neg = m.link_damp_neg.data() + first;
-  const double* __restrict damp_pos = m.link_damp_pos.data() + first;
-  const double* __restrict valid = st.history[st.current][kDampingValid] + first;
   int k = 0;
   for (; k + 4 <= count; k += 4) {
     gather_quats(q, neg, c, kQnW, k);
@@ -128,13 +125,10 @@ void gather(const Model& m, const State& st, double* __restrict c, int first, in
   }
   for (int k = 0; k < count; ++k) {
     const int n = neg[k], p = pos[k];
-    const Vec3 d = x[p] - x[n];
-    c[kDx * kLinkBlock + k] = d.x;
-    c[kDy * kLinkBlock + k] = d.y;
-    c[kDz * kLinkBlock + k] = d.z;
+    c[kDx * kLinkBlock + k] = x[p] - x[n];
+    c[kDy * kLinkBlock + k] = y[p] - y[n];
+    c[kDz * kLinkBlock + k] = z[p] - z[n];
     c[kRest * kLinkBlock + k] = 0.5 * (rest[n] + rest[p]);
-    c[kCneg * kLinkBlock + k] = valid[k] * damp_neg[k];
-    c[kCpos * kLinkBlock + k] = valid[k] * damp_pos[k];
   }
 }
 
@@ -178,6 +172,11 @@ void small_angle_kinematics(double* __restrict c, const BlockOut& o, int count) 
   }
 }
 
+// The Model's per-link constants of one block.
+struct BlockConstants {
+  const double *__restrict modulus, *__restrict modulus_sqrt, *__restrict damp_neg, *__restrict damp_pos;
+};
+
 // What the vectorised pass leaves to the caller: links for the scalar path, a broken strain limit.
 struct BlockFlags {
   bool scalar, over;
@@ -186,9 +185,8 @@ struct BlockFlags {
 // Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
 // flags, as integer OR reductions (those vectorise; conditional ones do not).
 template <int Axis>
-BlockFlags small_angle_forces(const double* __restrict modulus, const double* __restrict modulus_sqrt,
-                              const BeamConstants& kc, double max_strain, double* __restrict c, const BlockOut& o,
-                              int count) {
+BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, double max_strain,
+                              double* __restrict c, const BlockOut& o, int count) {
   auto col = [c](int k) { return c + k * kLinkBlock; };
   uint64_t any_scalar = 0;  // the OR of the 0/1 flags' bits
   // For doubles >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
@@ -209,8 +207,9 @@ BlockFlags small_angle_forces(const double* __restrict modulus, const double* __
     const Vec3 t2{kk * q_rel.x, kk * q_rel.y, kk * q_rel.z};
     const Vec3 pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
     const Vec3 pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
-    const BeamForces b = beam_forces(kc, modulus[k], modulus_sqrt[k], inv_rest, u, Vec3{}, t2, 0.5 * (u - pu), Vec3{},
-                                     0.5 * (t2 - pt2), col(kCneg)[k], col(kCpos)[k]);
+    const double valid = o.prev[kDampingValid][k];  // 0 on the first step: nothing to difference
+    const BeamForces b = beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3{}, t2, 0.5 * (u - pu),
+                                     Vec3{}, 0.5 * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
     const Vec3 f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
     const Vec3 f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
     o.f[0][k] = f1.x, o.f[1][k] = f1.y, o.f[2][k] = f1.z;
@@ -246,8 +245,9 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
     }
     o.strain = st.link_strain.data() + first;
     small_angle_kinematics<Axis>(c, o, count);
-    const BlockFlags flags = small_angle_forces<Axis>(m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
-                                                      k, max_strain, c, o, count);
+    const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
+                              m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
+    const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
     if (!flags.scalar) continue;
     for (int j = 0; j < count; ++j)

@@ -31,9 +31,9 @@ void report_bad_voxel(const Model& m, State& st) {
 
 }  // namespace
 
-void stage_clear_forces(const Model& m, State& st) {
-  std::fill_n(st.force.begin(), m.n_voxels, Vec3{});  // two plain fills, which become memsets
-  std::fill_n(st.moment.begin(), m.n_voxels, Vec3{});
+void stage_clear_forces(const Model&, State& st) {
+  st.force.fill(Vec3{});  // plain fills, which become memsets
+  st.moment.fill(Vec3{});
 }
 
 namespace {
@@ -69,16 +69,20 @@ void stage_voxels(const Model& m, State& st) {
   const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
   const double floor_on = m.settings.floor ? 1.0 : 0.0;
   const int n = m.n_voxels;
-  // Raw pointers and component-wise stores: no aliasing reloads, no partial-struct copies.
-  double* __restrict pos = &st.position.data()->x;
-  double* __restrict mom = &st.lin_mom.data()->x;
-  double* __restrict ang = &st.ang_mom.data()->x;
+  // Raw column pointers and component-wise stores: no aliasing reloads; the State's vectors are
+  // SoA (vec3_columns.h), so the loop loads and stores whole lanes.
+  double *__restrict pos_x = st.position.x(), *__restrict pos_y = st.position.y(), *__restrict pos_z = st.position.z();
+  double *__restrict mom_x = st.lin_mom.x(), *__restrict mom_y = st.lin_mom.y(), *__restrict mom_z = st.lin_mom.z();
+  double *__restrict ang_x = st.ang_mom.x(), *__restrict ang_y = st.ang_mom.y(), *__restrict ang_z = st.ang_mom.z();
   double* __restrict ori = &st.orientation.data()->w;
   Flag* __restrict stuck = st.stuck.data();
-  const double* __restrict acc_force = &st.force.data()->x;
-  const double* __restrict acc_moment = &st.moment.data()->x;
-  const double* __restrict ext_force = &m.ext_force.data()->x;
-  const double* __restrict ext_moment = &m.ext_moment.data()->x;
+  const double *__restrict acc_fx = st.force.x(), *__restrict acc_fy = st.force.y(), *__restrict acc_fz = st.force.z();
+  const double *__restrict acc_mx = st.moment.x(), *__restrict acc_my = st.moment.y(),
+               *__restrict acc_mz = st.moment.z();
+  const double *__restrict ext_fx = m.ext_force.x(), *__restrict ext_fy = m.ext_force.y(),
+               *__restrict ext_fz = m.ext_force.z();
+  const double *__restrict ext_mx = m.ext_moment.x(), *__restrict ext_my = m.ext_moment.y(),
+               *__restrict ext_mz = m.ext_moment.z();
   const double* __restrict rest = st.rest_size.data();
   const double* __restrict mass = m.mass.data();
   const double* __restrict inv_mass = m.inv_mass.data();
@@ -104,18 +108,18 @@ void stage_voxels(const Model& m, State& st) {
   for (int i = 0; i < n; ++i) {
     const double qw = ori[4 * i], qx = ori[4 * i + 1], qy = ori[4 * i + 2], qz = ori[4 * i + 3];
     const Quat q{qw, qx, qy, qz};
-    const Vec3 p0{mom[3 * i], mom[3 * i + 1], mom[3 * i + 2]};
-    const Vec3 L0{ang[3 * i], ang[3 * i + 1], ang[3 * i + 2]};
-    const Vec3 x0{pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]};
+    const Vec3 p0{mom_x[i], mom_y[i], mom_z[i]};
+    const Vec3 L0{ang_x[i], ang_y[i], ang_z[i]};
+    const Vec3 x0{pos_x[i], pos_y[i], pos_z[i]};
     const Vec3 fw = rotate(q, Vec3{fbx[i], fby[i], fbz[i]});
     const Vec3 mw = rotate(q, Vec3{mbx[i], mby[i], mbz[i]});
     const double dl = damp_lin[i] * inv_mass[i], da = damp_ang[i] * inv_inertia[i];
-    double fx = fw.x + ext_force[3 * i] + acc_force[3 * i] - dl * p0.x;
-    double fy = fw.y + ext_force[3 * i + 1] + acc_force[3 * i + 1] - dl * p0.y;
-    double fz = fw.z + ext_force[3 * i + 2] + acc_force[3 * i + 2] - dl * p0.z;
-    const double mx = mw.x + ext_moment[3 * i] + acc_moment[3 * i] - da * L0.x;
-    const double my = mw.y + ext_moment[3 * i + 1] + acc_moment[3 * i + 1] - da * L0.y;
-    const double mz = mw.z + ext_moment[3 * i + 2] + acc_moment[3 * i + 2] - da * L0.z;
+    double fx = fw.x + ext_fx[i] + acc_fx[i] - dl * p0.x;
+    double fy = fw.y + ext_fy[i] + acc_fy[i] - dl * p0.y;
+    double fz = fw.z + ext_fz[i] + acc_fz[i] - dl * p0.z;
+    const double mx = mw.x + ext_mx[i] + acc_mx[i] - da * L0.x;
+    const double my = mw.y + ext_my[i] + acc_my[i] - da * L0.y;
+    const double mz = mw.z + ext_mz[i] + acc_mz[i] - da * L0.z;
     fz += mass[i] * g;
 
     // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state. The
@@ -146,12 +150,12 @@ void stage_voxels(const Model& m, State& st) {
     stuck[i] = static_cast<Flag>(now_stuck);
     const double keep = 1.0 - now_stuck;
     px *= keep, py *= keep, dx *= keep, dy *= keep;
-    mom[3 * i] = px, mom[3 * i + 1] = py, mom[3 * i + 2] = pz;
+    mom_x[i] = px, mom_y[i] = py, mom_z[i] = pz;
     const double x = x0.x + dx, y = x0.y + dy, z = x0.z + k * pz;
-    pos[3 * i] = x, pos[3 * i + 1] = y, pos[3 * i + 2] = z;
+    pos_x[i] = x, pos_y[i] = y, pos_z[i] = z;
 
     const double Lx = L0.x + dt * mx, Ly = L0.y + dt * my, Lz = L0.z + dt * mz;
-    ang[3 * i] = Lx, ang[3 * i + 1] = Ly, ang[3 * i + 2] = Lz;
+    ang_x[i] = Lx, ang_y[i] = Ly, ang_z[i] = Lz;
     // q <- quat(L dt / I) q by from_rotation_vector's series; a larger turn keeps q here and is
     // redone below with sin and cos.
     const double r = dt * inv_inertia[i];

@@ -8,7 +8,7 @@ namespace evovox::physics {
 
 // stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
 inline constexpr int kLinkBlock = 128;
-inline constexpr int kLinkColumns = 16;  // scratch columns (stage_links.cpp uses 15)
+inline constexpr int kLinkColumns = 13;  // scratch columns (stage_links.cpp uses 13)
 inline constexpr int kLinkWorkSize = kLinkBlock * kLinkColumns;
 
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t

@@ -11,8 +11,8 @@ namespace evovox::physics {
 State make_state(const Model& m) {
   State st;
   const int n = m.n_voxels, nl = m.n_links();
-  st.position = m.initial_position;
-  st.lin_mom.resize(n);
+  st.position = Vec3Columns(m.initial_position);
+  st.lin_mom.assign(n, Vec3{});
   for (int i = 0; i < n; ++i) st.lin_mom[i] = m.mass[i] * m.initial_velocity[i];
   st.ang_mom.assign(n, Vec3{});
   st.orientation.assign(n, Quat{});

@@ -5,6 +5,7 @@
 
 #include "model.h"
 #include "vec.h"
+#include "vec3_columns.h"
 
 namespace evovox::physics {
 
@@ -35,11 +36,11 @@ struct State {
   long step = 0;
 
   // Per voxel.
-  std::vector<Vec3> position, lin_mom, ang_mom;
+  Vec3Columns position, lin_mom, ang_mom;  // SoA, see vec3_columns.h
   std::vector<Quat> orientation;
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
-  std::vector<Vec3> force, moment;           // fluid and contact forces of the current step (world)
+  Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
   std::vector<Flag> stuck;                // floor friction state (1: static friction holds)
 
   // Per link, SoA (one column of doubles per quantity; see LinkColumns). The history of the

@@ -227,7 +227,7 @@ TEST(Fluid, DragOnATranslatingBlockIsTheSumOverItsExposedFaces) {
     physics::State st = physics::make_state(m);
     physics::stage_fluid(m, st);
     Vec3 total{};
-    for (const Vec3& f : st.force) total += f;
+    for (int i = 0; i < st.force.size(); ++i) total += st.force[i];
     const double faces = mode == DragMode::TwoSided ? 2.0 : 1.0;
     const double k = faces * 0.5 * kWater * 1.0 * 4 * kS * kS;
     EXPECT_NEAR(total.x, -k * std::abs(v.x) * v.x, 1e-15);
@@ -291,7 +291,7 @@ TEST(Fluid, NoFluidLeavesTheForcesAlone) {
   const physics::Model m = physics::compile_model(scene);
   physics::State st = physics::make_state(m);
   for (int i = 0; i < m.n_voxels; ++i) st.force[i] = {0.125 * i, -1.0, 2.0};
-  const std::vector<Vec3> before = st.force;
+  const physics::Vec3Columns before = st.force;
   physics::stage_fluid(m, st);
   for (int i = 0; i < m.n_voxels; ++i) {
     EXPECT_EQ(st.force[i].x, before[i].x);

@@ -211,9 +211,12 @@ TEST(Determinism, SameSceneTwiceIsBitIdentical) {
   };
   const physics::State a = run(), b = run();
   ASSERT_EQ(a.step, b.step);
-  EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), a.position.size() * sizeof(physics::Vec3)), 0);
+  const auto same_bits = [](const physics::Vec3Columns& x, const physics::Vec3Columns& y) {
+    return std::memcmp(x.values().data(), y.values().data(), x.values().size() * sizeof(double)) == 0;
+  };
+  EXPECT_TRUE(same_bits(a.position, b.position));
   EXPECT_EQ(std::memcmp(a.orientation.data(), b.orientation.data(), a.orientation.size() * sizeof(physics::Quat)), 0);
-  EXPECT_EQ(std::memcmp(a.lin_mom.data(), b.lin_mom.data(), a.lin_mom.size() * sizeof(physics::Vec3)), 0);
+  EXPECT_TRUE(same_bits(a.lin_mom, b.lin_mom));
   // and the actuation did something
   EXPECT_GT(physics::kinetic_energy(m, a), 0.0);
 }
