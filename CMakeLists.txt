@@ -27,6 +27,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(EVOVOX_NATIVE)
   add_compile_options(-march=native)
 endif()
+if(EVOVOX_FP_CONTRACT STREQUAL "off" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # GCC 12's vectoriser still fuses alternating a*b-c, a*b+c lanes (into vfmaddsub) under
+  # -ffp-contract=off; with no FMA instructions to use (AVX-512 has its own), nothing is fused.
+  add_compile_options(-mno-fma -mno-avx512f)
+endif()
 if(EVOVOX_SANITIZE)
   # -O1: quick to build, and the sanitizers still see every access (CI builds this tree too).
   add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
