@@ -2,7 +2,9 @@
 // come from a sorted spatial grid and are re-found only after some voxel has moved further than
 // the margin since the last search, so the candidates always include every touching pair.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "stages.h"
 
@@ -27,14 +29,21 @@ double candidate_cutoff(const Model& m) {
   return 2.0 * kRadiusFactor * m.max_rest_size + 2.0 * m.settings.collision_margin * m.s;
 }
 
+// Whether some surface voxel moved further than the margin since the last search. Every voxel is
+// compared, in a loop that vectorises (an early exit or an index list would not): the others'
+// reference positions are NaN, and a comparison with NaN is false.
 bool needs_rebuild(const Model& m, const State& st) {
   if (!st.contacts_valid) return true;
   const double margin = m.settings.collision_margin * m.s, margin2 = margin * margin;
-  for (int v : m.surface_voxels) {
-    const Vec3 d = st.position[v] - st.position_at_rebuild[v];
-    if (dot(d, d) > margin2) return true;
+  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
+  const Vec3Columns& ref = st.position_at_rebuild;
+  const double *__restrict rx = ref.x(), *__restrict ry = ref.y(), *__restrict rz = ref.z();
+  uint64_t moved = 0;  // the OR of 0/1 doubles' bits
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const double dx = x[i] - rx[i], dy = y[i] - ry[i], dz = z[i] - rz[i];
+    moved |= std::bit_cast<uint64_t>(dx * dx + dy * dy + dz * dz > margin2 ? 1.0 : 0.0);
   }
-  return false;
+  return moved != 0;
 }
 
 void find_candidates(const Model& m, State& st) {

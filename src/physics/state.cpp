@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "stages.h"
 
@@ -46,7 +47,8 @@ State make_state(const Model& m) {
     st.pair_b.resize(capacity);
     st.pair_k.resize(capacity);
     st.pair_c.resize(capacity);
-    st.position_at_rebuild.assign(n, Vec3{});
+    const double nan = std::numeric_limits<double>::quiet_NaN();  // never "moved": see needs_rebuild
+    st.position_at_rebuild.assign(n, Vec3{nan, nan, nan});
     st.grid.resize(m.surface_voxels.size());
   }
   return st;

@@ -58,7 +58,7 @@ struct State {
   std::vector<int32_t> pair_a, pair_b;
   std::vector<double> pair_k, pair_c;
   int n_pairs = 0;
-  std::vector<Vec3> position_at_rebuild;
+  Vec3Columns position_at_rebuild;  // of surface voxels at the last search; NaN for the others
   struct GridEntry {
     uint64_t cell;
     int32_t voxel;
