@@ -75,9 +75,9 @@ void find_candidates(const Model& m, State& st) {
           for (auto it = first; it != st.grid.end() && it->cell == key; ++it) {
             const int b = it->voxel;
             if (b <= a) continue;  // each pair once
-            if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
             const Vec3 d = st.position[b] - xa;
-            if (dot(d, d) >= cutoff2) continue;
+            if (dot(d, d) >= cutoff2) continue;  // before the binary search: most pairs end here
+            if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
             if (n == capacity) {
               report_divergence(st, "more than %d voxel contact candidates", capacity);
               st.n_pairs = n;
