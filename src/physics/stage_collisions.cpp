@@ -68,29 +68,30 @@ void find_candidates(const Model& m, State& st) {
     const Vec3 xa = st.position[a];
     const int64_t cx = cell(xa.x), cy = cell(xa.y), cz = cell(xa.z);
     for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const uint64_t key = cell_key(cx + dx, cy + dy, cz + dz);
-          auto first = std::lower_bound(st.grid.begin(), st.grid.end(), State::GridEntry{key, -1}, less);
-          for (auto it = first; it != st.grid.end() && it->cell == key; ++it) {
-            const int b = it->voxel;
-            if (b <= a) continue;  // each pair once
-            const Vec3 d = st.position[b] - xa;
-            if (dot(d, d) >= cutoff2) continue;  // before the binary search: most pairs end here
-            if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
-            if (n == capacity) {
-              report_divergence(st, "more than %d voxel contact candidates", capacity);
-              st.n_pairs = n;
-              return;
-            }
-            const double ka = m.floor_stiffness[a], kb = m.floor_stiffness[b];  // 2 E s each
-            st.pair_a[n] = a;
-            st.pair_b[n] = b;
-            st.pair_k[n] = 2.0 * ka * kb / (ka + kb);
-            st.pair_c[n] = 0.5 * (m.contact_damping[a] + m.contact_damping[b]);
-            ++n;
+      for (int dy = -1; dy <= 1; ++dy) {
+        // Cells cx-1, cx, cx+1 have consecutive keys: one search, then one run through all three
+        // (the same entries in the same order as three searches).
+        const uint64_t first_key = cell_key(cx - 1, cy + dy, cz + dz), last_key = first_key + 2;
+        auto it = std::lower_bound(st.grid.begin(), st.grid.end(), State::GridEntry{first_key, -1}, less);
+        for (; it != st.grid.end() && it->cell <= last_key; ++it) {
+          const int b = it->voxel;
+          if (b <= a) continue;  // each pair once
+          const Vec3 d = st.position[b] - xa;
+          if (dot(d, d) >= cutoff2) continue;  // before the binary search: most pairs end here
+          if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
+          if (n == capacity) {
+            report_divergence(st, "more than %d voxel contact candidates", capacity);
+            st.n_pairs = n;
+            return;
           }
+          const double ka = m.floor_stiffness[a], kb = m.floor_stiffness[b];  // 2 E s each
+          st.pair_a[n] = a;
+          st.pair_b[n] = b;
+          st.pair_k[n] = 2.0 * ka * kb / (ka + kb);
+          st.pair_c[n] = 0.5 * (m.contact_damping[a] + m.contact_damping[b]);
+          ++n;
         }
+      }
   }
   st.n_pairs = n;
   st.contacts_valid = true;
