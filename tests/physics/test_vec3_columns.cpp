@@ -26,21 +26,16 @@ TEST(Vec3Columns, ElementsReadAndWriteThrough) {
   c.assign(3, Vec3{7, 8, 9});
   c[1] = Vec3{1, 2, 3};
   c[1] += Vec3{10, 20, 30};
-  c[2] -= Vec3{7, 8, 9};
+  c[0] -= Vec3{1, 1, 1};
   c[0].y = -1;
   c[2] = c[1];  // assigns the value, not the reference
   c[1].x = 0;
+  EXPECT_EQ(c.values(), (std::vector<double>{6, 0, 11, -1, 22, 22, 8, 33, 33}));  // x, y, z columns
   const Vec3Columns& read = c;
-  const Vec3 a = read[0], b = read[1], d = read[2];
-  EXPECT_EQ(a.x, 7.0);
-  EXPECT_EQ(a.y, -1.0);
-  EXPECT_EQ(a.z, 9.0);
-  EXPECT_EQ(b.x, 0.0);
-  EXPECT_EQ(b.y, 22.0);
-  EXPECT_EQ(b.z, 33.0);
-  EXPECT_EQ(d.x, 11.0);
-  EXPECT_EQ(d.y, 22.0);
-  EXPECT_EQ(d.z, 33.0);
+  const Vec3 v = read[2];
+  EXPECT_EQ(v.x, 11.0);
+  EXPECT_EQ(v.y, 22.0);
+  EXPECT_EQ(v.z, 33.0);
   c.fill(Vec3{});
   EXPECT_EQ(c.values(), std::vector<double>(9, 0.0));
 }
