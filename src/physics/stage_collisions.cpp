@@ -2,7 +2,6 @@
 // come from a sorted spatial grid and are re-found only after some voxel has moved further than
 // the margin since the last search, so the candidates always include every touching pair.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -38,10 +37,10 @@ bool needs_rebuild(const Model& m, const State& st) {
   const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
   const Vec3Columns& ref = st.position_at_rebuild;
   const double *__restrict rx = ref.x(), *__restrict ry = ref.y(), *__restrict rz = ref.z();
-  uint64_t moved = 0;  // the OR of 0/1 doubles' bits
+  uint64_t moved = 0;  // flag_bits ORed
   for (int i = 0; i < m.n_voxels; ++i) {
     const double dx = x[i] - rx[i], dy = y[i] - ry[i], dz = z[i] - rz[i];
-    moved |= std::bit_cast<uint64_t>(dx * dx + dy * dy + dz * dz > margin2 ? 1.0 : 0.0);
+    moved |= flag_bits(dx * dx + dy * dy + dz * dz > margin2 ? 1.0 : 0.0);
   }
   return moved != 0;
 }

@@ -188,7 +188,7 @@ template <int Axis>
 BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, double max_strain,
                               double* __restrict c, const BlockOut& o, int count) {
   auto col = [c](int k) { return c + k * kLinkBlock; };
-  uint64_t any_scalar = 0;  // the OR of the 0/1 flags' bits
+  uint64_t any_scalar = 0;  // flag_bits ORed
   // For doubles >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
   // max_strain exactly when bits(max_strain) - bits(strain) is negative: the OR keeps that sign.
   const int64_t max_bits = std::bit_cast<int64_t>(max_strain);
@@ -220,7 +220,7 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     // Not small-angle before and after, or beyond the series: the scalar path redoes it.
     const double scalar = r2 < kSeriesLimit ? col(kScalar)[k] : 1.0;
     col(kScalar)[k] = scalar;
-    any_scalar |= std::bit_cast<uint64_t>(scalar);
+    any_scalar |= flag_bits(scalar);
     any_over |= static_cast<uint64_t>(max_bits - std::bit_cast<int64_t>(o.strain[k]));
   }
   return {any_scalar != 0, (any_over >> 63) != 0};

@@ -6,7 +6,6 @@
 // (index loads) into SoA scratch; everything else branch-free across voxels; then the rare
 // orientation update too large for the small-rotation series, only when there is one.
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 
@@ -101,7 +100,7 @@ void stage_voxels(const Model& m, State& st) {
   // Pass 2, branch-free so that it vectorises: rotate to world, loads, floor and friction,
   // semi-implicit Euler, the orientation update by the small-rotation series. (ivdep: the arrays
   // never overlap, which GCC cannot see through local restrict pointers.) The two flags say
-  // whether pass 3 has anything to do; they are ORs of 0/1 doubles' bits (see any_set).
+  // whether pass 3 has anything to do; they are ORs of flag_bits (stages.h).
   uint64_t any_bad = 0;   // some voxel too fast, or a NaN or Inf anywhere
   uint64_t any_turn = 0;  // some voxel turned beyond the series
 #pragma GCC ivdep
@@ -167,13 +166,13 @@ void stage_voxels(const Model& m, State& st) {
     ori[4 * i + 2] = series ? qn.y : qy, ori[4 * i + 3] = series ? qn.z : qz;
     const double turned = series ? 0.0 : 1.0;
     big_turn[i] = turned;
-    any_turn |= std::bit_cast<uint64_t>(turned);
+    any_turn |= flag_bits(turned);
 
     const double v2 = (px * px + py * py + pz * pz) * inv_mass[i] * inv_mass[i];
     const double sum = (x + y + z) + (Lx + Ly + Lz) + v2;
     const double check = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
     const double bad = check <= max_speed2 ? 0.0 : 1.0;
-    any_bad |= std::bit_cast<uint64_t>(bad);
+    any_bad |= flag_bits(bad);
   }
   for (int i = 0; any_turn != 0 && i < n; ++i) {
     if (big_turn[i] != 0.0) {  // left as it was above

@@ -1,6 +1,9 @@
 // The stages of one step, in the order step() calls them (MODEL.md 2.8). Each reads the Model
 // and the State and writes its own State arrays; none allocates.
 #pragma once
+#include <bit>
+#include <cstdint>
+
 #include "model.h"
 #include "state.h"
 
@@ -17,6 +20,11 @@ void stage_clear_forces(const Model& m, State& st);  // zero the fluid and conta
 void stage_fluid(const Model& m, State& st);         // buoyancy and drag (MODEL.md 2.7)
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
 void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
+
+// The bits of a 0/1 double, for flags ORed across a vectorised loop ("did any voxel ..."): GCC
+// vectorises an integer OR reduction, not a floating max, and not an OR it has turned into a
+// conditional (which it does to `flag |= cond`).
+inline uint64_t flag_bits(double zero_or_one) { return std::bit_cast<uint64_t>(zero_or_one); }
 
 // Reports a diverged simulation (first reason wins).
 void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));
