@@ -170,6 +170,7 @@ Model compile_model(const SceneDef& scene) {
     m.mu_static.push_back(mat.mu_static);
     m.mu_kinetic.push_back(mat.mu_kinetic);
     m.amplitude.push_back(v.amplitude);
+    m.phase.push_back(v.phase);
     m.fixed.push_back(mat.fixed ? 1 : 0);
     m.initial_position.push_back({v.cell[0] * s, v.cell[1] * s, v.cell[2] * s});
     m.initial_velocity.push_back({v.velocity[0], v.velocity[1], v.velocity[2]});

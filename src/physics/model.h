@@ -30,6 +30,7 @@ struct Model {
   std::vector<int> body_label;     // per body: its lowest lattice index (its name in outputs)
   std::vector<double> mass, inv_mass, inertia, inv_inertia, youngs, cte, mu_static, mu_kinetic;
   std::vector<double> amplitude;        // actuation amplitude (degC)
+  std::vector<double> phase;            // initial actuation phase (rad); a task may change it in the State
   std::vector<uint8_t> fixed;
   std::vector<int32_t> fixed_voxels;    // the voxels with fixed[i]
   std::vector<Vec3> initial_position, initial_velocity;

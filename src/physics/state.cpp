@@ -19,6 +19,7 @@ State make_state(const Model& m) {
   st.orientation.assign(n, Quat{});
   st.phase_cos.assign(n, 1.0);
   st.phase_sin.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) set_phase(st, i, m.phase[i]);  // the scene's phases (VXA PhaseOffset)
   st.temperature.assign(n, m.settings.temp_offset);
   st.rest_size.assign(n, m.s);
   for (int i = 0; i < n; ++i) st.rest_size[i] = m.s * (1.0 + m.cte[i] * m.settings.temp_offset);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -51,6 +52,37 @@ TEST(Simulate, PrintsTheSummaryAndRecordsBodiesAndVoxels) {
   EXPECT_EQ(vox[0], (std::vector<std::string>{"t", "voxel", "x", "y", "z"}));
   EXPECT_EQ(vox.size(), 1u + 6u * 110u);
   EXPECT_EQ(vox[1][1], "17");
+}
+
+// The issue-15 scene: a block whose halves pulse in antiphase. `simulate` must apply the
+// PhaseOffset layer: its last centre of mass is Voxelyze's within the gait tests' tolerance
+// (tests/io/voxelyze_gaits_test.cpp), and the same file without the layer ends elsewhere.
+std::vector<double> last_com(const std::string& csv) {
+  const auto rows = csv_rows(csv);
+  const auto& r = rows.back();
+  return {std::stod(r[2]), std::stod(r[3]), std::stod(r[4])};
+}
+
+TEST(Simulate, AppliesThePhaseOffsetLayer) {
+  ScratchDir dir("simulate-phase");
+  const std::string scene = source_file("tests/data/voxelyze/gaits/antiphase_block.vxa");
+  std::string text = read_text(scene);
+  const size_t a = text.find("<PhaseOffset>"), b = text.find("</PhaseOffset>");
+  ASSERT_NE(b, std::string::npos);
+  std::ofstream(dir.file("no_phase.vxa")) << text.erase(a, b + 14 - a);
+  const CommandResult with = run_evovox("simulate " + scene + " --record " + dir.file("with.csv"));
+  const CommandResult without = run_evovox("simulate " + dir.file("no_phase.vxa") + " --record " + dir.file("without.csv"));
+  ASSERT_EQ(with.exit_code, 0) << with.output;
+  ASSERT_EQ(without.exit_code, 0) << without.output;
+  // Voxelyze's last row of antiphase_block.csv; tolerance 2 x its spread + 2e-5 m, as there.
+  const std::vector<double> got = last_com(read_text(dir.file("with.csv")));
+  const std::vector<double> unphased = last_com(read_text(dir.file("without.csv")));
+  const auto ref = csv_rows(read_text(source_file("tests/data/voxelyze/gaits/antiphase_block.csv"))).back();
+  for (int k = 0; k < 3; ++k) {
+    const double tol = 2 * std::stod(ref[5 + k]) + 2e-5;
+    EXPECT_NEAR(got[k], std::stod(ref[2 + k]), tol) << "axis " << k;
+  }
+  EXPECT_GT(std::abs(unphased[1] - std::stod(ref[3])), 5e-4);  // unphased, it does not drift sideways
 }
 
 TEST(Simulate, DtFracAndDurationFlags) {
