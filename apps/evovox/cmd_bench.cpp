@@ -1,4 +1,5 @@
-// evovox bench: single-threaded throughput of the standard scenes, against Voxelyze.
+// evovox bench: single-threaded throughput of the standard scenes. It quotes no other program's
+// figure: a ratio against Voxelyze is measured side by side (bench/results.md says how).
 #include <malloc.h>
 
 #include <algorithm>
@@ -20,9 +21,6 @@
 
 namespace evovox::app {
 namespace {
-
-// Voxelyze on this project's machine kind (DESIGN.md 4; g++ 12 -O3 -march=native, one thread).
-constexpr double kVoxelyzeVoxelStepsPerSecond = 6.8e6;
 
 struct BenchOptions {
   double seconds = 1.0;  // simulated seconds per repetition
@@ -64,12 +62,10 @@ void paper_evaluation(double seconds) {
   task::TaskConfig cfg;
   cfg.duration = seconds;
   std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);
-  // Voxelyze: 7.1 s of wall time per 10 s for 110 voxels on the ground, scaled by voxels and time.
-  const double voxelyze = 7.1 * (seconds / 10.0) * static_cast<double>(robot.cells.size()) / 110.0;
   for (const char* env : {"ground", "water"}) {
     const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), cfg);
-    std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s); Voxelyze for the robot alone: ~%.1f s\n", env,
-                r.wall_s, r.steps, r.fitness, r.diverged ? ", diverged" : "", voxelyze);
+    std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s)\n", env, r.wall_s, r.steps, r.fitness,
+                r.diverged ? ", diverged" : "");
   }
 }
 
@@ -103,20 +99,19 @@ void run_bench(const BenchOptions& opt) {
                           {"blob110-ground", blob110_in("ground")},
                           {"blob110-water", blob110_in("water")},
                           {"cube10", cube_scene(10)}};
-  std::printf("%-14s %8s %10s %14s %14s %10s\n", "scene", "voxels", "steps", "best Mvox-st/s",
-              "median", "x Voxelyze");
+  std::printf("%-14s %8s %10s %14s %14s\n", "scene", "voxels", "steps", "best Mvox-st/s", "median");
   double ground = 0, water = 0;  // best rates of blob110 in the two presets
   for (const auto& s : scenes) {
     const BenchResult r = time_scene(s.scene, opt);
-    std::printf("%-14s %8zu %10ld %14.2f %14.2f %10.2f%s\n", s.name, s.scene.voxels.size(), r.steps,
-                r.best / 1e6, r.median / 1e6, r.best / kVoxelyzeVoxelStepsPerSecond,
-                r.diverged ? "  (diverged!)" : "");
+    std::printf("%-14s %8zu %10ld %14.2f %14.2f%s\n", s.name, s.scene.voxels.size(), r.steps, r.best / 1e6,
+                r.median / 1e6, r.diverged ? "  (diverged!)" : "");
     if (std::string_view(s.name) == "blob110-ground") ground = r.best;
     if (std::string_view(s.name) == "blob110-water") water = r.best;
   }
   std::printf("blob110 in water vs on ground: %+.1f %% time per voxel-step\n", (ground / water - 1) * 100);
-  std::printf("(one thread, %.2f simulated s per repetition, best of %d; Voxelyze: %.1f M voxel-steps/s)\n",
-              opt.seconds, opt.repeats, kVoxelyzeVoxelStepsPerSecond / 1e6);
+  std::printf("(one thread, %.2f simulated s per repetition, best of %d; against Voxelyze: measure side by side, "
+              "bench/results.md)\n",
+              opt.seconds, opt.repeats);
   engine_memory(11);
   if (opt.paper_seconds > 0) paper_evaluation(opt.paper_seconds);
 }

@@ -114,12 +114,15 @@ TEST(Simulate, MissingFileAndBadFlag) {
   EXPECT_NE(r.output.find("dt-frac"), std::string::npos) << r.output;
 }
 
-TEST(Bench, PrintsVoxelStepsPerSecondAndTheRatio) {
+TEST(Bench, PrintsVoxelStepsPerSecondAndNoStoredFigure) {
   const CommandResult r = run_evovox("bench --seconds 0.01 --repeats 1 --paper-seconds 0.01");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("blob110"), std::string::npos);
   EXPECT_NE(r.output.find("cube10"), std::string::npos);
-  EXPECT_NE(r.output.find("x Voxelyze"), std::string::npos);
+  // No other program's figure is quoted: Voxelyze is measured side by side (bench/results.md).
+  EXPECT_EQ(r.output.find("x Voxelyze"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Voxelyze for"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("measure side by side"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("one paper evaluation: seed-77 robot (114 voxels)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ground"), std::string::npos);
   EXPECT_NE(r.output.find("water"), std::string::npos);
