@@ -18,6 +18,14 @@ add_compile_options(-Wall -Wextra -Werror)
 # sqrt as a plain instruction (no errno branch) and if-conversion of divisions, so the link loop
 # vectorises; neither changes a result.
 add_compile_options(-fno-math-errno -fno-trapping-math)
+# The link stage's floating type (src/physics/real.h; docs/engine.md, "Precision").
+set(EVOVOX_PRECISION "double" CACHE STRING "Precision of the link stage: float or double")
+set_property(CACHE EVOVOX_PRECISION PROPERTY STRINGS float double)
+if(EVOVOX_PRECISION STREQUAL "float")
+  add_compile_definitions(EVOVOX_PRECISION_FLOAT=1)
+elseif(NOT EVOVOX_PRECISION STREQUAL "double")
+  message(FATAL_ERROR "EVOVOX_PRECISION must be float or double, got '${EVOVOX_PRECISION}'")
+endif()
 # Fused multiply-adds where the compiler sees fit ("fast") change roundings with the optimisation
 # level and the instruction set; "off" keeps every build (Release, -O1 sanitizer, any -march)
 # computing the same bits (docs/engine.md, "Determinism").

@@ -5,8 +5,8 @@
 namespace evovox::physics {
 
 BeamConstants::BeamConstants(double s)
-    : area(s * s), a2(s * s * s / 12.0), b1(s), b2(s * s / 2.0), b3(s * s * s / 6.0),
-      sqrt_a1(std::sqrt(s)), sqrt_b2(std::sqrt(s * s * s / 4.0)),
-      sqrt_a2(std::sqrt(s * s * s * s * s / 72.0)), sqrt_b3(std::sqrt(s * s * s * s * s / 36.0)) {}
+    : area(Real(s * s)), a2(Real(s * s * s / 12.0)), b1(Real(s)), b2(Real(s * s / 2.0)), b3(Real(s * s * s / 6.0)),
+      sqrt_a1(Real(std::sqrt(s))), sqrt_b2(Real(std::sqrt(s * s * s / 4.0))),
+      sqrt_a2(Real(std::sqrt(s * s * s * s * s / 72.0))), sqrt_b3(Real(std::sqrt(s * s * s * s * s / 36.0))) {}
 
 }  // namespace evovox::physics

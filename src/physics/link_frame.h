@@ -10,18 +10,18 @@ namespace evovox::physics {
 
 // The link axis is permuted onto +x: x-link unchanged, y-link (x,y,z)->(y,-x,z),
 // z-link (x,y,z)->(z,y,-x). Both are proper rotations, so quaternion vector parts map the same.
-inline Vec3 to_link_axis(int axis, Vec3 v) {
+template <class T> inline Vec3T<T> to_link_axis(int axis, Vec3T<T> v) {
   if (axis == 1) return {v.y, -v.x, v.z};
   if (axis == 2) return {v.z, v.y, -v.x};
   return v;
 }
-inline Vec3 from_link_axis(int axis, Vec3 v) {
+template <class T> inline Vec3T<T> from_link_axis(int axis, Vec3T<T> v) {
   if (axis == 1) return {-v.y, v.x, v.z};
   if (axis == 2) return {-v.z, v.y, v.x};
   return v;
 }
-inline Quat to_link_axis(int axis, Quat q) {
-  const Vec3 v = to_link_axis(axis, Vec3{q.x, q.y, q.z});
+template <class T> inline QuatT<T> to_link_axis(int axis, QuatT<T> q) {
+  const Vec3T<T> v = to_link_axis(axis, Vec3T<T>{q.x, q.y, q.z});
   return {q.w, v.x, v.y, v.z};
 }
 
@@ -29,51 +29,58 @@ inline Quat to_link_axis(int axis, Quat q) {
 inline constexpr double kSmallTurnEnter = 0.05, kSmallTurnLeave = 0.06;
 inline constexpr double kExtendEnter = 0.5, kExtendLeave = 0.6;
 
+template <class T>
 struct LinkFrame {
-  Vec3 u, theta1, theta2;
-  Quat to_neg_frame;  // link frame -> neg voxel frame is the inverse of this (q_a)
-  Quat to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
+  Vec3T<T> u, theta1, theta2;
+  QuatT<T> to_neg_frame;  // link frame -> neg voxel frame is the inverse of this (q_a)
+  QuatT<T> to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
 };
 
 // The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame.
+template <class T>
 struct LinkRelative {
-  Vec3 d;
-  Quat q_rel;
+  Vec3T<T> d;
+  QuatT<T> q_rel;
 };
 
-[[gnu::always_inline]] inline LinkRelative link_relative(int axis, Vec3 offset_world, Quat q_neg, Quat q_pos) {
-  const Quat q_neg_inv = conjugate(q_neg);
+template <class T>
+[[gnu::always_inline]] inline LinkRelative<T> link_relative(int axis, Vec3T<T> offset_world, QuatT<T> q_neg,
+                                                            QuatT<T> q_pos) {
+  const QuatT<T> q_neg_inv = conjugate(q_neg);
   return {to_link_axis(axis, rotate(q_neg_inv, offset_world)), to_link_axis(axis, q_neg_inv * q_pos)};
 }
 
 // The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with
 // bitwise logic so that the vectorised link loop has no branches, and without divisions (slow
 // in SIMD): turn = lateral / d.x and extend = stretch / rest, with d.x > 0 and rest > 0.
-[[gnu::always_inline]] inline bool next_link_mode(bool small_angle, Vec3 d, double rest_length) {
-  const double lateral = std::abs(d.y) + std::abs(d.z);
-  const double stretch = std::abs(rest_length - d.x);
+template <class T>
+[[gnu::always_inline]] inline bool next_link_mode(bool small_angle, Vec3T<T> d, T rest_length) {
+  const T lateral = std::abs(d.y) + std::abs(d.z);
+  const T stretch = std::abs(rest_length - d.x);
   const bool ahead = d.x > 0;
-  const bool enter = ahead & (lateral < kSmallTurnEnter * d.x) & (stretch < kExtendEnter * rest_length);
-  const bool leave = !ahead | (lateral > kSmallTurnLeave * d.x) | (stretch > kExtendLeave * rest_length);
+  const bool enter = ahead & (lateral < T(kSmallTurnEnter) * d.x) & (stretch < T(kExtendEnter) * rest_length);
+  const bool leave = !ahead | (lateral > T(kSmallTurnLeave) * d.x) | (stretch > T(kExtendLeave) * rest_length);
   return (small_angle & !leave) | (!small_angle & enter);
 }
 
-// Updates `small_angle` by the hysteresis test and returns the link's frame in that mode.
-[[gnu::always_inline]] inline LinkFrame link_frame(int axis, Vec3 pos_neg, Quat q_neg, Vec3 pos_pos, Quat q_pos,
-                                                   double rest_length, Flag& small_angle) {
-  const auto [d, q_rel] = link_relative(axis, pos_pos - pos_neg, q_neg, q_pos);
+// Updates `small_angle` by the hysteresis test and returns the link's frame in that mode; offset
+// is the pos voxel's position minus the neg voxel's (world frame).
+template <class T>
+[[gnu::always_inline]] inline LinkFrame<T> link_frame(int axis, Vec3T<T> offset, QuatT<T> q_neg, QuatT<T> q_pos,
+                                                      T rest_length, Flag& small_angle) {
+  const auto [d, q_rel] = link_relative(axis, offset, q_neg, q_pos);
   small_angle = next_link_mode(small_angle, d, rest_length);
-  LinkFrame f;
+  LinkFrame<T> f;
   if (small_angle) {
     f.u = {d.x - rest_length, d.y, d.z};
     f.theta1 = {};
     f.theta2 = rotation_vector(q_rel);
-    f.to_neg_frame = Quat{};
+    f.to_neg_frame = QuatT<T>{};
     f.to_pos_frame = q_rel;
   } else {
-    const Quat q_a = rotation_onto_x(d);
-    const Quat q2 = q_a * q_rel;
-    f.u = {length(d) - rest_length, 0.0, 0.0};
+    const QuatT<T> q_a = rotation_onto_x(d);
+    const QuatT<T> q2 = q_a * q_rel;
+    f.u = {length(d) - rest_length, T(0), T(0)};
     f.theta1 = rotation_vector(q_a);
     f.theta2 = rotation_vector(q2);
     f.to_neg_frame = q_a;

@@ -106,7 +106,7 @@ void find_near_voxels(Model& m) {
 double recommended_dt(const Model& m) {
   double omega2 = 0.0;
   for (int l = 0; l < m.n_links(); ++l) {
-    const double k = m.link_modulus[l] * m.s;
+    const double k = link_modulus_of(m, l) * m.s;
     omega2 = std::max(omega2, k / std::min(m.mass[m.link_neg[l]], m.mass[m.link_pos[l]]));
   }
   for (int v = 0; v < m.n_voxels; ++v) {  // a voxel with no link: its own E s / m
@@ -196,11 +196,11 @@ Model compile_model(const SceneDef& scene) {
       const int j = it->second;
       if (scene.voxels[order[i]].group != scene.voxels[order[j]].group) continue;
       const int l = m.n_links();
-      const double e1 = m.youngs[i], e2 = m.youngs[j];
+      const double modulus = link_modulus_of(m.youngs[i], m.youngs[j]);
       m.link_neg.push_back(i);
       m.link_pos.push_back(j);
-      m.link_modulus.push_back(2.0 * e1 * e2 / (e1 + e2));
-      m.link_modulus_sqrt.push_back(std::sqrt(m.link_modulus.back()));
+      m.link_modulus.push_back(static_cast<Real>(modulus));
+      m.link_modulus_sqrt.push_back(static_cast<Real>(std::sqrt(modulus)));
       m.voxel_link[6 * i + 2 * axis] = l;      // i is the neg end: its + face
       m.voxel_link[6 * j + 2 * axis + 1] = l;  // j is the pos end: its - face
     }
@@ -230,8 +230,8 @@ Model compile_model(const SceneDef& scene) {
   const double zeta_int = scene.settings.bond_damping;
   // Per link rather than per voxel, so that stage_links reads them in order.
   for (int l = 0; l < m.n_links(); ++l) {
-    m.link_damp_neg.push_back(2.0 * zeta_int * std::sqrt(m.mass[m.link_neg[l]]) / m.dt);
-    m.link_damp_pos.push_back(2.0 * zeta_int * std::sqrt(m.mass[m.link_pos[l]]) / m.dt);
+    m.link_damp_neg.push_back(static_cast<Real>(2.0 * zeta_int * std::sqrt(m.mass[m.link_neg[l]]) / m.dt));
+    m.link_damp_pos.push_back(static_cast<Real>(2.0 * zeta_int * std::sqrt(m.mass[m.link_pos[l]]) / m.dt));
   }
   compile_fluid(m);  // Fluid: face lists for the drag stage (fluid_model.cpp)
   return m;

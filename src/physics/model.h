@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "real.h"
 #include "scene.h"
 #include "vec.h"
 #include "vec3_columns.h"
@@ -45,9 +46,10 @@ struct Model {
   // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
   std::array<int, 4> axis_begin = {0, 0, 0, 0};
   std::vector<int32_t> link_neg, link_pos;  // neg: lower lattice coordinate along the axis
-  std::vector<double> link_modulus;         // E_L, springs in series
-  std::vector<double> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
-  std::vector<double> link_damp_neg, link_damp_pos;  // 2 zeta_int sqrt(m) / dt of each end voxel
+  // Per-link constants of the link stage, in its precision (real.h).
+  std::vector<Real> link_modulus;         // E_L, springs in series (link_modulus_of)
+  std::vector<Real> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
+  std::vector<Real> link_damp_neg, link_damp_pos;  // 2 zeta_int sqrt(m) / dt of each end voxel
   int n_links() const { return static_cast<int>(link_neg.size()); }
 
   // Surfaces: voxels with a free face, and the free faces themselves (for fluid drag).
@@ -69,6 +71,11 @@ struct Model {
   std::array<std::vector<double>, 3> fluid_faces_pos, fluid_faces_neg;
   std::vector<double> fluid_drag_cap;
 };
+
+// E_L of a link between voxels of moduli e1 and e2: the two half-voxels as springs in series.
+inline double link_modulus_of(double e1, double e2) { return 2.0 * e1 * e2 / (e1 + e2); }
+// The same for link l of a model, in double.
+inline double link_modulus_of(const Model& m, int l) { return link_modulus_of(m.youngs[m.link_neg[l]], m.youngs[m.link_pos[l]]); }
 
 // Validates the scene and compiles it. Throws std::invalid_argument naming what is wrong.
 Model compile_model(const SceneDef& scene);

@@ -75,7 +75,7 @@ void find_candidates(const Model& m, State& st) {
         for (; it != st.grid.end() && it->cell <= last_key; ++it) {
           const int b = it->voxel;
           if (b <= a) continue;  // each pair once
-          const Vec3 d = st.position[b] - xa;
+          const Vec3 d = Vec3(st.position[b]) - xa;
           if (dot(d, d) >= cutoff2) continue;  // before the binary search: most pairs end here
           if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
           if (n == capacity) {
@@ -104,13 +104,13 @@ void stage_collisions(const Model& m, State& st) {
   if (needs_rebuild(m, st)) find_candidates(m, st);
   for (int k = 0; k < st.n_pairs; ++k) {
     const int a = st.pair_a[k], b = st.pair_b[k];
-    const Vec3 d = st.position[b] - st.position[a];
+    const Vec3 d = Vec3(st.position[b]) - Vec3(st.position[a]);
     const double dist2 = dot(d, d);
     const double reach = kRadiusFactor * (st.rest_size[a] + st.rest_size[b]);
     if (dist2 >= reach * reach || dist2 == 0.0) continue;
     const double dist = std::sqrt(dist2);
     const Vec3 u = (1.0 / dist) * d;
-    const Vec3 va = m.inv_mass[a] * st.lin_mom[a], vb = m.inv_mass[b] * st.lin_mom[b];
+    const Vec3 va = m.inv_mass[a] * Vec3(st.lin_mom[a]), vb = m.inv_mass[b] * Vec3(st.lin_mom[b]);
     const Vec3 f = (st.pair_k[k] * (reach - dist) + st.pair_c[k] * dot(va - vb, u)) * u;
     st.force[a] -= f;
     st.force[b] += f;

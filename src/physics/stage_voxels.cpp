@@ -38,13 +38,14 @@ void stage_clear_forces(const Model&, State& st) {
 namespace {
 
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
-// columns (+ faces, even, see this voxel as the neg end: F1, M1). Index loads; not vectorised.
+// columns (+ faces, even, see this voxel as the neg end: F1, M1), in double. Index loads; not
+// vectorised.
 void sum_link_forces(const Model& m, State& st) {
   const LinkColumns& lf = st.link_force;
-  const double *__restrict f1x = lf[kF1x], *__restrict f1y = lf[kF1y], *__restrict f1z = lf[kF1z];
-  const double *__restrict m1x = lf[kM1x], *__restrict m1y = lf[kM1y], *__restrict m1z = lf[kM1z];
-  const double *__restrict f2x = lf[kF2x], *__restrict f2y = lf[kF2y], *__restrict f2z = lf[kF2z];
-  const double *__restrict m2x = lf[kM2x], *__restrict m2y = lf[kM2y], *__restrict m2z = lf[kM2z];
+  const Real *__restrict f1x = lf[kF1x], *__restrict f1y = lf[kF1y], *__restrict f1z = lf[kF1z];
+  const Real *__restrict m1x = lf[kM1x], *__restrict m1y = lf[kM1y], *__restrict m1z = lf[kM1z];
+  const Real *__restrict f2x = lf[kF2x], *__restrict f2y = lf[kF2y], *__restrict f2z = lf[kF2z];
+  const Real *__restrict m2x = lf[kM2x], *__restrict m2y = lf[kM2y], *__restrict m2z = lf[kM2z];
   double* __restrict out[6];
   for (int c = 0; c < 6; ++c) out[c] = st.voxel_work.data() + static_cast<std::size_t>(c) * m.n_voxels;
   const int32_t* __restrict rows = m.face_row.data();
@@ -178,7 +179,7 @@ void stage_voxels(const Model& m, State& st) {
     if (big_turn[i] != 0.0) {  // left as it was above
       const double r = dt * inv_inertia[i];
       const Vec3 L = st.ang_mom[i];
-      st.orientation[i] = renormalized(from_rotation_vector({r * L.x, r * L.y, r * L.z}) * st.orientation[i]);
+      st.orientation[i] = renormalized(from_rotation_vector(Vec3{r * L.x, r * L.y, r * L.z}) * st.orientation[i]);
     }
   }
   for (int i : m.fixed_voxels) {  // held at the initial pose

@@ -3,6 +3,7 @@
 #pragma once
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include "model.h"
 #include "state.h"
@@ -11,8 +12,9 @@ namespace evovox::physics {
 
 // stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
 inline constexpr int kLinkBlock = 128;
-inline constexpr int kLinkColumns = 13;  // scratch columns (stage_links.cpp uses 13)
-inline constexpr int kLinkWorkSize = kLinkBlock * kLinkColumns;
+// Its scratch columns (enums Gathered and Local in stage_links.cpp): the end voxels' data in
+// double, and what the kinematics pass leaves to the forces pass, in Real.
+inline constexpr int kLinkGatheredColumns = 12, kLinkLocalColumns = 9;
 
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into the link force columns
@@ -21,10 +23,15 @@ void stage_fluid(const Model& m, State& st);         // buoyancy and drag (MODEL
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
 void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
 
-// The bits of a 0/1 double, for flags ORed across a vectorised loop ("did any voxel ..."): GCC
-// vectorises an integer OR reduction, not a floating max, and not an OR it has turned into a
-// conditional (which it does to `flag |= cond`).
-inline uint64_t flag_bits(double zero_or_one) { return std::bit_cast<uint64_t>(zero_or_one); }
+// The bits of a 0/1 double or float, for flags ORed across a vectorised loop ("did any voxel
+// ..."): GCC vectorises an integer OR reduction, not a floating max, and not an OR it has turned
+// into a conditional (which it does to `flag |= cond`). The integer has the float's width, so
+// that the reduction has as many lanes as the loop.
+template <class T>
+inline auto flag_bits(T zero_or_one) {
+  static_assert(sizeof(T) == 4 || sizeof(T) == 8);
+  return std::bit_cast<std::conditional_t<sizeof(T) == 8, uint64_t, uint32_t>>(zero_or_one);
+}
 
 // Reports a diverged simulation (first reason wins).
 void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));

@@ -32,12 +32,13 @@ State make_state(const Model& m) {
 
   for (LinkColumns& h : st.history) {
     h.resize(kHistoryColumns, nl);
-    std::fill_n(h[kSmallAngle], nl, 1.0);  // links start in small-angle mode
+    std::fill_n(h[kSmallAngle], nl, Real(1));  // links start in small-angle mode
     // kDampingValid stays 0: there is no previous step to difference against yet.
   }
   st.link_force.resize(kForceColumns, nl + 1);
-  st.link_work.assign(kLinkWorkSize, 0.0);
-  st.link_strain.assign(nl, 0.0);
+  st.link_gathered.assign(kLinkBlock * kLinkGatheredColumns, 0.0);
+  st.link_local.assign(kLinkBlock * kLinkLocalColumns, Real(0));
+  st.link_strain.assign(nl, Real(0));
   st.voxel_work.assign(7 * static_cast<std::size_t>(m.n_voxels), 0.0);
 
   if (m.settings.collisions) {
@@ -62,7 +63,7 @@ Vec3 face_value(const Model& m, const State& st, int v, int face, int first_colu
   const int l = m.voxel_link[6 * v + face];
   if (l == kNoLink) return {};
   const int c = first_column + (face % 2 == 0 ? 0 : kF2x - kF1x);  // + faces: v is the neg end
-  return {st.link_force[c][l], st.link_force[c + 1][l], st.link_force[c + 2][l]};
+  return cast<double>(Vec3T<Real>{st.link_force[c][l], st.link_force[c + 1][l], st.link_force[c + 2][l]});
 }
 }  // namespace
 
@@ -71,7 +72,7 @@ Vec3 face_moment(const Model& m, const State& st, int v, int face) { return face
 
 double largest_link_strain(const State& st) {
   double worst = 0;
-  for (double e : st.link_strain) worst = std::isnan(e) || e > worst ? e : worst;
+  for (const Real e : st.link_strain) worst = std::isnan(e) || e > worst ? e : worst;
   return worst;
 }
 

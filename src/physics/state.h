@@ -20,11 +20,12 @@ struct Divergence {
 enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
 enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z, kForceColumns };
 
+// Columns of Real (real.h), one row per link.
 struct LinkColumns {
-  std::vector<double> data;
+  std::vector<Real> data;
   int stride = 0;
-  double* operator[](int column) { return data.data() + static_cast<size_t>(column) * stride; }
-  const double* operator[](int column) const { return data.data() + static_cast<size_t>(column) * stride; }
+  Real* operator[](int column) { return data.data() + static_cast<size_t>(column) * stride; }
+  const Real* operator[](int column) const { return data.data() + static_cast<size_t>(column) * stride; }
   void resize(int columns, int rows) {
     stride = rows;
     data.assign(static_cast<size_t>(columns) * rows, 0.0);
@@ -43,15 +44,16 @@ struct State {
   Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
   std::vector<Flag> stuck;                // floor friction state (1: static friction holds)
 
-  // Per link, SoA (one column of doubles per quantity; see LinkColumns). The history of the
+  // Per link, SoA (one column of Real per quantity; see LinkColumns). The history of the
   // previous step is double-buffered: stage_links reads history[current] and writes the other,
   // then flips `current`, so the vector pass and the scalar pass never see each other's writes.
   LinkColumns history[2];
   int current = 0;
   LinkColumns link_force;           // this step's beam forces, in each end voxel's body frame;
                                     // one extra zero row that faces without a link point at
-  std::vector<double> link_strain;  // |axial strain| of this step
-  std::vector<double> link_work;    // SoA scratch of stage_links, one block of links at a time
+  std::vector<Real> link_strain;    // |axial strain| of this step
+  std::vector<double> link_gathered;  // SoA scratch of stage_links, one block of links at a time:
+  std::vector<Real> link_local;       // the gathered voxel data, and the link-frame kinematics
   std::vector<double> voxel_work;   // SoA scratch of stage_voxels: 7 columns x voxels
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.

@@ -1,7 +1,11 @@
-// Small 3-vector and quaternion value types for the engine (header-only, inlined).
+// Small 3-vector and quaternion value types for the engine (header-only, inlined), of any
+// floating type: the integration state is double, the link stage is `Real` (real.h).
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 
 namespace evovox::physics {
 
@@ -9,71 +13,87 @@ namespace evovox::physics {
 // stops the compiler from keeping array pointers in registers across the hot loops.
 using Flag = int32_t;
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
+template <class T>
+struct Vec3T {
+  T x = 0, y = 0, z = 0;
 };
+using Vec3 = Vec3T<double>;
 
-inline Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
-inline Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-inline Vec3 operator*(Vec3 a, double s) { return {s * a.x, s * a.y, s * a.z}; }
-inline Vec3& operator+=(Vec3& a, Vec3 b) { a = a + b; return a; }
-inline Vec3& operator-=(Vec3& a, Vec3 b) { a = a - b; return a; }
-inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(Vec3 a, Vec3 b) {
+// A scalar argument of the vector's own type, not deduced: 0.5 * v works for a float v.
+template <class T>
+using Same = std::type_identity_t<T>;
+
+template <class T> inline Vec3T<T> operator+(Vec3T<T> a, Vec3T<T> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class T> inline Vec3T<T> operator-(Vec3T<T> a, Vec3T<T> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class T> inline Vec3T<T> operator-(Vec3T<T> a) { return {-a.x, -a.y, -a.z}; }
+template <class T> inline Vec3T<T> operator*(Same<T> s, Vec3T<T> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> inline Vec3T<T> operator*(Vec3T<T> a, Same<T> s) { return {s * a.x, s * a.y, s * a.z}; }
+template <class T> inline Vec3T<T>& operator+=(Vec3T<T>& a, Vec3T<T> b) { a = a + b; return a; }
+template <class T> inline Vec3T<T>& operator-=(Vec3T<T>& a, Vec3T<T> b) { a = a - b; return a; }
+template <class T> inline T dot(Vec3T<T> a, Vec3T<T> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T> inline Vec3T<T> cross(Vec3T<T> a, Vec3T<T> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double length(Vec3 a) { return std::sqrt(dot(a, a)); }
+template <class T> inline T length(Vec3T<T> a) { return std::sqrt(dot(a, a)); }
 
 // Unit quaternion w + (x, y, z); rotates body -> world.
-struct Quat {
-  double w = 1, x = 0, y = 0, z = 0;
+template <class T>
+struct QuatT {
+  T w = 1, x = 0, y = 0, z = 0;
 };
+using Quat = QuatT<double>;
 
-inline Quat operator*(Quat a, Quat b) {
+// Conversions between precisions.
+template <class To, class From> inline Vec3T<To> cast(Vec3T<From> v) { return {To(v.x), To(v.y), To(v.z)}; }
+template <class To, class From> inline QuatT<To> cast(QuatT<From> q) { return {To(q.w), To(q.x), To(q.y), To(q.z)}; }
+
+template <class T> inline QuatT<T> operator*(QuatT<T> a, QuatT<T> b) {
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
           a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
           a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
-inline Quat conjugate(Quat q) { return {q.w, -q.x, -q.y, -q.z}; }
+template <class T> inline QuatT<T> conjugate(QuatT<T> q) { return {q.w, -q.x, -q.y, -q.z}; }
 
-inline Vec3 rotate(Quat q, Vec3 v) {
+template <class T> inline Vec3T<T> rotate(QuatT<T> q, Vec3T<T> v) {
   // v' = v + 2w (u x v) + 2 u x (u x v), u the vector part.
-  const Vec3 u{q.x, q.y, q.z};
-  const Vec3 t = 2.0 * cross(u, v);
+  const Vec3T<T> u{q.x, q.y, q.z};
+  const Vec3T<T> t = T(2) * cross(u, v);
   return v + q.w * t + cross(u, t);
 }
-inline Vec3 rotate_inv(Quat q, Vec3 v) { return rotate(conjugate(q), v); }
+template <class T> inline Vec3T<T> rotate_inv(QuatT<T> q, Vec3T<T> v) { return rotate(conjugate(q), v); }
 
-inline Quat normalized(Quat q) {
-  const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+template <class T> inline QuatT<T> normalized(QuatT<T> q) {
+  const T n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {q.w / n, q.x / n, q.y / n, q.z / n};
 }
 
 // Normalises a quaternion that is already unit to rounding error (a product of unit ones): one
 // Newton step for 1/|q| instead of a square root and a division. Error O((|q|^2 - 1)^2).
-inline Quat renormalized(Quat q) {
-  const double k = 1.5 - 0.5 * (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+template <class T> inline QuatT<T> renormalized(QuatT<T> q) {
+  const T k = T(1.5) - T(0.5) * (q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {k * q.w, k * q.x, k * q.y, k * q.z};
 }
 
+// atan(r)/r as its series in r^2, times 2: error below r^10/11 < 1e-11 for r^2 < 0.01.
+template <class T> inline T atan_series(T r2) {
+  return T(1) + r2 * (T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * (T(-1.0 / 7) + r2 * T(1.0 / 9))));
+}
+
 // Rotation vector (axis * angle) of q, taking the shorter of q and -q.
-inline Vec3 rotation_vector(Quat q) {
+template <class T> inline Vec3T<T> rotation_vector(QuatT<T> q) {
   if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
-  const double s2 = q.x * q.x + q.y * q.y + q.z * q.z;
+  const T s2 = q.x * q.x + q.y * q.y + q.z * q.z;
   // angle = 2 atan2(s, w) and we need angle / s. Link rotations are nearly always small, where
-  // the series of atan(r)/r in r = s/w (error below r^10/11 < 1e-11 for r < 0.1) replaces a
-  // costly atan2.
-  double k;
-  const double inv_w = 1.0 / q.w;  // one division, not two: they are slow in SIMD
-  const double r2 = s2 * (inv_w * inv_w);
-  if (r2 < 0.01) {
-    k = (2.0 * inv_w) * (1.0 + r2 * (-1.0 / 3 + r2 * (1.0 / 5 + r2 * (-1.0 / 7 + r2 * (1.0 / 9)))));
+  // the series of atan(r)/r in r = s/w replaces a costly atan2.
+  T k;
+  const T inv_w = T(1) / q.w;  // one division, not two: they are slow in SIMD
+  const T r2 = s2 * (inv_w * inv_w);
+  if (r2 < T(0.01)) {
+    k = (T(2) * inv_w) * atan_series(r2);
   } else {
-    const double s = std::sqrt(s2);
-    k = 2.0 * std::atan2(s, q.w) / s;
+    const T s = std::sqrt(s2);
+    k = T(2) * std::atan2(s, q.w) / s;
   }
   return {k * q.x, k * q.y, k * q.z};
 }
@@ -83,30 +103,49 @@ inline Vec3 rotation_vector(Quat q) {
 inline constexpr double kRotationSeriesLimit = 1e-6;
 // The quaternion of rotation vector r with a2 = |r|^2 < kRotationSeriesLimit: Taylor terms to a^4
 // are exact there (a < 1e-3 rad, as in every integration step).
-inline Quat rotation_series(Vec3 r, double a2) {
-  const double c = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;   // cos(a/2)
-  const double s = 0.5 - a2 / 48.0 + a2 * a2 / 3840.0;  // sin(a/2) / a
+template <class T> inline QuatT<T> rotation_series(Vec3T<T> r, T a2) {
+  const T c = T(1) - a2 / T(8) + a2 * a2 / T(384);   // cos(a/2)
+  const T s = T(0.5) - a2 / T(48) + a2 * a2 / T(3840);  // sin(a/2) / a
   return {c, s * r.x, s * r.y, s * r.z};
 }
-inline Quat from_rotation_vector(Vec3 r) {
-  const double a2 = dot(r, r);
-  if (a2 < kRotationSeriesLimit) return rotation_series(r, a2);
-  const double a = std::sqrt(a2);
-  const double s = std::sin(0.5 * a) / a;
-  return {std::cos(0.5 * a), s * r.x, s * r.y, s * r.z};
+template <class T> inline QuatT<T> from_rotation_vector(Vec3T<T> r) {
+  const T a2 = dot(r, r);
+  if (a2 < T(kRotationSeriesLimit)) return rotation_series(r, a2);
+  const T a = std::sqrt(a2);
+  const T s = std::sin(T(0.5) * a) / a;
+  return {std::cos(T(0.5) * a), s * r.x, s * r.y, s * r.z};
 }
 
 // The shortest rotation taking direction d onto +x.
-inline Quat rotation_onto_x(Vec3 d) {
-  const double n = length(d);
-  const Vec3 u = (1.0 / n) * d;
+template <class T> inline QuatT<T> rotation_onto_x(Vec3T<T> d) {
+  const T n = length(d);
+  const Vec3T<T> u = (T(1) / n) * d;
   // axis = u x (1,0,0) = (0, u.z, -u.y); cos(angle) = u.x
-  const double c = u.x;
-  if (c > 1.0 - 1e-15) return Quat{};
-  if (c < -1.0 + 1e-15) return Quat{0, 0, 0, 1};  // 180 degrees about z
-  const double half = std::sqrt(0.5 * (1.0 + c));  // cos(angle/2)
-  const double k = 1.0 / (2.0 * half);              // sin(angle/2) / sin(angle)
-  return {half, 0.0, k * u.z, -k * u.y};
+  const T c = u.x;
+  // 1 - 1e-15 in double; in float, where that is 1, the number just below 1.
+  const T near_one = std::min(T(1) - T(1e-15), T(1) - std::numeric_limits<T>::epsilon() / 2);
+  if (c > near_one) return QuatT<T>{};
+  if (c < -near_one) return QuatT<T>{0, 0, 0, 1};  // 180 degrees about z
+  const T half = std::sqrt(T(0.5) * (T(1) + c));  // cos(angle/2)
+  const T k = T(1) / (T(2) * half);                 // sin(angle/2) / sin(angle)
+  return {half, T(0), k * u.z, -k * u.y};
 }
+
+// Plain double overloads beside the templates: they accept what converts to a Vec3 or a Quat (a
+// Vec3Columns::Ref, a braced list), which template argument deduction does not.
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return operator+<double>(a, b); }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return operator-<double>(a, b); }
+inline Vec3 operator-(const Vec3& a) { return operator-<double>(a); }
+inline Vec3 operator*(double s, const Vec3& a) { return operator*<double>(s, a); }
+inline Vec3 operator*(const Vec3& a, double s) { return operator*<double>(a, s); }
+inline Vec3& operator+=(Vec3& a, const Vec3& b) { return operator+=<double>(a, b); }
+inline Vec3& operator-=(Vec3& a, const Vec3& b) { return operator-=<double>(a, b); }
+inline double dot(const Vec3& a, const Vec3& b) { return dot<double>(a, b); }
+inline Vec3 cross(const Vec3& a, const Vec3& b) { return cross<double>(a, b); }
+inline double length(const Vec3& a) { return length<double>(a); }
+inline Vec3 rotate(const Quat& q, const Vec3& v) { return rotate<double>(q, v); }
+inline Vec3 rotate_inv(const Quat& q, const Vec3& v) { return rotate_inv<double>(q, v); }
+inline Quat from_rotation_vector(const Vec3& r) { return from_rotation_vector<double>(r); }
+inline Vec3 rotation_vector(const Quat& q) { return rotation_vector<double>(q); }
 
 }  // namespace evovox::physics

@@ -341,10 +341,12 @@ physics::Settings swim_settings() {
 
 TEST(Fluid, BarWithMusclesInPhaseDoesNotSwim) {
   const Swim r = swim(0.0, swim_settings());
-  // By symmetry the bar only breathes; what is left is round-off. 50 cycles in 1 s.
+  // By symmetry the bar only breathes; what is left is round-off. 50 cycles in 1 s. With the
+  // beams in float the forces on mirror voxels differ by their last bit, which the nonlinear drag
+  // turns into a net push: the round-off is then ~1e-12 m (measured 1.04e-12; 8.7e-17 in double).
   std::printf("in-phase bar: largest centre-of-mass offset %.3e m, %.3e m per cycle\n",
               r.max_offset, r.speed * 0.02);
-  EXPECT_LT(r.max_offset, 1e-12);
+  EXPECT_LT(r.max_offset, sizeof(physics::Real) == 8 ? 1e-12 : 1e-11);
   EXPECT_LT(std::abs(r.speed) * 0.02, 1e-13);  // per cycle
 }
 

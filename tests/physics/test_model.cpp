@@ -40,7 +40,10 @@ TEST(Model, SurfacesBodiesAndModulus) {
   EXPECT_FALSE(m.is_surface[13]);           // the cube's centre
   EXPECT_EQ(m.exposed_face_voxel.size(), 6u * 9 + 6);
   // Springs in series: 2 E1 E2 / (E1 + E2) between voxel 0 (1e7) and voxel 1 (1e6).
-  EXPECT_NEAR(m.link_modulus[m.voxel_link[6 * 0 + physics::PosX]], 2e13 / 1.1e7, 1e-3);
+  const int l = m.voxel_link[6 * 0 + physics::PosX];
+  EXPECT_NEAR(physics::link_modulus_of(m, l), 2e13 / 1.1e7, 1e-3);
+  // The link stage's copy is that number rounded to its precision (physics/real.h).
+  EXPECT_EQ(m.link_modulus[l], static_cast<physics::Real>(2e13 / 1.1e7));
 }
 
 TEST(Model, GroupsKeepTouchingBodiesApart) {
@@ -111,8 +114,8 @@ TEST(Links, RigidRotationGivesNoForceInEitherMode) {
       rotate_rigidly(m, st, q);
       const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2;
       physics::Flag current = mode;
-      const physics::LinkFrame f = physics::link_frame(axis, st.position[m.link_neg[l]], q,
-                                                       st.position[m.link_pos[l]], q, 0.01, current);
+      const physics::Vec3 offset = physics::Vec3(st.position[m.link_pos[l]]) - st.position[m.link_neg[l]];
+      const physics::LinkFrame<double> f = physics::link_frame<double>(axis, offset, q, q, 0.01, current);
       EXPECT_LT(length(f.u), 1e-15);
       EXPECT_LT(length(f.theta1) + length(f.theta2), 1e-12);
     }
@@ -140,7 +143,7 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   physics::State st = physics::make_state(m);
   physics::Flag mode = 1;
   auto frame_at = [&](double length_factor) {
-    return physics::link_frame(0, {0, 0, 0}, {}, {0.01 * length_factor, 0, 0}, {}, 0.01, mode);
+    return physics::link_frame<double>(0, {0.01 * length_factor, 0, 0}, {}, {}, 0.01, mode);
   };
   frame_at(1.55);  // extension 0.55: between the enter (0.5) and leave (0.6) thresholds
   EXPECT_EQ(mode, 1);
@@ -152,7 +155,7 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   EXPECT_EQ(mode, 1);
   // A sideways offset beyond the turn threshold uses the large-angle frame: u along the link.
   frame_at(1.0);
-  const physics::LinkFrame f = physics::link_frame(0, {0, 0, 0}, {}, {0.01, 0.001, 0}, {}, 0.01, mode);
+  const physics::LinkFrame<double> f = physics::link_frame<double>(0, {0.01, 0.001, 0}, {}, {}, 0.01, mode);
   EXPECT_EQ(mode, 0);
   EXPECT_NEAR(f.u.x, std::hypot(0.01, 0.001) - 0.01, 1e-15);
   EXPECT_NEAR(f.theta1.z, -std::atan2(0.001, 0.01), 1e-12);  // q_a turns d back onto +x
