@@ -38,8 +38,8 @@ void stage_clear_forces(const Model&, State& st) {
 namespace {
 
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
-// columns (+ faces, even, see this voxel as the neg end: F1, M1), in double. Index loads; not
-// vectorised.
+// columns (+ faces, even, see this voxel as the neg end: F1, M1). Index loads; not vectorised
+// (a version with gathers, one row column per face, ran slower here).
 void sum_link_forces(const Model& m, State& st) {
   const LinkColumns& lf = st.link_force;
   const Real *__restrict f1x = lf[kF1x], *__restrict f1y = lf[kF1y], *__restrict f1z = lf[kF1z];
@@ -51,7 +51,7 @@ void sum_link_forces(const Model& m, State& st) {
   const int32_t* __restrict rows = m.face_row.data();
   for (int i = 0; i < m.n_voxels; ++i) {
     const int32_t* row = rows + 6 * i;
-    double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+    Real fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // six terms: no more error than their rounding
     for (int face = 0; face < 6; face += 2) {
       const int a = row[face], b = row[face + 1];
       fx += f1x[a], fy += f1y[a], fz += f1z[a], mx += m1x[a], my += m1y[a], mz += m1z[a];

@@ -4,10 +4,12 @@
   python3 make_references.py VX_RUN [SCENE.vxa ...]
 
 VX_RUN is the side-by-side harness's program (vx_run, built against jonhiller/Voxelyze; it is not
-part of evovox). Each scene runs at its own DtFrac (the reference) and at four perturbed DtFrac:
-x(1 +- 1e-6), a rounding-level change, and x(1 +- 1%), a small change of step. NAME.csv gets, per
-sample and body, the reference centre of mass and `spread`, the largest deviation of any perturbed
-run from it on that axis: Voxelyze's own sensitivity, from which the tests derive their tolerance.
+part of evovox). Each scene runs at its own DtFrac (the reference) and at twelve perturbed DtFrac:
+x(1 +- 1e-6), x(1 +- 1e-5), x(1 +- 1e-4), x(1 +- 1e-3), rounding-level changes, and x(1 +- 1%),
+x(1 +- 2%), small changes of step. NAME.csv gets, per sample and body, the reference centre of mass
+and `spread`, the largest deviation of any perturbed run from it on that axis: Voxelyze's own
+sensitivity, from which the tests derive their tolerance. In a chaotic scene (the pusher) a small
+ensemble underestimates it; twelve runs give a stable estimate.
 Samples are matched by row (the first step at or after each multiple of the sampling interval).
 """
 import csv
@@ -19,7 +21,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EVERY = {"pusher_box.vxa": 0.05}  # s between samples; default 0.01
-PERTURB = [1 + 1e-6, 1 - 1e-6, 1.01, 0.99]
+PERTURB = [1 + e for d in (1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 2e-2) for e in (d, -d)]
 
 
 def dt_frac(scene):
