@@ -51,7 +51,10 @@ void sum_link_forces(const Model& m, State& st) {
   const int32_t* __restrict rows = m.face_row.data();
   for (int i = 0; i < m.n_voxels; ++i) {
     const int32_t* row = rows + 6 * i;
-    Real fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // six terms: no more error than their rounding
+    // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
+    // link's equal and opposite forces still cancel across the body (summed in float, the centre
+    // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
+    double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
     for (int face = 0; face < 6; face += 2) {
       const int a = row[face], b = row[face + 1];
       fx += f1x[a], fy += f1y[a], fz += f1z[a], mx += m1x[a], my += m1y[a], mz += m1z[a];
