@@ -81,4 +81,9 @@ void set_phase(State& st, int i, double phase) {
   st.phase_sin[i] = std::sin(phase);
 }
 
+void set_phase_from_cos(State& st, int i, double cos_phase) {
+  st.phase_cos[i] = cos_phase;
+  st.phase_sin[i] = std::sqrt(std::max(0.0, 1.0 - cos_phase * cos_phase));
+}
+
 }  // namespace evovox::physics

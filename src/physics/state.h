@@ -83,7 +83,8 @@ Vec3 face_moment(const Model& model, const State& state, int v, int face);
 // The largest |axial strain| of the links in the last step (NaN if one is NaN).
 double largest_link_strain(const State& state);
 
-// Sets voxel i's actuation phase (radians).
+// Sets voxel i's actuation phase (radians); or a phase in [0, pi] by its cosine (no trigonometry).
 void set_phase(State& state, int i, double phase);
+void set_phase_from_cos(State& state, int i, double cos_phase);
 
 }  // namespace evovox::physics

@@ -99,14 +99,15 @@ template <class T> inline Vec3T<T> rotation_vector(QuatT<T> q) {
 }
 
 // Quaternion of the rotation by vector r (axis * angle).
-// Below this squared angle (a < 1e-3 rad) a rotation vector's quaternion is its series.
-inline constexpr double kRotationSeriesLimit = 1e-6;
-// The quaternion of rotation vector r with a2 = |r|^2 < kRotationSeriesLimit: Taylor terms to a^4
-// are exact there (a < 1e-3 rad, as in every integration step).
+// Below this squared angle (a < 0.1 rad) a rotation vector's quaternion is its series.
+inline constexpr double kRotationSeriesLimit = 1e-2;
+// The quaternion of rotation vector r with a2 = |r|^2 < kRotationSeriesLimit: Taylor terms to a^8
+// are exact in double there (the first left out is below 3e-20 at a = 0.1 rad). An integration
+// step turns a voxel by less than that, so the voxel stage never calls sin and cos.
 template <class T> inline QuatT<T> rotation_series(Vec3T<T> r, T a2) {
-  const T c = T(1) - a2 / T(8) + a2 * a2 / T(384);   // cos(a/2)
-  const T s = T(0.5) - a2 / T(48) + a2 * a2 / T(3840);  // sin(a/2) / a
-  return {c, s * r.x, s * r.y, s * r.z};
+  const T c = T(1) + a2 * (T(-1.0 / 8) + a2 * (T(1.0 / 384) + a2 * (T(-1.0 / 46080) + a2 * T(1.0 / 10321920))));
+  const T s = T(0.5) + a2 * (T(-1.0 / 48) + a2 * (T(1.0 / 3840) + a2 * (T(-1.0 / 645120) + a2 * T(1.0 / 185794560))));
+  return {c, s * r.x, s * r.y, s * r.z};  // cos(a/2), sin(a/2) / a times r
 }
 template <class T> inline QuatT<T> from_rotation_vector(Vec3T<T> r) {
   const T a2 = dot(r, r);

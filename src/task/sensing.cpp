@@ -23,10 +23,11 @@ Vec3 face_normal(int face) {
 
 namespace {
 
-// acos of the best dot product, or 0 when no face points toward the target.
-double phase_of_best(double best) {
-  if (!(best >= -kFacingTolerance)) return 0.0;  // also: no face (best = -inf)
-  return std::acos(std::clamp(best, 0.0, 1.0));
+// The cosine of the phase for the best dot product: the product itself, or 1 (phase 0) when no
+// face points toward the target.
+double cos_of_best(double best) {
+  if (!(best >= -kFacingTolerance)) return 1.0;  // also: no face (best = -inf)
+  return std::clamp(best, 0.0, 1.0);
 }
 
 }  // namespace
@@ -37,7 +38,7 @@ double phase_from_normals(std::span<const Vec3> normals, Vec3 to_target) {
   const Vec3 u = (1.0 / len) * to_target;
   double best = -INFINITY;
   for (const Vec3& n : normals) best = std::max(best, physics::dot(n, u));
-  return phase_of_best(best);
+  return std::acos(cos_of_best(best));
 }
 
 SensingFaces sensing_faces(const physics::Model& m, const std::vector<int>& part) {
@@ -56,11 +57,14 @@ SensingFaces sensing_faces(const physics::Model& m, const std::vector<int>& part
   return out;
 }
 
-double voxel_phase(const physics::State& st, const SensingFaces& faces, int k, Vec3 target) {
+namespace {
+
+// The cosine of voxel_phase.
+double voxel_phase_cos(const physics::State& st, const SensingFaces& faces, int k, Vec3 target) {
   const int i = faces.voxel[k];
   const Vec3 d = target - st.position[i];
   const double len = physics::length(d);
-  if (!(len > 0.0)) return 0.0;
+  if (!(len > 0.0)) return 1.0;
   const Vec3 u = (1.0 / len) * d;
   // The world normal of a body-frame face is the voxel's orientation applied to it; its dot with u
   // equals the face normal's dot with u taken back to the body frame, one rotation per voxel.
@@ -68,12 +72,21 @@ double voxel_phase(const physics::State& st, const SensingFaces& faces, int k, V
   const double comp[6] = {ub.x, -ub.x, ub.y, -ub.y, ub.z, -ub.z};
   double best = -INFINITY;
   for (int f = faces.face_begin[k]; f < faces.face_begin[k + 1]; ++f) best = std::max(best, comp[faces.face_dir[f]]);
-  return phase_of_best(best);
+  return cos_of_best(best);
 }
 
+}  // namespace
+
+double voxel_phase(const physics::State& st, const SensingFaces& faces, int k, Vec3 target) {
+  return std::acos(voxel_phase_cos(st, faces, k, target));
+}
+
+// By the phases' cosines: the actuation needs cos and sin of the phase, not the angle (one square
+// root per voxel instead of acos, cos and sin).
 void update_phases(const SensingFaces& faces, const Vec3* target, physics::State& st) {
   const int n = static_cast<int>(faces.voxel.size());
-  for (int k = 0; k < n; ++k) physics::set_phase(st, faces.voxel[k], target ? voxel_phase(st, faces, k, *target) : 0.0);
+  for (int k = 0; k < n; ++k)
+    physics::set_phase_from_cos(st, faces.voxel[k], target ? voxel_phase_cos(st, faces, k, *target) : 1.0);
 }
 
 }  // namespace evovox::task
