@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "helpers.h"
 #include "physics/measure.h"
@@ -87,6 +88,33 @@ TEST(Energy, DampedBodyNeverGainsEnergy) {
   }();
   EXPECT_LT(last, e0);
   EXPECT_GT(last, 0.5 * spin);
+}
+
+// A 3x3x2 block released touching the floor and left for 60 s (1.3 M steps): it must come to rest
+// and stay there, the long run that checks the float link stage (docs/engine.md, "Precision").
+// Bounds: kinetic energy below 1e-15 J (all voxels below ~1e-7 m/s; measured 9e-22 J in float,
+// 2e-31 J in double), no sideways creep beyond 1e-9 m and no sinking after 30 s beyond 1e-10 m
+// (measured 2.5e-15 m in float, 0 in double).
+TEST(Energy, SixtySecondSettleComesToRestAndStays) {
+  physics::Settings s = reference_settings();
+  s.gravity = s.floor = true;
+  s.bond_damping = 1.0;
+  s.collision_damping = 0.8;
+  physics::Material mat = material(1e6, 1000);
+  mat.mu_static = 0.6;
+  mat.mu_kinetic = 0.5;
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 2, mat, s));
+  physics::State st = physics::make_state(m);
+  const physics::Vec3 c0 = physics::centre_of_mass(m, st);
+  ASSERT_TRUE(physics::run_until(m, st, 30.0));
+  const physics::Vec3 c30 = physics::centre_of_mass(m, st);
+  ASSERT_TRUE(physics::run_until(m, st, 60.0));
+  const physics::Vec3 c60 = physics::centre_of_mass(m, st);
+  std::printf("60 s settle: kinetic %.3e J, sideways %.3e m, z(60) - z(30) %.3e m\n", physics::kinetic_energy(m, st),
+              std::hypot(c60.x - c0.x, c60.y - c0.y), c60.z - c30.z);
+  EXPECT_LT(physics::kinetic_energy(m, st), 1e-15);
+  EXPECT_LT(std::hypot(c60.x - c0.x, c60.y - c0.y), 1e-9);
+  EXPECT_LT(std::abs(c60.z - c30.z), 1e-10);
 }
 
 }  // namespace
