@@ -73,7 +73,11 @@ void paper_evaluation(double seconds) {
 // (what the engine really holds, vector slack included; the scene description is not counted).
 void engine_memory(int n) {
   const physics::SceneDef scene = cube_scene(n);
-  const auto in_use = [] { return static_cast<double>(mallinfo2().uordblks); };
+  // uordblks: the arena in use; hblkhd: blocks above the mmap threshold (128 KiB), which it omits.
+  const auto in_use = [] {
+    const struct mallinfo2 mi = mallinfo2();
+    return static_cast<double>(mi.uordblks + mi.hblkhd);
+  };
   const double before = in_use();
   const auto model = std::make_unique<physics::Model>(physics::compile_model(scene));
   const double with_model = in_use();
