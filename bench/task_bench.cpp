@@ -1,4 +1,4 @@
-// One evaluation of the paper's task (MODEL.md §5): a ~110-voxel developed robot and the box,
+// One evaluation of the paper's task (docs/model.md §5): a ~110-voxel developed robot and the box,
 // 10 s of simulated time, on the ground and in water (the number the paper's Fig. 5 robots cost).
 #include <benchmark/benchmark.h>
 

@@ -52,7 +52,7 @@ BenchResult time_scene(const physics::SceneDef& scene, const BenchOptions& opt) 
   return r;
 }
 
-// One paper evaluation (MODEL.md 5): the developed robot of seed 77 (114 voxels, the first valid
+// One paper evaluation (docs/model.md §5): the developed robot of seed 77 (114 voxels, the first valid
 // genome of that seed's stream) pushing the box, on the ground and in water.
 void paper_evaluation(double seconds) {
   develop::Grower grower;

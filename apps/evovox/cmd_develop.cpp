@@ -56,7 +56,7 @@ void run_develop(const DevelopOptions& o) {
     growth = grower.grow(genome, o.trace);
     std::printf("genome: seed %llu, first genome\n", static_cast<unsigned long long>(*o.seed));
   } else {
-    // MODEL.md §4.5: a random genome that grows an invalid body is replaced by the next one.
+    // docs/model.md §4.5: a random genome that grows an invalid body is replaced by the next one.
     develop::Rng rng(*o.seed);
     const develop::RandomRobot robot = develop::grow_random_valid(rng, grower);
     genome = robot.genome;
@@ -109,12 +109,12 @@ void run_develop(const DevelopOptions& o) {
 void add_develop_command(CLI::App& app) {
   auto options = std::make_shared<DevelopOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "develop", "Grow the body of a genome (MODEL.md §4) and write it as a robot file or VXA");
+      "develop", "Grow the body of a genome (docs/model.md §4) and write it as a robot file or VXA");
   auto* genome = cmd->add_option("--genome", options->genome_path,
                                  "genome file: {\"weights\": [245 numbers in [-1, 1]]}");
   auto* seed = cmd->add_option("--seed", options->seed,
                                "grow a random genome from this seed (invalid bodies are replaced by "
-                               "the seed's next genome, MODEL.md §4.5)");
+                               "the seed's next genome, docs/model.md §4.5)");
   genome->excludes(seed);
   cmd->add_option("-o,--output", options->robot_path, "write the robot file (JSON)");
   cmd->add_option("--vxa", options->vxa_path, "write the robot as a VXA scene (VoxCAD, voxcraft-viz)");

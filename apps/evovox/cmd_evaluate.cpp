@@ -1,4 +1,4 @@
-// `evovox evaluate`: one robot file, scored on the box-pushing task (MODEL.md §5) in one or more
+// `evovox evaluate`: one robot file, scored on the box-pushing task (docs/model.md §5) in one or more
 // environments; optionally recording the trajectory for the viewer, or a video of it.
 #include <unistd.h>
 
@@ -114,7 +114,7 @@ void run_evaluate(const EvaluateOptions& o) {
 void add_evaluate_command(CLI::App& app) {
   auto options = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evaluate", "Score a robot file on the box-pushing task (MODEL.md §5): f = (1 + D_box) / (1 + D_robot)");
+      "evaluate", "Score a robot file on the box-pushing task (docs/model.md §5): f = (1 + D_box) / (1 + D_robot)");
   cmd->add_option("robot", options->robot_path, "robot file (JSON, from evovox develop -o)")->required();
   cmd->add_option("--env", options->envs, "environment: ground or water (ground,water: both in turn)")
       ->required()

@@ -88,7 +88,7 @@ void run_evolve(const EvolveOptions& o) {
 void add_evolve_command(CLI::App& app) {
   auto options = std::make_shared<EvolveOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evolve", "Evolve robots with Age-Fitness Pareto Optimization (MODEL.md §6); no arguments: the quick "
+      "evolve", "Evolve robots with Age-Fitness Pareto Optimization (docs/model.md §6); no arguments: the quick "
                 "experiment into results/quick");
   cmd->add_option("--config", options->config, "experiment file (TOML); default configs/quick.toml");
   cmd->add_option("--set", options->sets, "override a config key: KEY=VALUE (repeatable), e.g. --set task.duration=1")

@@ -26,7 +26,7 @@ struct SimulateOptions {
   double record_every = 0.01;
 };
 
-// Writes the rows of --record and --record-voxels (DESIGN.md 2).
+// Writes the rows of --record and --record-voxels (README.md).
 struct Recorders {
   std::unique_ptr<io::AtomicFile> bodies, voxels;
 

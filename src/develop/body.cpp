@@ -27,7 +27,7 @@ Validity check_validity(const Body& body) {
   bool muscle = false;
   for (const io::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
   if (!muscle) return Validity::NoMuscle;
-  // Growth keeps the body connected; checked anyway (defensively, MODEL.md §4.5).
+  // Growth keeps the body connected; checked anyway (defensively, docs/model.md §4.5).
   Lattice lattice(body.design_size);
   for (const io::RobotCell& c : body.cells) lattice.set(lattice.index(c.x, c.y, c.z), c.material);
   return lattice.component_count() == 1 ? Validity::Valid : Validity::Disconnected;

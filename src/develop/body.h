@@ -1,5 +1,5 @@
 // A developed body: occupied design-space cells and their materials (palette indices of
-// materials.h), and what is derived from it: counts, validity (MODEL.md §4.5), hash, robot file.
+// materials.h), and what is derived from it: counts, validity (docs/model.md §4.5), hash, robot file.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
-// Every setting of development (MODEL.md §4.1–4.3, §4.5), with MODEL.md's defaults. The values
-// marked [reading] are choices MODEL.md makes where the paper is silent; docs/develop.md lists them.
+// Every setting of development (docs/model.md §4.1–4.3, §4.5), with docs/model.md's defaults. The values
+// marked [reading] are choices docs/model.md makes where the paper is silent; docs/develop.md lists them.
 #pragma once
 #include <array>
 
@@ -23,7 +23,7 @@ enum class PositionInput : int {
   Unit,     // i / (D - 1): in [0, 1]
 };
 
-// The action table of MODEL.md §4.2, indexed by 4*xadd + 2*yadd + zadd.
+// The action table of docs/model.md §4.2, indexed by 4*xadd + 2*yadd + zadd.
 inline constexpr std::array<Action, 8> kPaperActions = {
     Action::None,     // 000
     Action::AddPosZ,  // 001

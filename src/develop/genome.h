@@ -1,4 +1,4 @@
-// The genome: the 245 weights of the developmental network (MODEL.md §4.1), in [-1, 1].
+// The genome: the 245 weights of the developmental network (docs/model.md §4.1), in [-1, 1].
 // Layout: the hidden layer first, for each hidden unit h = 0..19 its 7 incoming weights from
 // (t, x, y, z, morphogen_muscle, morphogen_passive, bias); then the output layer, for each output
 // o = 0..4 in the order (xadd, yadd, zadd, m1, m2) its 21 incoming weights from (hidden 0..19, bias).

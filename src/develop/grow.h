@@ -1,4 +1,4 @@
-// Growth (MODEL.md §4.2–4.3): from one voxel at the centre of the design space, `steps`
+// Growth (docs/model.md §4.2–4.3): from one voxel at the centre of the design space, `steps`
 // synchronous steps. In each step every voxel's network is evaluated on the state at the start of
 // the step; then materials are applied; then removals in ascending cell order (skipped if the body
 // would be left empty or split); then additions in ascending order of the parent (skipped if the

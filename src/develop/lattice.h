@@ -1,7 +1,7 @@
 // The design space during growth: a cubic grid of cells, each empty or holding a material, with a
 // one-cell border that is always "outside" so neighbour lookups need no bounds checks.
 // Cells are addressed by a flat index into the padded grid; ascending index is ascending
-// x + D*y + D*D*z order, the order MODEL.md §4.3 applies removals and additions in.
+// x + D*y + D*D*z order, the order docs/model.md §4.3 applies removals and additions in.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The paper's four materials (MODEL.md §3) and their palette indices in a robot file.
+// The paper's four materials (docs/model.md §3) and their palette indices in a robot file.
 #pragma once
 #include <array>
 #include <vector>
@@ -7,7 +7,7 @@
 
 namespace evovox::develop {
 
-// Palette index of each material, in the order of MODEL.md §3's table.
+// Palette index of each material, in the order of docs/model.md §3's table.
 enum Material : int { kHardMuscle = 0, kSoftMuscle = 1, kBone = 2, kFat = 3 };
 inline constexpr int kMaterialCount = 4;
 

@@ -1,4 +1,4 @@
-// The developmental network (MODEL.md §4.1): 6 inputs + bias -> 20 ReLU + bias -> 5 ReLU outputs,
+// The developmental network (docs/model.md §4.1): 6 inputs + bias -> 20 ReLU + bias -> 5 ReLU outputs,
 // evaluated in double, and the binarisation of its outputs into an action and a material.
 #pragma once
 #include <array>

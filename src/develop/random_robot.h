@@ -1,4 +1,4 @@
-// Random individuals (MODEL.md §4.5): a random genome whose body is invalid is replaced by a fresh
+// Random individuals (docs/model.md §4.5): a random genome whose body is invalid is replaced by a fresh
 // random genome, developed again, until one is valid — at most config.max_attempts times.
 #pragma once
 #include <stdexcept>

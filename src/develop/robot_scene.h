@@ -1,5 +1,5 @@
 // A robot file as a physics scene: its palette becomes the scene's materials, its cells voxels;
-// actuated materials get their amplitude (phase 0: phases are set by the task, MODEL.md §4.4).
+// actuated materials get their amplitude (phase 0: phases are set by the task, docs/model.md §4.4).
 // The environment (damping, fluid) is left at the scene defaults: that is the task's business.
 #pragma once
 #include "io/robot_json.h"
@@ -9,7 +9,7 @@ namespace evovox::develop {
 
 struct RobotSceneOptions {
   bool place_on_floor = true;  // shift the cells down so the lowest layer is z = 0 (on the floor)
-  double duration = 10.0;      // s, the stop condition (MODEL.md §5)
+  double duration = 10.0;      // s, the stop condition (docs/model.md §5)
   // VoxCAD and voxcraft-viz apply one temperature waveform to every voxel, ignoring evovox's
   // per-voxel amplitudes; giving passive materials CTE 0 keeps them passive there too. In evovox
   // it changes nothing (a passive voxel's temperature is 0). Used for VXA export.

@@ -14,7 +14,7 @@ struct RandomGenomeStats {
   std::uint64_t first_seed = 1;
   std::vector<int> sizes;       // voxels of each body, genome of seed first_seed + i
   std::vector<int> settled_at;  // GrowthResult::settled_at of each body
-  std::vector<char> valid;      // whether each body is valid (MODEL.md §4.5)
+  std::vector<char> valid;      // whether each body is valid (docs/model.md §4.5)
   std::array<long, 4> voxels_per_material = {0, 0, 0, 0};  // summed over all bodies
   std::array<double, 4> mean_share = {0, 0, 0, 0};  // per-body share of each material, averaged
   int no_muscle = 0;     // invalid: no muscle voxel

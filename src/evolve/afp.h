@@ -1,4 +1,4 @@
-// Age-Fitness Pareto Optimization (MODEL.md §6; Schmidt & Lipson), generic over the genome (genes
+// Age-Fitness Pareto Optimization (docs/model.md §6; Schmidt & Lipson), generic over the genome (genes
 // in [gene_min, gene_max]) and the number of fitness objectives. The optimizer owns every random
 // draw of a run; each generation's draws come from streams derived from (run seed, generation), so
 // nothing depends on the order in which evaluations finish, and a run restarted from a checkpoint
@@ -27,7 +27,7 @@ namespace evovox::evolve {
 
 struct AfpConfig {
   int population = 30;          // N
-  int offspring = 30;           // children per generation (MODEL.md: N)
+  int offspring = 30;           // children per generation (docs/model.md §6: N)
   int newcomers = 1;            // random individuals of age 0 per generation
   double crossover_rate = 0.9;  // probability that a child is a crossover, not a copy
   double blx_alpha = 0.5;       // α of BLX-α

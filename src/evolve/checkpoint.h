@@ -1,4 +1,4 @@
-// The checkpoint of a run (DESIGN.md §5): everything needed to continue it exactly — the AFP
+// The checkpoint of a run (docs/evolve.md): everything needed to continue it exactly — the AFP
 // state (generation, next id, the population with genomes, ages and fitnesses), the evaluation
 // cache, the resolved config, and the length and hash of every results file at that generation.
 // JSON with a checksum over its content, written atomically (temp + fsync + rename) after every

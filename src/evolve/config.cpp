@@ -267,7 +267,7 @@ std::vector<Spec> environment_specs(const std::string& env, physics::Environment
           [member](const ExperimentConfig& c) {
             return std::string((c.*member).drag_mode == physics::DragMode::TwoSided ? "two-sided" : "one-sided");
           },
-          "face drag law (MODEL.md 2.7)"),
+          "face drag law (docs/model.md §2.7)"),
       bool_key(p + "fluid", [member](ExperimentConfig& c) -> bool& { return (c.*member).fluid; },
                "buoyancy and drag on"),
   };
@@ -293,7 +293,7 @@ std::vector<Spec> build_specs() {
   s.push_back(int_key<int>("evolution.generations", [](C& c) -> int& { return c.generations; }, 0, 1000000,
                            "generations after the initial population (generation 0)"));
   s.push_back(int_key<int>("evolution.offspring", [](C& c) -> int& { return c.afp.offspring; }, 0, 100000,
-                           "children per generation; 0: as many as the population (MODEL.md: N)"));
+                           "children per generation; 0: as many as the population (docs/model.md §6: N)"));
   s.push_back(int_key<int>("evolution.newcomers", [](C& c) -> int& { return c.afp.newcomers; }, 0, 100000,
                            "random individuals of age 0 per generation"));
   s.push_back(num_key("evolution.crossover_rate", [](C& c) -> double& { return c.afp.crossover_rate; },
@@ -355,7 +355,7 @@ std::vector<Spec> build_specs() {
       },
       "material of bits (m1, m2) = 00, 01, 10, 11 [reading]"));
   s.push_back(int_key<int>("develop.max_attempts", [](C& c) -> int& { return c.develop.max_attempts; }, 1,
-                           100000000, "genomes tried for one valid body before the run fails (MODEL.md 4.5)"));
+                           100000000, "genomes tried for one valid body before the run fails (docs/model.md §4.5)"));
   // [materials]
   s.push_back(num_key("materials.voxel_size", [](C& c) -> double& { return c.voxel_size; }, positive(),
                       "m, voxel edge"));

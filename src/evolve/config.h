@@ -1,4 +1,4 @@
-// Experiments in TOML (DESIGN.md §3): every parameter of the model with MODEL.md's default, the
+// Experiments in TOML (docs/evolve.md): every parameter of the model with docs/model.md's default, the
 // conditions, runs and seed. A config file holds any subset of the keys; the rest keep their
 // defaults. --set KEY=VALUE overrides a key after the file is read. Every value is checked before
 // any work starts: an unknown key, a wrong type or a value out of range is an io::InputError naming

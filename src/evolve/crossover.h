@@ -1,4 +1,4 @@
-// Variation of AFP (MODEL.md §6 step 2): unit-wise BLX-α crossover. A genome is split into units,
+// Variation of AFP (docs/model.md §6 step 2): unit-wise BLX-α crossover. A genome is split into units,
 // each a range of genes (for the developmental network: the incoming weights of one hidden or
 // output unit). The child is parent 1 with the genes of one randomly chosen unit replaced by BLX-α
 // blends of both parents: per gene, uniform in [lo − αI, hi + αI] ∩ [min, max] with lo, hi the

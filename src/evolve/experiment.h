@@ -1,4 +1,4 @@
-// An experiment (DESIGN.md §2–3): every condition × run of a config. Several runs proceed side by
+// An experiment (docs/evolve.md): every condition × run of a config. Several runs proceed side by
 // side, their evaluations sharing one thread pool (a generation of 31 robots of very different
 // sizes cannot keep many cores busy alone); each run's files depend only on its own config and
 // seed. Results in DIR/<condition>/run-NNN/ (run.h), the resolved config in DIR/config.toml.

@@ -13,7 +13,7 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
   const std::size_t n = candidates.size();
   std::vector<std::unique_ptr<Phenotype>> phenotypes(n);
 
-  // Development, with replacement of invalid bodies (MODEL.md §4.5), slot by slot in parallel.
+  // Development, with replacement of invalid bodies (docs/model.md §4.5), slot by slot in parallel.
   const int limit = problem.max_attempts();
   service.pool().run(n, [&](std::size_t i) {
     Individual& ind = candidates[i];

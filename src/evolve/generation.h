@@ -1,4 +1,4 @@
-// Developing and evaluating the candidates of one generation (MODEL.md §6 step 4) on the
+// Developing and evaluating the candidates of one generation (docs/model.md §6 step 4) on the
 // evaluation service: every candidate is developed in parallel; an invalid body is replaced by a
 // fresh random genome from the slot's own stream (age 0, no parents), until valid; then every
 // (candidate, objective) pair becomes one job keyed by the problem's cache key, so a body is never

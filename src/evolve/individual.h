@@ -1,4 +1,4 @@
-// One individual of Age-Fitness Pareto Optimization (MODEL.md §6), generic over the genome (a
+// One individual of Age-Fitness Pareto Optimization (docs/model.md §6), generic over the genome (a
 // vector of genes in a box) and the fitness vector (one value per objective, all maximised); age is
 // the extra objective, minimised.
 #pragma once
@@ -32,7 +32,7 @@ struct Individual {
 
   // Set by the evaluation.
   bool evaluated = false;
-  bool diverged = false;            // dominated by everyone (MODEL.md §6)
+  bool diverged = false;            // dominated by everyone (docs/model.md §6)
   std::string reason;               // why it diverged
   std::vector<double> fitness;      // one per objective; NaN for an objective that diverged
   std::uint64_t key = 0;            // the phenotype's hash (cache key of its evaluation)

@@ -1,4 +1,4 @@
-// Pareto selection of AFP (MODEL.md §6 step 5): dominance on (every fitness ↑, age ↓), Pareto
+// Pareto selection of AFP (docs/model.md §6 step 5): dominance on (every fitness ↑, age ↓), Pareto
 // tournaments, and the cut of an over-full non-dominated set by crowding distance.
 #pragma once
 #include <cstddef>

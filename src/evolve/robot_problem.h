@@ -1,4 +1,4 @@
-// The problem of the paper (MODEL.md §4–6): a genome is the 245 weights of the developmental
+// The problem of the paper (docs/model.md §4–6): a genome is the 245 weights of the developmental
 // network; it grows a body (develop/), which is invalid without a muscle voxel or when split; a
 // valid body is simulated pushing the box in each environment of the condition (task::evaluate),
 // one objective per environment. The cache key of an objective is task::cache_key of the robot,

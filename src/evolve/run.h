@@ -1,4 +1,4 @@
-// One evolutionary run and its folder (DESIGN.md §3): DIR/<condition>/run-NNN/ with
+// One evolutionary run and its folder (docs/evolve.md): DIR/<condition>/run-NNN/ with
 //   config.toml        the resolved config (and the run's condition, index and seed, as comments)
 //   generations.csv    one row per generation
 //   individuals.csv    one row per evaluated individual

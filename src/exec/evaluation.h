@@ -1,4 +1,4 @@
-// The evaluation service (DESIGN.md §6): runs a batch of evaluation jobs — the evaluations of one
+// The evaluation service (docs/cluster.md, docs/evolve.md): runs a batch of evaluation jobs — the evaluations of one
 // generation — on a thread pool and puts each result into the job's slot, so results never depend
 // on the thread count or the finishing order. A job carries a cache key (the developed body's hash
 // and everything else its result depends on): a key evaluated before, in this batch or an earlier

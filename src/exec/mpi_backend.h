@@ -1,4 +1,4 @@
-// The MPI evaluation backend (DESIGN.md §6, docs/cluster.md): the same binary under mpirun or srun.
+// The MPI evaluation backend (docs/cluster.md): the same binary under mpirun or srun.
 // Rank 0 runs AFP and all the bookkeeping (development, cache, files); the other ranks only
 // evaluate. Every rank builds the same problems from rank 0's resolved config, so a job crosses
 // ranks as plain data — (problem, objective, cache key, genes) — and its Evaluation comes back bit

@@ -1,4 +1,4 @@
-// A fixed set of worker threads that runs loops of independent iterations (DESIGN.md §6): the
+// A fixed set of worker threads that runs loops of independent iterations (docs/evolve.md): the
 // evaluations of a generation. Several threads may run loops at once (the runs of an experiment
 // that proceed side by side); their iterations share the workers, first come first served, and each
 // caller waits for its own loop. Iterations are handed out one at a time, in index order, so a

@@ -1,4 +1,4 @@
-// The robot file (DESIGN.md §3): a developed body with its palette and the genome that grew it.
+// The robot file (docs/develop.md): a developed body with its palette and the genome that grew it.
 // JSON, written atomically (io/atomic_file.h: temp file + fsync + rename). Layout, in this order:
 //   {"format": "evovox-robot", "version": 1, "voxel_size": 0.01, "design_space": [11, 11, 11],
 //    "voxel_count": N, "counts": {"<material name>": n, ...}, "body_hash": "<16 hex digits>",
@@ -34,7 +34,7 @@ struct RobotMaterial {
   std::array<float, 4> rgba = {0.5f, 0.5f, 0.5f, 1.0f};
   double youngs_modulus = 1e6;  // Pa
   double density = 1000.0;      // kg/m^3
-  double poisson_ratio = 0.0;   // must be 0 (MODEL.md §2.2)
+  double poisson_ratio = 0.0;   // must be 0 (docs/model.md §2.2)
   double cte = 0.0;             // 1/degC
   double mu_static = 0.0;
   double mu_kinetic = 0.0;

@@ -1,4 +1,4 @@
-// The Euler-Bernoulli beam forces of one link in its own frame (MODEL.md 2.2-2.3), shared by the
+// The Euler-Bernoulli beam forces of one link in its own frame (docs/model.md §2.2-2.3), shared by the
 // vectorised small-angle path and the scalar path of stage_links.
 #pragma once
 #include "real.h"

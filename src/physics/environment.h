@@ -1,4 +1,4 @@
-// The two environments of the paper (MODEL.md 3) as named presets that fill a scene's Settings.
+// The two environments of the paper (docs/model.md §3) as named presets that fill a scene's Settings.
 // Both have gravity and a floor (under water it is the seabed); they differ in the medium.
 #pragma once
 #include <string>

@@ -1,4 +1,4 @@
-// The Model's precomputed fluid data (MODEL.md 2.7): which voxels carry exposed faces, how many
+// The Model's precomputed fluid data (docs/model.md §2.7): which voxels carry exposed faces, how many
 // exposed faces each has on either side of each of its body axes, and the drag limit.
 #pragma once
 #include "model.h"

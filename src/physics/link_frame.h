@@ -1,4 +1,4 @@
-// Co-rotational kinematics of one link (MODEL.md 2.2), shared by the force stage and the energy
+// Co-rotational kinematics of one link (docs/model.md §2.2), shared by the force stage and the energy
 // measure so both see the same u, theta1, theta2.
 #pragma once
 #include <cmath>

@@ -65,7 +65,7 @@ void find_bodies(Model& m) {
   }
 }
 
-// Voxels fewer than 6 link hops apart in one body never collide (MODEL.md 2.5).
+// Voxels fewer than 6 link hops apart in one body never collide (docs/model.md §2.5).
 void find_near_voxels(Model& m) {
   constexpr int kHops = 5;
   m.near_begin.assign(m.n_voxels + 1, 0);

@@ -63,7 +63,7 @@ struct Model {
   std::vector<int32_t> near_begin, near_voxels;
   double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
 
-  // Fluid (MODEL.md 2.7; filled by compile_fluid in fluid_model.cpp). The voxels with at least
+  // Fluid (docs/model.md §2.7; filled by compile_fluid in fluid_model.cpp). The voxels with at least
   // one exposed face, ascending; per such voxel, the number (0 or 1) of exposed faces on the + and
   // the - side of each body axis ([axis][k], SoA), and the cap on its drag's damping coefficient
   // per axis, max(m/dt - global_damp_lin, 0) in N s/m.
@@ -80,7 +80,7 @@ inline double link_modulus_of(const Model& m, int l) { return link_modulus_of(m.
 // Validates the scene and compiles it. Throws std::invalid_argument naming what is wrong.
 Model compile_model(const SceneDef& scene);
 
-// The recommended step 1/(2 pi omega_max) before DtFrac (MODEL.md 2.8).
+// The recommended step 1/(2 pi omega_max) before DtFrac (docs/model.md §2.8).
 double recommended_dt(const Model& model);
 
 }  // namespace evovox::physics

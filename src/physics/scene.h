@@ -1,5 +1,5 @@
 // The definition of a scene: what the user (a VXA file, a task) asks to simulate.
-// Plain data with the model's defaults (MODEL.md); compile_model() turns it into a Model.
+// Plain data with the model's defaults (docs/model.md); compile_model() turns it into a Model.
 #pragma once
 #include <array>
 #include <string>

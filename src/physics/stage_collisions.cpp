@@ -1,4 +1,4 @@
-// Voxel-voxel contacts (MODEL.md 2.5): penalty spheres between surface voxels. Candidate pairs
+// Voxel-voxel contacts (docs/model.md §2.5): penalty spheres between surface voxels. Candidate pairs
 // come from a sorted spatial grid and are re-found only after some voxel has moved further than
 // the margin since the last search, so the candidates always include every touching pair.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Fluid forces (MODEL.md 2.7; docs/fluid.md): buoyancy and face drag. Costs nothing when the
+// Fluid forces (docs/model.md §2.7; docs/fluid.md): buoyancy and face drag. Costs nothing when the
 // fluid is off.
 //
 // Drag acts on every exposed face: outward normal n (rotated by q), area s^2, face-centre velocity
@@ -13,7 +13,7 @@
 // the - face if u < 0 (the face moving outwards). Then the drag is f_a = -k c |u| u with
 // k = rho_f C_D s^2 / 2. Limit: one step of drag alone changes u by f_a dt / m, so the drag's
 // damping coefficient k c |u| is capped at m / dt, which at most brings u to zero, never past it.
-// The cap is lowered by the voxel's global damping coefficient c_g (stage_voxel_forces applies
+// The cap is lowered by the voxel's global damping coefficient c_g (stage_voxels applies
 // -c_g v, the same on every axis), so that drag and global damping together never reverse u
 // (Model::fluid_drag_cap = max(m/dt - c_g, 0), from compile_fluid).
 #include <algorithm>

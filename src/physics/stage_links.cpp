@@ -1,4 +1,4 @@
-// Beam forces of every link (MODEL.md 2.2-2.3), in each end voxel's body frame, into the SoA
+// Beam forces of every link (docs/model.md §2.2-2.3), in each end voxel's body frame, into the SoA
 // link_force columns that stage_voxels gathers. Links are independent: order is irrelevant.
 //
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
@@ -143,7 +143,7 @@ struct BlockOut {
   Real* __restrict strain;
 };
 
-// Pass 1 of the small-angle case: the link's kinematics (MODEL.md 2.2) in double, since u is a
+// Pass 1 of the small-angle case: the link's kinematics (docs/model.md §2.2) in double, since u is a
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
 // (docs/engine.md, "Precision"). Two passes instead of one keep each loop within the vector

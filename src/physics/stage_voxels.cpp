@@ -1,6 +1,6 @@
-// The per-voxel update (MODEL.md 2.8 step 3): the sum of the six faces' link forces (body frame,
+// The per-voxel update (docs/model.md §2.8 step 3): the sum of the six faces' link forces (body frame,
 // rotated once to world), external loads, gravity, global damping, the fluid and contact forces
-// already accumulated this step, then floor contact and friction (MODEL.md 2.4, which needs every
+// already accumulated this step, then floor contact and friction (docs/model.md §2.4, which needs every
 // other force), semi-implicit Euler with the friction fix-up, fixed voxels, and the divergence
 // checks. Three passes, so that the middle one, nearly all of the work, vectorises: the face sums
 // (index loads) into SoA scratch; everything else branch-free across voxels; then the rare

@@ -1,4 +1,4 @@
-// The stages of one step, in the order step() calls them (MODEL.md 2.8). Each reads the Model
+// The stages of one step, in the order step() calls them (docs/model.md §2.8). Each reads the Model
 // and the State and writes its own State arrays; none allocates.
 #pragma once
 #include <bit>
@@ -19,7 +19,7 @@ inline constexpr int kLinkGatheredColumns = 12, kLinkLocalColumns = 9;
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into the link force columns
 void stage_clear_forces(const Model& m, State& st);  // zero the fluid and contact accumulators
-void stage_fluid(const Model& m, State& st);         // buoyancy and drag (MODEL.md 2.7)
+void stage_fluid(const Model& m, State& st);         // buoyancy and drag (docs/model.md §2.7)
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
 void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
 

@@ -25,7 +25,7 @@ State make_state(const Model& m) {
   for (int i = 0; i < n; ++i) st.rest_size[i] = m.s * (1.0 + m.cte[i] * m.settings.temp_offset);
   st.force.assign(n, Vec3{});
   st.moment.assign(n, Vec3{});
-  // Every voxel at rest starts stuck (MODEL.md 2.4); one given a horizontal velocity, slipping.
+  // Every voxel at rest starts stuck (docs/model.md §2.4); one given a horizontal velocity, slipping.
   st.stuck.assign(n, 1);
   for (int i = 0; i < n; ++i)
     if (m.initial_velocity[i].x != 0 || m.initial_velocity[i].y != 0) st.stuck[i] = 0;

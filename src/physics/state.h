@@ -33,7 +33,7 @@ struct LinkColumns {
 };
 
 struct State {
-  double t = 0.0;  // accumulated in double (MODEL.md 1)
+  double t = 0.0;  // accumulated in double (docs/model.md §1)
   long step = 0;
 
   // Per voxel.

@@ -1,4 +1,4 @@
-// step(): the named stages in order (MODEL.md 2.8).
+// step(): the named stages in order (docs/model.md §2.8).
 #include "step.h"
 
 #include <cstdarg>

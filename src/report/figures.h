@@ -1,4 +1,4 @@
-// The paper's plots (MODEL.md §7, Figs. 4–7) from a results folder: the numbers (mean, sd,
+// The paper's plots (docs/model.md §7, Figs. 4–7) from a results folder: the numbers (mean, sd,
 // min and max over runs per generation), their .dat files and gnuplot scripts, and the
 // PNG + SVG that gnuplot draws from them.
 #pragma once

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPaperDuration = 10.0;  // s, MODEL.md §5: the length the multi-target schedule is made for
+constexpr double kPaperDuration = 10.0;  // s, docs/model.md §5: the length the multi-target schedule is made for
 
 physics::Environment environment_of(const evolve::ExperimentConfig& c, const std::string& env, const std::string& source) {
   if (env == "ground") return c.ground;

@@ -1,4 +1,4 @@
-// One evaluation (MODEL.md §5): a robot in one environment under one task config, simulated for
+// One evaluation (docs/model.md §5): a robot in one environment under one task config, simulated for
 // the locomotion stage and scored by the paper's fitness f = (1 + D_box) / (1 + D_robot).
 //
 // evaluate() is a pure function of (robot, environment, config): no global state, clock, thread

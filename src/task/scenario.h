@@ -1,9 +1,9 @@
-// The task's configuration (MODEL.md §3, §4.4, §5): the boxes, the target schedule, the sensing
+// The task's configuration (docs/model.md §3, §4.4, §5): the boxes, the target schedule, the sensing
 // interval, the locomotion stage's length and the engine settings of an evaluation. Every default
 // is written here, once; docs/task.md lists them. Reading a scenario file: scenario_toml.h.
 //
 // Positions are in the task frame: x and y in voxel lengths from the design-space centre column
-// (x = y = 0), the floor under the lowest layer (MODEL.md §5).
+// (x = y = 0), the floor under the lowest layer (docs/model.md §5).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -14,7 +14,7 @@
 
 namespace evovox::task {
 
-// The box material of MODEL.md §3: E 1e7, density 1100 [reading], friction 0.6 / 0.5, passive
+// The box material of docs/model.md §3: E 1e7, density 1100 [reading], friction 0.6 / 0.5, passive
 // (CTE 0), Poisson 0; yellow, as the paper's Fig. 12 box.
 physics::Material default_box_material();
 
@@ -34,8 +34,8 @@ struct TargetEntry {
 };
 
 struct TaskConfig {
-  double duration = 10.0;  // s, the locomotion stage (MODEL.md §5)
-  // s of simulated time between recomputations of the phases (MODEL.md §4.4); 0: every step.
+  double duration = 10.0;  // s, the locomotion stage (docs/model.md §5)
+  // s of simulated time between recomputations of the phases (docs/model.md §4.4); 0: every step.
   // A change of target recomputes them at once as well.
   double phase_update_interval = 0.001;
 
@@ -47,7 +47,7 @@ struct TaskConfig {
   // simulation (box 0 if there is none then) [reading: the paper scores its only box].
   int scored_box = -1;
 
-  // Engine settings of the evaluation (MODEL.md §2–3). The environment (medium, global damping)
+  // Engine settings of the evaluation (docs/model.md §2–3). The environment (medium, global damping)
   // comes separately, as a physics::Environment.
   double dt_frac = 0.9;
   double bond_damping = 1.0;       // zeta_int [reading: Voxelyze default]

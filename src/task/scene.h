@@ -1,4 +1,4 @@
-// The evaluation scene (MODEL.md §5): the robot with its lowest layer on the floor and its
+// The evaluation scene (docs/model.md §5): the robot with its lowest layer on the floor and its
 // design-space centre column at x = y = 0, and the boxes on the floor, in one environment.
 //
 // The engine's lattice needs cells >= 0 and puts cell c at c * s, so the whole scene is laid out at

@@ -1,4 +1,4 @@
-// Target sensing (MODEL.md §4.4, paper Eq. 7): the actuation phase of a muscle voxel is the
+// Target sensing (docs/model.md §4.4, paper Eq. 7): the actuation phase of a muscle voxel is the
 // smallest angle between the outward normal of one of its exposed faces (world orientation) and the
 // unit vector from the voxel's centre to the current target's centre; 0 if it has no exposed face,
 // if no exposed face points toward the target (every dot product < 0), or if there is no target.

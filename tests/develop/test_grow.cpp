@@ -1,4 +1,4 @@
-// The growth rules of MODEL.md §4.3, on hand-built bodies with hand-set decisions, and whole
+// The growth rules of docs/model.md §4.3, on hand-built bodies with hand-set decisions, and whole
 // growths of hand-set genomes.
 #include <gtest/gtest.h>
 

@@ -57,7 +57,7 @@ TEST(Network, BitIsSetOnlyAboveThreshold) {
   EXPECT_EQ(decide(out, config).action, Action::AddPosX);  // bits 100
 }
 
-// Every row of MODEL.md §4.2's action table, forced by a constant genome.
+// Every row of docs/model.md §4.2's action table, forced by a constant genome.
 TEST(Network, EveryActionTableRow) {
   const DevelopConfig config;
   const struct {

@@ -1,4 +1,4 @@
-// Validity (MODEL.md §4.5) and the bounded replacement of invalid random genomes.
+// Validity (docs/model.md §4.5) and the bounded replacement of invalid random genomes.
 #include <gtest/gtest.h>
 
 #include "develop/random_robot.h"

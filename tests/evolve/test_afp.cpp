@@ -1,4 +1,4 @@
-// The AFP generation loop on synthetic problems (MODEL.md §6): ages, offspring, newcomers,
+// The AFP generation loop on synthetic problems (docs/model.md §6): ages, offspring, newcomers,
 // replacement of invalid genomes, divergence, improvement, and independence of the thread count.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Unit-wise BLX-α (MODEL.md §6 step 2): genes stay in [-1, 1] and in the BLX interval; only the
+// Unit-wise BLX-α (docs/model.md §6 step 2): genes stay in [-1, 1] and in the BLX interval; only the
 // chosen unit changes; the network's units partition the genome.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Dominance, the tournament rules and the crowding cut of AFP's selection (MODEL.md §6 step 5).
+// Dominance, the tournament rules and the crowding cut of AFP's selection (docs/model.md §6 step 5).
 #include <gtest/gtest.h>
 
 #include <algorithm>

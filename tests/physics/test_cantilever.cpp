@@ -1,4 +1,4 @@
-// The 1x1x10 cantilever of MODEL.md 2.11 against Euler-Bernoulli and Voxelyze.
+// The 1x1x10 cantilever of docs/model.md §2.11 against Euler-Bernoulli and Voxelyze.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,7 +75,7 @@ TEST(Cantilever, GravityDeflectionPeriodAndVoxelyzeSeries) {
   const double analytic = lumped_gravity_deflection();
   EXPECT_NEAR(analytic, 1.112074e-3, 1e-8);
   const double statics = -mean_after(tr, 19.5);
-  EXPECT_NEAR(statics, analytic, 0.005 * analytic);  // MODEL.md 2.11: within 0.5 %
+  EXPECT_NEAR(statics, analytic, 0.005 * analytic);  // docs/model.md §2.11: within 0.5 %
   const double period = period_from_crossings(tr.t, tr.z, -statics, 3.0);
   EXPECT_NEAR(period, 0.055966, 0.005 * 0.055966);
 

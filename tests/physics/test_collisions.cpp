@@ -1,4 +1,4 @@
-// Voxel-voxel contacts (MODEL.md 2.5): stacking, pushing, and self-contact beyond the hop limit.
+// Voxel-voxel contacts (docs/model.md §2.5): stacking, pushing, and self-contact beyond the hop limit.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Energy (MODEL.md 2.11): an undamped free body conserves energy to the integrator's order;
+// Energy (docs/model.md §2.11): an undamped free body conserves energy to the integrator's order;
 // with damping it never gains energy.
 #include <gtest/gtest.h>
 

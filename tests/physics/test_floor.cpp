@@ -1,4 +1,4 @@
-// Floor contact and friction (MODEL.md 2.4, 2.11): a dropped voxel and a sliding block, against
+// Floor contact and friction (docs/model.md §2.4, 2.11): a dropped voxel and a sliding block, against
 // free-fall and Coulomb analytics and the Voxelyze reference series.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Under water (MODEL.md 2.7, 2.11; docs/fluid.md): buoyancy, two- and one-sided face drag, the
+// Under water (docs/model.md §2.7, 2.11; docs/fluid.md): buoyancy, two- and one-sided face drag, the
 // drag limit, propulsion by a phase wave, energy, and a random robot in the water preset.
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ double vz(const physics::Model& m, const physics::State& st, int i = 0) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Presets (MODEL.md 3)
+// Presets (docs/model.md §3)
 
 TEST(Fluid, EnvironmentPresets) {
   const physics::Environment ground = physics::environment_preset("ground");
@@ -157,7 +157,7 @@ Vec3 face_normal(int dir) {
   return {dir / 2 == 0 ? sign : 0.0, dir / 2 == 1 ? sign : 0.0, dir / 2 == 2 ? sign : 0.0};
 }
 
-// MODEL.md 2.7 face by face, written out independently of the stage: force and moment of every
+// docs/model.md §2.7 face by face, written out independently of the stage: force and moment of every
 // exposed face on its voxel.
 void reference_drag(const physics::Model& m, const physics::State& st, std::vector<Vec3>& force,
                     std::vector<Vec3>& moment) {
@@ -301,7 +301,7 @@ TEST(Fluid, NoFluidLeavesTheForcesAlone) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Propulsion (MODEL.md 2.7): a 6x1x1 bar of soft muscle (the paper's: E 1e6, rho 1100, CTE 0.02,
+// Propulsion (docs/model.md §2.7): a 6x1x1 bar of soft muscle (the paper's: E 1e6, rho 1100, CTE 0.02,
 // 7 degC at 50 Hz), no gravity, in the water preset (global damping on). Phase of voxel i:
 // -lag * i, a wave running towards +x.
 

@@ -1,4 +1,4 @@
-// Thermal expansion (MODEL.md 2.6, 2.11): a 4x1x1 bar heated by 10 degC, free and on the floor.
+// Thermal expansion (docs/model.md §2.6, 2.11): a 4x1x1 bar heated by 10 degC, free and on the floor.
 #include <gtest/gtest.h>
 
 #include "helpers.h"
@@ -39,7 +39,7 @@ BarTrace run_bar(bool on_floor, double settle) {
 
 void check_bar(const BarTrace& tr, const char* file) {
   const double strain = tr.c2c.back() / 0.03 - 1.0;
-  EXPECT_NEAR(strain, 0.1, 1e-4 * 0.1) << file;  // MODEL.md 2.11: within 0.01 %
+  EXPECT_NEAR(strain, 0.1, 1e-4 * 0.1) << file;  // docs/model.md §2.11: within 0.01 %
   // The expansion transient (a damped axial oscillation, ~0.66 mm swing): the same equations at
   // the same dt give the same curve; 1 % of the swing allows float-vs-double differences.
   const Table ref = read_reference(file);

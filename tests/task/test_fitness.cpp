@@ -1,4 +1,4 @@
-// The fitness f = (1 + D_box) / (1 + D_robot) (MODEL.md §5) and the evaluation's result.
+// The fitness f = (1 + D_box) / (1 + D_robot) (docs/model.md §5) and the evaluation's result.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// A robot that reaches the box and pushes it (MODEL.md 5) on the ground within the paper's 10 s.
+// A robot that reaches the box and pushes it (docs/model.md §5) on the ground within the paper's 10 s.
 //
 // tests/data/task/pusher.json is a hand-made body: a "fork" lying on the floor, a bar of three
 // bone voxels across y (cells x = 3, y = 4..6) with two hard-muscle tines toward the box (x = 4,

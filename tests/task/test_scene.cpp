@@ -1,4 +1,4 @@
-// Placement (MODEL.md §5): the robot's lowest layer on the floor, the design-space centre column at
+// Placement (docs/model.md §5): the robot's lowest layer on the floor, the design-space centre column at
 // x = y = 0, the box 15 voxels along +x, resting.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Target sensing, MODEL.md §4.4: phi from the exposed faces and the direction to the target.
+// Target sensing, docs/model.md §4.4: phi from the exposed faces and the direction to the target.
 #include <gtest/gtest.h>
 
 #include <cmath>

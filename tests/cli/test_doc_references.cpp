@@ -1,0 +1,84 @@
+// Every "docs/NAME.md §N" that the tree cites resolves: the file exists and has a heading numbered
+// N ("## 2. ...", "### 2.1 ..."); every "docs/NAME.md" cited exists; and nothing cites the
+// specifications the repository does not hold (the project's own spec is docs/model.md).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace evovox::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kRoot = EVOVOX_SOURCE_DIR;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The project's text files: sources, scripts and documents, outside build trees and node_modules.
+std::vector<fs::path> text_files() {
+  static const std::set<std::string> kExtensions = {".h", ".cpp", ".in", ".md", ".sh", ".py", ".mjs", ".toml", ".txt"};
+  std::vector<fs::path> out;
+  for (const char* top : {"src", "apps", "tests", "bench", "scripts", "docs", "viewer", "configs"}) {
+    for (auto it = fs::recursive_directory_iterator(kRoot / top); it != fs::recursive_directory_iterator(); ++it) {
+      if (it->is_directory() && it->path().filename() == "node_modules") it.disable_recursion_pending();
+      if (it->is_regular_file() && kExtensions.count(it->path().extension().string())) out.push_back(it->path());
+    }
+  }
+  out.push_back(kRoot / "README.md");
+  out.push_back(kRoot / "CMakeLists.txt");
+  return out;
+}
+
+// Whether the document has a heading numbered `section` ("2" matches "## 2. Title", "2.1" "### 2.1 Title").
+bool has_section(const std::string& doc, const std::string& section) {
+  std::stringstream in(doc);
+  for (std::string line; std::getline(in, line);) {
+    const size_t hashes = line.find_first_not_of('#');
+    if (hashes == 0 || hashes == std::string::npos || line[hashes] != ' ') continue;
+    const std::string rest = line.substr(hashes + 1);
+    if (rest.rfind(section, 0) == 0 && rest.size() > section.size() &&
+        (rest[section.size()] == '.' || rest[section.size()] == ' '))
+      return true;
+  }
+  return false;
+}
+
+TEST(DocReferences, EverySectionCitedExists) {
+  const std::regex ref(R"(docs/([a-z_]+)\.md( §([0-9]+(\.[0-9]+)?))?)");
+  int checked = 0;
+  for (const fs::path& file : text_files()) {
+    const std::string text = read_all(file);
+    for (std::sregex_iterator m(text.begin(), text.end(), ref), end; m != end; ++m) {
+      const fs::path doc = kRoot / "docs" / ((*m)[1].str() + ".md");
+      ASSERT_TRUE(fs::exists(doc)) << file << " cites " << m->str() << ", which does not exist";
+      if ((*m)[3].matched) {
+        EXPECT_TRUE(has_section(read_all(doc), (*m)[3].str())) << file << " cites " << m->str() << ": no such section";
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);  // the sources cite docs/model.md throughout
+}
+
+TEST(DocReferences, NothingCitesSpecificationsOutsideTheRepository) {
+  const std::string model = std::string("MODEL") + ".md", design = std::string("DESIGN") + ".md";
+  for (const fs::path& file : text_files()) {
+    const std::string text = read_all(file);
+    EXPECT_EQ(text.find(model), std::string::npos) << file << " cites " << model << " (use docs/model.md)";
+    EXPECT_EQ(text.find(design), std::string::npos) << file << " cites " << design;
+  }
+}
+
+}  // namespace
+}  // namespace evovox::test
