@@ -19,7 +19,7 @@ add_compile_options(-Wall -Wextra -Werror)
 # vectorises; neither changes a result.
 add_compile_options(-fno-math-errno -fno-trapping-math)
 # The link stage's floating type (src/physics/real.h; docs/engine.md, "Precision").
-set(EVOVOX_PRECISION "double" CACHE STRING "Precision of the link stage: float or double")
+set(EVOVOX_PRECISION "float" CACHE STRING "Precision of the link stage: float or double")
 set_property(CACHE EVOVOX_PRECISION PROPERTY STRINGS float double)
 if(EVOVOX_PRECISION STREQUAL "float")
   add_compile_definitions(EVOVOX_PRECISION_FLOAT=1)
