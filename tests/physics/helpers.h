@@ -60,6 +60,22 @@ inline physics::Material material(double E, double density) {
   return m;
 }
 
+// A block on the floor as the slide reference has it: gravity and floor on, bond damping 1,
+// collision damping 0.8; E 1e6, rho 1000, friction 0.6 static, 0.5 kinetic.
+inline physics::Settings floor_settings() {
+  physics::Settings s = reference_settings();
+  s.gravity = s.floor = true;
+  s.bond_damping = 1.0;
+  s.collision_damping = 0.8;
+  return s;
+}
+inline physics::Material floor_material() {
+  physics::Material m = material(1e6, 1000);
+  m.mu_static = 0.6;
+  m.mu_kinetic = 0.5;
+  return m;
+}
+
 // Runs until t_end, calling sample(state) at t = 0 and at the first step at or after each
 // multiple of `every` (the reference CSVs' sampling rule).
 template <class Sample>

@@ -96,14 +96,7 @@ TEST(Energy, DampedBodyNeverGainsEnergy) {
 // 2e-31 J in double), no sideways creep beyond 1e-9 m and no sinking after 30 s beyond 1e-10 m
 // (measured 2.5e-15 m in float, 0 in double).
 TEST(Energy, SixtySecondSettleComesToRestAndStays) {
-  physics::Settings s = reference_settings();
-  s.gravity = s.floor = true;
-  s.bond_damping = 1.0;
-  s.collision_damping = 0.8;
-  physics::Material mat = material(1e6, 1000);
-  mat.mu_static = 0.6;
-  mat.mu_kinetic = 0.5;
-  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 2, mat, s));
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 2, floor_material(), floor_settings()));
   physics::State st = physics::make_state(m);
   const physics::Vec3 c0 = physics::centre_of_mass(m, st);
   ASSERT_TRUE(physics::run_until(m, st, 30.0));

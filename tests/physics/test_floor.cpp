@@ -99,15 +99,7 @@ struct SlideTrace {
 };
 
 SlideTrace run_slide() {
-  physics::Settings s = reference_settings();
-  s.gravity = true;
-  s.floor = true;
-  s.bond_damping = 1.0;
-  s.collision_damping = 0.8;
-  physics::Material mat = material(1e6, 1000);
-  mat.mu_static = 0.6;
-  mat.mu_kinetic = 0.5;
-  const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, mat, s));
+  const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, floor_material(), floor_settings()));
   physics::State st = physics::make_state(m);
   EXPECT_TRUE(physics::run_until(m, st, 0.2));
   for (int i = 0; i < m.n_voxels; ++i) {
