@@ -1,12 +1,12 @@
 #include "develop/genome.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "io/error.h"
+#include "io/text_file.h"
 #include "io/atomic_file.h"
 
 namespace evovox::develop {
@@ -68,11 +68,10 @@ Genome genome_from_json(const json& j, const std::string& source) {
 }
 
 Genome read_genome(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw io::InputError(path + ": cannot open the genome file");
+  const std::string text = io::read_text_file(path, "the genome file");
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::parse_error& e) {
     throw io::InputError(path + ": not valid JSON (" + e.what() + ")");
   }

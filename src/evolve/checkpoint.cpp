@@ -1,7 +1,6 @@
 #include "evolve/checkpoint.h"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +8,7 @@
 #include "evolve/text.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "io/text_file.h"
 
 namespace evovox::evolve {
 
@@ -175,11 +175,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path + ": cannot open the checkpoint");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_checkpoint(text.str(), path);
+  return parse_checkpoint(io::read_text_file(path, "the checkpoint"), path);
 }
 
 void write_checkpoint(const Checkpoint& c, const std::string& path) { io::write_file_atomic(path, checkpoint_text(c)); }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -15,6 +14,7 @@
 #include "develop/materials.h"
 #include "evolve/text.h"
 #include "io/error.h"
+#include "io/text_file.h"
 #include "task/scenario_toml.h"
 
 namespace evovox::evolve {
@@ -608,11 +608,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
 }
 
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path + ": cannot open the config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_experiment(text.str(), path, overrides);
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides);
 }
 
 // ---- writing ------------------------------------------------------------------------------------

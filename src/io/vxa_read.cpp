@@ -5,7 +5,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +18,7 @@
 #include <utility>
 
 #include "io/base64.h"
+#include "io/text_file.h"
 
 namespace evovox::io {
 namespace {
@@ -226,19 +226,7 @@ class Reader {
 // ---------------------------------------------------------------------------------------------
 // Documents
 
-std::string read_file(const std::string& path) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) throw InputError(path + ": cannot read file: " + std::strerror(errno));
-  std::string content;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) content.append(buffer, n);
-  const bool failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (failed) throw InputError(path + ": cannot read file: " + std::strerror(error));
-  return content;
-}
+std::string read_file(const std::string& path) { return read_text_file(path, "the scene file"); }
 
 void parse_xml(pugi::xml_document& doc, const std::string& text, const std::string& name,
                const char* expected_root) {
@@ -954,7 +942,7 @@ SceneDef read_vxa(const std::string& path, const std::vector<std::string>& vxd_p
                   std::vector<std::string>* warnings) {
   const std::string xml = read_file(path);
   std::vector<XmlText> vxds;
-  for (const std::string& vxd_path : vxd_paths) vxds.push_back({vxd_path, read_file(vxd_path)});
+  for (const std::string& vxd_path : vxd_paths) vxds.push_back({vxd_path, read_text_file(vxd_path, "the VXD file")});
   return read_vxa_string(xml, path, vxds, warnings);
 }
 

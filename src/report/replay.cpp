@@ -3,13 +3,13 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "io/base64.h"
 #include "io/error.h"
+#include "io/text_file.h"
 
 namespace evovox::report {
 
@@ -161,13 +161,9 @@ requestAnimationFrame(tick);
 }  // namespace
 
 Replay read_replay(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path + ": cannot read the trajectory file");
-  std::stringstream text;
-  text << in.rdbuf();
   Replay r;
   r.name = fs::path(path).filename().string();
-  r.json = text.str();
+  r.json = io::read_text_file(path, "the trajectory file");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(r.json);

@@ -1,13 +1,13 @@
 #include "report/trajectory_file.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "io/error.h"
+#include "io/text_file.h"
 
 namespace evovox::report {
 
@@ -80,11 +80,7 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
 }
 
 TrajectoryFile read_trajectory(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::InputError(path + ": cannot read the trajectory file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_trajectory(text.str(), path);
+  return parse_trajectory(io::read_text_file(path, "the trajectory file"), path);
 }
 
 }  // namespace evovox::report

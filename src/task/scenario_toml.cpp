@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/error.h"
+#include "io/text_file.h"
 
 namespace evovox::task {
 
@@ -197,7 +198,7 @@ TaskConfig task_config_from_toml(const toml::table& table, const std::string& so
 TaskConfig read_scenario(const std::string& path) {
   toml::table table;
   try {
-    table = toml::parse_file(path);
+    table = toml::parse(io::read_text_file(path, "the scenario file"), path);
   } catch (const toml::parse_error& e) {
     std::ostringstream where;
     where << e.source().begin;

@@ -146,3 +146,27 @@ TEST(Bench, PrintsVoxelStepsPerSecondAndNoStoredFigure) {
 
 }  // namespace
 }  // namespace evovox::test
+
+namespace evovox::test {
+namespace {
+
+// A directory where a file is expected is refused by every command, naming it (it used to read as
+// an empty file: `evolve --config DIR` started the paper experiment).
+TEST(InputFiles, ADirectoryIsRefusedByEveryCommand) {
+  ScratchDir dir("input-dir");
+  const std::string d = dir.path.string();
+  const std::string robot = source_file("tests/data/task/pusher.json");
+  for (const std::string& args : {"simulate " + d, "evaluate " + d + " --env ground", "develop --genome " + d,
+                                  "evaluate " + robot + " --env ground --duration 0.01 --scenario " + d,
+                                  "evolve --config " + d + " --out " + dir.file("out")}) {
+    const CommandResult r = run_evovox(args);
+    EXPECT_NE(r.exit_code, 0) << args;
+    // "DIR: is a directory, not the ... file" (io::read_text_file), or CLI11's check of an
+    // existing file for a positional scene: "File is actually a directory: DIR".
+    EXPECT_NE(r.output.find(d), std::string::npos) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("directory"), std::string::npos) << args << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace evovox::test

@@ -70,7 +70,7 @@ TEST(DevelopCommand, Errors) {
       << r.output;
   r = run("develop --genome " + kData + "missing.json");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(contains(r.output, "missing.json: cannot open")) << r.output;
+  EXPECT_TRUE(contains(r.output, "missing.json: cannot read the")) << r.output;
   r = run("develop --genome " + kData + "genome_plus_x.json --seed 3");
   EXPECT_NE(r.exit_code, 0);
 }

@@ -182,7 +182,7 @@ TEST(EvolveCommand, BadConfigsFailBeforeAnyWork) {
   const testing::TempDir dir;
   CommandResult r = run("evolve --config /nonexistent.toml --out " + dir.file("x"));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(contains(r.output, "/nonexistent.toml: cannot open the config file")) << r.output;
+  EXPECT_TRUE(contains(r.output, "/nonexistent.toml: cannot read the config file")) << r.output;
 
   r = run("evolve --config " + kConfig + " --set evolution.population=1 --out " + dir.file("x"));
   EXPECT_EQ(r.exit_code, 1);

@@ -187,7 +187,7 @@ TEST(Config, MissingFile) {
     load_experiment("/nonexistent/experiment.toml");
     FAIL();
   } catch (const io::InputError& e) {
-    EXPECT_TRUE(contains(e.what(), "/nonexistent/experiment.toml: cannot open")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "/nonexistent/experiment.toml: cannot read the config file")) << e.what();
   }
 }
 

@@ -152,7 +152,7 @@ TEST(VxaErrors, MalformedXml) {
 TEST(VxaErrors, UnreadableFile) {
   const std::string path = vxa_data("no_such_scene.vxa");
   EXPECT_EQ(input_error([&] { read_vxa(path); }),
-            path + ": cannot read file: No such file or directory");
+            path + ": cannot read the scene file: No such file or directory");
 }
 
 TEST(VxaErrors, DirectoryIsUnreadable) {

@@ -80,7 +80,7 @@ TEST(Vxd, RootMustBeVxd) {
 TEST(Vxd, UnreadableVxd) {
   const std::string path = vxa_data("no_such_overlay.vxd");
   EXPECT_EQ(input_error([&] { read_vxa(vxa_data("ascii.vxa"), {path}); }),
-            path + ": cannot read file: No such file or directory");
+            path + ": cannot read the VXD file: No such file or directory");
 }
 
 TEST(Vxd, MalformedVxd) {
