@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -54,16 +53,44 @@ bool has_section(const std::string& doc, const std::string& section) {
   return false;
 }
 
+// One citation: "docs/NAME.md", and the section after " §" if there is one. (A hand scanner:
+// GCC 12's std::regex trips -Wmaybe-uninitialized in the sanitizer build.)
+struct Citation {
+  std::string text, doc, section;
+};
+
+std::vector<Citation> citations(const std::string& text) {
+  std::vector<Citation> out;
+  const std::string section_mark = " §";
+  auto is_name = [](char c) { return (c >= 'a' && c <= 'z') || c == '_'; };
+  auto is_number = [](char c) { return (c >= '0' && c <= '9') || c == '.'; };
+  for (size_t at = text.find("docs/"); at != std::string::npos; at = text.find("docs/", at + 1)) {
+    size_t end = at + 5;
+    while (end < text.size() && is_name(text[end])) ++end;
+    if (end == at + 5 || text.compare(end, 3, ".md") != 0) continue;
+    Citation c{"", text.substr(at + 5, end - at - 5), ""};
+    end += 3;
+    if (text.compare(end, section_mark.size(), section_mark) == 0) {
+      size_t n = end + section_mark.size();
+      while (n < text.size() && is_number(text[n])) ++n;
+      while (n > end + section_mark.size() && text[n - 1] == '.') --n;  // a sentence's full stop
+      c.section = text.substr(end + section_mark.size(), n - end - section_mark.size());
+      end = n;
+    }
+    c.text = text.substr(at, end - at);
+    out.push_back(c);
+  }
+  return out;
+}
+
 TEST(DocReferences, EverySectionCitedExists) {
-  const std::regex ref(R"(docs/([a-z_]+)\.md( §([0-9]+(\.[0-9]+)?))?)");
   int checked = 0;
   for (const fs::path& file : text_files()) {
-    const std::string text = read_all(file);
-    for (std::sregex_iterator m(text.begin(), text.end(), ref), end; m != end; ++m) {
-      const fs::path doc = kRoot / "docs" / ((*m)[1].str() + ".md");
-      ASSERT_TRUE(fs::exists(doc)) << file << " cites " << m->str() << ", which does not exist";
-      if ((*m)[3].matched) {
-        EXPECT_TRUE(has_section(read_all(doc), (*m)[3].str())) << file << " cites " << m->str() << ": no such section";
+    for (const Citation& c : citations(read_all(file))) {
+      const fs::path doc = kRoot / "docs" / (c.doc + ".md");
+      ASSERT_TRUE(fs::exists(doc)) << file << " cites " << c.text << ", which does not exist";
+      if (!c.section.empty()) {
+        EXPECT_TRUE(has_section(read_all(doc), c.section)) << file << " cites " << c.text << ": no such section";
       }
       ++checked;
     }
