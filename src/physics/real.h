@@ -16,8 +16,11 @@ using Real = float;
 using Real = double;
 #endif
 
-// Unsigned and signed integers of Real's width, for the OR-reduced flags of vectorised loops.
-using RealBits = std::conditional_t<sizeof(Real) == 8, uint64_t, uint32_t>;
+// The unsigned integer of a float type's width, for the OR-reduced flags of vectorised loops; and
+// Real's, unsigned and signed.
+template <class T>
+using BitsOf = std::conditional_t<sizeof(T) == 8, uint64_t, uint32_t>;
+using RealBits = BitsOf<Real>;
 using RealSignedBits = std::make_signed_t<RealBits>;
 
 }  // namespace evovox::physics

@@ -3,7 +3,6 @@
 #pragma once
 #include <bit>
 #include <cstdint>
-#include <type_traits>
 
 #include "model.h"
 #include "state.h"
@@ -28,9 +27,8 @@ void stage_voxels(const Model& m, State& st);        // per voxel: all forces, f
 // into a conditional (which it does to `flag |= cond`). The integer has the float's width, so
 // that the reduction has as many lanes as the loop.
 template <class T>
-inline auto flag_bits(T zero_or_one) {
-  static_assert(sizeof(T) == 4 || sizeof(T) == 8);
-  return std::bit_cast<std::conditional_t<sizeof(T) == 8, uint64_t, uint32_t>>(zero_or_one);
+inline BitsOf<T> flag_bits(T zero_or_one) {
+  return std::bit_cast<BitsOf<T>>(zero_or_one);  // bit_cast checks that the sizes match
 }
 
 // Reports a diverged simulation (first reason wins).

@@ -17,8 +17,8 @@ State make_state(const Model& m) {
   for (int i = 0; i < n; ++i) st.lin_mom[i] = m.mass[i] * m.initial_velocity[i];
   st.ang_mom.assign(n, Vec3{});
   st.orientation.assign(n, Quat{});
-  st.phase_cos.assign(n, 1.0);
-  st.phase_sin.assign(n, 0.0);
+  st.phase_cos.resize(n);
+  st.phase_sin.resize(n);
   for (int i = 0; i < n; ++i) set_phase(st, i, m.phase[i]);  // the scene's phases (VXA PhaseOffset)
   st.temperature.assign(n, m.settings.temp_offset);
   st.rest_size.assign(n, m.s);

@@ -11,8 +11,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +19,7 @@
 #include "physics/model.h"
 #include "physics/state.h"
 #include "physics/step.h"
+#include "../physics/helpers.h"  // run_sampled, the references' sampling rule
 
 namespace evovox::io {
 namespace {
@@ -33,20 +32,11 @@ struct Sample {
 
 std::string gait_file(const std::string& name) { return std::string(EVOVOX_TEST_DATA) + "/voxelyze/gaits/" + name; }
 
+// The rows of gaits/NAME (test::read_reference, the reader of every Voxelyze table).
 std::vector<Sample> read_reference(const std::string& name) {
-  std::ifstream in(gait_file(name));
-  EXPECT_TRUE(in) << name;
-  std::string line;
-  std::getline(in, line);  // header
   std::vector<Sample> rows;
-  while (std::getline(in, line)) {
-    Sample s{};
-    char c;
-    std::stringstream ss(line);
-    ss >> s.t >> c >> s.body >> c >> s.com[0] >> c >> s.com[1] >> c >> s.com[2] >> c >> s.spread[0] >> c >>
-        s.spread[1] >> c >> s.spread[2];
-    rows.push_back(s);
-  }
+  for (const std::vector<double>& r : test::read_reference("gaits/" + name).rows)
+    rows.push_back({r.at(0), static_cast<int>(r.at(1)), {r.at(2), r.at(3), r.at(4)}, {r.at(5), r.at(6), r.at(7)}});
   return rows;
 }
 
@@ -56,16 +46,9 @@ std::vector<physics::Vec3> simulate(const physics::SceneDef& scene, double every
   const physics::Model m = physics::compile_model(scene);
   physics::State st = physics::make_state(m);
   std::vector<physics::Vec3> out;
-  auto sample = [&] {
-    for (const physics::Vec3& c : physics::body_centres(m, st)) out.push_back(c);
-  };
-  sample();
-  for (long next = 1; st.t < scene.settings.duration;) {
-    EXPECT_TRUE(physics::step(m, st)) << st.divergence.reason;
-    if (st.t < next * every) continue;
-    sample();
-    while (next * every <= st.t) ++next;
-  }
+  EXPECT_TRUE(test::run_sampled(m, st, scene.settings.duration, every, [&](const physics::State& s) {
+    for (const physics::Vec3& c : physics::body_centres(m, s)) out.push_back(c);
+  })) << st.divergence.reason;
   return out;
 }
 
