@@ -61,12 +61,13 @@ function(evovox_module name)
   target_link_libraries(evovox_${name} PUBLIC ${ARGN})
 endfunction()
 
-evovox_module(physics)
-evovox_module(io evovox_physics pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)
-evovox_module(develop evovox_physics evovox_io nlohmann_json::nlohmann_json)
-evovox_module(task evovox_physics evovox_io evovox_develop nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+evovox_module(base PkgConfig::TOMLPP)
+evovox_module(physics evovox_base)
+evovox_module(develop evovox_base evovox_physics)
+evovox_module(io evovox_base evovox_physics evovox_develop pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)
+evovox_module(task evovox_physics evovox_develop evovox_io nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
-evovox_module(exec Threads::Threads)
+evovox_module(exec evovox_base Threads::Threads)
 # The MPI evaluation backend (src/exec/mpi_backend.cpp, docs/cluster.md) only when MPI is found;
 # without it src/exec/mpi_stub.cpp makes every run threaded. Only MPI's C API is used.
 set(MPI_CXX_SKIP_MPICXX ON)
@@ -79,9 +80,10 @@ if(EVOVOX_MPI)
   target_link_libraries(evovox_exec PUBLIC MPI::MPI_CXX)
   target_compile_definitions(evovox_exec PRIVATE EVOVOX_HAVE_MPI=1)
 endif()
-evovox_module(evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
+evovox_module(evolve evovox_base evovox_exec)
+evovox_module(experiment evovox_evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-evovox_module(report evovox_io evovox_develop evovox_task evovox_evolve PkgConfig::CAIRO)
+evovox_module(report evovox_io evovox_develop evovox_task evovox_experiment PkgConfig::CAIRO)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
 # The benchmark scene is compiled in, so `evovox bench` runs from any folder.
@@ -91,18 +93,26 @@ configure_file(${CMAKE_SOURCE_DIR}/apps/evovox/bench_blob110.cpp.in
                ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp @ONLY)
 add_executable(evovox ${app_sources} ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp)
 target_include_directories(evovox PRIVATE ${CMAKE_SOURCE_DIR}/apps/evovox)
-target_link_libraries(evovox PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve evovox_report CLI11::CLI11)
+target_link_libraries(evovox PRIVATE evovox_experiment evovox_report CLI11::CLI11)
 
 if(EVOVOX_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # One test program per module folder under tests/.
-  foreach(module physics io develop cli task evolve exec report)
+  # One test program per module folder under tests/, linked with that module alone (and what it
+  # links), so a test that reaches above its layer does not build. tests/cli tests the program:
+  # its commands, their outputs (read back with any library) and the docs.
+  set(evovox_test_links_cli evovox_experiment evovox_report)
+  foreach(module base physics develop io task exec evolve experiment report cli)
     file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/*.cpp)
     if(test_sources)
       add_executable(test_${module} ${test_sources})
-      target_link_libraries(test_${module} PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve evovox_report GTest::gtest_main)
+      target_include_directories(test_${module} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+      if(DEFINED evovox_test_links_${module})
+        target_link_libraries(test_${module} PRIVATE ${evovox_test_links_${module}} GTest::gtest_main)
+      else()
+        target_link_libraries(test_${module} PRIVATE evovox_${module} GTest::gtest_main)
+      endif()
       target_compile_definitions(test_${module} PRIVATE
         EVOVOX_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
         EVOVOX_BINARY="$<TARGET_FILE:evovox>"
@@ -111,10 +121,10 @@ if(EVOVOX_TESTS)
       gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endforeach()
-  # The MPI tests (tests/exec/test_mpi.cpp) run the program under this mpirun; without MPI they
+  # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
-  if(EVOVOX_MPI AND TARGET test_exec AND MPIEXEC_EXECUTABLE)
-    target_compile_definitions(test_exec PRIVATE EVOVOX_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(test_experiment PRIVATE EVOVOX_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
 endif()
 
@@ -123,7 +133,7 @@ if(EVOVOX_BENCH)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   if(bench_sources)
     add_executable(evovox_microbench ${bench_sources})
-    target_link_libraries(evovox_microbench PRIVATE evovox_physics evovox_io evovox_develop evovox_task evovox_exec evovox_evolve benchmark::benchmark)
+    target_link_libraries(evovox_microbench PRIVATE evovox_experiment benchmark::benchmark)
     target_compile_definitions(evovox_microbench PRIVATE EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
@@ -134,6 +144,6 @@ option(EVOVOX_PAGMO "Build the AFP vs NSGA-II comparison (needs libpagmo-dev)" O
 if(EVOVOX_PAGMO)
   find_package(Pagmo REQUIRED)
   add_executable(afp_vs_nsga2 bench/nsga2/afp_vs_nsga2.cpp)
-  target_include_directories(afp_vs_nsga2 PRIVATE ${CMAKE_SOURCE_DIR}/tests/evolve)
-  target_link_libraries(afp_vs_nsga2 PRIVATE evovox_evolve evovox_exec Pagmo::pagmo)
+  target_include_directories(afp_vs_nsga2 PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/evolve)
+  target_link_libraries(afp_vs_nsga2 PRIVATE evovox_evolve Pagmo::pagmo)
 endif()

@@ -17,15 +17,15 @@ using namespace evovox;
 
 // The first genome of seed 77 grows 114 voxels (14 hard muscle, 38 soft muscle, 34 bone, 28 fat),
 // close to the paper's best ground robots (about 110 voxels, Fig. 5).
-io::Robot paper_sized_robot() {
-  develop::Rng rng(77);
+develop::Robot paper_sized_robot() {
+  Rng rng(77);
   develop::Grower grower;
   const develop::RandomRobot r = develop::grow_random_valid(rng, grower);
   return develop::make_robot(r.growth.body, &r.genome);
 }
 
 void BM_PaperEvaluation(benchmark::State& state, const std::string& env_name) {
-  const io::Robot robot = paper_sized_robot();
+  const develop::Robot robot = paper_sized_robot();
   const physics::Environment env = physics::environment_preset(env_name);
   const task::TaskConfig config;  // the paper's: 10 s, one box 15 voxels out
   task::EvaluationResult r;
@@ -46,7 +46,7 @@ BENCHMARK_CAPTURE(BM_PaperEvaluation, water, std::string("water"))->Unit(benchma
 // The sensing update alone: the phases of the same robot's muscles toward the box (what runs every
 // 1 ms of simulated time, about every 67 steps).
 void BM_PhaseUpdate(benchmark::State& state) {
-  const io::Robot robot = paper_sized_robot();
+  const develop::Robot robot = paper_sized_robot();
   task::TaskConfig config;
   const task::TaskModel t =
       task::compile_task(task::build_scene(robot, physics::environment_preset("ground"), config));

@@ -56,9 +56,9 @@ BenchResult time_scene(const physics::SceneDef& scene, const BenchOptions& opt) 
 // genome of that seed's stream) pushing the box, on the ground and in water.
 void paper_evaluation(double seconds) {
   develop::Grower grower;
-  develop::Rng rng(77);
+  Rng rng(77);
   const develop::RandomRobot grown = develop::grow_random_valid(rng, grower);
-  const io::Robot robot = develop::make_robot(grown.growth.body, &grown.genome);
+  const develop::Robot robot = develop::make_robot(grown.growth.body, &grown.genome);
   task::TaskConfig cfg;
   cfg.duration = seconds;
   std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "base/text.h"
 #include "commands.h"
 #include "develop/body.h"
 #include "develop/grow.h"
@@ -13,7 +14,8 @@
 #include "develop/random_robot.h"
 #include "develop/robot_scene.h"
 #include "develop/stats.h"
-#include "io/error.h"
+#include "base/error.h"
+#include "io/genome_json.h"
 #include "io/robot_json.h"
 #include "io/vxa_write.h"
 #include "physics/environment.h"
@@ -42,13 +44,13 @@ void print_stats(const DevelopOptions& o) {
 void run_develop(const DevelopOptions& o) {
   if (o.stats > 0) return print_stats(o);
   if (o.genome_path.empty() == !o.seed.has_value()) {
-    throw io::InputError("develop: give either --genome FILE.json or --seed N");
+    throw InputError("develop: give either --genome FILE.json or --seed N");
   }
   develop::Grower grower;
   develop::Genome genome;
   develop::GrowthResult growth;
   if (!o.genome_path.empty()) {
-    genome = develop::read_genome(o.genome_path);
+    genome = io::read_genome(o.genome_path);
     growth = grower.grow(genome, o.trace);
     std::printf("genome: %s\n", o.genome_path.c_str());
   } else if (o.first) {
@@ -57,7 +59,7 @@ void run_develop(const DevelopOptions& o) {
     std::printf("genome: seed %llu, first genome\n", static_cast<unsigned long long>(*o.seed));
   } else {
     // docs/model.md §4.5: a random genome that grows an invalid body is replaced by the next one.
-    develop::Rng rng(*o.seed);
+    Rng rng(*o.seed);
     const develop::RandomRobot robot = develop::grow_random_valid(rng, grower);
     genome = robot.genome;
     growth = o.trace ? grower.grow(genome, true) : robot.growth;
@@ -85,9 +87,9 @@ void run_develop(const DevelopOptions& o) {
   std::printf("valid: %s\n", validity == develop::Validity::Valid
                                  ? "yes"
                                  : (std::string("no (") + develop::validity_name(validity) + ")").c_str());
-  std::printf("body hash: %s\n", io::hash_hex(develop::body_hash(body)).c_str());
+  std::printf("body hash: %s\n", hex64(develop::body_hash(body)).c_str());
 
-  const io::Robot robot = develop::make_robot(body, &genome);
+  const develop::Robot robot = develop::make_robot(body, &genome);
   if (!o.robot_path.empty()) {
     io::write_robot(robot, o.robot_path);
     std::printf("wrote %s\n", o.robot_path.c_str());

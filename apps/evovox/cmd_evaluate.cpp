@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "base/text.h"
 #include "commands.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "io/robot_json.h"
 #include "physics/environment.h"
 #include "report/trajectory_file.h"
@@ -40,7 +41,7 @@ physics::Environment environment(const std::string& name) {
   try {
     return physics::environment_preset(name);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(std::string("--env: ") + e.what());
+    throw InputError(std::string("--env: ") + e.what());
   }
 }
 
@@ -50,7 +51,7 @@ report::VideoOptions video_options(const EvaluateOptions& o) {
   int w = 0, h = 0;
   char end = 0;
   if (std::sscanf(o.video_size.c_str(), "%dx%d%c", &w, &h, &end) != 2)
-    throw io::InputError("--video-size: expected WIDTHxHEIGHT (e.g. 640x480), got '" + o.video_size + "'");
+    throw InputError("--video-size: expected WIDTHxHEIGHT (e.g. 640x480), got '" + o.video_size + "'");
   v.width = w, v.height = h;
   report::check_video_options(v);
   return v;
@@ -67,18 +68,18 @@ struct TempTrajectory {
 };
 
 void run_evaluate(const EvaluateOptions& o) {
-  const io::Robot robot = io::read_robot(o.robot_path);
+  const develop::Robot robot = io::read_robot(o.robot_path);
   task::TaskConfig config = task::load_scenario(o.scenario);
   if (o.duration) {
     config.duration = *o.duration;
     task::validate(config, "--duration");
   }
   if (!o.record_path.empty() && o.envs.size() != 1)
-    throw io::InputError("--record: give exactly one --env (one trajectory per file)");
+    throw InputError("--record: give exactly one --env (one trajectory per file)");
   const bool video = !o.video_path.empty();
   report::VideoOptions vo;
   if (video) {
-    if (o.envs.size() != 1) throw io::InputError("--video: give exactly one --env (one video per file)");
+    if (o.envs.size() != 1) throw InputError("--video: give exactly one --env (one video per file)");
     vo = video_options(o);
     report::find_ffmpeg();  // before simulating: a missing ffmpeg is an error at once
   }
@@ -87,7 +88,7 @@ void run_evaluate(const EvaluateOptions& o) {
 
   if (!o.json) {
     std::printf("robot: %s (%zu voxels, body hash %s)\n", o.robot_path.c_str(), robot.cells.size(),
-                io::hash_hex(io::body_hash(robot.cells)).c_str());
+                hex64(develop::body_hash(robot.cells)).c_str());
   }
   TempTrajectory temp;
   // The video is drawn from a recording: the --record file if asked for, else a temporary one at

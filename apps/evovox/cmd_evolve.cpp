@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "commands.h"
-#include "evolve/config.h"
-#include "evolve/experiment.h"
-#include "evolve/quick_config.h"
+#include "experiment/config.h"
+#include "experiment/experiment.h"
+#include "experiment/quick_config.h"
 #include "exec/mpi_backend.h"
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::app {
 
@@ -36,7 +36,7 @@ struct EvolveOptions {
 };
 
 void list_keys() {
-  for (const evolve::KeyInfo& k : evolve::config_keys()) {
+  for (const experiment::KeyInfo& k : experiment::config_keys()) {
     std::printf("%s = %s\n    %s; %s. %s\n", k.key.c_str(), k.fallback.c_str(), k.type.c_str(), k.range.c_str(),
                 k.doc.c_str());
   }
@@ -46,7 +46,7 @@ void run_evolve(const EvolveOptions& o) {
   const exec::MpiWorld world = exec::mpi_world();
   if (world.rank != 0) {
     // An MPI worker: the config and the jobs come from rank 0, which also reports every error.
-    evolve::serve_experiment_worker(o.threads);
+    experiment::serve_experiment_worker(o.threads);
     return;
   }
   // Rank 0 of an MPI job releases the waiting workers on every way out (done, error, --print-config).
@@ -57,30 +57,30 @@ void run_evolve(const EvolveOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
 
-  evolve::ExperimentConfig config;
+  experiment::ExperimentConfig config;
   std::string name;
   if (!o.config.empty()) {
-    config = evolve::load_experiment(o.config, overrides);
+    config = experiment::load_experiment(o.config, overrides);
     name = std::filesystem::path(o.config).stem().string();
-  } else if (std::filesystem::exists(evolve::kQuickConfigPath)) {
-    config = evolve::load_experiment(evolve::kQuickConfigPath, overrides);
+  } else if (std::filesystem::exists(experiment::kQuickConfigPath)) {
+    config = experiment::load_experiment(experiment::kQuickConfigPath, overrides);
     name = "quick";
   } else {
-    config = evolve::parse_experiment(evolve::kQuickConfig, "(built-in quick.toml)", overrides);
+    config = experiment::parse_experiment(experiment::kQuickConfig, "(built-in quick.toml)", overrides);
     name = "quick";
   }
   if (o.print_config) {
-    std::fputs(evolve::resolved_toml(config).c_str(), stdout);
+    std::fputs(experiment::resolved_toml(config).c_str(), stdout);
     return;
   }
-  evolve::ExperimentOptions options;
+  experiment::ExperimentOptions options;
   options.out = o.out.empty() ? "results/" + name : o.out;
   options.threads = o.threads;
   options.resume = o.resume;
   options.run_indices = o.run_index;
   options.parallel_runs = o.parallel_runs;
   options.mpi_timeout = o.mpi_timeout;
-  evolve::run_experiment(config, options);
+  experiment::run_experiment(config, options);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 
 #include "commands.h"
 #include "io/atomic_file.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "io/vxa_read.h"
 #include "physics/measure.h"
 #include "physics/model.h"
@@ -50,13 +50,13 @@ int run_simulate(const SimulateOptions& opt) {
   for (const auto& w : warnings) std::fprintf(stderr, "evovox: warning: %s\n", w.c_str());
   if (opt.dt_frac >= 0) scene.settings.dt_frac = opt.dt_frac;
   const double duration = opt.duration >= 0 ? opt.duration : scene.settings.duration;
-  if (!(opt.record_every > 0)) throw io::InputError("--record-every: expected a positive number of seconds");
+  if (!(opt.record_every > 0)) throw InputError("--record-every: expected a positive number of seconds");
 
   physics::Model model;
   try {
     model = physics::compile_model(scene);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(opt.scene + ": " + e.what());
+    throw InputError(opt.scene + ": " + e.what());
   }
   physics::State st = physics::make_state(model);
 

@@ -2,13 +2,13 @@
 
 #include "develop/lattice.h"
 #include "develop/materials.h"
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::develop {
 
 std::array<int, 4> material_counts(const Body& body) {
   std::array<int, 4> counts = {0, 0, 0, 0};
-  for (const io::RobotCell& c : body.cells) ++counts[c.material];
+  for (const develop::RobotCell& c : body.cells) ++counts[c.material];
   return counts;
 }
 
@@ -25,18 +25,18 @@ const char* validity_name(Validity v) {
 Validity check_validity(const Body& body) {
   if (body.cells.empty()) return Validity::Empty;
   bool muscle = false;
-  for (const io::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
+  for (const develop::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
   if (!muscle) return Validity::NoMuscle;
   // Growth keeps the body connected; checked anyway (defensively, docs/model.md §4.5).
   Lattice lattice(body.design_size);
-  for (const io::RobotCell& c : body.cells) lattice.set(lattice.index(c.x, c.y, c.z), c.material);
+  for (const develop::RobotCell& c : body.cells) lattice.set(lattice.index(c.x, c.y, c.z), c.material);
   return lattice.component_count() == 1 ? Validity::Valid : Validity::Disconnected;
 }
 
-std::uint64_t body_hash(const Body& body) { return io::body_hash(body.cells); }
+std::uint64_t body_hash(const Body& body) { return develop::body_hash(body.cells); }
 
-io::Robot make_robot(const Body& body, const Genome* genome, double voxel_size) {
-  io::Robot robot;
+develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size) {
+  develop::Robot robot;
   robot.voxel_size = voxel_size;
   robot.design_space = {body.design_size, body.design_size, body.design_size};
   robot.palette = paper_palette();
@@ -45,21 +45,21 @@ io::Robot make_robot(const Body& body, const Genome* genome, double voxel_size) 
   return robot;
 }
 
-Body body_of(const io::Robot& robot) {
+Body body_of(const develop::Robot& robot) {
   const auto& d = robot.design_space;
   if (d[0] != d[1] || d[1] != d[2]) {
-    throw io::InputError("robot: \"design_space\" must be a cube for development, got [" +
+    throw InputError("robot: \"design_space\" must be a cube for development, got [" +
                          std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
                          std::to_string(d[2]) + "]");
   }
   Body body{d[0], robot.cells};
-  for (const io::RobotCell& c : body.cells) {
+  for (const develop::RobotCell& c : body.cells) {
     if (c.material < 0 || c.material >= kMaterialCount) {
-      throw io::InputError("robot: material " + std::to_string(c.material) +
+      throw InputError("robot: material " + std::to_string(c.material) +
                            " is not one of the four development materials (0..3)");
     }
   }
-  io::sort_cells(body.cells, robot.design_space);
+  develop::sort_cells(body.cells, robot.design_space);
   return body;
 }
 

@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "develop/genome.h"
-#include "io/robot_json.h"
+#include "develop/robot.h"
 
 namespace evovox::develop {
 
 struct Body {
   int design_size = 11;
-  std::vector<io::RobotCell> cells;  // sorted by x + D*y + D*D*z
+  std::vector<develop::RobotCell> cells;  // sorted by x + D*y + D*D*z
   friend bool operator==(const Body&, const Body&) = default;
 };
 
@@ -25,12 +25,12 @@ const char* validity_name(Validity v);  // "valid", "no muscle voxel", "more tha
 // Invalid if it has no voxel, no muscle voxel, or more than one face-connected body.
 Validity check_validity(const Body& body);
 
-// io::body_hash of the cells: the evaluation cache key.
+// develop::body_hash of the cells: the evaluation cache key.
 std::uint64_t body_hash(const Body& body);
 
 // The robot file of a body grown from `genome` (nullptr: none), with the paper's palette.
-io::Robot make_robot(const Body& body, const Genome* genome, double voxel_size = 0.01);
+develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size = 0.01);
 // The body of a robot file (design space must be a cube; materials must be 0..3).
-Body body_of(const io::Robot& robot);
+Body body_of(const develop::Robot& robot);
 
 }  // namespace evovox::develop

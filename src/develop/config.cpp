@@ -3,13 +3,13 @@
 #include <cmath>
 #include <string>
 
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::develop {
 
 namespace {
 [[noreturn]] void bad(const std::string& key, const std::string& expected, const std::string& got) {
-  throw io::InputError("develop." + key + ": expected " + expected + ", got " + got);
+  throw InputError("develop." + key + ": expected " + expected + ", got " + got);
 }
 }  // namespace
 

@@ -50,7 +50,7 @@ struct DevelopConfig {
   int max_attempts = 1000;  // §4.5: random genomes tried for a valid body before giving up
 };
 
-// Throws io::InputError naming the setting ("develop.<name>") when a value is out of range.
+// Throws InputError naming the setting ("develop.<name>") when a value is out of range.
 void validate(const DevelopConfig& config);
 
 const char* action_name(Action action);  // "none", "remove", "+x", "-x", "+y", "-y", "+z", "-z"

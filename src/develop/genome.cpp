@@ -5,9 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/error.h"
-#include "io/text_file.h"
-#include "io/atomic_file.h"
+#include "base/error.h"
 
 namespace evovox::develop {
 
@@ -34,52 +32,19 @@ Genome random_genome(std::uint64_t seed) {
 
 Genome genome_from_weights(const std::vector<double>& weights, const std::string& source) {
   if (weights.size() != kGenomeSize) {
-    throw io::InputError(source + ": \"weights\" has " + std::to_string(weights.size()) +
+    throw InputError(source + ": \"weights\" has " + std::to_string(weights.size()) +
                          " values, expected " + std::to_string(kGenomeSize));
   }
   Genome g;
   for (int i = 0; i < kGenomeSize; ++i) {
     const double w = weights[i];
     if (!std::isfinite(w) || w < -1.0 || w > 1.0) {
-      throw io::InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " +
+      throw InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " +
                            format_weight(w) + ", expected a number in [-1, 1]");
     }
     g[i] = w;
   }
   return g;
-}
-
-Genome genome_from_json(const json& j, const std::string& source) {
-  if (!j.is_object() || !j.contains("weights")) {
-    throw io::InputError(source + ": expected a JSON object {\"weights\": [" +
-                         std::to_string(kGenomeSize) + " numbers]}");
-  }
-  const json& w = j["weights"];
-  if (!w.is_array()) throw io::InputError(source + ": \"weights\" must be an array of numbers");
-  std::vector<double> weights;
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    if (!w[i].is_number()) {
-      throw io::InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " + w[i].dump() +
-                           ", expected a number in [-1, 1]");
-    }
-    weights.push_back(w[i].get<double>());
-  }
-  return genome_from_weights(weights, source);
-}
-
-Genome read_genome(const std::string& path) {
-  const std::string text = io::read_text_file(path, "the genome file");
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw io::InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return genome_from_json(j, path);
-}
-
-void write_genome(const Genome& genome, const std::string& path) {
-  io::write_file_atomic(path, json{{"weights", genome}}.dump() + "\n");
 }
 
 }  // namespace evovox::develop

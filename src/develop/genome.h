@@ -7,9 +7,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
-#include "develop/rng.h"
+#include "base/rng.h"
 
 namespace evovox::develop {
 
@@ -38,10 +36,8 @@ Genome random_genome(Rng& rng);
 // The first genome of the generator seeded with `seed`.
 Genome random_genome(std::uint64_t seed);
 
-// Genome files are {"weights": [245 numbers in [-1, 1]]}. Errors name `source` (InputError).
+// 245 weights, each in [-1, 1], as a genome; errors name `source` (InputError). Genome files:
+// io/genome_json.h.
 Genome genome_from_weights(const std::vector<double>& weights, const std::string& source);
-Genome genome_from_json(const nlohmann::json& j, const std::string& source);
-Genome read_genome(const std::string& path);
-void write_genome(const Genome& genome, const std::string& path);  // atomic
 
 }  // namespace evovox::develop

@@ -31,11 +31,11 @@ void Grower::reset() {
   lattice_.set(voxels_.back(), kFat);
 }
 
-void Grower::reset(const std::vector<io::RobotCell>& cells) {
+void Grower::reset(const std::vector<develop::RobotCell>& cells) {
   lattice_.clear_all();
   voxels_.clear();
   const int d = config_.design_size;
-  for (const io::RobotCell& c : cells) {
+  for (const develop::RobotCell& c : cells) {
     if (c.x < 0 || c.y < 0 || c.z < 0 || c.x >= d || c.y >= d || c.z >= d || c.material < 0 ||
         c.material >= kMaterialCount) {
       throw std::invalid_argument("Grower::reset: a cell outside the design space or material");

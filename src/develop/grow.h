@@ -27,13 +27,13 @@ struct GrowthResult {
 // without allocating per step.
 class Grower {
  public:
-  explicit Grower(const DevelopConfig& config = {});  // validates the config (io::InputError)
+  explicit Grower(const DevelopConfig& config = {});  // validates the config (InputError)
 
   GrowthResult grow(const Genome& genome, bool trace = false);
 
   // Step-level access, for tests and tools.
   void reset();  // the seed: one fat voxel at the centre cell (its step-0 output re-materials it)
-  void reset(const std::vector<io::RobotCell>& cells);
+  void reset(const std::vector<develop::RobotCell>& cells);
   bool step(const Genome& genome, int n);  // step n (0-based); true if the body changed
   // Applies decisions[i] to voxels()[i]; true if the body changed.
   bool apply(const std::vector<Decision>& decisions);

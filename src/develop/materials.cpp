@@ -12,9 +12,9 @@ const char* material_name(int material) {
   }
 }
 
-std::vector<io::RobotMaterial> paper_palette() {
+std::vector<develop::RobotMaterial> paper_palette() {
   const auto make = [](int material, double modulus, double density, std::array<float, 4> rgba) {
-    io::RobotMaterial m;
+    develop::RobotMaterial m;
     m.name = material_name(material);
     m.rgba = rgba;
     m.youngs_modulus = modulus;

@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 
 namespace evovox::develop {
 
@@ -20,6 +20,6 @@ const char* material_name(int material);
 
 // The paper's palette: E, density, colour (red, orange, blue, cyan), CTE 0.02, friction 0.6/0.5,
 // Poisson 0; muscles actuated with amplitude 7 degC and period 0.02 s.
-std::vector<io::RobotMaterial> paper_palette();
+std::vector<develop::RobotMaterial> paper_palette();
 
 }  // namespace evovox::develop

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "develop/grow.h"
-#include "develop/rng.h"
+#include "base/rng.h"
 
 namespace evovox::develop {
 

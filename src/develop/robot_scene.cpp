@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <climits>
 
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::develop {
 
-physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& options) {
+physics::SceneDef robot_scene(const develop::Robot& robot, const RobotSceneOptions& options) {
   physics::SceneDef scene;
   scene.settings.voxel_size = robot.voxel_size;
   scene.settings.duration = options.duration;
@@ -15,7 +15,7 @@ physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& o
   scene.lattice = robot.design_space;
 
   double period = 0.0;
-  for (const io::RobotMaterial& m : robot.palette) {
+  for (const develop::RobotMaterial& m : robot.palette) {
     physics::Material material;
     material.name = m.name;
     material.youngs_modulus = m.youngs_modulus;
@@ -28,7 +28,7 @@ physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& o
     scene.materials.push_back(material);
     if (!m.actuated) continue;
     if (period != 0.0 && m.period != period) {
-      throw io::InputError("robot: palette material \"" + m.name + "\" has period " +
+      throw InputError("robot: palette material \"" + m.name + "\" has period " +
                            std::to_string(m.period) + " s; a scene has one actuation period (" +
                            std::to_string(period) + " s)");
     }
@@ -39,13 +39,13 @@ physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& o
   int lowest = 0;
   if (options.place_on_floor && !robot.cells.empty()) {
     lowest = INT_MAX;
-    for (const io::RobotCell& c : robot.cells) lowest = std::min(lowest, c.z);
+    for (const develop::RobotCell& c : robot.cells) lowest = std::min(lowest, c.z);
   }
-  for (const io::RobotCell& c : robot.cells) {
+  for (const develop::RobotCell& c : robot.cells) {
     physics::VoxelDef v;
     v.cell = {c.x, c.y, c.z - lowest};
     v.material = c.material;
-    const io::RobotMaterial& m = robot.palette.at(c.material);
+    const develop::RobotMaterial& m = robot.palette.at(c.material);
     v.amplitude = m.actuated ? m.amplitude : 0.0;
     scene.voxels.push_back(v);
   }

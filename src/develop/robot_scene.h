@@ -2,7 +2,7 @@
 // actuated materials get their amplitude (phase 0: phases are set by the task, docs/model.md §4.4).
 // The environment (damping, fluid) is left at the scene defaults: that is the task's business.
 #pragma once
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/scene.h"
 
 namespace evovox::develop {
@@ -16,7 +16,7 @@ struct RobotSceneOptions {
   bool zero_passive_cte = false;
 };
 
-// Throws io::InputError if the actuated materials do not share one period (one waveform per scene).
-physics::SceneDef robot_scene(const io::Robot& robot, const RobotSceneOptions& options = {});
+// Throws InputError if the actuated materials do not share one period (one waveform per scene).
+physics::SceneDef robot_scene(const develop::Robot& robot, const RobotSceneOptions& options = {});
 
 }  // namespace evovox::develop

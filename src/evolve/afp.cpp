@@ -24,23 +24,23 @@ void validate(const AfpConfig& c) {
 
 std::uint64_t stream_seed(std::uint64_t run_seed, int generation, Stream stream, std::uint64_t slot) {
   std::uint64_t state = run_seed;
-  std::uint64_t h = develop::splitmix64(state);
+  std::uint64_t h = splitmix64(state);
   for (const std::uint64_t part : {static_cast<std::uint64_t>(static_cast<std::int64_t>(generation)),
                                    static_cast<std::uint64_t>(stream), slot}) {
     state = h ^ part;
-    h = develop::splitmix64(state);
+    h = splitmix64(state);
   }
   return h;
 }
 
 std::uint64_t run_seed(std::uint64_t experiment_seed, int run_index) {
   std::uint64_t state = experiment_seed;
-  std::uint64_t h = develop::splitmix64(state);
+  std::uint64_t h = splitmix64(state);
   state = h ^ static_cast<std::uint64_t>(run_index) ^ 0x72756e0000000000ULL;  // "run"
-  return develop::splitmix64(state);
+  return splitmix64(state);
 }
 
-Genes random_genes(int count, double min, double max, develop::Rng& rng) {
+Genes random_genes(int count, double min, double max, Rng& rng) {
   Genes genes(static_cast<std::size_t>(count));
   for (double& g : genes) g = rng.uniform(min, max);
   return genes;
@@ -58,7 +58,7 @@ Afp::Afp(const AfpConfig& config, std::vector<Unit> units, int genome_size, std:
   }
 }
 
-Individual Afp::fresh(int birth, develop::Rng& rng) {
+Individual Afp::fresh(int birth, Rng& rng) {
   Individual ind;
   ind.id = next_id_++;
   ind.genes = random_genes(genome_size_, config_.gene_min, config_.gene_max, rng);
@@ -70,7 +70,7 @@ Individual Afp::fresh(int birth, develop::Rng& rng) {
 
 std::vector<Individual> Afp::initial() {
   if (generation_ != -1 || bred_) throw std::logic_error("Afp::initial: the run has started");
-  develop::Rng rng(stream_seed(seed_, 0, Stream::Initial));
+  Rng rng(stream_seed(seed_, 0, Stream::Initial));
   std::vector<Individual> candidates;
   for (int i = 0; i < config_.population; ++i) candidates.push_back(fresh(0, rng));
   bred_ = true;
@@ -81,7 +81,7 @@ std::vector<Individual> Afp::breed() {
   if (generation_ < 0 || bred_) throw std::logic_error("Afp::breed: no completed generation to breed from");
   const int g = generation_ + 1;
   for (Individual& ind : population_) ++ind.age;
-  develop::Rng rng(stream_seed(seed_, g, Stream::Breed));
+  Rng rng(stream_seed(seed_, g, Stream::Breed));
   const std::uint64_t n = population_.size();
   std::vector<Individual> candidates;
   for (int c = 0; c < config_.offspring; ++c) {
@@ -117,11 +117,11 @@ std::vector<Individual> Afp::breed() {
   return candidates;
 }
 
-develop::Rng Afp::replacement_stream(int generation, std::size_t slot) const {
-  return develop::Rng(stream_seed(seed_, generation, Stream::Replace, slot));
+Rng Afp::replacement_stream(int generation, std::size_t slot) const {
+  return Rng(stream_seed(seed_, generation, Stream::Replace, slot));
 }
 
-Genes Afp::replacement_genes(develop::Rng& slot_stream) const {
+Genes Afp::replacement_genes(Rng& slot_stream) const {
   return random_genes(genome_size_, config_.gene_min, config_.gene_max, slot_stream);
 }
 
@@ -140,7 +140,7 @@ SelectionStats Afp::select(std::vector<Individual> candidates) {
   const int g = generation_ + 1;
   std::vector<Individual> pool = std::move(population_);
   for (Individual& c : candidates) pool.push_back(std::move(c));
-  develop::Rng rng(stream_seed(seed_, g, Stream::Select));
+  Rng rng(stream_seed(seed_, g, Stream::Select));
   stats = pareto_select(pool, {config_.population, config_.tournament_size}, rng);
   population_ = std::move(pool);
   generation_ = g;

@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "develop/rng.h"
+#include "base/rng.h"
 #include "evolve/crossover.h"
 #include "evolve/individual.h"
 #include "evolve/pareto.h"
@@ -50,7 +50,7 @@ std::uint64_t stream_seed(std::uint64_t run_seed, int generation, Stream stream,
 std::uint64_t run_seed(std::uint64_t experiment_seed, int run_index);
 
 // `count` genes uniform in [min, max) (one draw each, in order).
-Genes random_genes(int count, double min, double max, develop::Rng& rng);
+Genes random_genes(int count, double min, double max, Rng& rng);
 
 class Afp {
  public:
@@ -74,8 +74,8 @@ class Afp {
   // `generation` the `attempt`-th time (1, 2, ...): draws from the slot's own stream, so slots can
   // be developed in parallel. The stream is Rng(stream_seed(seed, generation, Replace, slot)); the
   // attempt-th replacement is its attempt-th block of genome_size draws.
-  Genes replacement_genes(develop::Rng& slot_stream) const;
-  develop::Rng replacement_stream(int generation, std::size_t slot) const;
+  Genes replacement_genes(Rng& slot_stream) const;
+  Rng replacement_stream(int generation, std::size_t slot) const;
 
   // Ends the generation of `candidates` (all evaluated): generation 0 takes them as the
   // population; later generations select population + candidates back to N.
@@ -85,7 +85,7 @@ class Afp {
   void restore(int generation, std::uint64_t next_id, std::vector<Individual> population);
 
  private:
-  Individual fresh(int birth, develop::Rng& rng);
+  Individual fresh(int birth, Rng& rng);
 
   AfpConfig config_;
   std::vector<Unit> units_;

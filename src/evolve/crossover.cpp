@@ -3,45 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "develop/genome.h"
 
 namespace evovox::evolve {
-
-const char* unit_set_name(UnitSet set) {
-  switch (set) {
-    case UnitSet::Any: return "any";
-    case UnitSet::Hidden: return "hidden";
-    case UnitSet::Output: return "output";
-    case UnitSet::Genome: return "genome";
-  }
-  return "unknown";
-}
-
-std::vector<std::string> unit_set_names() { return {"any", "hidden", "output", "genome"}; }
-
-UnitSet unit_set_from_name(const std::string& name) {
-  for (UnitSet s : {UnitSet::Any, UnitSet::Hidden, UnitSet::Output, UnitSet::Genome}) {
-    if (name == unit_set_name(s)) return s;
-  }
-  throw std::invalid_argument("unknown unit set '" + name + "'");
-}
-
-std::vector<Unit> network_units(UnitSet set) {
-  using namespace develop;
-  std::vector<Unit> units;
-  if (set == UnitSet::Genome) return {Unit{0, kGenomeSize}};
-  if (set == UnitSet::Any || set == UnitSet::Hidden) {
-    for (int h = 0; h < kHidden; ++h) {
-      units.push_back({hidden_weight_index(h, 0), hidden_weight_index(h, 0) + kHiddenFanIn});
-    }
-  }
-  if (set == UnitSet::Any || set == UnitSet::Output) {
-    for (int o = 0; o < kOutputs; ++o) {
-      units.push_back({output_weight_index(o, 0), output_weight_index(o, 0) + kOutputFanIn});
-    }
-  }
-  return units;
-}
 
 std::vector<Unit> uniform_units(int genes, int size) {
   std::vector<Unit> units;
@@ -49,7 +12,7 @@ std::vector<Unit> uniform_units(int genes, int size) {
   return units;
 }
 
-double blx_gene(double x1, double x2, double alpha, double min, double max, develop::Rng& rng) {
+double blx_gene(double x1, double x2, double alpha, double min, double max, Rng& rng) {
   const double lo = std::min(x1, x2), hi = std::max(x1, x2);
   const double spread = alpha * (hi - lo);
   const double a = std::max(lo - spread, min), b = std::min(hi + spread, max);
@@ -60,7 +23,7 @@ double blx_gene(double x1, double x2, double alpha, double min, double max, deve
 }
 
 Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha,
-               double min, double max, develop::Rng& rng) {
+               double min, double max, Rng& rng) {
   if (parent1.size() != parent2.size() || unit.begin < 0 || unit.end > static_cast<int>(parent1.size()) ||
       unit.begin > unit.end) {
     throw std::invalid_argument("blx_unit: parents of different sizes or a unit outside the genome");

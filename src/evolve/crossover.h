@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "develop/rng.h"
+#include "base/rng.h"
 #include "evolve/individual.h"
 
 namespace evovox::evolve {
@@ -17,28 +17,14 @@ struct Unit {
   friend bool operator==(const Unit&, const Unit&) = default;
 };
 
-// Which units the crossover picks from, for the network genome of develop/genome.h.
-enum class UnitSet : int {
-  Any,     // the 20 hidden and 5 output units (default) [reading]
-  Hidden,  // the 20 hidden units
-  Output,  // the 5 output units (the paper: "selects one of the output units")
-  Genome,  // one unit holding every gene: BLX-α on the whole genome
-};
-const char* unit_set_name(UnitSet set);            // "any", "hidden", "output", "genome"
-UnitSet unit_set_from_name(const std::string& name);  // throws std::invalid_argument
-std::vector<std::string> unit_set_names();
-
-// The units of the 245-gene network genome (hidden units first, in gene order).
-std::vector<Unit> network_units(UnitSet set);
-
 // Consecutive units of `size` genes covering `genes` genes (the last may be shorter).
 std::vector<Unit> uniform_units(int genes, int size);
 
 // One BLX-α gene: uniform in [lo − αI, hi + αI] ∩ [min, max] (one rng draw).
-double blx_gene(double x1, double x2, double alpha, double min, double max, develop::Rng& rng);
+double blx_gene(double x1, double x2, double alpha, double min, double max, Rng& rng);
 
 // Parent 1 with `unit` replaced by BLX-α blends of parents 1 and 2 (one draw per gene, in order).
 Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha,
-               double min, double max, develop::Rng& rng);
+               double min, double max, Rng& rng);
 
 }  // namespace evovox::evolve

@@ -19,7 +19,7 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
     Individual& ind = candidates[i];
     std::unique_ptr<Phenotype> p = problem.develop(ind.genes);
     if (!p->valid) {
-      develop::Rng stream = afp.replacement_stream(generation, i);
+      Rng stream = afp.replacement_stream(generation, i);
       while (!p->valid) {
         if (ind.invalid_before + 1 >= limit) {
           throw NoValidPhenotype("no valid body after " + std::to_string(limit) +

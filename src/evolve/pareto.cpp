@@ -104,7 +104,7 @@ bool any_beaten(const std::vector<Individual>& pool) {
 }  // namespace
 
 SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config,
-                             develop::Rng& rng) {
+                             Rng& rng) {
   SelectionStats stats;
   const std::size_t target = static_cast<std::size_t>(std::max(config.target, 0));
   std::vector<std::size_t> drawn;

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "develop/rng.h"
+#include "base/rng.h"
 #include "evolve/individual.h"
 
 namespace evovox::evolve {
@@ -45,6 +45,6 @@ struct SelectionStats {
 // then, if more than the target remain, keep the `target` with the largest crowding distance
 // (equal distances: the newer, higher id, is kept). The survivors keep their order in `pool`.
 SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config,
-                             develop::Rng& rng);
+                             Rng& rng);
 
 }  // namespace evovox::evolve

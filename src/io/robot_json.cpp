@@ -9,60 +9,17 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
-#include "io/error.h"
+#include "base/error.h"
+#include "base/text.h"
 #include "io/text_file.h"
 
 namespace evovox::io {
 
 using nlohmann::json;
 using nlohmann::ordered_json;
-
-int cell_order(const RobotCell& c, const std::array<int, 3>& design_space) {
-  return c.x + design_space[0] * (c.y + design_space[1] * c.z);
-}
-
-void sort_cells(std::vector<RobotCell>& cells, const std::array<int, 3>& design_space) {
-  std::sort(cells.begin(), cells.end(), [&](const RobotCell& a, const RobotCell& b) {
-    return cell_order(a, design_space) < cell_order(b, design_space);
-  });
-}
-
-namespace {
-
-// The splitmix64 finaliser: a bijection on 64-bit words with good avalanche.
-std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-std::uint64_t pack16(int value) { return static_cast<std::uint64_t>(value) & 0xffffULL; }
-
-}  // namespace
-
-std::uint64_t body_hash(const std::vector<RobotCell>& sorted_cells) {
-  std::uint64_t h = mix64(0xcbf29ce484222325ULL ^ sorted_cells.size());
-  for (const RobotCell& c : sorted_cells) {
-    const std::uint64_t word =
-        pack16(c.x) | pack16(c.y) << 16 | pack16(c.z) << 32 | pack16(c.material) << 48;
-    h = mix64(h ^ word);
-  }
-  return h;
-}
-
-std::string hash_hex(std::uint64_t hash) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return text;
-}
-
-std::vector<int> material_counts(const Robot& robot) {
-  std::vector<int> counts(robot.palette.size(), 0);
-  for (const RobotCell& c : robot.cells) {
-    if (c.material >= 0 && c.material < static_cast<int>(counts.size())) ++counts[c.material];
-  }
-  return counts;
-}
+using develop::Robot;
+using develop::RobotCell;
+using develop::RobotMaterial;
 
 ordered_json robot_to_json(const Robot& robot) {
   ordered_json palette = ordered_json::array();
@@ -93,7 +50,7 @@ ordered_json robot_to_json(const Robot& robot) {
                     {"design_space", robot.design_space},
                     {"voxel_count", cells.size()},
                     {"counts", counts},
-                    {"body_hash", hash_hex(body_hash(cells))},
+                    {"body_hash", hex64(develop::body_hash(cells))},
                     {"palette", palette},
                     {"cells", cell_rows}};
   if (!robot.genome.empty()) j["genome"] = robot.genome;

@@ -7,7 +7,7 @@
 #include <cstring>
 #include <memory>
 
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::io {
 namespace {

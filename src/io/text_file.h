@@ -1,5 +1,5 @@
 // Reading a whole input file (a scene, VXD, robot, genome, config, scenario, checkpoint or
-// trajectory), the one way every reader does it: refused with an io::InputError that names the
+// trajectory), the one way every reader does it: refused with an InputError that names the
 // path when it is a directory, cannot be opened or read, or is larger than a bound (so that
 // `--config /dev/zero` fails at once instead of filling the memory).
 #pragma once

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "physics/scene.h"
 
 namespace evovox::io {

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "report/cairo_handles.h"
 #include "report/render.h"
 
@@ -50,7 +50,7 @@ void axes(const double* q, double a[3][3]) {
 
 Rgb voxel_colour(const TrajectoryFile& t, int material) {
   const TrajectoryMaterial& m = t.palette[static_cast<std::size_t>(material)];
-  io::RobotMaterial r;
+  develop::RobotMaterial r;
   r.name = m.box ? std::string() : m.name;  // a box keeps its own colour whatever its name
   r.rgba = {float(m.rgba[0]), float(m.rgba[1]), float(m.rgba[2]), float(m.rgba[3])};
   return material_colour(r);

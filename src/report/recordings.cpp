@@ -9,8 +9,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "evolve/config.h"
-#include "io/error.h"
+#include "experiment/config.h"
+#include "base/error.h"
+#include "io/robot_json.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
 
@@ -22,13 +23,13 @@ namespace {
 
 constexpr double kPaperDuration = 10.0;  // s, docs/model.md §5: the length the multi-target schedule is made for
 
-physics::Environment environment_of(const evolve::ExperimentConfig& c, const std::string& env, const std::string& source) {
+physics::Environment environment_of(const experiment::ExperimentConfig& c, const std::string& env, const std::string& source) {
   if (env == "ground") return c.ground;
   if (env == "water") return c.water;
   try {
     return physics::environment_preset(env);
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(source + ": environment '" + env + "': " + e.what());
+    throw InputError(source + ": environment '" + env + "': " + e.what());
   }
 }
 
@@ -65,10 +66,10 @@ RunTask run_task(const Results& results, const std::string& run_dir, const std::
   for (const fs::path& p : {fs::path(run_dir) / "config.toml", fs::path(results.dir) / "config.toml"}) {
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) continue;
-    const evolve::ExperimentConfig c = evolve::load_experiment(p.string());
+    const experiment::ExperimentConfig c = experiment::load_experiment(p.string());
     return {environment_of(c, env, p.string()), c.task, p.string()};
   }
-  return {environment_of(evolve::ExperimentConfig(), env, results.dir), task::TaskConfig(), "defaults"};
+  return {environment_of(experiment::ExperimentConfig(), env, results.dir), task::TaskConfig(), "defaults"};
 }
 
 task::TaskConfig multi_target_task(const task::TaskConfig& run, double duration) {
@@ -90,7 +91,7 @@ double default_multi_target_duration(const task::TaskConfig& run) {
 
 std::vector<double> Recording::density() const {
   std::vector<double> d;
-  for (const io::RobotMaterial& m : robot.palette) d.push_back(m.density);
+  for (const develop::RobotMaterial& m : robot.palette) d.push_back(m.density);
   d.push_back(task.box_material.density);
   return d;
 }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/environment.h"
 #include "report/results_reader.h"
 #include "task/evaluate.h"
@@ -28,7 +28,7 @@ struct BestRobot {
 std::vector<BestRobot> final_best_robots(const Results& results);
 
 // The run's task settings: the `[task]` and `[environment.<env>]` of the run's resolved
-// config.toml, else of DIR/config.toml (evolve::load_experiment), else the paper's defaults.
+// config.toml, else of DIR/config.toml (experiment::load_experiment), else the paper's defaults.
 struct RunTask {
   physics::Environment env;
   task::TaskConfig task;
@@ -47,7 +47,7 @@ struct Recording {
   std::string name;  // file stem: "<condition>_<env>", or "multi_target_<condition>"
   std::string title; // for captions and menus
   BestRobot best;
-  io::Robot robot;
+  develop::Robot robot;
   physics::Environment env;
   task::TaskConfig task;
   double frame_rate = 60.0;
@@ -61,7 +61,7 @@ struct RecordingOptions {
   double multi_target_duration = -1.0;
 };
 // One recording per final best robot, and the multi-target test of the best ground robot of the
-// condition "ground" (else "both"). Reads every robot and config first (io::InputError naming
+// condition "ground" (else "both"). Reads every robot and config first (InputError naming
 // the file); simulates nothing.
 std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options = {});
 

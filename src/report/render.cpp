@@ -10,7 +10,8 @@
 #include <tuple>
 
 #include "io/atomic_file.h"
-#include "io/error.h"
+#include "base/error.h"
+#include "io/robot_json.h"
 #include "report/cairo_handles.h"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -67,7 +68,7 @@ void label(cairo_t* cr, const std::string& text, double x, double y, double size
 
 }  // namespace
 
-Rgb material_colour(const io::RobotMaterial& m) {
+Rgb material_colour(const develop::RobotMaterial& m) {
   if (m.name == "hard muscle") return {1.0, 0.0, 0.0};
   if (m.name == "soft muscle") return {1.0, 0.5, 0.0};
   if (m.name == "bone") return {0.0, 0.0, 1.0};
@@ -96,12 +97,12 @@ IsoView fit_view(const double lo[3], const double hi[3], double x, double y, dou
   return view;
 }
 
-IsoView fit_cells(const std::vector<io::RobotCell>& cells, double x, double y, double w, double h) {
+IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double y, double w, double h) {
   double lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
   if (!cells.empty()) {
     lo[0] = lo[1] = lo[2] = std::numeric_limits<double>::max();
     hi[0] = hi[1] = hi[2] = -std::numeric_limits<double>::max();
-    for (const io::RobotCell& c : cells) {
+    for (const develop::RobotCell& c : cells) {
       const int p[3] = {c.x, c.y, c.z};
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], double(p[a])), hi[a] = std::max(hi[a], double(p[a] + 1));
     }
@@ -109,23 +110,23 @@ IsoView fit_cells(const std::vector<io::RobotCell>& cells, double x, double y, d
   return fit_view(lo, hi, x, y, w, h);
 }
 
-IsoView fit_design_space(const io::Robot& robot, double x, double y, double w, double h) {
+IsoView fit_design_space(const develop::Robot& robot, double x, double y, double w, double h) {
   const double lo[3] = {0, 0, 0};
   const double hi[3] = {double(robot.design_space[0]), double(robot.design_space[1]), double(robot.design_space[2])};
   return fit_view(lo, hi, x, y, w, h);
 }
 
-void draw_body(cairo_t* cr, const io::Robot& robot, const IsoView& view) {
+void draw_body(cairo_t* cr, const develop::Robot& robot, const IsoView& view) {
   std::set<std::tuple<int, int, int>> occupied;
-  for (const io::RobotCell& c : robot.cells) occupied.emplace(c.x, c.y, c.z);
-  std::vector<io::RobotCell> order = robot.cells;
+  for (const develop::RobotCell& c : robot.cells) occupied.emplace(c.x, c.y, c.z);
+  std::vector<develop::RobotCell> order = robot.cells;
   // Far to near: the viewer is at (+x, +y, +z), so larger x + y + z is nearer.
-  std::stable_sort(order.begin(), order.end(), [](const io::RobotCell& a, const io::RobotCell& b) {
+  std::stable_sort(order.begin(), order.end(), [](const develop::RobotCell& a, const develop::RobotCell& b) {
     return std::make_tuple(a.x + a.y + a.z, a.z, a.x) < std::make_tuple(b.x + b.y + b.z, b.z, b.x);
   });
   const double line = std::clamp(view.scale * 0.04, 0.3, 1.5);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const io::RobotCell& c : order) {
+  for (const develop::RobotCell& c : order) {
     const Rgb colour = c.material >= 0 && c.material < static_cast<int>(robot.palette.size())
                            ? material_colour(robot.palette[c.material])
                            : Rgb{};
@@ -154,7 +155,7 @@ std::string png_bytes(cairo_surface_t* surface) {
 
 void write_png(cairo_surface_t* surface, const std::string& path) { io::write_file_atomic(path, png_bytes(surface)); }
 
-void write_body_png(const io::Robot& robot, const std::string& path, int width, int height) {
+void write_body_png(const develop::Robot& robot, const std::string& path, int width, int height) {
   Context cr;
   Surface s = white_surface(width, height, cr);
   const double margin = 0.05 * std::min(width, height);
@@ -209,7 +210,7 @@ bool write_morphology_panel(const Results& results, const std::string& condition
         label(cr.get(), "no robot file", x + cell / 2.0, y + cell / 2.0, 10, true);
         continue;
       }
-      const io::Robot robot = io::read_robot(file);
+      const develop::Robot robot = io::read_robot(file);
       any = true;
       draw_body(cr.get(), robot, fit_design_space(robot, x + 8, y + 8, cell - 16, cell - 24));
       label(cr.get(), std::to_string(robot.cells.size()) + " voxels", x + cell / 2.0, y + cell - 6, 10, true);

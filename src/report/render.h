@@ -8,7 +8,7 @@
 
 #include <cairo.h>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "report/results_reader.h"
 
 namespace evovox::report {
@@ -19,7 +19,7 @@ struct Rgb {
 
 // The paper's colour of a material named "hard muscle", "soft muscle", "bone" or "fat"; else the
 // palette entry's rgba.
-Rgb material_colour(const io::RobotMaterial& material);
+Rgb material_colour(const develop::RobotMaterial& material);
 
 // Isometric projection seen from (+x, +y, +z), z up: cell corner (x, y, z) lands at
 // (ox + s·(x − y)·cos 30°, oy + s·((x + y)/2 − z)) in pixels.
@@ -32,19 +32,19 @@ struct IsoView {
 IsoView fit_view(const double lo[3], const double hi[3], double x, double y, double w, double h);
 // The view that fits the occupied cells; the one that fits the whole design space (so that
 // robots drawn with it share one scale).
-IsoView fit_cells(const std::vector<io::RobotCell>& cells, double x, double y, double w, double h);
-IsoView fit_design_space(const io::Robot& robot, double x, double y, double w, double h);
+IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double y, double w, double h);
+IsoView fit_design_space(const develop::Robot& robot, double x, double y, double w, double h);
 
 // The top face of each cube has the material colour, the +x face 75 % and the +y face 55 % of it;
 // thin darker edges. Faces touching another voxel are skipped.
-void draw_body(cairo_t* cr, const io::Robot& robot, const IsoView& view);
+void draw_body(cairo_t* cr, const develop::Robot& robot, const IsoView& view);
 
 // PNG bytes of a surface; writes them atomically.
 std::string png_bytes(cairo_surface_t* surface);
 void write_png(cairo_surface_t* surface, const std::string& path);
 
 // A picture of one robot, fitted to a white width × height image.
-void write_body_png(const io::Robot& robot, const std::string& path, int width = 400, int height = 400);
+void write_body_png(const develop::Robot& robot, const std::string& path, int width = 400, int height = 400);
 
 // The generations shown in the morphology panel: `columns` evenly spaced from 0 to last.
 std::vector<int> panel_generations(int last, int columns);

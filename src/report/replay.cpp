@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/base64.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "io/text_file.h"
 
 namespace evovox::report {
@@ -168,9 +168,9 @@ Replay read_replay(const std::string& path) {
   try {
     j = nlohmann::json::parse(r.json);
   } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(path + ": not a trajectory file (invalid JSON: " + std::string(e.what()) + ")");
+    throw InputError(path + ": not a trajectory file (invalid JSON: " + std::string(e.what()) + ")");
   }
-  const auto fail = [&](const std::string& what) { throw io::InputError(path + ": " + what); };
+  const auto fail = [&](const std::string& what) { throw InputError(path + ": " + what); };
   if (!j.is_object() || j.value("format", std::string()) != "evovox-trajectory")
     fail("not a trajectory file (expected \"format\": \"evovox-trajectory\", as `evovox evaluate --record` writes)");
   if (j.value("version", 0) != 1) fail("unsupported trajectory version (expected 1)");
@@ -190,7 +190,7 @@ std::string find_three(const std::string& given) {
   std::error_code ec;
   if (!given.empty()) {
     if (!fs::is_regular_file(given, ec))
-      throw io::InputError(given + ": three.js module not found (run `npm ci` in viewer/)");
+      throw InputError(given + ": three.js module not found (run `npm ci` in viewer/)");
     return given;
   }
   std::vector<fs::path> tried = {fs::current_path(ec) / kThreeInViewer};
@@ -200,7 +200,7 @@ std::string find_three(const std::string& given) {
       tried.push_back(dir / kThreeInViewer);
   for (const fs::path& p : tried)
     if (fs::is_regular_file(p, ec)) return p.string();
-  throw io::InputError(tried.front().string() +
+  throw InputError(tried.front().string() +
                        ": three.js module not found (run `npm ci` in viewer/, or give --three FILE)");
 }
 

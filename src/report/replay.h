@@ -14,12 +14,12 @@ struct Replay {
   std::string json;  // the trajectory, as read
 };
 
-// Reads and checks a trajectory file (format, version, voxels, frames); io::InputError naming it.
+// Reads and checks a trajectory file (format, version, voxels, frames); InputError naming it.
 Replay read_replay(const std::string& path);
 
 // The three.js module to inline: `given` if not empty (it must exist), else
 // viewer/node_modules/three/build/three.module.min.js under the working folder or above the
-// folder of the running program. io::InputError (naming what was tried and `npm ci`) if none.
+// folder of the running program. InputError (naming what was tried and `npm ci`) if none.
 std::string find_three(const std::string& given);
 
 // The page section: canvas, controls, the trajectories and three.js embedded, and the script.

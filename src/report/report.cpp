@@ -10,7 +10,7 @@
 
 #include "io/atomic_file.h"
 #include "io/base64.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "report/frame_render.h"
 #include "report/paths.h"
 #include "report/recordings.h"
@@ -177,7 +177,7 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   } else if (!plan.empty()) {
     try {
       three = read_binary(find_three(""));
-    } catch (const io::InputError& e) {
+    } catch (const InputError& e) {
       no_three = e.what();
       files.warnings.push_back("no 3D replay in report.html: " + no_three);
     }
@@ -187,7 +187,7 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   std::error_code ec;
   fs::remove_all(tmp.path, ec);
   if (!fs::create_directories(tmp.path, ec) || ec)
-    throw io::InputError(tmp.path.string() + ": cannot create the folder (" + ec.message() + ")");
+    throw InputError(tmp.path.string() + ": cannot create the folder (" + ec.message() + ")");
 
   files.dir = out.string();
   PageSections page;
@@ -210,7 +210,7 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   if (!plan.empty()) {
     const fs::path traj_dir = tmp.path / "trajectories";
     fs::create_directories(traj_dir, ec);
-    if (ec) throw io::InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
+    if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
     const std::vector<task::EvaluationResult> evaluated = record(plan, traj_dir.string(), options.threads);
     page.recordings = recordings_table(plan, evaluated);
     std::vector<TrajectoryFile> trajectories;
@@ -281,13 +281,13 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   fs::remove_all(old, ec);
   if (fs::exists(out)) {
     fs::rename(out, old, ec);
-    if (ec) throw io::InputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
+    if (ec) throw InputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
   }
   fs::rename(tmp.path, out, ec);
   if (ec) {
     std::error_code ec2;
     if (fs::exists(old)) fs::rename(old, out, ec2);
-    throw io::InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
+    throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
   }
   tmp.keep = true;
   fs::remove_all(old, ec);

@@ -43,7 +43,7 @@ struct ReportOptions {
   int threads = 0;                   // for the recordings; 0: the hardware's
 };
 
-// Throws io::InputError for a missing folder, one without runs, a bad robot, config or trajectory
+// Throws InputError for a missing folder, one without runs, a bad robot, config or trajectory
 // file, or a missing three.js (when --replay or --three is given), naming the path. Without
 // three.js the recordings are still made and drawn, and the page says why it has no replay.
 ReportFiles make_report(const std::string& dir, const ReportOptions& options = {});

@@ -10,7 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::report {
 
@@ -32,7 +32,7 @@ double number(const std::string& text, const std::string& file, int line, const 
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size())
-    throw io::InputError(file + ":" + std::to_string(line) + ": column '" + column +
+    throw InputError(file + ":" + std::to_string(line) + ": column '" + column +
                          "': expected a number, got '" + text + "'");
   return value;
 }
@@ -69,7 +69,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
   run.path = run_dir;
   const std::string file = (fs::path(run_dir) / "generations.csv").string();
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw io::InputError(file + ": cannot be read");
+  if (!in) throw InputError(file + ": cannot be read");
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
@@ -78,7 +78,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
   std::size_t start = 0;
   for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1)
     lines.push_back(text.substr(start, nl - start));  // a last line without '\n' is incomplete
-  if (lines.empty()) throw io::InputError(file + ": empty (expected a header line)");
+  if (lines.empty()) throw InputError(file + ": empty (expected a header line)");
   for (std::string& l : lines)
     if (!l.empty() && l.back() == '\r') l.pop_back();
 
@@ -87,13 +87,13 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = static_cast<int>(i);
   const auto need = [&](const std::string& name) {
     const auto it = col.find(name);
-    if (it == col.end()) throw io::InputError(file + ": missing column '" + name + "'");
+    if (it == col.end()) throw InputError(file + ": missing column '" + name + "'");
     return it->second;
   };
   const int gen_col = need("generation");
   for (const std::string& h : header)
     if (h.rfind("mean_", 0) == 0) run.envs.push_back(h.substr(5));
-  if (run.envs.empty()) throw io::InputError(file + ": no 'mean_<environment>' column");
+  if (run.envs.empty()) throw InputError(file + ": no 'mean_<environment>' column");
 
   struct EnvCols {
     int best, mean;
@@ -114,12 +114,12 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     const int line_no = static_cast<int>(li) + 1;
     const std::vector<std::string> cells = split(lines[li]);
     if (cells.size() != header.size())
-      throw io::InputError(file + ":" + std::to_string(line_no) + ": expected " +
+      throw InputError(file + ":" + std::to_string(line_no) + ": expected " +
                            std::to_string(header.size()) + " fields, got " + std::to_string(cells.size()));
     GenerationRow row;
     const double g = number(cells[gen_col], file, line_no, "generation");
     if (!std::isfinite(g) || g < 0 || g != std::floor(g))
-      throw io::InputError(file + ":" + std::to_string(line_no) + ": column 'generation': expected a whole number >= 0");
+      throw InputError(file + ":" + std::to_string(line_no) + ": column 'generation': expected a whole number >= 0");
     row.generation = static_cast<int>(g);
     for (std::size_t e = 0; e < run.envs.size(); ++e) {
       EnvGeneration eg;
@@ -137,7 +137,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
 Results read_results(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw io::InputError(dir + ": no such results folder");
+    throw InputError(dir + ": no such results folder");
   Results results;
   results.dir = dir;
   std::vector<std::string> conditions;
@@ -158,7 +158,7 @@ Results read_results(const std::string& dir) {
     for (const auto& [index, path] : runs) results.runs.push_back(read_run(path, condition, index));
   }
   if (results.runs.empty())
-    throw io::InputError(dir + ": no runs found (expected " + dir + "/<condition>/run-NNN/generations.csv)");
+    throw InputError(dir + ": no runs found (expected " + dir + "/<condition>/run-NNN/generations.csv)");
   std::sort(conditions.begin(), conditions.end(), [](const std::string& a, const std::string& b) {
     return condition_rank(a) != condition_rank(b) ? condition_rank(a) < condition_rank(b) : a < b;
   });

@@ -40,10 +40,10 @@ struct Results {
   std::vector<std::string> environments() const;  // every environment of any run, ground and water first
 };
 
-// Parses one generations.csv. Throws io::InputError naming the file (and column) on bad content.
+// Parses one generations.csv. Throws InputError naming the file (and column) on bad content.
 RunData read_run(const std::string& run_dir, const std::string& condition, int index);
 
-// Finds every DIR/<condition>/run-NNN with a generations.csv. Throws io::InputError if DIR is
+// Finds every DIR/<condition>/run-NNN with a generations.csv. Throws InputError if DIR is
 // not a folder or holds no run.
 Results read_results(const std::string& dir);
 

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "io/text_file.h"
 
 namespace evovox::report {
@@ -21,7 +21,7 @@ double number(const nlohmann::json& v) {
 }  // namespace
 
 TrajectoryFile parse_trajectory(const std::string& json, const std::string& source) {
-  const auto fail = [&](const std::string& what) { throw io::InputError(source + ": " + what); };
+  const auto fail = [&](const std::string& what) { throw InputError(source + ": " + what); };
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json);

@@ -43,7 +43,7 @@ struct TrajectoryFile {
 };
 
 // Parses and checks `json` (format, version, palette, voxels, frames with 3 + 4 numbers per
-// voxel); io::InputError naming `source`.
+// voxel); InputError naming `source`.
 TrajectoryFile parse_trajectory(const std::string& json, const std::string& source);
 TrajectoryFile read_trajectory(const std::string& path);
 

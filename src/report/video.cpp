@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "report/frame_render.h"
 #include "report/gnuplot.h"
 
@@ -74,14 +74,14 @@ std::string find_ffmpeg() {
     const fs::path candidate = fs::path(dir) / "ffmpeg";
     if (::access(candidate.c_str(), X_OK) == 0 && fs::is_regular_file(candidate)) return candidate.string();
   }
-  throw io::InputError("--video: ffmpeg not found on PATH (scripts/setup.sh installs it: apt-get install ffmpeg)");
+  throw InputError("--video: ffmpeg not found on PATH (scripts/setup.sh installs it: apt-get install ffmpeg)");
 }
 
 void check_video_options(const VideoOptions& o) {
   if (!(o.fps > 0) || !std::isfinite(o.fps) || o.fps > 1000)
-    throw io::InputError("--video-fps: expected a number of frames per second in (0, 1000]");
+    throw InputError("--video-fps: expected a number of frames per second in (0, 1000]");
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320 || o.width % 2 || o.height % 2)
-    throw io::InputError("--video-size: expected WIDTHxHEIGHT, even numbers from 16x16 to 7680x4320 (H.264, yuv420p)");
+    throw InputError("--video-size: expected WIDTHxHEIGHT, even numbers from 16x16 to 7680x4320 (H.264, yuv420p)");
 }
 
 int write_video(const TrajectoryFile& trajectory, const std::string& path, const VideoOptions& o) {
@@ -89,7 +89,7 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
   const std::string ffmpeg = find_ffmpeg();
   const fs::path out(path);
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  if (!fs::is_directory(dir)) throw io::InputError(path + ": no such folder " + dir.string());
+  if (!fs::is_directory(dir)) throw InputError(path + ": no such folder " + dir.string());
   const std::string ext = out.extension().string();
   std::string base = ".";
   base += out.stem().string();
@@ -111,7 +111,7 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
                               shell_quoted(tmp.string()) + " 2> " + shell_quoted(log.string());
   const IgnoreSigpipe guard;
   FILE* pipe = ::popen(command.c_str(), "w");
-  if (!pipe) throw io::InputError(path + ": cannot start ffmpeg (" + ffmpeg + ")");
+  if (!pipe) throw InputError(path + ": cannot start ffmpeg (" + ffmpeg + ")");
   const FrameCamera start = fit_camera(trajectory, o.width, o.height);
   bool written = true;
   for (int k = 0; k < frames && written; ++k) {
@@ -126,13 +126,13 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
   if (!written || status != 0 || !fs::is_regular_file(tmp)) {
     std::string message = slurp(log);
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
-    throw io::InputError(path + ": ffmpeg failed" +
+    throw InputError(path + ": ffmpeg failed" +
                          (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
                          (message.empty() ? std::string() : ": " + message));
   }
   std::error_code ec;
   fs::rename(tmp, out, ec);
-  if (ec) throw io::InputError(path + ": cannot write the video (" + ec.message() + ")");
+  if (ec) throw InputError(path + ": cannot write the video (" + ec.message() + ")");
   return frames;
 }
 

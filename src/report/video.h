@@ -19,14 +19,14 @@ int video_frame_count(double t_end, double fps);
 // The recorded frame shown at video frame k: the one nearest to t = k / fps.
 int recorded_frame_at(const TrajectoryFile& trajectory, double t);
 
-// io::InputError naming --video-fps or --video-size for values ffmpeg cannot encode.
+// InputError naming --video-fps or --video-size for values ffmpeg cannot encode.
 void check_video_options(const VideoOptions& options);
-// The ffmpeg program on PATH; io::InputError ("ffmpeg not found ...") if there is none.
+// The ffmpeg program on PATH; InputError ("ffmpeg not found ...") if there is none.
 std::string find_ffmpeg();
 
 // Renders and encodes the video into `path` (via a temporary file in the same folder, renamed at
 // the end; the container follows the extension, e.g. .mp4). Returns the number of frames.
-// io::InputError for bad options, a missing ffmpeg or an ffmpeg failure (with its message).
+// InputError for bad options, a missing ffmpeg or an ffmpeg failure (with its message).
 int write_video(const TrajectoryFile& trajectory, const std::string& path, const VideoOptions& options = {});
 
 }  // namespace evovox::report

@@ -7,8 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/rng.h"
 #include "develop/body.h"
 #include "task/simulation.h"
+#include "task/task_keys.h"
 
 namespace evovox::task {
 
@@ -22,7 +24,7 @@ Score score(Vec3 box_start, Vec3 box_end, Vec3 robot_end, double voxel_size) {
   return s;
 }
 
-EvaluationResult evaluate(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
+EvaluationResult evaluate(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
   const auto start = std::chrono::steady_clock::now();
   TaskSimulation sim(robot, env, config);
   sim.run();
@@ -36,22 +38,13 @@ EvaluationResult evaluate(const io::Robot& robot, const physics::Environment& en
 namespace {
 
 // Version of what the key covers; bump it when the meaning of an evaluation changes.
-constexpr std::uint64_t kKeyVersion = 1;
-
-std::uint64_t mix(std::uint64_t z) {  // splitmix64 finaliser
-  z ^= z >> 30;
-  z *= 0xbf58476d1ce4e5b9ULL;
-  z ^= z >> 27;
-  z *= 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return z;
-}
+constexpr std::uint64_t kKeyVersion = 2;  // 2: the task and environment hashed as key text
 
 // Integer and bit-pattern arithmetic only: the same key on every platform.
 struct Hasher {
   std::uint64_t h;
-  explicit Hasher(std::uint64_t seed) : h(mix(0xcbf29ce484222325ULL ^ seed)) {}
-  void add(std::uint64_t v) { h = mix(h ^ v) + 0x9e3779b97f4a7c15ULL; }
+  explicit Hasher(std::uint64_t seed) : h(mix64(0xcbf29ce484222325ULL ^ seed)) {}
+  void add(std::uint64_t v) { h = mix64(h ^ v) + 0x9e3779b97f4a7c15ULL; }
   void add(double v) { add(std::bit_cast<std::uint64_t>(v == 0.0 ? 0.0 : v)); }  // -0 == +0
   void add(int v) { add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v))); }
   void add(bool v) { add(std::uint64_t{v ? 1u : 0u}); }
@@ -65,51 +58,22 @@ struct Hasher {
   }
 };
 
-void add_material(Hasher& h, const physics::Material& m) {
-  h.add(m.name);
-  h.add(m.youngs_modulus);
-  h.add(m.density);
-  h.add(m.poisson_ratio);
-  h.add(m.cte);
-  h.add(m.mu_static);
-  h.add(m.mu_kinetic);
-  h.add(m.fixed);
-  for (float c : m.rgba) h.add(static_cast<double>(c));
-}
-
 }  // namespace
 
+// The resolved value of every key of the environment and the task (task/task_keys.h): a key added
+// to those tables is part of the cache key with no edit here.
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& c) {
   Hasher h(kKeyVersion);
-  h.add(env.name);
-  h.add(env.fluid_density);
-  h.add(env.drag_coefficient);
-  h.add(static_cast<int>(env.drag_mode));
-  h.add(env.global_damping);
-  h.add(env.fluid);
-  h.add(c.duration);
-  h.add(c.phase_update_interval);
-  for (int a : c.box_size) h.add(a);
-  add_material(h, c.box_material);
-  h.add(static_cast<int>(c.boxes.size()));
-  for (const BoxSpec& b : c.boxes) h.add(b.centre[0]), h.add(b.centre[1]);
-  h.add(static_cast<int>(c.targets.size()));
-  for (const TargetEntry& e : c.targets) h.add(e.t_start), h.add(e.box);
-  h.add(c.scored_box);
-  h.add(c.dt_frac);
-  h.add(c.bond_damping);
-  h.add(c.collision_damping);
-  h.add(c.max_speed);
-  h.add(c.max_strain);
+  h.add(env.name + "\n" + environment_keys().toml(env, false) + task_keys().toml(c, false));
   return h.h;
 }
 
-std::uint64_t robot_settings_hash(const io::Robot& robot) {
+std::uint64_t robot_settings_hash(const develop::Robot& robot) {
   Hasher h(kKeyVersion);
   h.add(robot.voxel_size);
   for (int d : robot.design_space) h.add(d);
   h.add(static_cast<int>(robot.palette.size()));
-  for (const io::RobotMaterial& m : robot.palette) {
+  for (const develop::RobotMaterial& m : robot.palette) {
     h.add(m.youngs_modulus);
     h.add(m.density);
     h.add(m.poisson_ratio);
@@ -135,8 +99,8 @@ std::uint64_t combine(std::uint64_t body, std::uint64_t robot_settings, std::uin
 
 }  // namespace
 
-std::uint64_t cache_key(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
-  return combine(io::body_hash(robot.cells), robot_settings_hash(robot), task_hash(env, config));
+std::uint64_t cache_key(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
+  return combine(develop::body_hash(robot.cells), robot_settings_hash(robot), task_hash(env, config));
 }
 
 std::uint64_t cache_key(std::uint64_t body_hash, const physics::Environment& env, const TaskConfig& config) {

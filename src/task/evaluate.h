@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/environment.h"
 #include "physics/vec.h"
 #include "task/scenario.h"
@@ -49,18 +49,18 @@ struct Score {
 // D_box, D_robot (Euclidean, 3-D, in voxel lengths `voxel_size`) and f from the centres (m).
 Score score(physics::Vec3 box_start, physics::Vec3 box_end, physics::Vec3 robot_end, double voxel_size);
 
-// Simulates the locomotion stage and scores it. Throws io::InputError for an invalid config or
+// Simulates the locomotion stage and scores it. Throws InputError for an invalid config or
 // scene (empty robot, overlapping boxes); divergence is a result, not an error.
-EvaluationResult evaluate(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config);
+EvaluationResult evaluate(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config);
 
 // Hash of every environment and task setting (every field, the names included).
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& config);
 // Hash of what a robot file holds besides its cells: voxel size, design-space size (it places the
 // robot) and the palette's physical properties (not names, colours or the genome).
-std::uint64_t robot_settings_hash(const io::Robot& robot);
-// The evaluation cache key: the body hash (io::body_hash of the cells), the robot settings and the
+std::uint64_t robot_settings_hash(const develop::Robot& robot);
+// The evaluation cache key: the body hash (develop::body_hash of the cells), the robot settings and the
 // task hash, mixed. Equal keys mean equal evaluations (up to wall_s).
-std::uint64_t cache_key(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config);
+std::uint64_t cache_key(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config);
 // The same key from a body hash alone, for robots made by develop::make_robot (the paper's
 // palette, 1 cm voxels, 11^3 design space) — what evolution caches by:
 // cache_key(body_hash(body), env, config) == cache_key(make_robot(body, ...), env, config).

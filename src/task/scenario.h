@@ -62,12 +62,13 @@ struct TaskConfig {
 TaskConfig multi_target_config();
 
 // A built-in scenario by name: "paper" (the default TaskConfig) or "multi-target". Throws
-// io::InputError for any other name, listing the known ones.
+// InputError for any other name, listing the known ones.
 TaskConfig named_scenario(const std::string& name);
 std::vector<std::string> scenario_names();
 
-// Checks every value; throws io::InputError naming `source` and the key and what was expected.
-void validate(const TaskConfig& config, const std::string& source = "task config");
+// Checks every value, through the keys of task/task_keys.h and across them; throws InputError
+// naming `source`, the key (after `prefix`, e.g. "task.") and what was expected.
+void validate(const TaskConfig& config, const std::string& source = "task config", const std::string& prefix = "");
 
 // The target box at simulated time t (-1: none).
 int target_at(const TaskConfig& config, double t);

@@ -7,13 +7,13 @@
 #include <unordered_map>
 
 #include "develop/robot_scene.h"
-#include "io/error.h"
+#include "base/error.h"
 
 namespace evovox::task {
 
-TaskScene build_scene(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
+TaskScene build_scene(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config) {
   validate(config);
-  if (robot.cells.empty()) throw io::InputError("robot: it has no voxels; there is nothing to evaluate");
+  if (robot.cells.empty()) throw InputError("robot: it has no voxels; there is nothing to evaluate");
 
   TaskScene out;
   develop::RobotSceneOptions options;
@@ -78,7 +78,7 @@ TaskScene build_scene(const io::Robot& robot, const physics::Environment& env, c
     if (!inserted) {
       const int k = out.part[i];
       const std::string other = it->second == kRobotPart ? "the robot" : "box " + std::to_string(it->second);
-      throw io::InputError("task config: box " + std::to_string(k) + " (centre [" +
+      throw InputError("task config: box " + std::to_string(k) + " (centre [" +
                            std::to_string(config.boxes[k].centre[0]) + ", " +
                            std::to_string(config.boxes[k].centre[1]) + "]) overlaps " + other);
     }

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/environment.h"
 #include "physics/model.h"
 #include "physics/scene.h"
@@ -32,9 +32,9 @@ struct TaskScene {
   std::vector<std::array<int, 3>> box_corner;  // lowest lattice cell of each box
 };
 
-// Throws io::InputError for an empty robot, a bad config, or a box that overlaps the robot or
+// Throws InputError for an empty robot, a bad config, or a box that overlaps the robot or
 // another box.
-TaskScene build_scene(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config);
+TaskScene build_scene(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config);
 
 struct TaskModel {
   physics::Model model;

@@ -11,7 +11,7 @@ namespace evovox::task {
 
 using physics::Vec3;
 
-TaskSimulation::TaskSimulation(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config)
+TaskSimulation::TaskSimulation(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config)
     : config_(config), env_name_(env.name), task_(compile_task(build_scene(robot, env, config))) {
   state_ = physics::make_state(task_.model);
   for (const auto& box : task_.box_voxels) box_start_.push_back(centre_of(task_.model, state_, box) - task_.origin);

@@ -3,7 +3,7 @@
 // never changes what it computes: target switches and phase updates happen at the first step at or
 // after their time, and the same steps are taken however advance_to() is called.
 #pragma once
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/environment.h"
 #include "physics/state.h"
 #include "task/evaluate.h"
@@ -14,9 +14,9 @@ namespace evovox::task {
 
 class TaskSimulation {
  public:
-  // Builds, compiles and initialises the scene, with the phases for t = 0 (io::InputError for a
+  // Builds, compiles and initialises the scene, with the phases for t = 0 (InputError for a
   // bad config or scene).
-  TaskSimulation(const io::Robot& robot, const physics::Environment& env, const TaskConfig& config);
+  TaskSimulation(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config);
 
   const TaskConfig& config() const { return config_; }
   const TaskModel& task() const { return task_; }

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "task/simulation.h"
 
 namespace evovox::task {
@@ -91,10 +91,10 @@ std::string frame_json(const TaskSimulation& sim) {
 
 }  // namespace
 
-EvaluationResult evaluate_and_record(const io::Robot& robot, const physics::Environment& env,
+EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics::Environment& env,
                                      const TaskConfig& config, const std::string& path, double frame_rate) {
   if (!(frame_rate > 0) || !std::isfinite(frame_rate))
-    throw io::InputError("--frame-rate: must be a positive number of frames per second");
+    throw InputError("--frame-rate: must be a positive number of frames per second");
   const auto start = std::chrono::steady_clock::now();
   const TaskScene scene = build_scene(robot, env, config);
   TaskSimulation sim(robot, env, config);

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "io/robot_json.h"
+#include "develop/robot.h"
 #include "physics/environment.h"
 #include "task/evaluate.h"
 #include "task/scenario.h"
@@ -13,10 +13,10 @@ namespace evovox::task {
 inline constexpr double kDefaultFrameRate = 60.0;  // frames per simulated second
 
 // Runs the evaluation exactly as evaluate() does (the result is bit-identical, wall_s aside) and
-// writes its trajectory to `path` atomically (io::InputError if it cannot be written). Frames are
+// writes its trajectory to `path` atomically (InputError if it cannot be written). Frames are
 // taken at t = 0, at the first step at or after each k / frame_rate before the end, and at the
 // final state; a diverged run is recorded up to its last step.
-EvaluationResult evaluate_and_record(const io::Robot& robot, const physics::Environment& env,
+EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics::Environment& env,
                                      const TaskConfig& config, const std::string& path,
                                      double frame_rate = kDefaultFrameRate);
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "run_command.h"
+#include "support/run_command.h"
 
 namespace evovox::test {
 namespace {

@@ -6,14 +6,14 @@
 
 #include "develop/grow.h"
 #include "develop/random_robot.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "hand_genome.h"
 
 namespace evovox::develop {
 namespace {
 
 using testing::constant_genome;
-using Cells = std::vector<io::RobotCell>;
+using Cells = std::vector<develop::RobotCell>;
 
 // Decisions for the grower's voxels: `special` by cell, `other` for the rest; materials unchanged
 // unless the decision names one.
@@ -193,11 +193,11 @@ TEST(Grow, RandomBodiesAreConnectedSortedAndInside) {
     const Body body = g.grow(random_genome(seed)).body;
     ASSERT_FALSE(body.cells.empty());
     for (std::size_t i = 0; i < body.cells.size(); ++i) {
-      const io::RobotCell& c = body.cells[i];
+      const develop::RobotCell& c = body.cells[i];
       ASSERT_TRUE(c.x >= 0 && c.x < 11 && c.y >= 0 && c.y < 11 && c.z >= 0 && c.z < 11);
       ASSERT_TRUE(c.material >= 0 && c.material < 4);
       if (i > 0) {
-        ASSERT_LT(io::cell_order(body.cells[i - 1], {11, 11, 11}), io::cell_order(c, {11, 11, 11}));
+        ASSERT_LT(develop::cell_order(body.cells[i - 1], {11, 11, 11}), develop::cell_order(c, {11, 11, 11}));
       }
     }
     ASSERT_NE(check_validity(body), Validity::Disconnected) << "seed " << seed;
@@ -207,13 +207,13 @@ TEST(Grow, RandomBodiesAreConnectedSortedAndInside) {
 TEST(Grow, ConfigIsValidated) {
   DevelopConfig config;
   config.design_size = 10;
-  EXPECT_THROW(Grower{config}, io::InputError);
+  EXPECT_THROW(Grower{config}, InputError);
   config = {};
   config.max_voxels = 0;
-  EXPECT_THROW(Grower{config}, io::InputError);
+  EXPECT_THROW(Grower{config}, InputError);
   config = {};
   config.steps = -1;
-  EXPECT_THROW(Grower{config}, io::InputError);
+  EXPECT_THROW(Grower{config}, InputError);
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ TEST(Network, EveryActionTableRowGrows) {
     const bool adds = row.bits != 0;
     ASSERT_EQ(body.cells.size(), adds ? 2u : 1u) << "bits " << row.bits;
     bool found = false;
-    for (const io::RobotCell& c : body.cells) {
+    for (const develop::RobotCell& c : body.cells) {
       found = found || (c.x == row.added[0] && c.y == row.added[1] && c.z == row.added[2]);
       EXPECT_EQ(c.material, kHardMuscle);
     }
@@ -107,7 +107,7 @@ TEST(Network, EveryActionTableRowGrows) {
   Grower grower;
   grower.reset({{5, 5, 5, kFat}, {6, 5, 5, kFat}});
   grower.step(constant_genome(0b111, 0b01), 0);
-  EXPECT_EQ(grower.body().cells, (std::vector<io::RobotCell>{{6, 5, 5, kBone}}));
+  EXPECT_EQ(grower.body().cells, (std::vector<develop::RobotCell>{{6, 5, 5, kBone}}));
 }
 
 TEST(Network, ConfigurableTables) {

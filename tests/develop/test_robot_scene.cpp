@@ -1,25 +1,22 @@
-// A robot as a physics scene, and its VXA export read back by the project's VXA reader.
+// A robot as a physics scene (its VXA export read back: tests/io/robot_vxa_test.cpp).
 #include <gtest/gtest.h>
 
 #include "develop/body.h"
 #include "develop/grow.h"
 #include "develop/robot_scene.h"
-#include "io/error.h"
-#include "io/vxa_read.h"
-#include "io/vxa_write.h"
-#include "temp_dir.h"
+#include "base/error.h"
 
 namespace evovox::develop {
 namespace {
 
-io::Robot sample_robot() {
+develop::Robot sample_robot() {
   // An L of four materials, lifted off the floor (lowest layer z = 3).
   const Body body{11, {{5, 5, 3, kHardMuscle}, {6, 5, 3, kBone}, {5, 5, 4, kSoftMuscle}, {5, 5, 5, kFat}}};
   return make_robot(body, nullptr);
 }
 
 TEST(RobotScene, MaterialsVoxelsAndActuation) {
-  const io::Robot robot = sample_robot();
+  const develop::Robot robot = sample_robot();
   const physics::SceneDef scene = robot_scene(robot);
   ASSERT_EQ(scene.materials.size(), 4u);
   for (int m = 0; m < 4; ++m) {
@@ -36,7 +33,7 @@ TEST(RobotScene, MaterialsVoxelsAndActuation) {
   EXPECT_EQ(scene.settings.temp_period, 0.02);
   ASSERT_EQ(scene.voxels.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
-    const io::RobotCell& c = robot.cells[i];
+    const develop::RobotCell& c = robot.cells[i];
     const physics::VoxelDef& v = scene.voxels[i];
     EXPECT_EQ(v.cell, (std::array<int, 3>{c.x, c.y, c.z - 3}));  // lowest layer on the floor
     EXPECT_EQ(v.material, c.material);
@@ -53,53 +50,9 @@ TEST(RobotScene, MaterialsVoxelsAndActuation) {
 }
 
 TEST(RobotScene, OnePeriodPerScene) {
-  io::Robot robot = sample_robot();
+  develop::Robot robot = sample_robot();
   robot.palette[kSoftMuscle].period = 0.03;
-  EXPECT_THROW(robot_scene(robot), io::InputError);
-}
-
-TEST(RobotScene, VxaExportReadsBackToTheSameCells) {
-  const testing::TempDir dir;
-  std::vector<io::Robot> robots = {sample_robot()};
-  for (std::uint64_t seed : {1, 3, 11}) {
-    const Genome genome = random_genome(seed);
-    robots.push_back(make_robot(grow(genome).body, &genome));
-  }
-  for (const io::Robot& robot : robots) {
-    RobotSceneOptions options;
-    options.place_on_floor = false;  // keep design-space coordinates, to compare cells directly
-    options.zero_passive_cte = true;
-    const physics::SceneDef scene = robot_scene(robot, options);
-    const std::string path = dir.file("robot.vxa");
-    io::write_vxa(scene, path);
-    std::vector<std::string> warnings;
-    const physics::SceneDef back = io::read_vxa(path, {}, &warnings);
-    EXPECT_TRUE(warnings.empty()) << warnings.front();
-    // The reader lists voxels in global index order x + X*y + X*Y*z, as robot cells are sorted.
-    std::vector<io::RobotCell> cells;
-    for (const physics::VoxelDef& v : back.voxels) {
-      const physics::Material& m = back.materials.at(v.material);
-      int palette_index = -1;
-      for (std::size_t p = 0; p < robot.palette.size(); ++p) {
-        if (robot.palette[p].name == m.name) palette_index = static_cast<int>(p);
-      }
-      cells.push_back({v.cell[0], v.cell[1], v.cell[2], palette_index});
-      EXPECT_EQ(v.amplitude, robot.palette.at(palette_index).actuated ? 7.0 : 0.0);
-      EXPECT_EQ(m.youngs_modulus, robot.palette.at(palette_index).youngs_modulus);
-      EXPECT_EQ(m.density, robot.palette.at(palette_index).density);
-    }
-    io::sort_cells(cells, robot.design_space);
-    EXPECT_EQ(cells, robot.cells);
-    EXPECT_EQ(back.settings.temp_period, 0.02);
-  }
-  // The default placement moves the body down onto the floor, nothing else.
-  const physics::SceneDef on_floor = robot_scene(robots[0]);
-  io::write_vxa(on_floor, dir.file("floor.vxa"));
-  const physics::SceneDef back = io::read_vxa(dir.file("floor.vxa"));
-  ASSERT_EQ(back.voxels.size(), 4u);
-  int lowest = 99;
-  for (const auto& v : back.voxels) lowest = std::min(lowest, v.cell[2]);
-  EXPECT_EQ(lowest, 0);
+  EXPECT_THROW(robot_scene(robot), InputError);
 }
 
 }  // namespace

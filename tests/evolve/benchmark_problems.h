@@ -14,7 +14,7 @@
 #include "evolve/generation.h"
 #include "exec/evaluation.h"
 #include "exec/thread_pool.h"
-#include "synthetic.h"
+#include "support/synthetic.h"
 
 namespace evovox::evolve::testing {
 

@@ -1,39 +1,24 @@
 // Unit-wise BLX-α (docs/model.md §6 step 2): genes stay in [-1, 1] and in the BLX interval; only the
-// chosen unit changes; the network's units partition the genome.
+// chosen unit changes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
 
-#include "develop/genome.h"
-#include "develop/rng.h"
+#include "develop/genome.h"  // the genome size of the tests
+#include "base/rng.h"
 #include "evolve/afp.h"
 #include "evolve/crossover.h"
 
 namespace evovox::evolve {
 namespace {
 
-TEST(Crossover, NetworkUnitsPartitionTheGenome) {
-  const std::vector<Unit> any = network_units(UnitSet::Any);
-  ASSERT_EQ(any.size(), 25u);
-  std::vector<int> cover(develop::kGenomeSize, 0);
-  for (const Unit& u : any) {
-    for (int g = u.begin; g < u.end; ++g) ++cover[g];
-  }
-  for (int c : cover) EXPECT_EQ(c, 1);
-  EXPECT_EQ(any[0], (Unit{0, 7}));
-  EXPECT_EQ(any[19], (Unit{133, 140}));
-  EXPECT_EQ(any[20], (Unit{140, 161}));
-  EXPECT_EQ(any[24], (Unit{224, 245}));
-  EXPECT_EQ(network_units(UnitSet::Hidden).size(), 20u);
-  EXPECT_EQ(network_units(UnitSet::Output).size(), 5u);
-  EXPECT_EQ(network_units(UnitSet::Output)[0], (Unit{140, 161}));
-  EXPECT_EQ(network_units(UnitSet::Genome), (std::vector<Unit>{{0, 245}}));
+TEST(Crossover, UniformUnitsCoverTheGenes) {
   EXPECT_EQ(uniform_units(8, 3), (std::vector<Unit>{{0, 3}, {3, 6}, {6, 8}}));
 }
 
 TEST(Crossover, BlxGenesStayInTheIntersectedInterval) {
-  develop::Rng rng(11);
+  Rng rng(11);
   for (double alpha : {0.0, 0.5, 2.0}) {
     double lowest = 1, highest = -1;
     for (int i = 0; i < 20000; ++i) {
@@ -62,7 +47,7 @@ TEST(Crossover, BlxGenesStayInTheIntersectedInterval) {
 
 TEST(Crossover, BlxSpreadsAroundTheParents) {
   // x1 = -0.1, x2 = 0.1, alpha 0.5: uniform in [-0.2, 0.2]; the mean is near 0 and both tails used.
-  develop::Rng rng(5);
+  Rng rng(5);
   double sum = 0;
   int outside = 0;
   const int n = 40000;
@@ -76,10 +61,10 @@ TEST(Crossover, BlxSpreadsAroundTheParents) {
 }
 
 TEST(Crossover, OnlyTheChosenUnitChanges) {
-  develop::Rng rng(3);
+  Rng rng(3);
   const Genes p1 = random_genes(develop::kGenomeSize, -1, 1, rng);
   const Genes p2 = random_genes(develop::kGenomeSize, -1, 1, rng);
-  const Unit unit = network_units(UnitSet::Any)[21];
+  const Unit unit{161, 182};  // output unit 1 of the network genome
   const Genes child = blx_unit(p1, p2, unit, 0.5, -1.0, 1.0, rng);
   for (int g = 0; g < develop::kGenomeSize; ++g) {
     if (g < unit.begin || g >= unit.end) {

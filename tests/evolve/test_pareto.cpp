@@ -6,7 +6,7 @@
 #include <limits>
 #include <set>
 
-#include "develop/rng.h"
+#include "base/rng.h"
 #include "evolve/pareto.h"
 
 namespace evovox::evolve {
@@ -81,7 +81,7 @@ TEST(Pareto, OverFullFrontIsCutByCrowdingDistanceTiesByNewerId) {
   const std::uint64_t ids[] = {10, 3, 7, 1, 12, 5, 8};
   for (int i = 0; i < 7; ++i) pool.push_back(make(ids[i], {static_cast<double>(i)}, i));
   ASSERT_EQ(non_dominated(pool).size(), 7u);
-  develop::Rng rng(1);
+  Rng rng(1);
   const SelectionStats stats = pareto_select(pool, {4, 2}, rng);
   EXPECT_EQ(stats.removed_by_tournament, 0);
   EXPECT_EQ(stats.removed_by_crowding, 3);
@@ -91,7 +91,7 @@ TEST(Pareto, OverFullFrontIsCutByCrowdingDistanceTiesByNewerId) {
 }
 
 TEST(Pareto, SelectionRemovesOnlyBeatenIndividualsAndKeepsTheFront) {
-  develop::Rng gen(7);
+  Rng gen(7);
   for (int trial = 0; trial < 50; ++trial) {
     std::vector<Individual> pool;
     for (std::uint64_t id = 0; id < 61; ++id) {
@@ -101,7 +101,7 @@ TEST(Pareto, SelectionRemovesOnlyBeatenIndividualsAndKeepsTheFront) {
     }
     std::set<std::uint64_t> front;
     for (std::size_t i : non_dominated(pool)) front.insert(pool[i].id);
-    develop::Rng rng(static_cast<std::uint64_t>(trial));
+    Rng rng(static_cast<std::uint64_t>(trial));
     std::vector<Individual> survivors = pool;
     const SelectionStats stats = pareto_select(survivors, {30, 2}, rng);
     ASSERT_GE(survivors.size(), std::min<std::size_t>(30, front.size()));
@@ -130,7 +130,7 @@ TEST(Pareto, SelectionRemovesOnlyBeatenIndividualsAndKeepsTheFront) {
 TEST(Pareto, SelectionStopsAtTheTarget) {
   std::vector<Individual> pool;
   for (std::uint64_t id = 0; id < 20; ++id) pool.push_back(make(id, {static_cast<double>(id % 4)}, 3));
-  develop::Rng rng(3);
+  Rng rng(3);
   pareto_select(pool, {12, 2}, rng);
   EXPECT_EQ(pool.size(), 12u);
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "io/text_file.h"
 #include "vxa_test_helpers.h"
 

@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "physics/scene.h"
 
 namespace evovox::io::testing {

@@ -1,5 +1,6 @@
 // Under water (docs/model.md §2.7, 2.11; docs/fluid.md): buoyancy, two- and one-sided face drag, the
-// drag limit, propulsion by a phase wave, energy, and a random robot in the water preset.
+// drag limit, propulsion by a phase wave and energy. A grown robot in water: tests/develop; VXA
+// water scenes and `evovox simulate`: tests/io.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,12 +13,7 @@
 
 #include <unistd.h>
 
-#include "develop/body.h"
-#include "develop/grow.h"
-#include "develop/random_robot.h"
-#include "develop/robot_scene.h"
 #include "helpers.h"
-#include "io/vxa_read.h"
 #include "physics/environment.h"
 #include "physics/measure.h"
 #include "physics/stages.h"
@@ -412,82 +408,6 @@ TEST(Fluid, DragNeverAddsKineticEnergy) {
               worst);
   EXPECT_LE(worst, 0.0);
   EXPECT_LT(last, 0.5 * e0);
-}
-
-TEST(Fluid, RandomRobotInWaterRunsTenSecondsAtDtFrac09) {
-  // The paper's materials (robot_scene of a grown robot), the water preset, DtFrac 0.9, muscles
-  // actuated with phases from the voxel positions (a travelling wave), collisions on.
-  develop::Rng rng(20240611);
-  develop::Grower grower;
-  const develop::RandomRobot robot = develop::grow_random_valid(rng, grower);
-  physics::SceneDef scene = develop::robot_scene(develop::make_robot(robot.growth.body, &robot.genome));
-  physics::apply_environment(physics::environment_preset("water"), scene.settings);
-  scene.settings.dt_frac = 0.9;
-  const physics::Model m = physics::compile_model(scene);
-  physics::State st = physics::make_state(m);
-  for (int i = 0; i < m.n_voxels; ++i)
-    physics::set_phase(st, i, 2 * std::numbers::pi * (m.cell[i][0] + 0.5 * m.cell[i][1]) / 5.0);
-  const Vec3 c0 = physics::centre_of_mass(m, st);
-  const bool ok = physics::run_until(m, st, 10.0);
-  EXPECT_TRUE(ok) << st.divergence.reason;
-  const Vec3 c = physics::centre_of_mass(m, st);
-  std::printf("random robot (%d voxels) in water, 10 s: centre of mass moved (%.4f, %.4f, %.4f) m, "
-              "largest strain %.3g\n",
-              m.n_voxels, c.x - c0.x, c.y - c0.y, c.z - c0.z, physics::largest_link_strain(st));
-  EXPECT_LT(length(c - c0), 1.0);
-}
-
-// ---------------------------------------------------------------------------------------------
-// VXA water scenes and `evovox simulate`
-
-constexpr const char* kWaterVxa = R"(<VXA Version="1.1">
-  <Simulator><Integration><DtFrac>0.9</DtFrac></Integration>
-    <Damping><BondDampingZ>1</BondDampingZ><ColDampingZ>0.5</ColDampingZ><SlowDampingZ>8.9e-4</SlowDampingZ></Damping>
-    <StopCondition><StopConditionType>2</StopConditionType><StopConditionValue>0.5</StopConditionValue></StopCondition>
-  </Simulator>
-  <Environment>
-    <Gravity><GravEnabled>1</GravEnabled><GravAcc>-9.80665</GravAcc><FloorEnabled>0</FloorEnabled></Gravity>
-    <Fluid><Enabled>1</Enabled><Density>995</Density><DragCoefficient>1</DragCoefficient><DragMode>two-sided</DragMode></Fluid>
-  </Environment>
-  <VXC><Lattice><Lattice_Dim>0.01</Lattice_Dim></Lattice>
-    <Palette><Material><Name>Bone</Name><Mechanical><Elastic_Mod>1e7</Elastic_Mod><Density>2000</Density>
-      <Poissons_Ratio>0</Poissons_Ratio><CTE>0</CTE></Mechanical></Material></Palette>
-    <Structure Compression="ASCII_READABLE"><X_Voxels>1</X_Voxels><Y_Voxels>1</Y_Voxels><Z_Voxels>1</Z_Voxels>
-      <Data><Layer>1</Layer></Data></Structure></VXC>
-</VXA>)";
-
-TEST(Fluid, VxaWaterSceneSinksAtTheTerminalSpeed) {
-  physics::SceneDef scene = io::read_vxa_string(kWaterVxa, "water.vxa");
-  EXPECT_TRUE(scene.settings.fluid.enabled);
-  EXPECT_EQ(scene.settings.fluid.density, 995.0);
-  scene.settings.global_damping = 0.0;  // drag alone, to compare with the closed form
-  const physics::Model m = physics::compile_model(scene);
-  physics::State st = physics::make_state(m);
-  ASSERT_TRUE(physics::run_until(m, st, 0.5));
-  const double expected = std::sqrt((2000.0 - kWater) * kS * kG / kWater);
-  EXPECT_NEAR(-vz(m, st), expected, 1e-3 * expected);
-}
-
-TEST(Fluid, EvovoxSimulateRunsAWaterScene) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("evovox-fluid-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto vxa = dir / "water.vxa", csv = dir / "com.csv", log = dir / "log.txt";
-  std::ofstream(vxa) << kWaterVxa;
-  const std::string cmd = std::string(EVOVOX_BINARY) + " simulate " + vxa.string() + " --record " +
-                          csv.string() + " --record-every 0.1 > " + log.string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  // The last row: t = 0.5 s; the voxel sank (global damping on, so slower than the drag alone).
-  std::ifstream in(csv);
-  std::string line, last;
-  while (std::getline(in, line)) last = line;
-  double t = 0, z = 0;
-  int body = -1;
-  ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%d,%*f,%*f,%lf", &t, &body, &z), 3) << last;
-  EXPECT_NEAR(t, 0.5, 1e-3);
-  EXPECT_LT(z, -0.01);
-  EXPECT_GT(z, -0.5 * std::sqrt((2000.0 - kWater) * kS * kG / kWater) - 1e-3);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

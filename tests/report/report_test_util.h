@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "../cli/run_command.h"
+#include "support/run_command.h"
 
 namespace evovox::test {
 

@@ -10,15 +10,15 @@
 namespace evovox::report {
 namespace {
 
-io::Robot two_voxels() {
-  io::Robot robot;
+develop::Robot two_voxels() {
+  develop::Robot robot;
   robot.palette = develop::paper_palette();
   robot.cells = {{0, 0, 0, develop::kHardMuscle}, {1, 0, 0, develop::kBone}};
   return robot;
 }
 
 TEST(Render, PaperColoursByMaterialName) {
-  const std::vector<io::RobotMaterial> palette = develop::paper_palette();
+  const std::vector<develop::RobotMaterial> palette = develop::paper_palette();
   const Rgb red = material_colour(palette[develop::kHardMuscle]);
   EXPECT_DOUBLE_EQ(red.r, 1.0);
   EXPECT_DOUBLE_EQ(red.g, 0.0);
@@ -27,10 +27,10 @@ TEST(Render, PaperColoursByMaterialName) {
   const Rgb cyan = material_colour(palette[develop::kFat]);
   EXPECT_DOUBLE_EQ(cyan.g, 1.0);
   EXPECT_DOUBLE_EQ(cyan.b, 1.0);
-  io::RobotMaterial bone;  // no rgba in the file: still the paper's blue
+  develop::RobotMaterial bone;  // no rgba in the file: still the paper's blue
   bone.name = "bone";
   EXPECT_DOUBLE_EQ(material_colour(bone).b, 1.0);
-  io::RobotMaterial other;
+  develop::RobotMaterial other;
   other.name = "box";
   other.rgba = {0.2f, 0.4f, 0.6f, 1.0f};
   EXPECT_NEAR(material_colour(other).g, 0.4, 1e-6);

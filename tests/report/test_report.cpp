@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "io/base64.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "report/figures.h"
 #include "report/report.h"
 #include "report_test_util.h"
@@ -131,7 +131,7 @@ TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
   try {
     make_report(dir.str(), no_recordings());
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(robot), std::string::npos) << e.what();
   }
   EXPECT_TRUE(fs::exists(dir.report("stale.txt")));  // the old report is untouched
@@ -165,7 +165,7 @@ TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
   const auto message = [&](const ReportOptions& o) {
     try {
       make_report(dir.str(), o);
-    } catch (const io::InputError& e) {
+    } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

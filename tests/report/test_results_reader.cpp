@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "report/results_reader.h"
 #include "report_test_util.h"
 
@@ -60,7 +60,7 @@ TEST(ResultsReader, ErrorsNameThePath) {
   try {
     read_results("/nonexistent/evovox-results");
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/evovox-results: no such results folder"), std::string::npos) << e.what();
   }
   const fs::path empty = fs::temp_directory_path() / ("evovox-report-empty-" + std::to_string(getpid()));
@@ -68,7 +68,7 @@ TEST(ResultsReader, ErrorsNameThePath) {
   try {
     read_results(empty.string());
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(empty.string() + ": no runs found"), std::string::npos) << e.what();
   }
   fs::remove_all(empty);
@@ -81,13 +81,13 @@ TEST(ResultsReader, ErrorsNameThePath) {
   try {
     read_results(dir.str());
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(file + ":3: column 'best_ground': expected a number, got 'abc'"),
               std::string::npos) << e.what();
   }
 
   std::ofstream(file, std::ios::binary) << "generation,population\n0,4\n";
-  EXPECT_THROW(read_results(dir.str()), io::InputError);
+  EXPECT_THROW(read_results(dir.str()), InputError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "io/error.h"
+#include "base/error.h"
 #include "io/robot_json.h"
 #include "physics/environment.h"
 #include "report/trajectory_file.h"
@@ -57,7 +57,7 @@ TEST(Video, HalfASecondAt30FpsIs15Frames) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir.path))  // no temporary files left
     EXPECT_EQ(e.path().filename().string().rfind(".v.tmp", 0), std::string::npos) << e.path();
   o.width = 161;
-  EXPECT_THROW(write_video(t, out, o), io::InputError);
+  EXPECT_THROW(write_video(t, out, o), InputError);
 }
 
 TEST(VideoCommand, EvaluateWritesAVideo) {

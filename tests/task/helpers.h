@@ -16,21 +16,21 @@
 namespace evovox::task::testing {
 
 // A block of one material over design cells lo..hi (inclusive), the paper's palette.
-inline io::Robot block_robot(int material, std::array<int, 3> lo, std::array<int, 3> hi) {
+inline develop::Robot block_robot(int material, std::array<int, 3> lo, std::array<int, 3> hi) {
   develop::Body body;
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)
       for (int x = lo[0]; x <= hi[0]; ++x) body.cells.push_back({x, y, z, material});
-  io::sort_cells(body.cells, {11, 11, 11});
+  develop::sort_cells(body.cells, {11, 11, 11});
   return develop::make_robot(body, nullptr);
 }
 
 // The 3x3x3 block around the design-space centre column, on the floor: task x, y in -1..1.
-inline io::Robot centre_cube(int material) { return block_robot(material, {4, 4, 0}, {6, 6, 2}); }
+inline develop::Robot centre_cube(int material) { return block_robot(material, {4, 4, 0}, {6, 6, 2}); }
 
 // The robot of the first valid genome of `seed` (as `evovox develop --seed`).
-inline io::Robot seed_robot(std::uint64_t seed) {
-  develop::Rng rng(seed);
+inline develop::Robot seed_robot(std::uint64_t seed) {
+  Rng rng(seed);
   develop::Grower grower;
   const develop::RandomRobot r = develop::grow_random_valid(rng, grower);
   return develop::make_robot(r.growth.body, &r.genome);

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../cli/run_command.h"
-#include "../develop/temp_dir.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
 #include "helpers.h"
 
 namespace evovox::task {
@@ -26,9 +26,9 @@ std::vector<nlohmann::json> json_lines(const std::string& output) {
 }
 
 struct RobotFile {
-  develop::testing::TempDir dir;
+  test::TempDir dir;
   std::string path = dir.file("robot.json");
-  explicit RobotFile(const io::Robot& robot) { io::write_robot(robot, path); }
+  explicit RobotFile(const develop::Robot& robot) { io::write_robot(robot, path); }
 };
 
 TEST(EvaluateCommand, JsonOnGroundAndInWater) {

@@ -15,8 +15,8 @@ namespace evovox::task {
 namespace {
 
 TEST(Determinism, SameBodyTwiceOrInAnotherOrderIsBitIdentical) {
-  const io::Robot a = testing::seed_robot(5);  // 35 hard-muscle voxels
-  const io::Robot b = testing::seed_robot(3);
+  const develop::Robot a = testing::seed_robot(5);  // 35 hard-muscle voxels
+  const develop::Robot b = testing::seed_robot(3);
   const TaskConfig config = testing::short_config(0.05);
   for (const char* env : {"ground", "water"}) {
     const physics::Environment e = physics::environment_preset(env);
@@ -34,7 +34,7 @@ TEST(Determinism, SameBodyTwiceOrInAnotherOrderIsBitIdentical) {
 }
 
 TEST(Determinism, ConcurrentEvaluationsAgree) {
-  const io::Robot a = testing::seed_robot(5);
+  const develop::Robot a = testing::seed_robot(5);
   const TaskConfig config = testing::short_config(0.03);
   const physics::Environment e = physics::environment_preset("ground");
   const EvaluationResult alone = evaluate(a, e, config);
@@ -48,7 +48,7 @@ TEST(Determinism, ConcurrentEvaluationsAgree) {
 }
 
 TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
-  const io::Robot robot = testing::seed_robot(5);
+  const develop::Robot robot = testing::seed_robot(5);
   const physics::Environment env = physics::environment_preset("ground");
   const TaskConfig config;
   const std::uint64_t base = cache_key(robot, env, config);
@@ -105,15 +105,15 @@ TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
 }
 
 TEST(CacheKey, BodyAndPaletteMatterTheGenomeDoesNot) {
-  const io::Robot robot = testing::seed_robot(5);
+  const develop::Robot robot = testing::seed_robot(5);
   const physics::Environment env = physics::environment_preset("water");
   const TaskConfig config;
   const std::uint64_t base = cache_key(robot, env, config);
   // The key from the body hash alone agrees for robots made with the paper's palette.
-  EXPECT_EQ(cache_key(io::body_hash(robot.cells), env, config), base);
+  EXPECT_EQ(cache_key(develop::body_hash(robot.cells), env, config), base);
   EXPECT_EQ(cache_key(develop::body_hash(develop::body_of(robot)), env, config), base);
 
-  io::Robot other = robot;
+  develop::Robot other = robot;
   other.genome.clear();
   EXPECT_EQ(cache_key(other, env, config), base);
   other.palette[0].name = "red muscle";

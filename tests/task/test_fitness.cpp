@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "develop/rng.h"
+#include "base/rng.h"
 #include "helpers.h"
 #include "task/evaluate.h"
 
@@ -29,7 +29,7 @@ TEST(Fitness, HandSetFinalState) {
 }
 
 TEST(Fitness, FormulaProperties) {
-  develop::Rng rng(5);
+  Rng rng(5);
   for (int i = 0; i < 2000; ++i) {
     const double d_box = 30 * rng.uniform(0, 1), d_robot = 30 * rng.uniform(0, 1);
     const double f = fitness_value(d_box, d_robot);
@@ -47,7 +47,7 @@ TEST(Fitness, FormulaProperties) {
 TEST(Fitness, PassiveBodyDoesNotMove) {
   // A bone cube centred on the centre column, its centre of mass at (0, 0, 1) voxels: 15 voxels
   // from the box's centre (15, 0, 1); nothing moves, so f = 1 / (1 + 15).
-  const io::Robot robot = testing::centre_cube(develop::kBone);
+  const develop::Robot robot = testing::centre_cube(develop::kBone);
   for (const char* env : {"ground", "water"}) {
     const EvaluationResult r = evaluate(robot, physics::environment_preset(env), testing::short_config(0.3));
     ASSERT_FALSE(r.diverged) << r.reason;

@@ -15,9 +15,9 @@ namespace {
 using physics::Vec3;
 
 // A bone cube with one muscle voxel at task cell (1, 0, 1): its only exposed face is +x.
-io::Robot cube_with_one_muscle() {
-  io::Robot robot = testing::centre_cube(develop::kBone);
-  for (io::RobotCell& c : robot.cells)
+develop::Robot cube_with_one_muscle() {
+  develop::Robot robot = testing::centre_cube(develop::kBone);
+  for (develop::RobotCell& c : robot.cells)
     if (c.x == 6 && c.y == 5 && c.z == 1) c.material = develop::kHardMuscle;
   return robot;
 }
@@ -35,7 +35,7 @@ double phase_toward(const TaskSimulation& sim, int k, int box) {
 
 TEST(MultiTarget, TargetSwitchesOnScheduleAndPhasesFollow) {
   // One muscle voxel alone (it has no links, so it only bounces: its directions stay put).
-  const io::Robot robot = testing::block_robot(develop::kHardMuscle, {5, 5, 0}, {5, 5, 0});
+  const develop::Robot robot = testing::block_robot(develop::kHardMuscle, {5, 5, 0}, {5, 5, 0});
   TaskConfig config;
   config.boxes = {BoxSpec{{15, 0}}, BoxSpec{{15, 15}}, BoxSpec{{15, -6}}};
   config.targets = {{0.0, 0}, {0.01, 1}, {0.02, -1}, {0.03, 2}, {0.04, 0}};
@@ -133,7 +133,7 @@ TEST(MultiTarget, ThePapersScene) {
   EXPECT_EQ(target_at(c, 30.0), 2);
   EXPECT_EQ(target_at(c, 89.0), 4);
   // The scene builds around a full-size robot: nothing overlaps.
-  const io::Robot robot = testing::block_robot(develop::kHardMuscle, {0, 0, 0}, {10, 10, 1});
+  const develop::Robot robot = testing::block_robot(develop::kHardMuscle, {0, 0, 0}, {10, 10, 1});
   const TaskModel t = compile_task(build_scene(robot, physics::environment_preset("ground"), c));
   EXPECT_EQ(t.model.n_bodies, 6);
 }

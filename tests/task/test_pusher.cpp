@@ -18,7 +18,7 @@ namespace evovox::test {
 namespace {
 
 task::EvaluationResult push(double dt_frac) {
-  const io::Robot robot = io::read_robot(std::string(EVOVOX_TEST_DATA) + "/task/pusher.json");
+  const develop::Robot robot = io::read_robot(std::string(EVOVOX_TEST_DATA) + "/task/pusher.json");
   task::TaskConfig cfg;  // the paper's task: one box 15 voxels along +x, 10 s
   cfg.dt_frac = dt_frac;
   return task::evaluate(robot, physics::environment_preset("ground"), cfg);

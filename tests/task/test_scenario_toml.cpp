@@ -3,9 +3,9 @@
 
 #include <fstream>
 
-#include "../develop/temp_dir.h"
+#include "support/temp_dir.h"
 #include "helpers.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "task/scenario_toml.h"
 
 namespace evovox::task {
@@ -13,7 +13,7 @@ namespace {
 
 const physics::Environment kGround = physics::environment_preset("ground");
 
-std::string write(const develop::testing::TempDir& dir, const std::string& text) {
+std::string write(const test::TempDir& dir, const std::string& text) {
   const std::string path = dir.file("scenario.toml");
   std::ofstream(path) << text;
   return path;
@@ -22,7 +22,7 @@ std::string write(const develop::testing::TempDir& dir, const std::string& text)
 std::string error_of(const std::string& path) {
   try {
     read_scenario(path);
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     return e.what();
   }
   return "no error";
@@ -37,7 +37,7 @@ TEST(ScenarioToml, TheExampleFileIsTheBuiltInMultiTargetScene) {
 }
 
 TEST(ScenarioToml, KeysOverrideTheBase) {
-  const develop::testing::TempDir dir;
+  const test::TempDir dir;
   const TaskConfig c = read_scenario(write(dir, R"(
 duration = 2
 phase_update_interval = 0.005
@@ -74,34 +74,34 @@ TEST(ScenarioToml, ATableInsideAnotherFile) {
   try {
     task_config_from_toml(*toml::parse("base = \"paper\"").as_table(), "experiment.toml [task]");
     FAIL();
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("'base'"), std::string::npos) << e.what();
   }
 }
 
 TEST(ScenarioToml, ErrorsNameTheFileAndTheKey) {
-  const develop::testing::TempDir dir;
+  const test::TempDir dir;
   const struct {
     const char* text;
     const char* key;
   } cases[] = {
-      {"durations = 3", "'durations' is not a known key"},
-      {"duration = \"ten\"", "'duration' must be a number"},
-      {"duration = -1", "'duration' must be > 0"},
-      {"phase_update_interval = -0.1", "'phase_update_interval'"},
-      {"[box]\nsize = [3, 3]", "'box.size' must be an array of 3"},
-      {"[box]\nsize = [3, 3, 0]", "'box.size'"},
-      {"[box]\ncolour = 1", "'box.colour' is not a known key"},
-      {"[box]\ndensity = 0", "'box.density' must be > 0"},
-      {"[[boxes]]\ncentre = [1, 2, 3]", "'boxes[0].centre' must be an array of 2"},
-      {"[[boxes]]\nwhere = [1, 2]", "'boxes[0].where'"},
-      {"[[targets]]\nt_start = 0\nbox = 3", "'targets[0].box' must be a box index"},
-      {"[[targets]]\nt_start = 0", "'targets[0]' needs t_start"},
-      {"[[targets]]\nt_start = 5\nbox = 0\n[[targets]]\nt_start = 1\nbox = 0", "'targets[1].t_start'"},
-      {"scored_box = 2", "'scored_box'"},
-      {"[physics]\ndt = 0.1", "'physics.dt' is not a known key"},
-      {"[physics]\ndt_frac = 0", "'physics.dt_frac' must be > 0"},
-      {"base = \"nope\"", "unknown scenario 'nope'"},
+      {"durations = 3", "unknown key 'durations' (the top-level keys are duration,"},
+      {"duration = \"ten\"", ":1: duration: expected a number > 0, got the string \"ten\""},
+      {"duration = -1", ":1: duration: expected a number > 0, got -1"},
+      {"phase_update_interval = -0.1", "phase_update_interval: expected a number >= 0, got -0.1"},
+      {"[box]\nsize = [3, 3]", ":2: box.size: expected an array of 3 integers"},
+      {"[box]\nsize = [3, 3, 0]", "box.size: expected an array of 3 integers, each in [1, 100], got [3, 3, 0]"},
+      {"[box]\ncolour = 1", "unknown key 'box.colour' (the keys of [box] are size,"},
+      {"[box]\ndensity = 0", "box.density: expected a number > 0, got 0"},
+      {"[[boxes]]\ncentre = [1, 2, 3]", "boxes[0]: expected {centre = [x, y]}"},
+      {"[[boxes]]\nwhere = [1, 2]", "boxes[0]: expected {centre = [x, y]} with x and y in [-1000, 1000], got {where = [1, 2]}"},
+      {"[[targets]]\nt_start = 0\nbox = 3", "targets[0].box: expected a box index 0..0 or -1"},
+      {"[[targets]]\nt_start = 0", "targets[0]: expected {t_start = seconds >= 0, box = an index into boxes or -1}"},
+      {"[[targets]]\nt_start = 5\nbox = 0\n[[targets]]\nt_start = 1\nbox = 0", "targets[1].t_start: must not be earlier"},
+      {"scored_box = 2", "scored_box: expected -1 (the final target) or a box index 0..0, got 2"},
+      {"[physics]\ndt = 0.1", "unknown key 'physics.dt' (the keys of [physics] are dt_frac,"},
+      {"[physics]\ndt_frac = 0", "physics.dt_frac: expected a number > 0, got 0"},
+      {"base = \"nope\"", ":1: base: expected one of \"paper\", \"multi-target\", got \"nope\""},
       {"duration = ", "scenario.toml"},
   };
   for (const auto& c : cases) {
@@ -111,7 +111,7 @@ TEST(ScenarioToml, ErrorsNameTheFileAndTheKey) {
     EXPECT_NE(message.find(path), std::string::npos) << message;
   }
   EXPECT_NE(error_of(dir.file("missing.toml")).find("missing.toml"), std::string::npos);
-  EXPECT_THROW(load_scenario("no-such-scenario"), io::InputError);
+  EXPECT_THROW(load_scenario("no-such-scenario"), InputError);
 }
 
 }  // namespace

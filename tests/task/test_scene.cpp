@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "helpers.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "physics/step.h"
 #include "task/scene.h"
 #include "task/simulation.h"
@@ -18,7 +18,7 @@ using physics::Vec3;
 
 TEST(Placement, LowestLayerOnTheFloorCentreColumnAtTheOrigin) {
   // A robot floating in the design space: cells x 3..6, y 5..7, z 4..6.
-  const io::Robot robot = testing::block_robot(develop::kBone, {3, 5, 4}, {6, 7, 6});
+  const develop::Robot robot = testing::block_robot(develop::kBone, {3, 5, 4}, {6, 7, 6});
   const TaskModel t = compile_task(build_scene(robot, physics::environment_preset("ground"), TaskConfig{}));
   const physics::State st = physics::make_state(t.model);
   const double s = t.model.s;
@@ -39,7 +39,7 @@ TEST(Placement, LowestLayerOnTheFloorCentreColumnAtTheOrigin) {
 }
 
 TEST(Placement, TheBoxIsItsOwnBody15VoxelsAlongX) {
-  const io::Robot robot = testing::centre_cube(develop::kFat);
+  const develop::Robot robot = testing::centre_cube(develop::kFat);
   const TaskScene scene = build_scene(robot, physics::environment_preset("ground"), TaskConfig{});
   EXPECT_TRUE(scene.def.settings.collisions);
   EXPECT_EQ(scene.def.materials.size(), 5u);  // the paper's four, then the box material
@@ -66,7 +66,7 @@ TEST(Placement, TheBoxIsItsOwnBody15VoxelsAlongX) {
 }
 
 TEST(Placement, TheBoxRestsAndAPassiveRobotStays) {
-  const io::Robot robot = testing::centre_cube(develop::kBone);
+  const develop::Robot robot = testing::centre_cube(develop::kBone);
   for (const char* env : {"ground", "water"}) {
     TaskSimulation sim(robot, physics::environment_preset(env), testing::short_config(0.2));
     ASSERT_TRUE(sim.run()) << env;
@@ -81,15 +81,15 @@ TEST(Placement, TheBoxRestsAndAPassiveRobotStays) {
 }
 
 TEST(Placement, BoxesThatOverlapAreErrors) {
-  const io::Robot robot = testing::centre_cube(develop::kBone);
+  const develop::Robot robot = testing::centre_cube(develop::kBone);
   TaskConfig config;
   config.boxes = {BoxSpec{{2.0, 0.0}}};  // cells 1..3 overlap the cube's x = 1
-  EXPECT_THROW(build_scene(robot, physics::environment_preset("ground"), config), io::InputError);
+  EXPECT_THROW(build_scene(robot, physics::environment_preset("ground"), config), InputError);
   config.boxes = {BoxSpec{{15.0, 0.0}}, BoxSpec{{16.0, 1.0}}};
   try {
     build_scene(robot, physics::environment_preset("ground"), config);
     FAIL() << "no error";
-  } catch (const io::InputError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("box 1"), std::string::npos) << e.what();
   }
   config.boxes = {BoxSpec{{3.0, 0.0}}};  // touching is fine: cells 2..4 next to the cube's x = 1
@@ -97,7 +97,7 @@ TEST(Placement, BoxesThatOverlapAreErrors) {
 }
 
 TEST(Placement, BoxesAroundTheRobotAndSnapping) {
-  const io::Robot robot = testing::centre_cube(develop::kBone);
+  const develop::Robot robot = testing::centre_cube(develop::kBone);
   TaskConfig config;
   config.boxes = {BoxSpec{{-15.0, 0.0}}, BoxSpec{{0.0, -15.0}}, BoxSpec{{10.4, 10.6}}};
   const TaskModel t = compile_task(build_scene(robot, physics::environment_preset("ground"), config));
@@ -114,9 +114,9 @@ TEST(Placement, BoxesAroundTheRobotAndSnapping) {
 }
 
 TEST(Placement, AnEmptyRobotIsAnError) {
-  io::Robot robot = testing::centre_cube(develop::kBone);
+  develop::Robot robot = testing::centre_cube(develop::kBone);
   robot.cells.clear();
-  EXPECT_THROW(build_scene(robot, physics::environment_preset("ground"), TaskConfig{}), io::InputError);
+  EXPECT_THROW(build_scene(robot, physics::environment_preset("ground"), TaskConfig{}), InputError);
 }
 
 }  // namespace

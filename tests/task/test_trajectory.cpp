@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../develop/temp_dir.h"
+#include "support/temp_dir.h"
 #include "helpers.h"
-#include "io/error.h"
+#include "base/error.h"
 #include "task/simulation.h"
 #include "task/trajectory.h"
 
@@ -17,8 +17,8 @@ namespace evovox::task {
 namespace {
 
 TEST(Trajectory, RecordingGivesTheSameResultAndEveryVoxel) {
-  const develop::testing::TempDir dir;
-  const io::Robot robot = testing::seed_robot(5);
+  const test::TempDir dir;
+  const develop::Robot robot = testing::seed_robot(5);
   const physics::Environment env = physics::environment_preset("ground");
   const TaskConfig config = testing::short_config(0.1);
   const EvaluationResult plain = evaluate(robot, env, config);
@@ -79,7 +79,7 @@ TEST(Trajectory, RecordingGivesTheSameResultAndEveryVoxel) {
 }
 
 TEST(Trajectory, PiecewiseAdvanceEqualsOneRun) {
-  const io::Robot robot = testing::seed_robot(3);
+  const develop::Robot robot = testing::seed_robot(3);
   TaskConfig config = testing::short_config(0.04);
   config.boxes.push_back(BoxSpec{{0, 15}});
   config.targets.push_back({0.0137, 1});
@@ -94,7 +94,7 @@ TEST(Trajectory, PiecewiseAdvanceEqualsOneRun) {
 TEST(Trajectory, UnwritablePathIsAnError) {
   EXPECT_THROW(evaluate_and_record(testing::seed_robot(3), physics::environment_preset("ground"),
                                    testing::short_config(0.01), "/nonexistent-dir/x/traj.json"),
-               io::InputError);
+               InputError);
 }
 
 }  // namespace

@@ -1,0 +1,385 @@
+#include "experiment/config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <toml++/toml.h>
+
+#include "develop/materials.h"
+#include "base/text.h"
+#include "base/error.h"
+#include "io/text_file.h"
+#include "base/keys.h"
+#include "task/task_keys.h"
+
+namespace evovox::experiment {
+
+const char* best_robots_name(BestRobots b) {
+  switch (b) {
+    case BestRobots::Every: return "every";
+    case BestRobots::Changed: return "changed";
+    case BestRobots::None: return "none";
+  }
+  return "unknown";
+}
+
+ExperimentConfig::ExperimentConfig() : palette(develop::paper_palette()) { afp.offspring = 0; }
+
+evolve::AfpConfig effective_afp(const ExperimentConfig& c) {
+  evolve::AfpConfig afp = c.afp;
+  if (afp.offspring == 0) afp.offspring = afp.population;
+  return afp;
+}
+
+std::vector<std::string> condition_names() { return {"ground", "water", "both"}; }
+
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& c,
+                                                         const std::string& condition) {
+  if (condition == "ground") return {c.ground};
+  if (condition == "water") return {c.water};
+  if (condition == "both") return {c.ground, c.water};
+  throw InputError("unknown condition '" + condition + "' (expected ground, water or both)");
+}
+
+namespace {
+
+using C = ExperimentConfig;
+
+const std::vector<std::string> kMaterialKeys = {"hard_muscle", "soft_muscle", "bone", "fat"};
+
+std::vector<std::string> action_names() {
+  std::vector<std::string> names;
+  for (int a = 0; a <= static_cast<int>(develop::Action::AddNegZ); ++a) {
+    names.push_back(develop::action_name(static_cast<develop::Action>(a)));
+  }
+  return names;
+}
+
+std::vector<std::string> material_names() {
+  std::vector<std::string> names;
+  for (int m = 0; m < develop::kMaterialCount; ++m) names.push_back(develop::material_name(m));
+  return names;
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& v) {
+  return static_cast<int>(std::find(names.begin(), names.end(), v) - names.begin());
+}
+
+std::vector<Key<C>> build_keys() {
+  std::vector<Key<C>> s;
+  // [experiment]
+  s.push_back(list_key<C>(
+      "experiment.conditions", condition_names(), 0,
+      [](C& c, const std::vector<std::string>& v) { c.conditions = v; }, [](const C& c) { return c.conditions; },
+      "conditions to run: ground only, water only, both (objectives: fitness per environment and age)"));
+  s.push_back(int_key<C, int>("experiment.runs", [](C& c) -> int& { return c.runs; }, 1, 100000,
+                           "independent runs per condition"));
+  s.push_back(int_key<C, std::int64_t>("experiment.seed", [](C& c) -> std::int64_t& { return c.seed; }, 0,
+                                    std::numeric_limits<std::int64_t>::max(),
+                                    "experiment seed; run r's seed is derived from it and r",
+                                    "from 0 to 2^63-1"));
+  // [evolution]
+  s.push_back(int_key<C, int>("evolution.population", [](C& c) -> int& { return c.afp.population; }, 2, 100000,
+                           "N: individuals kept after each selection"));
+  s.push_back(int_key<C, int>("evolution.generations", [](C& c) -> int& { return c.generations; }, 0, 1000000,
+                           "generations after the initial population (generation 0)"));
+  s.push_back(int_key<C, int>("evolution.offspring", [](C& c) -> int& { return c.afp.offspring; }, 0, 100000,
+                           "children per generation; 0: as many as the population (docs/model.md §6: N)"));
+  s.push_back(int_key<C, int>("evolution.newcomers", [](C& c) -> int& { return c.afp.newcomers; }, 0, 100000,
+                           "random individuals of age 0 per generation"));
+  s.push_back(num_key<C>("evolution.crossover_rate", [](C& c) -> double& { return c.afp.crossover_rate; },
+                      closed(0, 1), "probability that a child is a crossover rather than a copy of parent 1"));
+  s.push_back(num_key<C>("evolution.blx_alpha", [](C& c) -> double& { return c.afp.blx_alpha; }, closed(0, 10),
+                      "alpha of BLX-alpha"));
+  s.push_back(choice_key<C>(
+      "evolution.crossover_units", unit_set_names(),
+      [](C& c, const std::string& v) { c.crossover_units = unit_set_from_name(v); },
+      [](const C& c) { return std::string(unit_set_name(c.crossover_units)); },
+      "units whose incoming weights a crossover blends (one, drawn uniformly) [reading]"));
+  s.push_back(int_key<C, int>("evolution.tournament_size", [](C& c) -> int& { return c.afp.tournament_size; }, 2,
+                           1000, "individuals drawn per Pareto tournament"));
+  s.push_back(bool_key<C>("evolution.distinct_parents", [](C& c) -> bool& { return c.afp.distinct_parents; },
+                       "the two parents of a child are different individuals [reading]"));
+  // [develop]
+  s.push_back(int_key<C, int>("develop.design_size", [](C& c) -> int& { return c.develop.design_size; }, 3, 255,
+                           "cells per side of the design space", "odd, from 3 to 255"));
+  s.push_back(int_key<C, int>("develop.steps", [](C& c) -> int& { return c.develop.steps; }, 0, 100000,
+                           "N_dev: development steps"));
+  s.push_back(int_key<C, int>("develop.max_voxels", [](C& c) -> int& { return c.develop.max_voxels; }, 1,
+                           16581375, "voxel cap of a body"));
+  s.push_back(num_key<C>("develop.threshold", [](C& c) -> double& { return c.develop.threshold; }, finite(),
+                      "an output's bit is 1 above this [reading]"));
+  s.push_back(choice_key<C>(
+      "develop.neighbourhood", {"moore26", "face6"},
+      [](C& c, const std::string& v) {
+        c.develop.neighbourhood = v == "moore26" ? develop::Neighbourhood::Moore26 : develop::Neighbourhood::Face6;
+      },
+      [](const C& c) { return std::string(develop::neighbourhood_name(c.develop.neighbourhood)); },
+      "cells the morphogen inputs count [reading]"));
+  s.push_back(choice_key<C>(
+      "develop.position_input", {"centred", "unit"},
+      [](C& c, const std::string& v) {
+        c.develop.position_input = v == "centred" ? develop::PositionInput::Centred : develop::PositionInput::Unit;
+      },
+      [](const C& c) { return std::string(develop::position_input_name(c.develop.position_input)); },
+      "x, y, z inputs: centred in [-1, 1] or unit in [0, 1] [reading]"));
+  s.push_back(list_key<C>(
+      "develop.actions", action_names(), 8,
+      [](C& c, const std::vector<std::string>& v) {
+        for (int i = 0; i < 8; ++i) c.develop.actions[i] = static_cast<develop::Action>(index_of(action_names(), v[i]));
+      },
+      [](const C& c) {
+        std::vector<std::string> v;
+        for (develop::Action a : c.develop.actions) v.push_back(develop::action_name(a));
+        return v;
+      },
+      "action of bits (xadd, yadd, zadd) = 000, 001, ..., 111 [reading]"));
+  s.push_back(list_key<C>(
+      "develop.material_bits", material_names(), 4,
+      [](C& c, const std::vector<std::string>& v) {
+        for (int i = 0; i < 4; ++i) c.develop.material_bits[i] = index_of(material_names(), v[i]);
+      },
+      [](const C& c) {
+        std::vector<std::string> v;
+        for (int m : c.develop.material_bits) v.push_back(develop::material_name(m));
+        return v;
+      },
+      "material of bits (m1, m2) = 00, 01, 10, 11 [reading]"));
+  s.push_back(int_key<C, int>("develop.max_attempts", [](C& c) -> int& { return c.develop.max_attempts; }, 1,
+                           100000000, "genomes tried for one valid body before the run fails (docs/model.md §4.5)"));
+  // [materials]
+  s.push_back(num_key<C>("materials.voxel_size", [](C& c) -> double& { return c.voxel_size; }, positive(),
+                      "m, voxel edge"));
+  for (int m = 0; m < develop::kMaterialCount; ++m) {
+    const std::string p = "materials." + kMaterialKeys[m] + ".";
+    const auto field = [m](double develop::RobotMaterial::*f) {
+      return [m, f](C& c) -> double& { return c.palette[static_cast<std::size_t>(m)].*f; };
+    };
+    s.push_back(num_key<C>(p + "youngs_modulus", field(&develop::RobotMaterial::youngs_modulus), positive(), "Pa"));
+    s.push_back(num_key<C>(p + "density", field(&develop::RobotMaterial::density), positive(), "kg/m^3"));
+    s.push_back(num_key<C>(p + "cte", field(&develop::RobotMaterial::cte), finite(), "1/degC, thermal expansion"));
+    s.push_back(num_key<C>(p + "mu_static", field(&develop::RobotMaterial::mu_static), non_negative(), "static friction"));
+    s.push_back(num_key<C>(p + "mu_kinetic", field(&develop::RobotMaterial::mu_kinetic), non_negative(), "kinetic friction"));
+    if (develop::is_muscle(m)) {
+      s.push_back(num_key<C>(p + "amplitude", field(&develop::RobotMaterial::amplitude), non_negative(),
+                          "degC, actuation amplitude"));
+      s.push_back(num_key<C>(p + "period", field(&develop::RobotMaterial::period), positive(),
+                          "s, actuation period (the same for every muscle)"));
+    }
+  }
+  // [environment.*]
+  const auto append = [&s](std::vector<Key<C>> keys) {
+    for (Key<C>& k : keys) s.push_back(std::move(k));
+  };
+  append(nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment.ground",
+                                              [](C& c) -> physics::Environment& { return c.ground; }));
+  append(nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment.water",
+                                              [](C& c) -> physics::Environment& { return c.water; }));
+  // [output]
+  s.push_back(choice_key<C>(
+      "output.best_robots", {"every", "changed", "none"},
+      [](C& c, const std::string& v) {
+        c.best_robots = v == "every" ? BestRobots::Every : v == "changed" ? BestRobots::Changed : BestRobots::None;
+      },
+      [](const C& c) { return std::string(best_robots_name(c.best_robots)); },
+      "best robot file per environment: every generation, only when the best changes, or none"));
+  s.push_back(bool_key<C>("output.population", [](C& c) -> bool& { return c.population_csv; },
+                       "write population.csv (every generation's population and its non-dominated set)"));
+  // [task]: the task's own keys, as in a scenario file
+  append(nested_keys<C, task::TaskConfig>(task::task_keys().keys(), "task", [](C& c) -> task::TaskConfig& { return c.task; }));
+  return s;
+}
+
+const KeyTable<C>& keys() {
+  static const KeyTable<C> table(build_keys());
+  return table;
+}
+
+// ---- reading ------------------------------------------------------------------------------------
+
+struct Context {
+  std::string source;
+  std::set<std::string> overridden;  // keys set by --set
+  std::map<std::string, std::string> assignments;  // key -> "KEY=VALUE" as given
+  std::string where(const std::string& key, const toml::node& n) const {
+    if (const auto it = assignments.find(key); it != assignments.end()) return "--set " + it->second;
+    const auto line = n.source().begin.line;
+    return line ? source + ":" + std::to_string(line) : source;
+  }
+};
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+void apply_override(toml::table& root, const std::string& assignment, Context& ctx) {
+  const auto eq = assignment.find('=');
+  const std::string key = eq == std::string::npos ? "" : trim(assignment.substr(0, eq));
+  if (key.empty()) throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. evolution.population=10");
+  const std::string value = trim(assignment.substr(eq + 1));
+  std::vector<std::string> parts;
+  for (std::size_t b = 0;;) {
+    const auto d = key.find('.', b);
+    parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
+    if (parts.back().empty()) throw InputError("--set " + assignment + ": '" + key + "' is not a key");
+    if (d == std::string::npos) break;
+    b = d + 1;
+  }
+
+  toml::table parsed;
+  const toml::node* node = nullptr;
+  try {
+    parsed = toml::parse(std::string_view("v = " + value), std::string_view("--set"));
+    node = parsed.get("v");
+  } catch (const toml::parse_error&) {
+    node = nullptr;
+  }
+  toml::array words;
+  toml::value<std::string> word(value);
+  const Key<C>* spec = keys().find(key);
+  if (!node || (spec && spec->string_list && node->is_string())) {
+    const std::string text = node ? node->as_string()->get() : value;
+    if (spec && spec->string_list) {
+      for (std::size_t b = 0;;) {
+        const auto d = text.find(',', b);
+        words.push_back(trim(text.substr(b, d == std::string::npos ? std::string::npos : d - b)));
+        if (d == std::string::npos) break;
+        b = d + 1;
+      }
+      node = &words;
+    } else {
+      node = &word;
+    }
+  }
+
+  toml::table* table = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* child = table->get(parts[i]);
+    if (!child) {
+      table->insert_or_assign(parts[i], toml::table{});
+      child = table->get(parts[i]);
+    }
+    if (!child->is_table()) {
+      throw InputError("--set " + assignment + ": '" + parts[i] + "' in '" + key +
+                           "' is not a table (an array of tables is set as a whole, in TOML syntax)");
+    }
+    table = child->as_table();
+  }
+  table->insert_or_assign(parts.back(), *node);
+  ctx.overridden.insert(key);
+  ctx.assignments[key] = assignment;
+}
+
+void check_whole(const ExperimentConfig& c, const std::string& source) {
+  // One actuation waveform per scene (develop/robot_scene.h).
+  const double period = c.palette[develop::kHardMuscle].period;
+  if (c.palette[develop::kSoftMuscle].period != period) {
+    throw InputError(source + ": materials.soft_muscle.period: expected the same period as "
+                         "materials.hard_muscle.period (" + format_double(period) +
+                         " s; one actuation waveform per scene), got " +
+                         format_double(c.palette[develop::kSoftMuscle].period));
+  }
+  if (c.develop.design_size % 2 == 0) {
+    throw InputError(source + ": develop.design_size: expected an odd integer from 3 to 255, got " +
+                         std::to_string(c.develop.design_size));
+  }
+  try {
+    develop::validate(c.develop);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+  try {
+    validate(effective_afp(c));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(source + ": evolution." + e.what());
+  }
+  task::validate(c.task, source, "task.");
+}
+
+}  // namespace
+
+ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
+                                  const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(std::string_view(text), std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ":" +
+                         std::to_string(e.source().begin.column) + ": not valid TOML: " +
+                         std::string(e.description()));
+  }
+  Context ctx;
+  ctx.source = source;
+  for (const std::string& o : overrides) apply_override(root, o, ctx);
+  ExperimentConfig c;
+  keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
+  check_whole(c, source);
+  c.source = source;
+  c.overrides = overrides;
+  return c;
+}
+
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides);
+}
+
+// ---- writing ------------------------------------------------------------------------------------
+
+std::string resolved_toml(const ExperimentConfig& c) {
+  std::ostringstream o;
+  o << "# evovox experiment, resolved: every key with the value used (docs/evolve.md).\n";
+  o << "# config: " << (c.source.empty() ? "(defaults)" : c.source) << "\n";
+  for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
+  o << "\n" << keys().toml(c, true);
+  return o.str();
+}
+
+namespace {
+
+void flatten(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (auto&& [k, v] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (v.is_table()) {
+      flatten(*v.as_table(), key, out);
+    } else {
+      out[key] = node_text(v);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> incompatible_keys(const std::string& a, const std::string& b) {
+  static const std::set<std::string> kFree = {"experiment.runs", "experiment.conditions", "evolution.generations"};
+  std::map<std::string, std::string> fa, fb;
+  flatten(toml::parse(std::string_view(a)), "", fa);
+  flatten(toml::parse(std::string_view(b)), "", fb);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : fa) keys.insert(k);
+  for (const auto& [k, v] : fb) keys.insert(k);
+  std::vector<std::string> differ;
+  for (const std::string& k : keys) {
+    if (kFree.count(k)) continue;
+    const auto ia = fa.find(k), ib = fb.find(k);
+    if (ia == fa.end() || ib == fb.end() || ia->second != ib->second) differ.push_back(k);
+  }
+  return differ;
+}
+
+std::vector<KeyInfo> config_keys() {
+  const ExperimentConfig defaults;
+  std::vector<KeyInfo> out;
+  for (const Key<C>& k : keys().keys()) out.push_back({k.name, k.type, k.get(defaults), k.range, k.doc});
+  return out;
+}
+
+}  // namespace evovox::experiment

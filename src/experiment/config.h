@@ -1,0 +1,100 @@
+// Experiments in TOML (docs/evolve.md): every parameter of the model with docs/model.md's default, the
+// conditions, runs and seed. A config file holds any subset of the keys; the rest keep their
+// defaults. --set KEY=VALUE overrides a key after the file is read. Every value is checked before
+// any work starts: an unknown key, a wrong type or a value out of range is an InputError naming
+// the file (or --set) and the key, and what was expected. docs/evolve.md lists every key.
+//
+// Sections: [experiment] [evolution] [develop] [materials] [materials.<material>]
+// [environment.ground] [environment.water] [output], and [task] — the task's own keys, those of a
+// scenario file (task/scenario_toml.h, docs/task.md), read by the task's parser.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "develop/config.h"
+#include "evolve/afp.h"
+#include "evolve/crossover.h"
+#include "experiment/network_units.h"
+#include "develop/robot.h"
+#include "physics/environment.h"
+#include "task/scenario.h"
+
+namespace evovox::experiment {
+
+// What the best robot of each generation is written for.
+enum class BestRobots : int { Every, Changed, None };
+const char* best_robots_name(BestRobots b);  // "every", "changed", "none"
+
+struct ExperimentConfig {
+  // [experiment]
+  std::vector<std::string> conditions = {"ground", "water", "both"};
+  int runs = 30;
+  std::int64_t seed = 1;
+
+  // [evolution]
+  evolve::AfpConfig afp;  // afp.offspring 0 means: the population size (effective_afp)
+  int generations = 200;  // generations after generation 0 (the initial population)
+  UnitSet crossover_units = UnitSet::Any;
+
+  // [develop]
+  develop::DevelopConfig develop;
+
+  // [materials]
+  double voxel_size = 0.01;  // m
+  std::vector<develop::RobotMaterial> palette;  // the paper's four materials (develop/materials.h)
+
+  // [environment.ground], [environment.water]
+  physics::Environment ground = physics::environment_preset("ground");
+  physics::Environment water = physics::environment_preset("water");
+
+  // [task]
+  task::TaskConfig task;
+
+  // [output]
+  BestRobots best_robots = BestRobots::Every;
+  bool population_csv = true;
+
+  // Provenance, recorded in the resolved config.
+  std::string source;                  // the config file ("" for the defaults)
+  std::vector<std::string> overrides;  // "KEY=VALUE", as given to --set, in order
+
+  ExperimentConfig();
+};
+
+// The AFP settings with evolution.offspring = 0 resolved to the population size.
+evolve::AfpConfig effective_afp(const ExperimentConfig& config);
+
+// The condition names: "ground", "water", "both".
+std::vector<std::string> condition_names();
+// The environments of a condition, in objective order ("both": ground, then water).
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& config,
+                                                         const std::string& condition);
+
+// Reads `path` and applies `overrides` ("KEY=VALUE" each; VALUE in TOML syntax, or a bare word
+// taken as a string, or for a list of strings a comma-separated list). Throws InputError.
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from TOML text; `source` names it in messages.
+ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
+                                  const std::vector<std::string>& overrides = {});
+
+// The resolved config: every key with its value, as TOML that parse_experiment reads back to the
+// same config; comments record the source file and the overrides.
+std::string resolved_toml(const ExperimentConfig& config);
+
+// The keys a checkpoint must agree on to be resumed: every key except experiment.runs,
+// experiment.conditions and evolution.generations. Returns the keys whose values differ between
+// two resolved configs (empty: compatible).
+std::vector<std::string> incompatible_keys(const std::string& resolved_a, const std::string& resolved_b);
+
+// Every key of the config with its kind, default and range, for docs and --help-config.
+struct KeyInfo {
+  std::string key;
+  std::string type;     // "integer", "number", "boolean", "string", "list of strings", ...
+  std::string fallback; // the default, as TOML
+  std::string range;    // what is accepted
+  std::string doc;
+};
+std::vector<KeyInfo> config_keys();
+
+}  // namespace evovox::experiment

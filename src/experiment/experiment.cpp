@@ -1,0 +1,361 @@
+#include "experiment/experiment.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "experiment/checkpoint.h"
+#include "experiment/robot_problem.h"
+#include "experiment/run.h"
+#include "base/text.h"
+#include "exec/evaluation.h"
+#include "exec/mpi_backend.h"
+#include "exec/thread_pool.h"
+#include "io/atomic_file.h"
+#include "base/error.h"
+
+namespace evovox::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string duration_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char buf[64];
+  const long t = std::lround(s);
+  if (t >= 3600) {
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  } else if (t >= 60) {
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  } else {
+    std::snprintf(buf, sizeof buf, "%lds", t);
+  }
+  return buf;
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// Progress of all runs (called from the runs' threads). Work is counted in evaluations per
+// individual: a generation of a two-environment condition weighs twice.
+class Progress : public RunObserver {
+ public:
+  Progress(std::FILE* out, bool terminal, int runs_per_condition, int generations, std::map<std::string, int> weights)
+      : out_(out), terminal_(terminal), runs_(runs_per_condition), generations_(generations),
+        weights_(std::move(weights)), start_(std::chrono::steady_clock::now()) {
+    for (const auto& [dir, w] : weights_) total_ += static_cast<double>(w) * (generations + 1);
+  }
+
+  void on_start(const RunSpec& spec, int first) override {
+    std::lock_guard lock(mutex_);
+    done_ += static_cast<double>(weights_.at(spec.dir)) * std::min(first, generations_ + 1);
+    if (first > 0) {
+      std::string text = "[";
+      text += label(spec);
+      text += first > generations_ ? "] already complete" : "] resuming after generation ";
+      if (first <= generations_) text += std::to_string(first - 1);
+      print_line(text, true);
+    }
+  }
+
+  void on_generation(const GenerationReport& r) override {
+    std::lock_guard lock(mutex_);
+    const double w = weights_.at(r.spec->dir);
+    done_ += w;
+    computed_ += w;
+    simulations_ += r.counts.simulations;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = elapsed > 0 ? simulations_ / elapsed : 0.0;
+    // With runs side by side, completions start late and then come steadily: the rate is taken
+    // from the first completion on (until there are two, from the start).
+    if (first_done_ < 0) {
+      first_done_ = elapsed;
+      first_work_ = computed_;
+    }
+    const double span = elapsed - first_done_, work = computed_ - first_work_;
+    const double rate_now = span > 0 && work > 0 ? work / span : (elapsed > 0 ? computed_ / elapsed : 0.0);
+    const double eta = rate_now > 0 ? (total_ - done_) / rate_now : NAN;
+    std::string best;
+    for (std::size_t k = 0; k < r.objectives.size(); ++k) {
+      best += ' ';
+      best += r.objectives[k];
+      best += ' ';
+      best += fixed(r.best[k], 4);
+    }
+    char line[640];
+    std::snprintf(line, sizeof line,
+                  "[%s] gen %d/%d: %d new (%d simulated, %d cached, %d invalid, %d diverged), front %d, best%s | "
+                  "%.0f%% done, %.1f eval/s, ETA %s",
+                  label(*r.spec).c_str(), r.generation, generations_, r.counts.evaluated, r.counts.simulations,
+                  r.counts.cache_hits, r.counts.invalid, r.counts.diverged, r.front, best.c_str(),
+                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, duration_text(eta).c_str());
+    print_line(line, false);
+    if (r.generation == generations_) {
+      std::string text = "[";
+      text += label(*r.spec);
+      text += "] complete: best";
+      text += best;
+      print_line(text, true);
+    }
+  }
+
+  void finish() {
+    std::lock_guard lock(mutex_);
+    if (terminal_ && pending_) std::fputc('\n', out_);
+    pending_ = false;
+    std::fflush(out_);
+  }
+
+ private:
+  // A terminal shows generation lines on one updating line and keeps the `permanent` ones.
+  void print_line(const std::string& text, bool permanent) {
+    if (terminal_) {
+      std::fprintf(out_, "\r\033[K%s", text.c_str());
+      if (permanent) std::fputc('\n', out_);
+      pending_ = !permanent;
+    } else {
+      std::fprintf(out_, "%s\n", text.c_str());
+    }
+    std::fflush(out_);
+  }
+  std::string label(const RunSpec& spec) const {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " run %d/%d", spec.index + 1, runs_);
+    return spec.condition + buf;
+  }
+
+  std::mutex mutex_;
+  std::FILE* out_;
+  bool terminal_;
+  int runs_, generations_;
+  std::map<std::string, int> weights_;  // run folder -> evaluations per individual
+  double total_ = 0, done_ = 0, computed_ = 0;
+  double first_done_ = -1, first_work_ = 0;  // elapsed time and work at the first completion
+  long simulations_ = 0;
+  bool pending_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+ProblemFactory or_default(const ProblemFactory& factory) {
+  if (factory) return factory;
+  return [](const ExperimentConfig& c, const std::string& condition) {
+    return std::unique_ptr<evolve::Problem>(std::make_unique<RobotProblem>(c, condition));
+  };
+}
+
+}  // namespace
+
+ExperimentSummary run_experiment(const ExperimentConfig& config, const ExperimentOptions& options,
+                                 const ProblemFactory& factory) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ProblemFactory make = or_default(factory);
+  std::vector<int> runs = options.run_indices;
+  if (runs.empty()) {
+    for (int r = 0; r < config.runs; ++r) runs.push_back(r);
+  }
+  for (const int r : runs) {
+    if (r < 0 || r >= config.runs) {
+      throw InputError("--run-index " + std::to_string(r) + ": expected a run from 0 to " +
+                           std::to_string(config.runs - 1) + " (experiment.runs = " + std::to_string(config.runs) + ")");
+    }
+  }
+  const std::string resolved = resolved_toml(config);
+
+  // Every run's spec and problem; then the checks that need no work: existing results and
+  // checkpoints (corrupt, foreign, from another config) are refused before anything runs.
+  struct Planned {
+    RunSpec spec;
+    std::shared_ptr<evolve::Problem> problem;
+    int problem_index = 0;  // the condition's index: names the problem to MPI workers
+  };
+  std::vector<Planned> plan;
+  for (std::size_t c = 0; c < config.conditions.size(); ++c) {
+    const std::string& condition = config.conditions[c];
+    std::shared_ptr<evolve::Problem> problem = make(config, condition);
+    for (const int r : runs) {
+      Planned p;
+      p.problem_index = static_cast<int>(c);
+      p.spec.dir = (fs::path(options.out) / condition / run_folder_name(r)).string();
+      p.spec.condition = condition;
+      p.spec.index = r;
+      p.spec.seed = evolve::run_seed(static_cast<std::uint64_t>(config.seed), r);
+      p.spec.afp = effective_afp(config);
+      p.spec.generations = config.generations;
+      p.spec.best_robots = config.best_robots;
+      p.spec.population_csv = config.population_csv;
+      p.spec.config_text = resolved;
+      p.problem = problem;
+      plan.push_back(std::move(p));
+    }
+  }
+  for (const Planned& p : plan) {
+    const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
+    if (fs::exists(cp)) {
+      if (!options.resume) {
+        throw InputError(p.spec.dir + ": already holds a run (checkpoint.json); pass --resume to continue "
+                             "it, or choose another --out");
+      }
+      check_checkpoint(p.spec, read_checkpoint(cp), p.problem->objective_names().size(), cp);
+    } else if (!options.resume && fs::exists(fs::path(p.spec.dir) / "generations.csv")) {
+      throw InputError(p.spec.dir + ": already holds results (generations.csv); pass --resume to continue "
+                           "the run, or choose another --out");
+    }
+  }
+
+  // Jobs of a job array (--run-index) write DIR/config.toml at the same time: each through a
+  // temporary file of its own, renamed over the (identical) file.
+  fs::create_directories(options.out);
+  const std::string top = (fs::path(options.out) / "config.toml").string();
+  const std::string mine = top + "." + std::to_string(::getpid());
+  io::write_file_atomic(mine, resolved);
+  if (std::rename(mine.c_str(), top.c_str()) != 0) {
+    std::remove(mine.c_str());
+    throw InputError(top + ": cannot write file");
+  }
+
+  // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
+  // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.
+  const exec::MpiWorld world = exec::mpi_world();
+  const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
+  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
+                                                                               ? options.parallel_runs
+                                                                               : 4 * threads * world.size));
+  exec::ThreadPool pool(threads);
+  std::unique_ptr<exec::MpiDispatcher> dispatcher;
+  std::vector<exec::JobRunner*> job_runners(config.conditions.size(), nullptr);  // per condition
+  if (world.size > 1) {
+    dispatcher = std::make_unique<exec::MpiDispatcher>(threads, options.mpi_timeout);
+    std::vector<std::vector<std::string>> objectives;  // for messages; the plan is condition by condition
+    for (std::size_t c = 0; c < config.conditions.size(); ++c) {
+      objectives.push_back(plan[c * runs.size()].problem->objective_names());
+    }
+    dispatcher->start(resolved, config.conditions, objectives);
+    for (std::size_t c = 0; c < job_runners.size(); ++c) job_runners[c] = &dispatcher->runner(static_cast<int>(c));
+  }
+  // Under mpirun, rank 0's output is a pseudo-terminal even when the job's log is a file: plain lines.
+  const bool terminal = options.progress < 0 ? world.size == 1 && ::isatty(::fileno(options.log)) != 0
+                                             : options.progress == 1;
+  std::map<std::string, int> weights;
+  for (const Planned& p : plan) weights[p.spec.dir] = static_cast<int>(p.problem->objective_names().size());
+  Progress progress(options.log, terminal, config.runs, config.generations, weights);
+  const std::string workers = world.size > 1 ? std::to_string(world.size) + " MPI ranks x " +
+                                                   std::to_string(threads) + " thread(s)"
+                                             : std::to_string(threads) + " thread(s)";
+  std::fprintf(options.log,
+               "evovox evolve: %zu condition(s) x %zu run(s), population %d, %d generations, %g s per evaluation; "
+               "%s, %d run(s) at a time; results in %s\n",
+               config.conditions.size(), runs.size(), config.afp.population, config.generations,
+               config.task.duration, workers.c_str(), parallel, options.out.c_str());
+  std::fflush(options.log);
+
+  // Runs in plan order, `parallel` at a time; the first error stops the others after their
+  // generation in progress (each has its checkpoint) and is rethrown.
+  std::vector<RunOutcome> outcomes(plan.size());
+  std::vector<std::exception_ptr> errors(plan.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::atomic<int> finished{0};
+  const auto runner = [&] {
+    for (std::size_t i; !stop.load() && (i = next++) < plan.size();) {
+      try {
+        exec::EvaluationService service(pool, job_runners[static_cast<std::size_t>(plan[i].problem_index)]);
+        outcomes[i] = run_evolution(plan[i].spec, *plan[i].problem, service, options.resume, &progress, &stop);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop = true;
+      }
+    }
+    ++finished;
+  };
+  std::vector<std::thread> threads_of_runs;
+  for (int t = 0; t < parallel; ++t) threads_of_runs.emplace_back(runner);
+  // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
+  if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
+  for (std::thread& t : threads_of_runs) t.join();
+  dispatcher.reset();
+  progress.finish();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  ExperimentSummary summary;
+  std::vector<std::vector<double>> finals;
+  for (const RunOutcome& out : outcomes) {
+    if (out.start == RunStart::Complete) ++summary.runs_complete;
+    else if (out.start == RunStart::Resumed) ++summary.runs_resumed;
+    else ++summary.runs_computed;
+    summary.generations_computed += out.generations_computed;
+    finals.push_back(out.best);
+  }
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Mean final best per condition and objective.
+  std::size_t i = 0;
+  for (const std::string& condition : config.conditions) {
+    const std::vector<std::string> names = plan[i].problem->objective_names();
+    std::string text;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      double sum = 0;
+      int n = 0;
+      for (std::size_t j = i; j < i + runs.size(); ++j) {
+        if (std::isfinite(finals[j][k])) sum += finals[j][k], ++n;
+      }
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "%s%s %.4f", k ? ", " : "", names[k].c_str(), n ? sum / n : NAN);
+      text += buf;
+    }
+    std::fprintf(options.log, "%s: final best fitness, mean of %zu run(s): %s\n", condition.c_str(), runs.size(),
+                 text.c_str());
+    i += runs.size();
+  }
+  std::fprintf(options.log, "done in %s: %d generation(s) computed (%d run(s) new, %d resumed, %d already "
+               "complete); results in %s\n",
+               duration_text(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
+               summary.runs_resumed, summary.runs_complete, options.out.c_str());
+  std::fflush(options.log);
+  return summary;
+}
+
+void serve_experiment_worker(int threads, const ProblemFactory& factory) {
+  const ProblemFactory make = or_default(factory);
+  const auto setup = [&make](const std::string& resolved) {
+    // Rank 0's resolved config, not this rank's command line: the ranks cannot disagree.
+    const ExperimentConfig config = parse_experiment(resolved, "(the resolved config of MPI rank 0)");
+    auto problems = std::make_shared<std::vector<std::unique_ptr<evolve::Problem>>>();
+    for (const std::string& condition : config.conditions) problems->push_back(make(config, condition));
+    return exec::RemoteEvaluator([problems](const exec::RemoteJob& job) {
+      if (job.problem < 0 || static_cast<std::size_t>(job.problem) >= problems->size()) {
+        throw std::runtime_error("no problem " + std::to_string(job.problem) + " on this rank");
+      }
+      const evolve::Problem& problem = *(*problems)[static_cast<std::size_t>(job.problem)];
+      if (job.objective < 0 || static_cast<std::size_t>(job.objective) >= problem.objective_names().size()) {
+        throw std::runtime_error("no objective " + std::to_string(job.objective) + " on this rank");
+      }
+      const std::unique_ptr<evolve::Phenotype> p = problem.develop(job.genes);
+      // The same genes must grow the same body with the same key as on rank 0 (the same build of
+      // evovox on the same kind of machine); anything else would silently change the results.
+      if (!p->valid || problem.cache_key(*p, job.objective) != job.key) {
+        throw std::runtime_error("this rank grows another body from the job's genes than rank 0 (" +
+                                 (p->valid ? "another cache key" : p->invalid_reason) +
+                                 "): run the same build of evovox on the same kind of machine on every rank");
+      }
+      return problem.evaluate(*p, job.objective);
+    });
+  };
+  exec::mpi_serve_worker(threads > 0 ? threads : exec::hardware_threads(), setup);
+}
+
+}  // namespace evovox::experiment

@@ -1,0 +1,25 @@
+// The crossover units of the developmental network's genome (docs/model.md §6): the incoming
+// weights of one hidden or output unit each, and which of them a crossover picks from.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "evolve/crossover.h"
+
+namespace evovox::experiment {
+
+// Which units the crossover picks from, for the network genome of develop/genome.h.
+enum class UnitSet : int {
+  Any,     // the 20 hidden and 5 output units (default) [reading]
+  Hidden,  // the 20 hidden units
+  Output,  // the 5 output units (the paper: "selects one of the output units")
+  Genome,  // one unit holding every gene: BLX-α on the whole genome
+};
+const char* unit_set_name(UnitSet set);            // "any", "hidden", "output", "genome"
+UnitSet unit_set_from_name(const std::string& name);  // throws std::invalid_argument
+std::vector<std::string> unit_set_names();
+
+// The units of the 245-gene network genome (hidden units first, in gene order).
+std::vector<evolve::Unit> network_units(UnitSet set);
+
+}  // namespace evovox::experiment

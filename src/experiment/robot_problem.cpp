@@ -1,0 +1,97 @@
+#include "experiment/robot_problem.h"
+
+#include <stdexcept>
+
+#include "develop/body.h"
+#include "develop/grow.h"
+#include "develop/materials.h"
+#include "io/robot_json.h"
+#include "task/evaluate.h"
+
+namespace evovox::experiment {
+
+namespace {
+
+develop::Genome genome_of(const evolve::Genes& genes) {
+  develop::Genome g{};
+  if (genes.size() != g.size()) {
+    throw std::invalid_argument("RobotProblem: a genome has " + std::to_string(genes.size()) + " genes, not " +
+                                std::to_string(g.size()));
+  }
+  std::copy(genes.begin(), genes.end(), g.begin());
+  return g;
+}
+
+}  // namespace
+
+RobotProblem::RobotProblem(const ExperimentConfig& config, const std::string& condition)
+    : develop_(config.develop),
+      palette_(config.palette),
+      voxel_size_(config.voxel_size),
+      envs_(condition_environments(config, condition)),
+      task_(config.task),
+      units_(config.crossover_units) {
+  develop::validate(develop_);
+}
+
+int RobotProblem::genome_size() const { return develop::kGenomeSize; }
+
+std::vector<std::string> RobotProblem::objective_names() const {
+  std::vector<std::string> names;
+  for (const physics::Environment& e : envs_) names.push_back(e.name);
+  return names;
+}
+
+std::vector<std::string> RobotProblem::trait_names() const {
+  return {"voxels", "hard_muscle", "soft_muscle", "bone", "fat"};
+}
+
+develop::Robot RobotProblem::robot(const evolve::Genes& genes) const {
+  const develop::Genome g = genome_of(genes);
+  const develop::GrowthResult growth = develop::grow(g, develop_);
+  develop::Robot r = develop::make_robot(growth.body, &g, voxel_size_);
+  r.palette = palette_;
+  return r;
+}
+
+std::unique_ptr<evolve::Phenotype> RobotProblem::develop(const evolve::Genes& genes) const {
+  const develop::Genome g = genome_of(genes);
+  const develop::GrowthResult growth = develop::grow(g, develop_);
+  auto p = std::make_unique<RobotPhenotype>();
+  const develop::Validity validity = develop::check_validity(growth.body);
+  p->valid = validity == develop::Validity::Valid;
+  if (!p->valid) p->invalid_reason = develop::validity_name(validity);
+  p->hash = develop::body_hash(growth.body);
+  const std::array<int, 4> counts = develop::material_counts(growth.body);
+  p->traits = {static_cast<int>(growth.body.cells.size()), counts[develop::kHardMuscle],
+               counts[develop::kSoftMuscle], counts[develop::kBone], counts[develop::kFat]};
+  p->robot = develop::make_robot(growth.body, &g, voxel_size_);
+  p->robot.palette = palette_;
+  return p;
+}
+
+std::uint64_t RobotProblem::cache_key(const evolve::Phenotype& phenotype, int objective) const {
+  const auto& p = static_cast<const RobotPhenotype&>(phenotype);
+  return task::cache_key(p.robot, envs_[static_cast<std::size_t>(objective)], task_);
+}
+
+double RobotProblem::cost(const evolve::Phenotype& phenotype) const {
+  const auto& p = static_cast<const RobotPhenotype&>(phenotype);
+  const double box = static_cast<double>(task_.box_size[0]) * task_.box_size[1] * task_.box_size[2];
+  return static_cast<double>(p.robot.cells.size()) + box * static_cast<double>(task_.boxes.size());
+}
+
+exec::Evaluation RobotProblem::evaluate(const evolve::Phenotype& phenotype, int objective) const {
+  const auto& p = static_cast<const RobotPhenotype&>(phenotype);
+  const task::EvaluationResult r = task::evaluate(p.robot, envs_[static_cast<std::size_t>(objective)], task_);
+  exec::Evaluation e;
+  e.diverged = r.diverged;
+  e.reason = r.reason;
+  if (!r.diverged) e.values = {r.fitness};
+  e.voxel_steps = static_cast<std::uint64_t>(r.steps) * static_cast<std::uint64_t>(r.scene_voxels);
+  return e;
+}
+
+std::string RobotProblem::phenotype_file(const evolve::Genes& genes) const { return io::robot_text(robot(genes)); }
+
+}  // namespace evovox::experiment

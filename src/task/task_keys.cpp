@@ -1,0 +1,151 @@
+#include "task/task_keys.h"
+
+namespace evovox::task {
+
+namespace {
+
+using T = TaskConfig;
+
+// boxes = [{centre = [x, y]}, ...]: footprint centres in voxel lengths (task frame).
+Key<T> boxes_key() {
+  Key<T> k{"boxes", "array of tables {centre = [x, y]}", "each centre within 1000 voxels of the centre column",
+           "box footprint centres, in voxel lengths from the design-space centre column", {}, {}};
+  const std::string expected = "an array of tables {centre = [x, y]}, " + k.range;
+  k.set = [expected](T& c, const toml::node& n, const Site& site) {
+    const toml::array* a = n.as_array();
+    if (!a) fail_key(site, expected, describe(n));
+    std::vector<BoxSpec> boxes;
+    for (const toml::node& item : *a) {
+      const Site at{site.where, site.key + "[" + std::to_string(boxes.size()) + "]"};
+      const std::string want = "{centre = [x, y]} with x and y in [-1000, 1000]";
+      const toml::table* t = item.as_table();
+      const toml::node* centre = t && t->size() == 1 ? t->get("centre") : nullptr;
+      const toml::array* xy = centre ? centre->as_array() : nullptr;
+      if (!xy || xy->size() != 2) fail_key(at, want, node_text(item));
+      BoxSpec box;
+      for (int i = 0; i < 2; ++i) {
+        box.centre[i] = number_value(*xy->get(i), at, want);
+        if (!closed(-1000, 1000).contains(box.centre[i])) fail_key(at, want, node_text(item));
+      }
+      boxes.push_back(box);
+    }
+    c.boxes = boxes;
+  };
+  k.get = [](const T& c) {
+    std::vector<std::string> items;
+    for (const BoxSpec& b : c.boxes) items.push_back("{centre = [" + toml_double(b.centre[0]) + ", " + toml_double(b.centre[1]) + "]}");
+    return bracketed(items);
+  };
+  return k;
+}
+
+// targets = [{t_start = s, box = i}, ...]: from t_start on, the target is box i (-1: none).
+Key<T> targets_key() {
+  Key<T> k{"targets", "array of tables {t_start, box}", "t_start >= 0 and sorted; box an index into boxes or -1",
+           "from t_start (s) on, the target is box `box` (-1: none)", {}, {}};
+  const std::string expected = "an array of tables {t_start, box}";
+  k.set = [expected](T& c, const toml::node& n, const Site& site) {
+    const toml::array* a = n.as_array();
+    if (!a) fail_key(site, expected, describe(n));
+    std::vector<TargetEntry> targets;
+    for (const toml::node& item : *a) {
+      const Site at{site.where, site.key + "[" + std::to_string(targets.size()) + "]"};
+      const std::string want = "{t_start = seconds >= 0, box = an index into boxes or -1}";
+      const toml::table* t = item.as_table();
+      const toml::node* start = t && t->size() == 2 ? t->get("t_start") : nullptr;
+      const toml::node* box = t && t->size() == 2 ? t->get("box") : nullptr;
+      if (!start || !box || !box->is_integer()) fail_key(at, want, node_text(item));
+      const double t_start = number_value(*start, at, want);
+      const long long index = box->as_integer()->get();
+      if (!non_negative().contains(t_start) || index < -1 || index > 1000000) fail_key(at, want, node_text(item));
+      targets.push_back({t_start, static_cast<int>(index)});
+    }
+    c.targets = targets;
+  };
+  k.get = [](const T& c) {
+    std::vector<std::string> items;
+    for (const TargetEntry& e : c.targets) items.push_back("{t_start = " + toml_double(e.t_start) + ", box = " + std::to_string(e.box) + "}");
+    return bracketed(items);
+  };
+  return k;
+}
+
+std::vector<Key<T>> box_material_keys() {
+  const auto field = [](double physics::Material::*f) { return [f](T& c) -> double& { return c.box_material.*f; }; };
+  return {
+      numbers_key<T, std::array<int, 3>>("box.size", [](T& c) -> std::array<int, 3>& { return c.box_size; },
+                                         closed(1, 100), "voxels of every box along x, y, z", true),
+      string_key<T>("box.name", [](T& c) -> std::string& { return c.box_material.name; }, "the box material's name"),
+      num_key<T>("box.youngs_modulus", field(&physics::Material::youngs_modulus), positive(), "Pa"),
+      num_key<T>("box.density", field(&physics::Material::density), positive(), "kg/m^3 [reading]"),
+      num_key<T>("box.cte", field(&physics::Material::cte), finite(), "1/degC"),
+      num_key<T>("box.mu_static", field(&physics::Material::mu_static), non_negative(), "static friction"),
+      num_key<T>("box.mu_kinetic", field(&physics::Material::mu_kinetic), non_negative(), "kinetic friction"),
+      numbers_key<T, std::array<float, 4>>("box.rgba", [](T& c) -> std::array<float, 4>& { return c.box_material.rgba; },
+                                           closed(0, 1), "the box colour"),
+  };
+}
+
+std::vector<Key<T>> physics_keys() {
+  return {
+      num_key<T>("physics.dt_frac", [](T& c) -> double& { return c.dt_frac; }, positive(),
+                 "dt = dt_frac x the recommended step"),
+      num_key<T>("physics.bond_damping", [](T& c) -> double& { return c.bond_damping; }, non_negative(),
+                 "zeta_int [reading]"),
+      num_key<T>("physics.collision_damping", [](T& c) -> double& { return c.collision_damping; }, non_negative(),
+                 "zeta_c"),
+      num_key<T>("physics.max_speed", [](T& c) -> double& { return c.max_speed; }, positive(),
+                 "m/s: faster means diverged"),
+      num_key<T>("physics.max_strain", [](T& c) -> double& { return c.max_strain; }, positive(),
+                 "link strain beyond this (either sign) means diverged"),
+  };
+}
+
+std::vector<Key<T>> build_task_keys() {
+  std::vector<Key<T>> k = {
+      num_key<T>("duration", [](T& c) -> double& { return c.duration; }, positive(), "s of locomotion per environment"),
+      num_key<T>("phase_update_interval", [](T& c) -> double& { return c.phase_update_interval; }, non_negative(),
+                 "s between recomputations of the muscle phases (0: every step)"),
+      int_key<T, int>("scored_box", [](T& c) -> int& { return c.scored_box; }, -1, 1000000,
+                      "the box whose displacement is scored; -1: the target at the end", "-1 or a box index"),
+      boxes_key(),
+      targets_key(),
+  };
+  for (auto* part : {box_material_keys, physics_keys}) {
+    for (Key<T>& key : part()) k.push_back(std::move(key));
+  }
+  return k;
+}
+
+using E = physics::Environment;
+
+std::vector<Key<E>> build_environment_keys() {
+  return {
+      num_key<E>("fluid_density", [](E& e) -> double& { return e.fluid_density; }, non_negative(),
+                 "kg/m^3 of the medium (buoyancy, drag)"),
+      num_key<E>("global_damping", [](E& e) -> double& { return e.global_damping; }, non_negative(),
+                 "zeta_g, the environment's global damper"),
+      num_key<E>("drag_coefficient", [](E& e) -> double& { return e.drag_coefficient; }, non_negative(),
+                 "C_D per exposed face [reading]"),
+      choice_key<E>(
+          "drag_mode", {"two-sided", "one-sided"},
+          [](E& e, const std::string& v) { e.drag_mode = v == "two-sided" ? physics::DragMode::TwoSided : physics::DragMode::OneSided; },
+          [](const E& e) { return std::string(e.drag_mode == physics::DragMode::TwoSided ? "two-sided" : "one-sided"); },
+          "face drag law (docs/model.md §2.7)"),
+      bool_key<E>("fluid", [](E& e) -> bool& { return e.fluid; }, "buoyancy and drag on"),
+  };
+}
+
+}  // namespace
+
+const KeyTable<TaskConfig>& task_keys() {
+  static const KeyTable<TaskConfig> table(build_task_keys());
+  return table;
+}
+
+const KeyTable<physics::Environment>& environment_keys() {
+  static const KeyTable<physics::Environment> table(build_environment_keys());
+  return table;
+}
+
+}  // namespace evovox::task
