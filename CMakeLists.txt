@@ -84,6 +84,16 @@ evovox_module(evolve evovox_base evovox_exec)
 evovox_module(experiment evovox_evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 evovox_module(report evovox_io evovox_develop evovox_task evovox_experiment PkgConfig::CAIRO)
+# The replay's player script is viewer/replay.mjs (a file the browser test and editors see as
+# JavaScript), compiled into the report library.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/replay.mjs)
+file(READ ${CMAKE_SOURCE_DIR}/viewer/replay.mjs EVOVOX_REPLAY_PLAYER)
+if(EVOVOX_REPLAY_PLAYER MATCHES "\\)JS\"")
+  message(FATAL_ERROR "viewer/replay.mjs must not contain )JS\" (the raw string's end)")
+endif()
+configure_file(${CMAKE_SOURCE_DIR}/src/report/replay_player.cpp.in
+               ${CMAKE_BINARY_DIR}/generated/replay_player.cpp @ONLY)
+target_sources(evovox_report PRIVATE ${CMAKE_BINARY_DIR}/generated/replay_player.cpp)
 
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/evovox/*.cpp)
 # The benchmark scene is compiled in, so `evovox bench` runs from any folder.
