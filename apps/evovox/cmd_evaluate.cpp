@@ -37,13 +37,7 @@ struct EvaluateOptions {
   std::string video_size = "640x480";
 };
 
-physics::Environment environment(const std::string& name) {
-  try {
-    return physics::environment_preset(name);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--env: ") + e.what());
-  }
-}
+physics::Environment environment(const std::string& name) { return physics::environment_preset(name, "--env"); }
 
 report::VideoOptions video_options(const EvaluateOptions& o) {
   report::VideoOptions v;

@@ -52,12 +52,7 @@ int run_simulate(const SimulateOptions& opt) {
   const double duration = opt.duration >= 0 ? opt.duration : scene.settings.duration;
   if (!(opt.record_every > 0)) throw InputError("--record-every: expected a positive number of seconds");
 
-  physics::Model model;
-  try {
-    model = physics::compile_model(scene);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(opt.scene + ": " + e.what());
-  }
+  const physics::Model model = physics::compile_model(scene, opt.scene);
   physics::State st = physics::make_state(model);
 
   Recorders rec;

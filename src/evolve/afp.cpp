@@ -4,15 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "base/error.h"
+
 namespace evovox::evolve {
 
-namespace {
-[[noreturn]] void bad(const std::string& field, const std::string& expected) {
-  throw std::invalid_argument(field + ": expected " + expected);
-}
-}  // namespace
-
-void validate(const AfpConfig& c) {
+void validate(const AfpConfig& c, const std::string& source, const std::string& prefix) {
+  const auto bad = [&](const std::string& field, const std::string& expected) {
+    throw InputError(source + ": " + prefix + field + ": expected " + expected);
+  };
   if (c.population < 1) bad("population", "an integer >= 1");
   if (c.offspring < 0) bad("offspring", "an integer >= 0");
   if (c.newcomers < 0) bad("newcomers", "an integer >= 0");

@@ -16,6 +16,7 @@
 // Generation 0 is initial(): `population` random individuals of age 0, evaluated, no selection.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "base/rng.h"
@@ -36,8 +37,9 @@ struct AfpConfig {
   double gene_min = -1.0, gene_max = 1.0;
 };
 
-// Throws std::invalid_argument naming the field ("population", ...) when a value is out of range.
-void validate(const AfpConfig& config);
+// Throws InputError naming `source` and the field (after `prefix`: "evolution.population") when a
+// value is out of range.
+void validate(const AfpConfig& config, const std::string& source = "AFP config", const std::string& prefix = "");
 
 // The purposes of the random streams of a generation.
 enum class Stream : std::uint64_t { Initial = 1, Breed = 2, Replace = 3, Select = 4 };

@@ -297,11 +297,7 @@ void check_whole(const ExperimentConfig& c, const std::string& source) {
   } catch (const InputError& e) {
     throw InputError(source + ": " + e.what());
   }
-  try {
-    validate(effective_afp(c));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(source + ": evolution." + e.what());
-  }
+  validate(effective_afp(c), source, "evolution.");
   task::validate(c.task, source, "task.");
 }
 

@@ -1,12 +1,12 @@
 #include "environment.h"
 
-#include <stdexcept>
+#include "base/error.h"
 
 namespace evovox::physics {
 
 std::vector<std::string> environment_names() { return {"ground", "water"}; }
 
-Environment environment_preset(const std::string& name) {
+Environment environment_preset(const std::string& name, const std::string& source) {
   Environment env;
   env.name = name;
   if (name == "ground") {
@@ -16,7 +16,7 @@ Environment environment_preset(const std::string& name) {
     env.fluid_density = 995.0;  // [reading] the paper's 9.95e3 is a typo; water at 30 degC
     env.global_damping = 8.9e-4;
   } else {
-    throw std::invalid_argument("unknown environment '" + name + "' (expected ground or water)");
+    throw InputError(source + ": unknown environment '" + name + "' (expected ground or water)");
   }
   return env;
 }

@@ -18,8 +18,8 @@ struct Environment {
 };
 
 // "ground" (air: 1.2 kg/m^3, zeta_g 1.8e-5) or "water" (995 kg/m^3, zeta_g 8.9e-4).
-// Throws std::invalid_argument for any other name, listing the known ones.
-Environment environment_preset(const std::string& name);
+// Throws InputError for any other name, naming `source` and listing the known ones.
+Environment environment_preset(const std::string& name, const std::string& source = "environment");
 std::vector<std::string> environment_names();
 
 // Sets the medium, the global damping, gravity and the floor of `settings`.

@@ -4,16 +4,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <unordered_map>
 
+#include "base/error.h"
 #include "fluid_model.h"
 
 namespace evovox::physics {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument(what); }
+[[noreturn]] void fail(const std::string& what) { throw InputError(what); }
 
 void validate(const SceneDef& scene) {
   const Settings& st = scene.settings;
@@ -117,7 +117,9 @@ double recommended_dt(const Model& m) {
   return 1.0 / (2.0 * std::numbers::pi * std::sqrt(omega2));
 }
 
-Model compile_model(const SceneDef& scene) {
+namespace {
+
+Model compile(const SceneDef& scene) {
   validate(scene);
   Model m;
   m.settings = scene.settings;
@@ -235,6 +237,16 @@ Model compile_model(const SceneDef& scene) {
   }
   compile_fluid(m);  // Fluid: face lists for the drag stage (fluid_model.cpp)
   return m;
+}
+
+}  // namespace
+
+Model compile_model(const SceneDef& scene, const std::string& source) {
+  try {
+    return compile(scene);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
 }
 
 }  // namespace evovox::physics

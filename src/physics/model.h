@@ -77,8 +77,9 @@ inline double link_modulus_of(double e1, double e2) { return 2.0 * e1 * e2 / (e1
 // The same for link l of a model, in double.
 inline double link_modulus_of(const Model& m, int l) { return link_modulus_of(m.youngs[m.link_neg[l]], m.youngs[m.link_pos[l]]); }
 
-// Validates the scene and compiles it. Throws std::invalid_argument naming what is wrong.
-Model compile_model(const SceneDef& scene);
+// Validates the scene and compiles it. Throws InputError naming `source` (the file) and what is
+// wrong.
+Model compile_model(const SceneDef& scene, const std::string& source = "scene");
 
 // The recommended step 1/(2 pi omega_max) before DtFrac (docs/model.md §2.8).
 double recommended_dt(const Model& model);

@@ -26,11 +26,7 @@ constexpr double kPaperDuration = 10.0;  // s, docs/model.md §5: the length the
 physics::Environment environment_of(const experiment::ExperimentConfig& c, const std::string& env, const std::string& source) {
   if (env == "ground") return c.ground;
   if (env == "water") return c.water;
-  try {
-    return physics::environment_preset(env);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(source + ": environment '" + env + "': " + e.what());
-  }
+  return physics::environment_preset(env, source);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "base/error.h"
 #include "helpers.h"
 #include "physics/environment.h"
 #include "physics/measure.h"
@@ -67,7 +68,7 @@ TEST(Fluid, EnvironmentPresets) {
   EXPECT_TRUE(s.gravity && s.floor && s.fluid.enabled);
   EXPECT_EQ(s.fluid.density, 995.0);
   EXPECT_EQ(s.global_damping, 8.9e-4);
-  EXPECT_THROW(physics::environment_preset("space"), std::invalid_argument);
+  EXPECT_THROW(physics::environment_preset("space"), InputError);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "base/error.h"
 #include "helpers.h"
 #include "physics/link_frame.h"
 #include "physics/measure.h"
@@ -59,7 +60,7 @@ TEST(Model, RejectsBadScenes) {
   auto message = [](const physics::SceneDef& s) {
     try {
       physics::compile_model(s);
-    } catch (const std::invalid_argument& e) {
+    } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
