@@ -4,16 +4,13 @@
 #include "develop/body.h"
 #include "develop/grow.h"
 #include "develop/robot_scene.h"
+#include "support/sample_robot.h"
 #include "base/error.h"
 
 namespace evovox::develop {
 namespace {
 
-develop::Robot sample_robot() {
-  // An L of four materials, lifted off the floor (lowest layer z = 3).
-  const Body body{11, {{5, 5, 3, kHardMuscle}, {6, 5, 3, kBone}, {5, 5, 4, kSoftMuscle}, {5, 5, 5, kFat}}};
-  return make_robot(body, nullptr);
-}
+using test::sample_robot;
 
 TEST(RobotScene, MaterialsVoxelsAndActuation) {
   const develop::Robot robot = sample_robot();

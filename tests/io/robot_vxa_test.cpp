@@ -7,6 +7,7 @@
 #include "develop/body.h"
 #include "develop/grow.h"
 #include "develop/robot_scene.h"
+#include "support/sample_robot.h"
 #include "io/vxa_read.h"
 #include "io/vxa_write.h"
 #include "support/temp_dir.h"
@@ -14,11 +15,7 @@
 namespace evovox::develop {
 namespace {
 
-develop::Robot sample_robot() {
-  // An L of four materials, lifted off the floor (lowest layer z = 3).
-  const Body body{11, {{5, 5, 3, kHardMuscle}, {6, 5, 3, kBone}, {5, 5, 4, kSoftMuscle}, {5, 5, 5, kFat}}};
-  return make_robot(body, nullptr);
-}
+using test::sample_robot;
 
 TEST(RobotVxa, ExportReadsBackToTheSameCells) {
   const test::TempDir dir;
