@@ -1,5 +1,6 @@
 #include "exec/thread_pool.h"
 
+#include <memory>
 #include <stdexcept>
 
 namespace evovox::exec {
@@ -24,6 +25,26 @@ ThreadPool::~ThreadPool() {
   for (auto& w : workers_) w.join();
 }
 
+namespace {
+
+std::exception_ptr call(const std::function<void(std::size_t)>& task, std::size_t i) {
+  try {
+    task(i);
+  } catch (...) {
+    return std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+// A posted task, which only this worker holds once handed out: runs it (it cannot throw: post())
+// and deletes it.
+void ThreadPool::run_posted(Loop* loop) {
+  const std::unique_ptr<Loop> owned(loop);
+  owned->posted();
+}
+
 void ThreadPool::worker_loop() {
   std::unique_lock lock(mutex_);
   for (;;) {
@@ -33,19 +54,24 @@ void ThreadPool::worker_loop() {
     const std::size_t i = loop->next++;
     if (loop->next == loop->n) queue_.pop_front();
     lock.unlock();
-    std::exception_ptr error;
-    try {
-      (*loop->task)(i);
-    } catch (...) {
-      error = std::current_exception();
+    if (loop->posted) {
+      run_posted(loop);
+      lock.lock();
+    } else {
+      const std::exception_ptr error = call(*loop->task, i);
+      lock.lock();
+      finish(*loop, i, error);
     }
-    lock.lock();
-    if (error && (!loop->error || i < loop->error_index)) {
-      loop->error = error;
-      loop->error_index = i;
-    }
-    if (++loop->finished == loop->n) loop->done.notify_all();
   }
+}
+
+// Called with mutex_ held: iteration i of run()'s `loop` has returned or thrown `error`.
+void ThreadPool::finish(Loop& loop, std::size_t i, std::exception_ptr error) {
+  if (error && (!loop.error || i < loop.error_index)) {
+    loop.error = error;
+    loop.error_index = i;
+  }
+  if (++loop.finished == loop.n) loop.done.notify_all();
 }
 
 void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& task) {
@@ -58,6 +84,15 @@ void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& task
   wake_.notify_all();
   loop.done.wait(lock, [&] { return loop.finished == loop.n; });
   if (loop.error) std::rethrow_exception(loop.error);
+}
+
+void ThreadPool::post(std::function<void()> task) {
+  auto loop = std::make_unique<Loop>();
+  loop->posted = [task = std::move(task)]() noexcept { task(); };
+  loop->n = 1;
+  std::lock_guard lock(mutex_);
+  queue_.push_back(loop.release());
+  wake_.notify_one();
 }
 
 }  // namespace evovox::exec

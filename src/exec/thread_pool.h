@@ -4,6 +4,8 @@
 // caller waits for its own loop. Iterations are handed out one at a time, in index order, so a
 // caller that puts the longest first gets the best balance. Nothing about a result may depend on
 // which thread ran it or in what order: callers write iteration i's result into slot i.
+// A caller that cannot wait (the MPI backend's, which must keep serving messages: docs/cluster.md,
+// "Style 1: one MPI job") posts single tasks instead; they share the same workers and queue.
 #pragma once
 #include <condition_variable>
 #include <cstddef>
@@ -35,8 +37,16 @@ class ThreadPool {
   // not depend on the thread count). Thread-safe: loops of several callers interleave.
   void run(std::size_t n, const std::function<void(std::size_t)>& task);
 
+  // Queues task() for the workers and returns at once. Loops and posted tasks are handed out first
+  // come first served, and the destructor runs every task posted before it returns. Nobody waits
+  // for a posted task, so an exception from one ends the program (std::terminate), as it would from
+  // a std::thread of its own. Thread-safe.
+  void post(std::function<void()> task);
+
  private:
+  // run()'s loop of n iterations (task), or a posted task (n = 1, in `posted`; deleted once run).
   struct Loop {
+    std::function<void()> posted;
     const std::function<void(std::size_t)>* task = nullptr;
     std::size_t n = 0, next = 0, finished = 0;
     std::size_t error_index = 0;
@@ -44,6 +54,8 @@ class ThreadPool {
     std::condition_variable done;
   };
   void worker_loop();
+  static void run_posted(Loop* loop);
+  void finish(Loop& loop, std::size_t i, std::exception_ptr error);
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;

@@ -1,11 +1,13 @@
-// The thread pool: every iteration runs exactly once, errors come back deterministically, and the
-// pool is reusable.
+// The thread pool: every iteration runs exactly once, errors come back deterministically, the
+// pool is reusable, and posted tasks run without their caller waiting.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "exec/thread_pool.h"
@@ -59,6 +61,39 @@ TEST(ThreadPool, TheLowestFailingIterationIsRethrownAndThePoolSurvives) {
     pool.run(10, [&](std::size_t) { ++again; });
     EXPECT_EQ(again.load(), 10);
   }
+}
+
+TEST(ThreadPool, PostReturnsAtOnceAndTheDestructorRunsEveryPostedTask) {
+  std::atomic<int> ran{0};
+  {
+    ThreadPool pool(2);
+    // The first task waits for its caller: post() must have returned for it to finish.
+    std::promise<void> posted;
+    pool.post([&, after = posted.get_future().share()] {
+      after.wait();
+      ++ran;
+    });
+    posted.set_value();
+    for (int i = 0; i < 100; ++i) pool.post([&] { ++ran; });
+  }
+  EXPECT_EQ(ran.load(), 101);
+}
+
+TEST(ThreadPool, PostedTasksAndLoopsShareTheWorkers) {
+  ThreadPool pool(1);
+  std::promise<void> release;
+  std::atomic<int> posted_ran{0};
+  // The only worker is busy with a posted task that waits; a loop run meanwhile waits its turn.
+  pool.post([&, go = release.get_future().share()] {
+    go.wait();
+    ++posted_ran;
+  });
+  std::thread caller([&] { pool.run(3, [&](std::size_t) { EXPECT_EQ(posted_ran.load(), 1); }); });
+  release.set_value();
+  caller.join();
+  std::atomic<int> again{0};
+  pool.run(10, [&](std::size_t) { ++again; });
+  EXPECT_EQ(again.load(), 10);
 }
 
 TEST(ThreadPool, RejectsZeroThreads) {
