@@ -67,7 +67,7 @@ evovox_module(develop evovox_physics evovox_io nlohmann_json::nlohmann_json)
 evovox_module(task evovox_physics evovox_io evovox_develop nlohmann_json::nlohmann_json PkgConfig::TOMLPP)
 find_package(Threads REQUIRED)
 evovox_module(exec Threads::Threads)
-# The MPI evaluation backend (src/exec/mpi_backend.cpp, docs/cluster.md) only when MPI is found;
+# The MPI evaluation backend (src/exec/mpi_{backend,dispatcher,worker}.cpp, docs/cluster.md) only when MPI is found;
 # without it src/exec/mpi_stub.cpp makes every run threaded. Only MPI's C API is used.
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX)
