@@ -15,10 +15,10 @@
 #include <optional>
 #include <queue>
 #include <stdexcept>
-#include <thread>
 
 #include "exec/mpi_backend.h"
 #include "exec/mpi_comm.h"
+#include "exec/thread_pool.h"
 
 namespace evovox::exec {
 
@@ -83,19 +83,18 @@ struct MpiDispatcher::State {
     wire::Bytes bytes;  // alive until the send completes
   };
 
-  int local_threads;
+  State(int local_threads, double timeout_s)
+      : timeout_s(timeout_s), workers(static_cast<std::size_t>(std::max(1, mpi_world().size))), pool(local_threads) {}
+
   double timeout_s;
   std::vector<std::string> problems;
   std::vector<std::vector<std::string>> objectives;
   std::list<Runner> runners;  // stable addresses
 
   std::mutex mutex;
-  std::condition_variable work;    // local threads: items queued, or stopping
   std::condition_variable queued;  // the dispatcher: items queued
   std::priority_queue<Item, std::vector<Item>, LaterFirst> queue;
   std::uint64_t next_seq = 0;
-  bool stopping = false;
-  std::vector<std::thread> local;
 
   // Touched by the MPI (main) thread only.
   std::vector<Worker> workers;  // by rank; [0] unused
@@ -105,10 +104,13 @@ struct MpiDispatcher::State {
   Clock::time_point started;
 
   std::atomic<int> ready_workers{0}, worker_threads{0};
+  // Rank 0's evaluation threads. Last: destroyed first, it runs what is posted while the queue is
+  // still there.
+  ThreadPool pool;
 
   int threads() const {
     const int others = mpi_world().size - 1;
-    return local_threads + (ready_workers.load() == others ? worker_threads.load() : local_threads * others);
+    return pool.threads() + (ready_workers.load() == others ? worker_threads.load() : pool.threads() * others);
   }
 
   // Called with `mutex` held: the result (or the error) of an item, into its batch's slot.
@@ -148,30 +150,29 @@ struct MpiDispatcher::State {
     b.remaining = order.size();
     std::unique_lock lock(mutex);
     for (std::size_t pos = 0; pos < order.size(); ++pos) queue.push({&b, pos, jobs[order[pos]].cost, next_seq++});
-    work.notify_all();
     queued.notify_one();
+    lock.unlock();
+    // One task of rank 0's pool per job queued: each takes the costliest job left when it starts,
+    // of any batch, or none if the worker ranks took them all (they empty the same queue).
+    for (std::size_t pos = 0; pos < order.size(); ++pos) pool.post([this] { run_next_here(); });
+    lock.lock();
     b.done.wait(lock, [&] { return b.remaining == 0; });
     if (b.error) std::rethrow_exception(b.error);
   }
 
-  void local_loop() {
-    std::unique_lock lock(mutex);
-    for (;;) {
-      work.wait(lock, [&] { return stopping || !queue.empty(); });
-      if (queue.empty()) return;
-      const Item item = queue.top();
-      queue.pop();
-      lock.unlock();
-      Evaluation e;
-      std::exception_ptr error;
-      try {
-        e = item.batch->job(item.pos).run();
-      } catch (...) {
-        error = std::current_exception();
-      }
-      lock.lock();
-      complete(item, std::move(e), error);
+  // A task of rank 0's pool: runs the costliest job queued, if any, into its batch's slot.
+  void run_next_here() {
+    const std::optional<Item> item = take_next();
+    if (!item) return;
+    Evaluation e;
+    std::exception_ptr error;
+    try {
+      e = item->batch->job(item->pos).run();
+    } catch (...) {
+      error = std::current_exception();
     }
+    std::lock_guard lock(mutex);
+    complete(*item, std::move(e), error);
   }
 
   void isend(int rank, wire::Tag tag, wire::Bytes bytes) {
@@ -301,21 +302,13 @@ struct MpiDispatcher::State {
   }
 };
 
-MpiDispatcher::MpiDispatcher(int local_threads, double timeout_s) : state_(std::make_unique<State>()) {
+MpiDispatcher::MpiDispatcher(int local_threads, double timeout_s) {
   if (local_threads < 1) throw std::invalid_argument("MpiDispatcher: local_threads must be >= 1");
-  state_->local_threads = local_threads;
-  state_->timeout_s = timeout_s;
-  state_->workers.resize(static_cast<std::size_t>(std::max(1, mpi_world().size)));
-  for (int i = 0; i < local_threads; ++i) state_->local.emplace_back([s = state_.get()] { s->local_loop(); });
+  state_ = std::make_unique<State>(local_threads, timeout_s);
 }
 
 MpiDispatcher::~MpiDispatcher() {
-  {
-    std::lock_guard lock(state_->mutex);
-    state_->stopping = true;
-  }
-  state_->work.notify_all();
-  for (std::thread& t : state_->local) t.join();
+  state_.reset();  // ends rank 0's evaluation threads first
   mpi_stop_workers();
 }
 
