@@ -5,16 +5,18 @@
 #ifdef EVOVOX_HAVE_MPI
 #include <signal.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "exec/mpi_backend.h"
 #include "exec/mpi_comm.h"
+#include "exec/thread_pool.h"
 
 namespace evovox::exec {
 
@@ -64,84 +66,82 @@ RemoteEvaluator set_up(const std::function<RemoteEvaluator(const std::string&)>&
 
 // A job's result message: its Evaluation, or the message of what it threw.
 wire::Bytes evaluate_job(const RemoteEvaluator& evaluate, const wire::JobMessage& m) {
-  wire::ResultMessage result;
-  result.id = m.id;
   try {
-    result.evaluation = evaluate(m.job);
+    return wire::encode_result({m.id, false, "", evaluate(m.job)});
   } catch (const std::exception& e) {
-    result.failed = true;
-    result.error = e.what();
+    return wire::encode_result({m.id, true, e.what(), {}});
   }
-  return wire::encode_result(result);
 }
+
+// The results the evaluation threads have encoded, until the main thread sends them.
+class Outbox {
+ public:
+  void put(wire::Bytes result) {
+    std::lock_guard lock(mutex_);
+    results_.push_back(std::move(result));
+    arrived_.notify_one();
+  }
+  // Everything put so far; with nothing there yet and `wait`, first waits up to mpi::kPoll for it.
+  std::vector<wire::Bytes> take(bool wait) {
+    std::unique_lock lock(mutex_);
+    if (results_.empty() && wait) arrived_.wait_for(lock, mpi::kPoll);
+    return std::exchange(results_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable arrived_;
+  std::vector<wire::Bytes> results_;
+};
+
+// A worker rank once set up: evaluates rank 0's jobs on its pool and sends the results back,
+// until rank 0 stops it. Without an evaluator (its setup failed) rank 0 sends it no job.
+class WorkerRank {
+ public:
+  WorkerRank(int threads, RemoteEvaluator evaluate)
+      : evaluate_(std::move(evaluate)), fault_(fault_for(mpi_world().rank)), pool_(threads) {}
+
+  void serve() {
+    for (bool stop = false; !stop;) {
+      stop = receive_jobs();
+      for (const wire::Bytes& bytes : outbox_.take(!stop)) mpi::send(0, wire::kResult, bytes);
+    }
+  }
+
+ private:
+  // Posts every job that has arrived to the pool; true once rank 0 has said stop.
+  bool receive_jobs() {
+    MPI_Status status;
+    while (const std::optional<wire::Bytes> bytes = mpi::try_receive(0, status)) {
+      if (status.MPI_TAG == wire::kStop) return true;
+      if (status.MPI_TAG == wire::kJob) take_job(*bytes);
+    }
+    return false;
+  }
+
+  void take_job(const wire::Bytes& bytes) {
+    ++received_;
+    if (fault_.kind == Fault::Kill && received_ == fault_.job) ::raise(SIGKILL);
+    if (fault_.kind == Fault::Hang && received_ == fault_.job) return;
+    pool_.post([this, m = wire::decode_job(bytes)] { outbox_.put(evaluate_job(evaluate_, m)); });
+  }
+
+  const RemoteEvaluator evaluate_;
+  const Fault fault_;
+  std::uint64_t received_ = 0;
+  Outbox outbox_;
+  ThreadPool pool_;  // last: destroyed first, it finishes what is posted while the rest is there
+};
 
 }  // namespace
 
 void mpi_serve_worker(int threads, const std::function<RemoteEvaluator(const std::string& setup)>& make) {
-  if (threads < 1) threads = 1;
-  const Fault fault = fault_for(mpi_world().rank);
-
   MPI_Status status;
   const wire::Bytes first = wait_for_rank0(status);
   if (status.MPI_TAG == wire::kStop) return;
-  const RemoteEvaluator evaluate = set_up(make, wire::decode_setup(first), threads);
-
-  std::mutex mutex;
-  std::condition_variable work, finished;
-  std::deque<wire::JobMessage> jobs;
-  std::vector<wire::Bytes> results;
-  bool stopping = false;
-  const auto loop = [&] {
-    std::unique_lock lock(mutex);
-    for (;;) {
-      work.wait(lock, [&] { return stopping || !jobs.empty(); });
-      if (jobs.empty()) return;
-      const wire::JobMessage m = std::move(jobs.front());
-      jobs.pop_front();
-      lock.unlock();
-      wire::Bytes bytes = evaluate_job(evaluate, m);
-      lock.lock();
-      results.push_back(std::move(bytes));
-      finished.notify_one();
-    }
-  };
-  std::vector<std::thread> pool;
-  if (evaluate) {
-    for (int i = 0; i < threads; ++i) pool.emplace_back(loop);
-  }
-
-  std::uint64_t received = 0;
-  bool stop = false;
-  while (!stop) {
-    while (!stop) {
-      const std::optional<wire::Bytes> bytes = mpi::try_receive(0, status);
-      if (!bytes) break;
-      if (status.MPI_TAG == wire::kStop) {
-        stop = true;
-      } else if (status.MPI_TAG == wire::kJob) {
-        ++received;
-        if (fault.kind == Fault::Kill && received == fault.job) ::raise(SIGKILL);
-        if (fault.kind == Fault::Hang && received == fault.job) continue;
-        wire::JobMessage m = wire::decode_job(*bytes);
-        std::lock_guard lock(mutex);
-        jobs.push_back(std::move(m));
-        work.notify_one();
-      }
-    }
-    std::vector<wire::Bytes> done;
-    {
-      std::unique_lock lock(mutex);
-      if (results.empty() && !stop) finished.wait_for(lock, mpi::kPoll);
-      done.swap(results);
-    }
-    for (const wire::Bytes& bytes : done) mpi::send(0, wire::kResult, bytes);
-  }
-  {
-    std::lock_guard lock(mutex);
-    stopping = true;
-  }
-  work.notify_all();
-  for (std::thread& t : pool) t.join();
+  threads = std::max(1, threads);
+  WorkerRank worker(threads, set_up(make, wire::decode_setup(first), threads));
+  worker.serve();
 }
 
 }  // namespace evovox::exec
