@@ -15,6 +15,10 @@
 // whole job. Either way every run keeps its last checkpoint (written atomically), and --resume
 // continues. Built without MPI (EVOVOX_MPI off or not found), the world is always {0, 1}, and a
 // start by mpirun with several processes is refused (mpi_stub.cpp).
+//
+// The implementation: mpi_backend.cpp (the process: init, abort, one message), mpi_dispatcher.cpp
+// (rank 0), mpi_worker.cpp (the other ranks); the messages are wire.h's (docs/cluster.md, "Style 1:
+// one MPI job").
 #pragma once
 #include <cstdint>
 #include <functional>
