@@ -68,7 +68,7 @@ evovox_module(io evovox_base evovox_physics evovox_develop pugixml::pugixml ZLIB
 evovox_module(task evovox_physics evovox_develop evovox_io nlohmann_json::nlohmann_json)
 find_package(Threads REQUIRED)
 evovox_module(exec evovox_base Threads::Threads)
-# The MPI evaluation backend (src/exec/mpi_backend.cpp, docs/cluster.md) only when MPI is found;
+# The MPI evaluation backend (src/exec/mpi_{backend,dispatcher,worker}.cpp, docs/cluster.md) only when MPI is found;
 # without it src/exec/mpi_stub.cpp makes every run threaded. Only MPI's C API is used.
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX)
