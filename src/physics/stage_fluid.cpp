@@ -19,29 +19,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "block_gather.h"
 #include "stages.h"
 
 namespace evovox::physics {
 namespace {
 
-// Voxels per block: the block's columns (7 of them) stay in the L1 cache and on the stack.
-constexpr int kFluidBlock = 64;
-
-// Gathers (q, v) of fluid voxels [first, first + count) into columns.
-inline void gather_fluid_block(const Model& m, const State& st, int first, int count,
-                               double* __restrict qw, double* __restrict qx, double* __restrict qy,
-                               double* __restrict qz, double* __restrict vx, double* __restrict vy,
-                               double* __restrict vz) {
+// Gathers the orientations and velocities of fluid voxels [first, first + count) into the block
+// scratch (FluidWork, state.h; kFluidBlock voxels per block, which stay in the L1 cache).
+// The view goes by value, as in stage_links' gather, so that the loop vectorises.
+void gather_fluid_block(const Model& m, const State& st, FluidWorkColumns::View block, int first, int count) {
   const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
-  const Quat* __restrict orientation = st.orientation.data();
-  const double *__restrict px = st.lin_mom.x(), *__restrict py = st.lin_mom.y(), *__restrict pz = st.lin_mom.z();
+  gather_orientations(st.orientation.data(), voxel, count, block, kFluidQw);
+  const Vec3Pointers<const double> p = st.lin_mom.pointers();
   const double* __restrict inv_mass = m.inv_mass.data();
   for (int b = 0; b < count; ++b) {
     const int i = voxel[b];
-    const Quat q = orientation[i];
     const double im = inv_mass[i];
-    qw[b] = q.w, qx[b] = q.x, qy[b] = q.y, qz[b] = q.z;
-    vx[b] = im * px[i], vy[b] = im * py[i], vz[b] = im * pz[i];
+    block[kFluidVx][b] = im * p.x[i], block[kFluidVy][b] = im * p.y[i], block[kFluidVz][b] = im * p.z[i];
   }
 }
 
@@ -49,9 +44,11 @@ inline void gather_fluid_block(const Model& m, const State& st, int first, int c
 // body-frame drag in a loop the compiler vectorises, scatter the world-frame forces.
 template <bool kTwoSided>
 void drag_block(const Model& m, State& st, double k, int first, int count) {
-  alignas(64) double qw[kFluidBlock], qx[kFluidBlock], qy[kFluidBlock], qz[kFluidBlock];
-  alignas(64) double vx[kFluidBlock], vy[kFluidBlock], vz[kFluidBlock];
-  gather_fluid_block(m, st, first, count, qw, qx, qy, qz, vx, vy, vz);
+  const FluidWorkColumns::View block = st.fluid_work.view();
+  gather_fluid_block(m, st, block, first, count);
+  const double *__restrict qw = block[kFluidQw], *__restrict qx = block[kFluidQx];
+  const double *__restrict qy = block[kFluidQy], *__restrict qz = block[kFluidQz];
+  double *__restrict vx = block[kFluidVx], *__restrict vy = block[kFluidVy], *__restrict vz = block[kFluidVz];
 
   const double* __restrict px = m.fluid_faces_pos[0].data() + first;
   const double* __restrict py = m.fluid_faces_pos[1].data() + first;

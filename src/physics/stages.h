@@ -9,12 +9,6 @@
 
 namespace evovox::physics {
 
-// stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
-inline constexpr int kLinkBlock = 128;
-// Its scratch columns (enums Gathered and Local in stage_links.cpp): the end voxels' data in
-// double, and what the kinematics pass leaves to the forces pass, in Real.
-inline constexpr int kLinkGatheredColumns = 12, kLinkLocalColumns = 9;
-
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into the link force columns
 void stage_clear_forces(const Model& m, State& st);  // zero the fluid and contact accumulators

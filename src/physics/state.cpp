@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include "stages.h"
 
 namespace evovox::physics {
 
@@ -30,16 +29,17 @@ State make_state(const Model& m) {
   for (int i = 0; i < n; ++i)
     if (m.initial_velocity[i].x != 0 || m.initial_velocity[i].y != 0) st.stuck[i] = 0;
 
-  for (LinkColumns& h : st.history) {
-    h.resize(kHistoryColumns, nl);
+  for (LinkHistoryColumns& h : st.history) {
+    h.resize(nl);
     std::fill_n(h[kSmallAngle], nl, Real(1));  // links start in small-angle mode
     // kDampingValid stays 0: there is no previous step to difference against yet.
   }
-  st.link_force.resize(kForceColumns, nl + 1);
-  st.link_gathered.assign(kLinkBlock * kLinkGatheredColumns, 0.0);
-  st.link_local.assign(kLinkBlock * kLinkLocalColumns, Real(0));
+  st.link_force.resize(nl + 1);
+  st.link_gathered.resize();
+  st.link_local.resize();
   st.link_strain.assign(nl, Real(0));
-  st.voxel_work.assign(7 * static_cast<std::size_t>(m.n_voxels), 0.0);
+  st.voxel_work.resize(n);
+  if (m.settings.fluid.enabled) st.fluid_work.resize();
 
   if (m.settings.collisions) {
     // Bound on candidate pairs: voxels cannot pack more densely than a few per cutoff sphere;
@@ -59,11 +59,12 @@ State make_state(const Model& m) {
 bool link_small_angle(const State& st, int l) { return st.history[st.current][kSmallAngle][l] != 0.0; }
 
 namespace {
-Vec3 face_value(const Model& m, const State& st, int v, int face, int first_column) {
+Vec3 face_value(const Model& m, const State& st, int v, int face, LinkForce first_column) {
   const int l = m.voxel_link[6 * v + face];
   if (l == kNoLink) return {};
-  const int c = first_column + (face % 2 == 0 ? 0 : kF2x - kF1x);  // + faces: v is the neg end
-  return cast<double>(Vec3T<Real>{st.link_force[c][l], st.link_force[c + 1][l], st.link_force[c + 2][l]});
+  const LinkForce x = column_after(first_column, face % 2 == 0 ? 0 : kF2x - kF1x);  // + faces: v is the neg end
+  const LinkForceColumns& f = st.link_force;
+  return cast<double>(Vec3T<Real>{f[x][l], f[column_after(x, 1)][l], f[column_after(x, 2)][l]});
 }
 }  // namespace
 

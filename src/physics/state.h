@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "columns.h"
 #include "model.h"
 #include "vec.h"
 #include "vec3_columns.h"
@@ -16,21 +17,37 @@ struct Divergence {
   char reason[160] = {};
 };
 
-// Columns of per-link arrays.
+// The State's column layouts (columns.h): each enum names its columns and ends with their count.
+// Per link, in Real: the history of the previous step, and this step's beam forces on each end
+// voxel, in that voxel's body frame (F1, M1 on the neg end, F2, M2 on the pos end).
 enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
 enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z, kForceColumns };
+using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
+using LinkForceColumns = Columns<Real, kForceColumns>;
+static_assert(kF2x - kF1x == kM2x - kM1x, "the pos end's columns follow the neg end's by one offset (face_value)");
 
-// Columns of Real (real.h), one row per link.
-struct LinkColumns {
-  std::vector<Real> data;
-  int stride = 0;
-  Real* operator[](int column) { return data.data() + static_cast<size_t>(column) * stride; }
-  const Real* operator[](int column) const { return data.data() + static_cast<size_t>(column) * stride; }
-  void resize(int columns, int rows) {
-    stride = rows;
-    data.assign(static_cast<size_t>(columns) * rows, 0.0);
-  }
-};
+// stage_links works on blocks of this many links, so its scratch stays in the L1 cache. Its
+// scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
+// mean rest size), and what the kinematics pass leaves to the forces pass in Real (u, q_rel,
+// 1/rest, and the flag for the scalar path). docs/engine.md, "The link stage, laid out for SIMD".
+inline constexpr int kLinkBlock = 128;
+enum LinkGathered : int { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kGatheredColumns };
+enum LinkLocal : int { kLocalUx, kLocalUy, kLocalUz, kRelW, kRelX, kRelY, kRelZ, kInvRest, kScalar, kLocalColumns };
+using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
+using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
+static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
+
+// stage_voxels' scratch, per voxel: the six faces' link forces summed in the body frame (pass 1),
+// and 1 where the voxel turned beyond the rotation series (pass 2, for pass 3).
+enum VoxelWork : int { kSumFx, kSumFy, kSumFz, kSumMx, kSumMy, kSumMz, kBigTurn, kVoxelWorkColumns };
+using VoxelWorkColumns = Columns<double, kVoxelWorkColumns>;
+
+// stage_fluid works on blocks of this many fluid voxels; its scratch: each one's orientation and
+// velocity, then (the same columns) the world-frame drag force.
+inline constexpr int kFluidBlock = 64;
+enum FluidWork : int { kFluidQw, kFluidQx, kFluidQy, kFluidQz, kFluidVx, kFluidVy, kFluidVz, kFluidColumns };
+using FluidWorkColumns = Columns<double, kFluidColumns, kFluidBlock>;
+static_assert(kFluidQz - kFluidQw == 3, "gather_orientations fills w, x, y, z in turn");
 
 struct State {
   double t = 0.0;  // accumulated in double (docs/model.md §1)
@@ -44,17 +61,20 @@ struct State {
   Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
   std::vector<Flag> stuck;                // floor friction state (1: static friction holds)
 
-  // Per link, SoA (one column of Real per quantity; see LinkColumns). The history of the
-  // previous step is double-buffered: stage_links reads history[current] and writes the other,
-  // then flips `current`, so the vector pass and the scalar pass never see each other's writes.
-  LinkColumns history[2];
+  // Per link, SoA (the layouts above). The history of the previous step is double-buffered:
+  // stage_links reads history[current] and writes the other, then flips `current`, so the vector
+  // pass and the scalar pass never see each other's writes.
+  LinkHistoryColumns history[2];
   int current = 0;
-  LinkColumns link_force;           // this step's beam forces, in each end voxel's body frame;
-                                    // one extra zero row that faces without a link point at
+  LinkForceColumns link_force;      // this step's beam forces; one extra zero row that faces
+                                    // without a link point at
   std::vector<Real> link_strain;    // |axial strain| of this step
-  std::vector<double> link_gathered;  // SoA scratch of stage_links, one block of links at a time:
-  std::vector<Real> link_local;       // the gathered voxel data, and the link-frame kinematics
-  std::vector<double> voxel_work;   // SoA scratch of stage_voxels: 7 columns x voxels
+
+  // The stages' scratch (the layouts above); the fluid's is sized only when the fluid is on.
+  LinkGatheredColumns link_gathered;
+  LinkLocalColumns link_local;
+  VoxelWorkColumns voxel_work;
+  FluidWorkColumns fluid_work;
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;

@@ -5,11 +5,25 @@
 #pragma once
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "vec.h"
 
 namespace evovox::physics {
+
+// The three columns as restrict pointers, for a loop across voxels; [i] reads element i. Pointers
+// to double convert to pointers to const double.
+template <class T>
+struct Vec3Pointers {
+  T *__restrict x, *__restrict y, *__restrict z;
+  Vec3 operator[](int i) const { return {x[i], y[i], z[i]}; }
+  operator Vec3Pointers<const T>() const
+    requires(!std::is_const_v<T>)
+  {
+    return {x, y, z};
+  }
+};
 
 class Vec3Columns {
  public:
@@ -53,6 +67,8 @@ class Vec3Columns {
   const double* x() const { return data_.data(); }
   const double* y() const { return data_.data() + size_; }
   const double* z() const { return data_.data() + 2 * static_cast<size_t>(size_); }
+  Vec3Pointers<double> pointers() { return {x(), y(), z()}; }
+  Vec3Pointers<const double> pointers() const { return {x(), y(), z()}; }
   // All three columns as one array of 3 * size() doubles (to compare or copy states whole).
   const std::vector<double>& values() const { return data_; }
 
