@@ -96,7 +96,8 @@ int run_simulate(const SimulateOptions& opt) {
   std::printf("throughput   %.3f M voxel-steps/s\n", voxel_steps / wall / 1e6);
   if (!ok) {
     const auto& d = st.divergence;
-    std::fprintf(stderr, "evovox: simulation diverged at step %ld (t = %.6f s): %s\n", d.step, d.t, d.reason);
+    std::fprintf(stderr, "evovox: simulation diverged at step %ld (t = %.6f s): %s\n", d.step, d.t,
+                 physics::to_string(d).c_str());
     return 2;
   }
   return 0;

@@ -79,7 +79,7 @@ void find_candidates(const Model& m, State& st) {
           if (dot(d, d) >= cutoff2) continue;  // before the binary search: most pairs end here
           if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
           if (n == capacity) {
-            report_divergence(st, "more than %d voxel contact candidates", capacity);
+            report_divergence(st, DivergenceCause::ContactCandidates, a, 0.0, capacity);
             st.n_pairs = n;
             return;
           }

@@ -216,8 +216,8 @@ void stage_links(const Model& m, State& st) {
   const bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
   st.current = 1 - st.current;
   if (over) {
-    const double worst = largest_link_strain(st);
-    report_divergence(st, "link strain %g exceeds the limit %g", worst, m.settings.max_strain);
+    const int worst = largest_strain_link(st);
+    report_divergence(st, DivergenceCause::Strain, worst, largest_link_strain(st), m.settings.max_strain);
   }
 }
 

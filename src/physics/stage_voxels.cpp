@@ -21,10 +21,9 @@ void report_bad_voxel(const Model& m, State& st) {
     const Vec3 p = st.lin_mom[i], x = st.position[i], L = st.ang_mom[i];
     const double v2 = dot(p, p) * m.inv_mass[i] * m.inv_mass[i];
     if (!std::isfinite(v2) || !std::isfinite(x.x + x.y + x.z + L.x + L.y + L.z))
-      return report_divergence(st, "voxel %d has a non-finite position or momentum", i);
+      return report_divergence(st, DivergenceCause::NonFiniteVoxel, i, 0.0, 0.0);
     if (v2 > max_speed2)
-      return report_divergence(st, "voxel %d speed %g m/s exceeds the limit %g m/s", i, std::sqrt(v2),
-                               m.settings.max_speed);
+      return report_divergence(st, DivergenceCause::Speed, i, std::sqrt(v2), m.settings.max_speed);
   }
 }
 

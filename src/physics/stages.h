@@ -25,7 +25,8 @@ inline BitsOf<T> flag_bits(T zero_or_one) {
   return std::bit_cast<BitsOf<T>>(zero_or_one);  // bit_cast checks that the sizes match
 }
 
-// Reports a diverged simulation (first reason wins).
-void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));
+// Records a diverged simulation (the first cause wins): the voxel or link, the value and the limit
+// it broke (divergence.h). Nothing is formatted here; to_string() does that after the run.
+void report_divergence(State& st, DivergenceCause cause, int index, double value, double limit);
 
 }  // namespace evovox::physics

@@ -71,10 +71,19 @@ Vec3 face_value(const Model& m, const State& st, int v, int face, LinkForce firs
 Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kF1x); }
 Vec3 face_moment(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kM1x); }
 
-double largest_link_strain(const State& st) {
+int largest_strain_link(const State& st) {
   double worst = 0;
-  for (const Real e : st.link_strain) worst = std::isnan(e) || e > worst ? e : worst;
-  return worst;
+  int worst_link = -1;
+  for (int l = 0; l < static_cast<int>(st.link_strain.size()); ++l) {
+    const double e = st.link_strain[l];
+    if (std::isnan(e) || e > worst) worst = e, worst_link = l;
+  }
+  return worst_link;
+}
+
+double largest_link_strain(const State& st) {
+  const int l = largest_strain_link(st);
+  return l < 0 ? 0.0 : static_cast<double>(st.link_strain[l]);
 }
 
 void set_phase(State& st, int i, double phase) {

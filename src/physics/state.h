@@ -4,18 +4,12 @@
 #include <vector>
 
 #include "columns.h"
+#include "divergence.h"
 #include "model.h"
 #include "vec.h"
 #include "vec3_columns.h"
 
 namespace evovox::physics {
-
-struct Divergence {
-  bool diverged = false;
-  long step = 0;
-  double t = 0.0;
-  char reason[160] = {};
-};
 
 // The State's column layouts (columns.h): each enum names its columns and ends with their count.
 // Per link, in Real: the history of the previous step, and this step's beam forces on each end
@@ -100,8 +94,10 @@ State make_state(const Model& model);
 bool link_small_angle(const State& state, int l);
 Vec3 face_force(const Model& model, const State& state, int v, int face);
 Vec3 face_moment(const Model& model, const State& state, int v, int face);
-// The largest |axial strain| of the links in the last step (NaN if one is NaN).
+// The largest |axial strain| of the links in the last step (NaN if one is NaN), and the link that
+// has it (-1 if no strain is above 0).
 double largest_link_strain(const State& state);
+int largest_strain_link(const State& state);
 
 // Sets voxel i's actuation phase (radians); or a phase in [0, pi] by its cosine (no trigonometry).
 void set_phase(State& state, int i, double phase);

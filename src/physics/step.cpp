@@ -1,26 +1,17 @@
 // step(): the named stages in order (docs/model.md §2.8).
 #include "step.h"
 
-#include <cstdarg>
-#include <cstdio>
-
 #include "stages.h"
 
 namespace evovox::physics {
 
-void report_divergence(State& st, const char* format, ...) {
-  if (st.divergence.diverged) return;
-  st.divergence.diverged = true;
-  st.divergence.step = st.step;
-  st.divergence.t = st.t;
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(st.divergence.reason, sizeof st.divergence.reason, format, args);
-  va_end(args);
+void report_divergence(State& st, DivergenceCause cause, int index, double value, double limit) {
+  if (st.divergence.diverged()) return;
+  st.divergence = {cause, st.step, st.t, index, value, limit};
 }
 
 bool step(const Model& m, State& st) {
-  if (st.divergence.diverged) return false;
+  if (st.divergence.diverged()) return false;
   stage_actuation(m, st);
   stage_links(m, st);
   stage_clear_forces(m, st);
@@ -29,7 +20,7 @@ bool step(const Model& m, State& st) {
   stage_voxels(m, st);
   st.t += m.dt;
   ++st.step;
-  return !st.divergence.diverged;
+  return !st.divergence.diverged();
 }
 
 bool run_until(const Model& m, State& st, double t_end) {

@@ -49,7 +49,7 @@ bool TaskSimulation::advance_to(double t_end) {
   const physics::Model& m = task_.model;
   const double interval = config_.phase_update_interval;
   const int n = static_cast<int>(config_.targets.size());
-  while (!state_.divergence.diverged && state_.t < t_end) {
+  while (!state_.divergence.diverged() && state_.t < t_end) {
     sync();
     // Run to the next event: the end, the next periodic update, or the next target switch; each
     // run stops at the first step at or after it, where sync() applies it.
@@ -61,7 +61,7 @@ bool TaskSimulation::advance_to(double t_end) {
     if (cursor_ + 1 < n) next = std::min(next, config_.targets[cursor_ + 1].t_start);
     physics::run_until(m, state_, next);
   }
-  return !state_.divergence.diverged;
+  return !state_.divergence.diverged();
 }
 
 Vec3 TaskSimulation::task_position(int voxel) const { return state_.position[voxel] - task_.origin; }
@@ -87,11 +87,11 @@ EvaluationResult TaskSimulation::result() const {
     const int final_target = target_at(config_, state_.t);
     r.scored_box = final_target >= 0 ? final_target : 0;
   }
-  if (state_.divergence.diverged) {
+  if (state_.divergence.diverged()) {
     const physics::Divergence& d = state_.divergence;
     r.diverged = true;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "step %ld, t = %.6f s: %s", d.step, d.t, d.reason);
+    std::snprintf(buf, sizeof buf, "step %ld, t = %.6f s: %s", d.step, d.t, physics::to_string(d).c_str());
     r.reason = buf;
     return r;  // no fitness
   }

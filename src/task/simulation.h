@@ -23,7 +23,7 @@ class TaskSimulation {
   const physics::Model& model() const { return task_.model; }
   const physics::State& state() const { return state_; }
   double t() const { return state_.t; }
-  bool diverged() const { return state_.divergence.diverged; }
+  bool diverged() const { return state_.divergence.diverged(); }
   bool finished() const { return diverged() || state_.t >= config_.duration; }
 
   // The target the current phases were computed for (-1: none), and how often they were.

@@ -48,7 +48,7 @@ std::vector<physics::Vec3> simulate(const physics::SceneDef& scene, double every
   std::vector<physics::Vec3> out;
   EXPECT_TRUE(test::run_sampled(m, st, scene.settings.duration, every, [&](const physics::State& s) {
     for (const physics::Vec3& c : physics::body_centres(m, s)) out.push_back(c);
-  })) << st.divergence.reason;
+  })) << physics::to_string(st.divergence);
   return out;
 }
 

@@ -57,7 +57,7 @@ TEST(Collisions, DroppedBodiesComeToRestStacked) {
   const physics::Model m = physics::compile_model(scene);
   ASSERT_EQ(m.n_bodies, 2);
   physics::State st = physics::make_state(m);
-  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << st.divergence.reason;
+  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << physics::to_string(st.divergence);
   const auto com = physics::body_centres(m, st);
   // Resting on contact spheres (radius 0.625 s each): centres ~1.25 s apart, never closer than a
   // lattice pitch, and at rest.
@@ -97,7 +97,7 @@ TEST(Collisions, PushedBodyMovesARestingBlock) {
   const physics::Model m = physics::compile_model(scene);
   physics::State st = physics::make_state(m);
   const auto before = physics::body_centres(m, st);
-  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << st.divergence.reason;
+  ASSERT_TRUE(physics::run_until(m, st, 1.0)) << physics::to_string(st.divergence);
   const auto after = physics::body_centres(m, st);
   EXPECT_GT(after[1].x - before[1].x, 0.5 * m.s);  // the block was pushed along
   EXPECT_GT(min_distance_between_bodies(m, st, 0, 1), 0.9 * m.s);

@@ -429,7 +429,7 @@ TEST(Fluid, RandomRobotInWaterRunsTenSecondsAtDtFrac09) {
     physics::set_phase(st, i, 2 * std::numbers::pi * (m.cell[i][0] + 0.5 * m.cell[i][1]) / 5.0);
   const Vec3 c0 = physics::centre_of_mass(m, st);
   const bool ok = physics::run_until(m, st, 10.0);
-  EXPECT_TRUE(ok) << st.divergence.reason;
+  EXPECT_TRUE(ok) << physics::to_string(st.divergence);
   const Vec3 c = physics::centre_of_mass(m, st);
   std::printf("random robot (%d voxels) in water, 10 s: centre of mass moved (%.4f, %.4f, %.4f) m, "
               "largest strain %.3g\n",

@@ -164,15 +164,19 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
 
 TEST(Divergence, IsReportedWithStepAndReason) {
   physics::Settings s = reference_settings();
+  s.max_strain = 0.1;  // 50 N stretches the link by ~0.5; without it the speed limit reports first
   physics::SceneDef scene = physics::block_scene(2, 1, 1, material(1e6, 1000), s);
-  scene.voxels[1].ext_force = {50.0, 0, 0};  // tears the link apart within a few steps
+  scene.voxels[1].ext_force = {50.0, 0, 0};
   const physics::Model m = physics::compile_model(scene);
   physics::State st = physics::make_state(m);
   EXPECT_FALSE(physics::run_until(m, st, 1.0));
-  EXPECT_TRUE(st.divergence.diverged);
+  EXPECT_TRUE(st.divergence.diverged());
+  EXPECT_EQ(st.divergence.cause, physics::DivergenceCause::Strain) << physics::to_string(st.divergence);
+  EXPECT_EQ(st.divergence.index, 0);  // the only link
+  EXPECT_GT(st.divergence.value, st.divergence.limit);
+  EXPECT_EQ(st.divergence.limit, s.max_strain);
   EXPECT_GT(st.divergence.step, 0);
   EXPECT_LT(st.t, 1.0);
-  EXPECT_NE(std::strstr(st.divergence.reason, "exceeds the limit"), nullptr) << st.divergence.reason;
   const long stopped = st.step;
   EXPECT_FALSE(physics::step(m, st));  // a diverged state is not stepped again
   EXPECT_EQ(st.step, stopped);
@@ -186,7 +190,27 @@ TEST(Divergence, SpeedLimit) {
   const physics::Model m = physics::compile_model(scene);
   physics::State st = physics::make_state(m);
   EXPECT_FALSE(physics::step(m, st));
-  EXPECT_NE(std::strstr(st.divergence.reason, "speed"), nullptr) << st.divergence.reason;
+  EXPECT_EQ(st.divergence.cause, physics::DivergenceCause::Speed) << physics::to_string(st.divergence);
+  EXPECT_EQ(st.divergence.index, 0);
+  EXPECT_GT(st.divergence.value, 1.0);
+  EXPECT_EQ(st.divergence.limit, 1.0);
+}
+
+// The reasons as result files (fitness "reason", checkpoints, simulate) have always written them,
+// byte for byte: these were the printf formats of each check.
+TEST(Divergence, ReasonTextsAreTheResultFilesOnes) {
+  using physics::DivergenceCause;
+  const auto reason = [](DivergenceCause cause, int index, double value, double limit) {
+    physics::Divergence d;
+    d.cause = cause, d.index = index, d.value = value, d.limit = limit;
+    return physics::to_string(d);
+  };
+  EXPECT_EQ(reason(DivergenceCause::None, -1, 0, 0), "");
+  EXPECT_EQ(reason(DivergenceCause::NonFiniteVoxel, 17, 0, 0), "voxel 17 has a non-finite position or momentum");
+  EXPECT_EQ(reason(DivergenceCause::Speed, 3, 130.25, 100), "voxel 3 speed 130.25 m/s exceeds the limit 100 m/s");
+  EXPECT_EQ(reason(DivergenceCause::Strain, 8, 1234567.0, 100), "link strain 1.23457e+06 exceeds the limit 100");
+  EXPECT_EQ(reason(DivergenceCause::Strain, 8, NAN, 0.5), "link strain nan exceeds the limit 0.5");
+  EXPECT_EQ(reason(DivergenceCause::ContactCandidates, 5, 0, 640), "more than 640 voxel contact candidates");
 }
 
 // An actuated block with floor, friction and self-collisions, run twice: bit-identical states.
