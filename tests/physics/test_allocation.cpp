@@ -29,6 +29,10 @@ void* counted_malloc(std::size_t size, std::size_t alignment) {
 
 }  // namespace
 
+// Where GCC inlines these into a caller (at -O1, the sanitizer build) it sees operator new's
+// pointer reach free() and calls it mismatched; here new is malloc and delete is free.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) { return counted_malloc(size, 0); }
 void* operator new[](std::size_t size) { return counted_malloc(size, 0); }
 void* operator new(std::size_t size, std::align_val_t a) { return counted_malloc(size, static_cast<std::size_t>(a)); }
@@ -41,6 +45,7 @@ void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace evovox::test {
 namespace {
