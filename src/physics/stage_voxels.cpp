@@ -92,7 +92,8 @@ struct VoxelFlags {
 // never overlap, which GCC cannot always see through restrict pointers in a struct.) The flags
 // are ORs of flag_bits (stages.h).
 VoxelFlags integrate(const Model& m, State& st) {
-  const VoxelArrays a = voxel_arrays(m, st);
+  const VoxelArrays a = voxel_arrays(m, st);  // built here: as a by-value parameter, the loop
+                                             // no longer vectorised (GCC 12)
   const double dt = m.dt, max_speed2 = m.settings.max_speed * m.settings.max_speed;
   const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
   const double floor_on = m.settings.floor ? 1.0 : 0.0;
