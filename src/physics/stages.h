@@ -9,12 +9,6 @@
 
 namespace evovox::physics {
 
-// stage_links works on blocks of this many links, so its SoA scratch stays in the L1 cache.
-inline constexpr int kLinkBlock = 128;
-// Its scratch columns (enums Gathered and Local in stage_links.cpp): the end voxels' data in
-// double, and what the kinematics pass leaves to the forces pass, in Real.
-inline constexpr int kLinkGatheredColumns = 12, kLinkLocalColumns = 9;
-
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into the link force columns
 void stage_clear_forces(const Model& m, State& st);  // zero the fluid and contact accumulators
@@ -31,7 +25,8 @@ inline BitsOf<T> flag_bits(T zero_or_one) {
   return std::bit_cast<BitsOf<T>>(zero_or_one);  // bit_cast checks that the sizes match
 }
 
-// Reports a diverged simulation (first reason wins).
-void report_divergence(State& st, const char* format, ...) __attribute__((format(printf, 2, 3)));
+// Records a diverged simulation (the first cause wins): the voxel or link, the value and the limit
+// it broke (divergence.h). Nothing is formatted here; to_string() does that after the run.
+void report_divergence(State& st, DivergenceCause cause, int index, double value, double limit);
 
 }  // namespace evovox::physics
