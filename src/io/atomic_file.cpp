@@ -1,37 +1,138 @@
 #include "atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <utility>
 
-#include "error.h"
+#include "io/failures.h"
+#include "io/temp_files.h"
 
 namespace evovox::io {
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), temp_path_(path_ + ".tmp") {
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_) throw InputError(path_ + ": cannot create file: " + std::strerror(errno));
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<unsigned> temp_counter{0};
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
+
+// The file a write to `path` lands in: symbolic links followed to their final target.
+std::string link_target(const std::string& path) {
+  fs::path p = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
+    const fs::path next = fs::read_symlink(p, ec);
+    if (ec) refuse(path, "cannot read the symbolic link: " + ec.message());
+    p = next.is_absolute() ? next : p.parent_path() / next;
+  }
+  refuse(path, "too many levels of symbolic links");
+}
+
+enum class Kind { Replace, InPlace };
+
+// How `target` is written; refuses what cannot be written (the header says which).
+Kind kind_of(const std::string& path, const std::string& target) {
+  struct stat info {};
+  if (::stat(target.c_str(), &info) != 0) return Kind::Replace;  // a new file
+  if (S_ISREG(info.st_mode)) return Kind::Replace;
+  if (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode)) return Kind::InPlace;
+  if (S_ISDIR(info.st_mode)) refuse(path, "is a directory; expected a file name");
+  refuse(path, "is a block device or socket; evovox writes regular files, character devices and FIFOs");
+}
+
+void check_folder(const std::string& path, const std::string& target) {
+  const fs::path parent = fs::path(target).parent_path();
+  const std::string folder = parent.empty() ? "." : parent.string();
+  struct stat info {};
+  if (::stat(folder.c_str(), &info) != 0) refuse(path, "the folder " + folder + " does not exist");
+  if (!S_ISDIR(info.st_mode)) refuse(path, folder + " is not a folder");
+  if (::access(folder.c_str(), W_OK) != 0) refuse(path, "cannot write in the folder " + folder + ": " + std::strerror(errno));
+}
+
+// Flushes, optionally syncs, and closes: 0, or the errno of the first failure.
+int close_written(std::FILE* file, bool sync) {
+  errno = 0;
+  int err = 0;
+  if (std::fflush(file) != 0 || std::ferror(file)) err = errno ? errno : EIO;
+  else if (sync && ::fsync(::fileno(file)) != 0) err = errno;
+  if (std::fclose(file) != 0 && err == 0) err = errno;
+  return err;
+}
+
+}  // namespace
+
+void check_output_path(const std::string& path, const std::string& what) {
+  if (path.empty()) throw OutputError(what + ": expected a file name");
+  const std::string target = link_target(path);
+  if (kind_of(path, target) == Kind::Replace) check_folder(path, target);
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(link_target(path_)) {
+  if (kind_of(path_, target_) == Kind::InPlace) open_in_place();
+  else open_temporary();
+}
+
+void AtomicFile::open_temporary() {
+  check_folder(path_, target_);
+  temp_path_ = target_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
+  const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) refuse(path_, std::string("cannot create file: ") + std::strerror(errno));
+  temp_slot_ = remember_temp_file(temp_path_);
+  file_ = ::fdopen(fd, "wb");
+  if (!file_) {
+    ::close(fd);
+    std::remove(temp_path_.c_str());
+    refuse(path_, std::string("cannot create file: ") + std::strerror(errno));
+  }
+}
+
+// A FIFO that no process reads gets kFifoWaitMs for a reader to come (a `cat FIFO &` started just
+// before), then is an error, instead of a wait without end.
+constexpr int kFifoWaitMs = 5000;
+
+void AtomicFile::open_in_place() {
+  int fd = -1;
+  for (int waited = 0; (fd = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO &&
+                       waited < kFifoWaitMs;
+       waited += 50)
+    ::usleep(50 * 1000);
+  if (fd < 0) {
+    refuse(path_, errno == ENXIO ? std::string("is a FIFO that no process reads (none came in 5 s)")
+                                 : std::string("cannot open for writing: ") + std::strerror(errno));
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  file_ = ::fdopen(fd, "wb");
+  if (!file_) {
+    ::close(fd);
+    refuse(path_, std::string("cannot open for writing: ") + std::strerror(errno));
+  }
 }
 
 AtomicFile::~AtomicFile() {
-  if (file_) {
-    std::fclose(file_);
-    std::remove(temp_path_.c_str());
-  }
+  if (!file_) return;
+  std::fclose(file_);
+  if (!temp_path_.empty()) std::remove(temp_path_.c_str());
+  forget_temp_file(temp_slot_);
 }
 
 void AtomicFile::write(const std::string& text) { std::fwrite(text.data(), 1, text.size(), file_); }
 
 void AtomicFile::commit() {
-  const bool ok = std::fflush(file_) == 0 && !std::ferror(file_) && fsync(fileno(file_)) == 0;
-  const int err = errno;
-  std::fclose(file_);
-  file_ = nullptr;
-  if (!ok || std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    std::remove(temp_path_.c_str());
-    throw InputError(path_ + ": cannot write file: " + std::strerror(ok ? errno : err));
-  }
+  const bool in_place = temp_path_.empty();
+  // A device or FIFO has nothing to sync (fsync on /dev/null fails with EINVAL).
+  int err = close_written(std::exchange(file_, nullptr), !in_place);
+  if (err == 0 && !in_place && std::rename(temp_path_.c_str(), target_.c_str()) != 0) err = errno;
+  if (err != 0 && !in_place) std::remove(temp_path_.c_str());
+  forget_temp_file(temp_slot_);
+  if (err != 0) refuse(path_, std::string("cannot write file: ") + std::strerror(err));
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {

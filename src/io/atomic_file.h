@@ -1,6 +1,10 @@
-// A file that appears only when complete: written to PATH.tmp, fsync'ed and renamed on commit().
-// If commit() is never reached (an error, a crash), the temporary file is removed and PATH is
-// untouched, so no half-written output is left behind.
+// Outputs that appear only when complete (docs/reliability.md, "Outputs"). A regular file (or a
+// new name) is written to a temporary file of its own in the same folder, PATH.tmp-PID-N, then
+// fsync'ed and renamed over PATH on commit(); if commit() is never reached (an error, a crash, a
+// signal: io/temp_files.h), the temporary file is removed and PATH is untouched. A symbolic link
+// is followed: its final target is replaced, the link kept. A character device (/dev/null) or a
+// FIFO is written through, in place: nothing there can be replaced. A directory, a block device
+// or a socket is refused. Every failure is an io::OutputError naming the path.
 #pragma once
 #include <cstdio>
 #include <string>
@@ -9,21 +13,29 @@ namespace evovox::io {
 
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // throws InputError if it cannot be created
+  explicit AtomicFile(std::string path);  // throws OutputError if it cannot be created
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::FILE* get() { return file_; }
   void write(const std::string& text);
-  void commit();  // throws InputError on a write, sync or rename failure
+  void commit();  // throws OutputError on a write, sync or rename failure
 
  private:
-  std::string path_, temp_path_;
+  void open_temporary();
+  void open_in_place();
+  std::string path_, target_, temp_path_;  // temp_path_ empty: written in place
   std::FILE* file_ = nullptr;
+  int temp_slot_ = -1;
 };
 
 // Writes `text` to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& text);
+
+// Checks, before any work, that `path` can be written as above: throws OutputError if it names a
+// directory or a block device or socket, or if its folder is missing or not writable. `what`
+// names the option in the message (e.g. "--record").
+void check_output_path(const std::string& path, const std::string& what);
 
 }  // namespace evovox::io

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/atomic_file.h"
 #include "io/error.h"
 #include "report/frame_render.h"
 #include "report/gnuplot.h"
@@ -130,9 +131,9 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
                          (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
                          (message.empty() ? std::string() : ": " + message));
   }
-  std::error_code ec;
-  fs::rename(tmp, out, ec);
-  if (ec) throw io::InputError(path + ": cannot write the video (" + ec.message() + ")");
+  // Into place as every output (io/atomic_file.h): a link followed, a device or FIFO written
+  // through, never renamed over (docs/reliability.md, "Outputs").
+  io::write_file_atomic(path, slurp(tmp));
   return frames;
 }
 

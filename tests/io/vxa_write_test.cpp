@@ -9,6 +9,7 @@
 #include <numbers>
 #include <pugixml.hpp>
 
+#include "io/failures.h"
 #include "io/vxa_read.h"
 #include "vxa_test_helpers.h"
 
@@ -272,8 +273,12 @@ TEST_F(VxaWriteFile, LeavesNothingOnFailure) {
   EXPECT_TRUE(files().empty());
 
   const std::string unwritable = dir_ / "missing_folder" / "robot.vxa";
-  EXPECT_EQ(input_error([&] { write_vxa(rich_scene(), unwritable); }).rfind(unwritable + ": ", 0),
-            0u);
+  try {
+    write_vxa(rich_scene(), unwritable);
+    ADD_FAILURE() << "no error";
+  } catch (const OutputError& e) {  // an output failure, not bad input (docs/reliability.md)
+    EXPECT_EQ(std::string(e.what()).rfind(unwritable + ": ", 0), 0u) << e.what();
+  }
   EXPECT_TRUE(files().empty());
 }
 

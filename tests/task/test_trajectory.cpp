@@ -10,6 +10,7 @@
 #include "../develop/temp_dir.h"
 #include "helpers.h"
 #include "io/error.h"
+#include "io/failures.h"
 #include "task/simulation.h"
 #include "task/trajectory.h"
 
@@ -94,7 +95,7 @@ TEST(Trajectory, PiecewiseAdvanceEqualsOneRun) {
 TEST(Trajectory, UnwritablePathIsAnError) {
   EXPECT_THROW(evaluate_and_record(testing::seed_robot(3), physics::environment_preset("ground"),
                                    testing::short_config(0.01), "/nonexistent-dir/x/traj.json"),
-               io::InputError);
+               io::OutputError);
 }
 
 }  // namespace
