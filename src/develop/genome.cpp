@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "io/error.h"
+#include "io/json_text.h"
+#include "io/number_text.h"
 #include "io/text_file.h"
 #include "io/atomic_file.h"
 
@@ -14,11 +16,7 @@ namespace evovox::develop {
 using nlohmann::json;
 
 namespace {
-std::string format_weight(double w) {
-  std::ostringstream out;
-  out << w;
-  return out.str();
-}
+std::string format_weight(double w) { return io::number_text(w); }
 }  // namespace
 
 Genome random_genome(Rng& rng) {
@@ -59,7 +57,7 @@ Genome genome_from_json(const json& j, const std::string& source) {
   std::vector<double> weights;
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (!w[i].is_number()) {
-      throw io::InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " + w[i].dump() +
+      throw io::InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " + io::json_excerpt(w[i]) +
                            ", expected a number in [-1, 1]");
     }
     weights.push_back(w[i].get<double>());
@@ -68,14 +66,7 @@ Genome genome_from_json(const json& j, const std::string& source) {
 }
 
 Genome read_genome(const std::string& path) {
-  const std::string text = io::read_text_file(path, "the genome file");
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw io::InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return genome_from_json(j, path);
+  return genome_from_json(io::parse_json(io::read_text_file(path, "the genome file"), path), path);
 }
 
 void write_genome(const Genome& genome, const std::string& path) {

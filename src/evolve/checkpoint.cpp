@@ -8,6 +8,7 @@
 #include "evolve/text.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "io/json_text.h"
 #include "io/text_file.h"
 
 namespace evovox::evolve {
@@ -126,6 +127,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
     return io::InputError(path + ": corrupt checkpoint (" + why + "); it cannot be resumed — delete the run "
                           "folder to start the run again");
   };
+  io::check_json_depth(text, path);
   Json j;
   try {
     j = Json::parse(text);
@@ -138,7 +140,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
                          std::string(kCheckpointFormat) + "\")");
   }
   if (!j.contains("version") || j["version"] != kCheckpointVersion) {
-    throw io::InputError(path + ": checkpoint version " + (j.contains("version") ? j["version"].dump() : "?") +
+    throw io::InputError(path + ": checkpoint version " + (j.contains("version") ? io::json_excerpt(j["version"]) : "?") +
                          ", this evovox reads version " + std::to_string(kCheckpointVersion));
   }
   if (!j.contains("checksum") || !j["checksum"].is_string()) throw corrupt("no checksum");

@@ -1,6 +1,7 @@
 #include "io/robot_json.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -10,6 +11,8 @@
 
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "io/json_text.h"
+#include "io/number_text.h"
 #include "io/text_file.h"
 
 namespace evovox::io {
@@ -129,26 +132,30 @@ class Reader {
   }
   double positive(const json& object, const std::string& key) const {
     const double d = number(object, key);
-    if (!(d > 0)) fail(key, "expected a positive number, got " + std::to_string(d));
+    if (!(d > 0)) fail(key, "expected a positive number, got " + number_text(d));
     return d;
   }
   double non_negative(const json& object, const std::string& key) const {
     const double d = number(object, key);
-    if (d < 0) fail(key, "expected a number >= 0, got " + std::to_string(d));
+    if (d < 0) fail(key, "expected a number >= 0, got " + number_text(d));
     return d;
   }
   int integer(const json& v, const std::string& key) const {
-    if (!v.is_number_integer()) fail(key, "expected an integer, got " + v.dump());
+    if (!v.is_number_integer()) fail(key, "expected an integer, got " + json_excerpt(v));
+    // nlohmann keeps 64 bits, and get<int> would wrap 4294967299 to 3.
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= INT_MAX
+                                             : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
+    if (!fits) fail(key, "expected an integer of at most 32 bits, got " + v.dump());
     return v.get<int>();
   }
   bool boolean(const json& object, const std::string& key) const {
     const json& v = field(object, key);
-    if (!v.is_boolean()) fail(key, "expected true or false, got " + v.dump());
+    if (!v.is_boolean()) fail(key, "expected true or false, got " + json_excerpt(v));
     return v.get<bool>();
   }
   std::string string(const json& object, const std::string& key) const {
     const json& v = field(object, key);
-    if (!v.is_string()) fail(key, "expected a string, got " + v.dump());
+    if (!v.is_string()) fail(key, "expected a string, got " + json_excerpt(v));
     return v.get<std::string>();
   }
   const json& array(const json& object, const std::string& key) const {
@@ -197,7 +204,7 @@ Robot robot_from_json(const json& j, const std::string& source) {
   const Reader top(source, "");
   if (!j.is_object()) throw InputError(source + ": expected a JSON object (an evovox robot file)");
   if (top.string(j, "format") != kRobotFormat) {
-    top.fail("format", std::string("expected \"") + kRobotFormat + "\", got " + j["format"].dump());
+    top.fail("format", std::string("expected \"") + kRobotFormat + "\", got " + json_excerpt(j["format"]));
   }
   const int version = top.integer(top.field(j, "version"), "version");
   if (version != kRobotVersion) {
@@ -237,7 +244,7 @@ Robot robot_from_json(const json& j, const std::string& source) {
     const int xyz[3] = {c.x, c.y, c.z};
     for (int a = 0; a < 3; ++a) {
       if (xyz[a] < 0 || xyz[a] >= robot.design_space[a]) {
-        top.fail(key, "cell " + row.dump() + " lies outside the design space");
+        top.fail(key, "cell " + json_excerpt(row) + " lies outside the design space");
       }
     }
     if (c.material < 0 || c.material >= static_cast<int>(robot.palette.size())) {
@@ -245,7 +252,7 @@ Robot robot_from_json(const json& j, const std::string& source) {
                         std::to_string(robot.palette.size() - 1) + ")");
     }
     if (!seen.insert(cell_order(c, robot.design_space)).second) {
-      top.fail(key, "cell " + row.dump() + " is listed twice");
+      top.fail(key, "cell " + json_excerpt(row) + " is listed twice");
     }
     robot.cells.push_back(c);
   }
@@ -289,14 +296,7 @@ void write_robot(const Robot& robot, const std::string& path) {
 }
 
 Robot read_robot(const std::string& path) {
-  const std::string text = read_text_file(path, "the robot file");
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
-  return robot_from_json(j, path);
+  return robot_from_json(parse_json(read_text_file(path, "the robot file"), path), path);
 }
 
 }  // namespace evovox::io

@@ -10,6 +10,7 @@
 #include "io/base64.h"
 #include "io/error.h"
 #include "io/text_file.h"
+#include "report/trajectory_file.h"
 
 namespace evovox::report {
 
@@ -164,25 +165,9 @@ Replay read_replay(const std::string& path) {
   Replay r;
   r.name = fs::path(path).filename().string();
   r.json = io::read_text_file(path, "the trajectory file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(r.json);
-  } catch (const nlohmann::json::exception& e) {
-    throw io::InputError(path + ": not a trajectory file (invalid JSON: " + std::string(e.what()) + ")");
-  }
-  const auto fail = [&](const std::string& what) { throw io::InputError(path + ": " + what); };
-  if (!j.is_object() || j.value("format", std::string()) != "evovox-trajectory")
-    fail("not a trajectory file (expected \"format\": \"evovox-trajectory\", as `evovox evaluate --record` writes)");
-  if (j.value("version", 0) != 1) fail("unsupported trajectory version (expected 1)");
-  for (const char* key : {"voxels", "frames", "palette"})
-    if (!j.contains(key) || !j[key].is_array()) fail(std::string("missing array '") + key + "'");
-  if (j["frames"].empty()) fail("no frames");
-  const std::size_t n = j["voxels"].size();
-  for (const auto& f : j["frames"])
-    if (!f.contains("p") || !f.contains("q") || f["p"].size() != 3 * n || f["q"].size() != 4 * n)
-      fail("a frame without 3 positions and 4 quaternion values per voxel");
-  r.env = j.value("env", std::string("?"));
-  r.frames = static_cast<int>(j["frames"].size());
+  const TrajectoryFile checked = parse_trajectory(r.json, path);  // one reader checks every field
+  r.env = checked.env;
+  r.frames = static_cast<int>(checked.frames.size());
   return r;
 }
 

@@ -1,12 +1,15 @@
 #include "report/trajectory_file.h"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "io/error.h"
+#include "io/json_text.h"
 #include "io/text_file.h"
 
 namespace evovox::report {
@@ -18,19 +21,26 @@ double number(const nlohmann::json& v) {
   return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
+// An integer field of `object`, `fallback` if absent; anything but an integer of 32 bits is refused
+// (get<int> would wrap a larger one, and read a fraction as its floor).
+int integer(const nlohmann::json& object, const char* key, int fallback, const std::string& source) {
+  const auto it = object.find(key);
+  if (it == object.end()) return fallback;
+  const bool fits = it->is_number_integer() &&
+                    (it->is_number_unsigned() ? it->get<std::uint64_t>() <= INT_MAX
+                                              : it->get<std::int64_t>() >= INT_MIN && it->get<std::int64_t>() <= INT_MAX);
+  if (!fits) throw io::InputError(source + ": '" + key + "': expected an integer, got " + io::json_excerpt(*it));
+  return it->get<int>();
+}
+
 }  // namespace
 
 TrajectoryFile parse_trajectory(const std::string& json, const std::string& source) {
   const auto fail = [&](const std::string& what) { throw io::InputError(source + ": " + what); };
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json);
-  } catch (const nlohmann::json::exception& e) {
-    fail("not a trajectory file (invalid JSON: " + std::string(e.what()) + ")");
-  }
+  const nlohmann::json j = io::parse_json(json, source);
   if (!j.is_object() || j.value("format", std::string()) != "evovox-trajectory")
     fail("not a trajectory file (expected \"format\": \"evovox-trajectory\", as `evovox evaluate --record` writes)");
-  if (j.value("version", 0) != 1) fail("unsupported trajectory version (expected 1)");
+  if (integer(j, "version", 0, source) != 1) fail("unsupported trajectory version (expected 1)");
   for (const char* key : {"voxels", "frames", "palette"})
     if (!j.contains(key) || !j[key].is_array()) fail(std::string("missing array '") + key + "'");
   TrajectoryFile t;
@@ -50,9 +60,9 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
     if (j.contains("boxes"))
       for (const auto& b : j["boxes"]) t.box_centres.push_back({number(b["centre"][0]), number(b["centre"][1])});
     if (j.contains("targets"))
-      for (const auto& e : j["targets"]) t.targets.push_back({number(e["t_start"]), e.value("box", -1)});
+      for (const auto& e : j["targets"]) t.targets.push_back({number(e["t_start"]), integer(e, "box", -1, source)});
     for (const auto& v : j["voxels"]) {
-      const TrajectoryVoxel out{v.value("part", -1), v.value("material", 0)};
+      const TrajectoryVoxel out{integer(v, "part", -1, source), integer(v, "material", 0, source)};
       if (out.material < 0 || out.material >= static_cast<int>(t.palette.size()))
         fail("voxel " + std::to_string(t.voxels.size()) + ": material " + std::to_string(out.material) +
              " is not in the palette");
@@ -64,7 +74,7 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
         fail("a frame without 3 positions and 4 quaternion values per voxel");
       TrajectoryFrame out;
       out.t = number(f["t"]);
-      out.target = f.value("target", -1);
+      out.target = integer(f, "target", -1, source);
       out.p.reserve(3 * n);
       out.q.reserve(4 * n);
       for (const auto& v : f["p"]) out.p.push_back(number(v));

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "io/error.h"
+#include "io/number_text.h"
 
 namespace evovox::task {
 
@@ -61,7 +62,7 @@ void require_finite(const std::string& source, const std::string& key, double v)
 
 void validate(const TaskConfig& c, const std::string& source) {
   require_finite(source, "duration", c.duration);
-  if (!(c.duration > 0)) fail(source, "duration", "must be > 0 s, got " + std::to_string(c.duration));
+  if (!(c.duration > 0)) fail(source, "duration", "must be > 0 s, got " + io::number_text(c.duration));
   require_finite(source, "phase_update_interval", c.phase_update_interval);
   if (c.phase_update_interval < 0)
     fail(source, "phase_update_interval", "must be >= 0 s (0: every step)");
