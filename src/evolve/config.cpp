@@ -15,6 +15,7 @@
 #include "evolve/text.h"
 #include "io/error.h"
 #include "io/text_file.h"
+#include "task/box_layout.h"
 #include "task/scenario_toml.h"
 
 namespace evovox::evolve {
@@ -437,6 +438,22 @@ struct Context {
   }
 };
 
+// Where a key's value came from: the --set that gave it (or gave a table or array holding it:
+// task.boxes for task.boxes[0].centre), else the config file.
+std::string origin_of(const Context& ctx, std::string key) {
+  while (!key.empty()) {
+    if (const auto it = ctx.assignments.find(key); it != ctx.assignments.end()) return "--set " + it->second;
+    const std::size_t cut = key.find_last_of(".[");
+    key = cut == std::string::npos ? std::string() : key.substr(0, cut);
+  }
+  return ctx.source;
+}
+
+// The same for a message that begins with its key ("develop.steps: expected ...").
+std::string origin_of_message(const Context& ctx, const std::string& message) {
+  return origin_of(ctx, message.substr(0, message.find(':')));
+}
+
 [[noreturn]] void unknown(const Context& ctx, const std::string& key, const toml::node& n) {
   const std::string sec = key.find('.') == std::string::npos ? "" : section_of(key);
   std::vector<std::string> known;
@@ -476,10 +493,7 @@ void apply_table(const toml::table& table, const std::string& prefix, Experiment
         if (end == std::string::npos) throw io::InputError(ctx.source + " [task]: " + m);
         std::string full = "task.";
         full += m.substr(head.size(), end - head.size());
-        const auto it = ctx.assignments.find(full);
-        std::string where = ctx.source;
-        if (it != ctx.assignments.end()) where = "--set " + it->second;
-        throw io::InputError(where + ": " + full + m.substr(end + 1));
+        throw io::InputError(origin_of(ctx, full) + ": " + full + m.substr(end + 1));
       }
       continue;
     }
@@ -559,29 +573,40 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
   ctx.assignments[key] = assignment;
 }
 
-void check_whole(const ExperimentConfig& c, const std::string& source) {
+// A box where a robot may grow (task/box_layout.h): the boxes and the design size both count.
+void check_task_geometry(const ExperimentConfig& c, const Context& ctx) {
+  const int d = c.develop.design_size;
+  const std::string from = origin_of(ctx, "task.boxes") != ctx.source ? origin_of(ctx, "task.boxes")
+                                                                      : origin_of(ctx, "develop.design_size");
+  task::check_boxes_clear(c.task, {d, d, d}, from + ": task.", "develop.design_size = " + std::to_string(d));
+}
+
+void check_whole(const ExperimentConfig& c, const Context& ctx) {
   // One actuation waveform per scene (develop/robot_scene.h).
   const double period = c.palette[develop::kHardMuscle].period;
   if (c.palette[develop::kSoftMuscle].period != period) {
-    throw io::InputError(source + ": materials.soft_muscle.period: expected the same period as "
+    throw io::InputError(origin_of(ctx, "materials.soft_muscle.period") +
+                         ": materials.soft_muscle.period: expected the same period as "
                          "materials.hard_muscle.period (" + format_double(period) +
                          " s; one actuation waveform per scene), got " +
                          format_double(c.palette[develop::kSoftMuscle].period));
   }
   if (c.develop.design_size % 2 == 0) {
-    throw io::InputError(source + ": develop.design_size: expected an odd integer from 3 to 255, got " +
+    throw io::InputError(origin_of(ctx, "develop.design_size") +
+                         ": develop.design_size: expected an odd integer from 3 to 255, got " +
                          std::to_string(c.develop.design_size));
   }
   try {
     develop::validate(c.develop);
   } catch (const io::InputError& e) {
-    throw io::InputError(source + ": " + e.what());
+    throw io::InputError(origin_of_message(ctx, e.what()) + ": " + e.what());
   }
   try {
     validate(effective_afp(c));
   } catch (const std::invalid_argument& e) {
-    throw io::InputError(source + ": evolution." + e.what());
+    throw io::InputError(origin_of_message(ctx, std::string("evolution.") + e.what()) + ": evolution." + e.what());
   }
+  check_task_geometry(c, ctx);
 }
 
 }  // namespace
@@ -601,7 +626,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   for (const std::string& o : overrides) apply_override(root, o, ctx);
   ExperimentConfig c;
   apply_table(root, "", c, ctx);
-  check_whole(c, source);
+  check_whole(c, ctx);
   c.source = source;
   c.overrides = overrides;
   return c;
@@ -657,7 +682,7 @@ std::string task_toml(const task::TaskConfig& t) {
 
 std::string resolved_toml(const ExperimentConfig& c) {
   std::ostringstream o;
-  o << "# evovox experiment, resolved: every key with the value used (docs/evolve.md).\n";
+  o << kResolvedHeader << ": every key with the value used (docs/evolve.md).\n";
   o << "# config: " << (c.source.empty() ? "(defaults)" : c.source) << "\n";
   for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
   std::string section;

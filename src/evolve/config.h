@@ -80,6 +80,8 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
 // The resolved config: every key with its value, as TOML that parse_experiment reads back to the
 // same config; comments record the source file and the overrides.
 std::string resolved_toml(const ExperimentConfig& config);
+// Its first line begins so: how a results folder's config.toml is known as evovox's own.
+inline constexpr const char* kResolvedHeader = "# evovox experiment, resolved";
 
 // The keys a checkpoint must agree on to be resumed: every key except experiment.runs,
 // experiment.conditions and evolution.generations. Returns the keys whose values differ between

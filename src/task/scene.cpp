@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "develop/robot_scene.h"
+#include "task/box_layout.h"
 #include "io/error.h"
 
 namespace evovox::task {
@@ -31,12 +32,8 @@ TaskScene build_scene(const io::Robot& robot, const physics::Environment& env, c
   const int n_robot = static_cast<int>(out.def.voxels.size());
   out.part.assign(n_robot, kRobotPart);
   for (int k = 0; k < static_cast<int>(config.boxes.size()); ++k) {
-    std::array<int, 3> corner{};
-    for (int a = 0; a < 2; ++a) {
-      const double low = config.boxes[k].centre[a] - 0.5 * (config.box_size[a] - 1) + origin[a];
-      corner[a] = static_cast<int>(std::lround(low));
-    }
-    corner[2] = 0;  // resting on the floor
+    const std::array<int, 2> footprint = box_corner_cell(config, k, robot.design_space);
+    const std::array<int, 3> corner = {footprint[0], footprint[1], 0};  // resting on the floor
     out.box_corner.push_back(corner);
     for (int z = 0; z < config.box_size[2]; ++z)
       for (int y = 0; y < config.box_size[1]; ++y)

@@ -1,0 +1,37 @@
+// Work that can never finish or fit, refused before it starts (docs/reliability.md, "Limits"):
+// the steps a simulation takes (duration / dt; a tiny DtFrac, density or a huge modulus makes dt
+// ~1e-17 s) and the memory its engine needs (voxels x bytes per voxel), each against a limit that
+// the commands take as --max-steps and --max-memory. The defaults refuse nothing the paper does:
+// its 10 s evaluation of a ~1000-voxel robot is ~7e5 steps and well under 1 GiB.
+#pragma once
+#include <string>
+
+namespace evovox::task {
+
+struct WorkLimits {
+  double max_steps = 1e9;
+  double max_gib = 16.0;  // GiB of engine memory
+};
+
+struct WorkEstimate {
+  double dt = 0.0;        // s
+  double duration = 0.0;  // simulated s
+  double voxels = 0.0;
+  double steps() const { return dt > 0 ? duration / dt : 0.0; }
+  double bytes() const;
+};
+
+// Engine memory per voxel, Model and State with links and vector slack (`evovox bench` measures
+// it, "engine memory": 2082 bytes for an 11^3 cube), rounded up for the scene description and the
+// compile's buffers.
+inline constexpr double kBytesPerVoxel = 3072.0;
+
+// The smallest step any scene of these materials can get (docs/model.md §2.8): the stiffest
+// modulus over the lightest voxel, an upper bound on the steps of every body built from them.
+double smallest_dt(double max_youngs_modulus, double min_density, double voxel_size, double dt_frac);
+
+// Throws io::InputError "`what`: would take ... steps ..., beyond the limit of ... (--max-steps)"
+// or the same for memory; `concurrent` evaluations at once multiply the memory.
+void check_work(const WorkEstimate& estimate, const WorkLimits& limits, const std::string& what, int concurrent = 1);
+
+}  // namespace evovox::task
