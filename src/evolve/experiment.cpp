@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -21,6 +22,7 @@
 #include "exec/thread_pool.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "io/folder_lock.h"
 
 namespace evovox::evolve {
 
@@ -156,6 +158,44 @@ ProblemFactory or_default(const ProblemFactory& factory) {
   };
 }
 
+// The runs in the plan, each refused once (a run given twice would be two writers of one folder).
+void check_run_indices(const std::vector<int>& runs, int config_runs) {
+  std::vector<char> seen(static_cast<std::size_t>(std::max(config_runs, 0)), 0);
+  for (const int r : runs) {
+    if (r < 0 || r >= config_runs) {
+      throw io::InputError("--run-index " + std::to_string(r) + ": expected a run from 0 to " +
+                           std::to_string(config_runs - 1) + " (experiment.runs = " + std::to_string(config_runs) + ")");
+    }
+    if (seen[static_cast<std::size_t>(r)]++) throw io::InputError("--run-index " + std::to_string(r) + ": given twice");
+  }
+}
+
+// DIR/config.toml is evovox's own (the resolved config); a file of the user's there is not replaced.
+void check_config_not_foreign(const std::string& out) {
+  const fs::path top = fs::path(out) / "config.toml";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(top, ec))) return;
+  std::ifstream in(top);
+  std::string first;
+  std::getline(in, first);
+  if (first.rfind(kResolvedHeader, 0) != 0) {
+    throw io::InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
+                         std::string(kResolvedHeader) + "...\"); choose another --out, or move the file");
+  }
+}
+
+// Locks the run folders (docs/reliability.md, "Locking"): those that exist (before anything in
+// them is read), or with `create`, the rest too, making them.
+void lock_runs(const std::vector<std::string>& dirs, bool create, std::vector<io::FolderLock>& locks) {
+  for (const std::string& dir : dirs) {
+    std::error_code ec;
+    const bool exists = fs::is_directory(dir, ec);
+    if (exists == create) continue;
+    if (create) fs::create_directories(dir);
+    locks.emplace_back(dir);
+  }
+}
+
 }  // namespace
 
 ExperimentSummary run_experiment(const ExperimentConfig& config, const ExperimentOptions& options,
@@ -166,12 +206,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   if (runs.empty()) {
     for (int r = 0; r < config.runs; ++r) runs.push_back(r);
   }
-  for (const int r : runs) {
-    if (r < 0 || r >= config.runs) {
-      throw io::InputError("--run-index " + std::to_string(r) + ": expected a run from 0 to " +
-                           std::to_string(config.runs - 1) + " (experiment.runs = " + std::to_string(config.runs) + ")");
-    }
-  }
+  check_run_indices(runs, config.runs);
   const std::string resolved = resolved_toml(config);
 
   // Every run's spec and problem; then the checks that need no work: existing results and
@@ -201,6 +236,11 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       plan.push_back(std::move(p));
     }
   }
+  std::vector<std::string> run_dirs;
+  for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
+  std::vector<io::FolderLock> locks;  // held until the runs end
+  lock_runs(run_dirs, false, locks);
+  check_config_not_foreign(options.out);
   for (const Planned& p : plan) {
     const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
     if (fs::exists(cp)) {
@@ -215,16 +255,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     }
   }
 
+  lock_runs(run_dirs, true, locks);
   // Jobs of a job array (--run-index) write DIR/config.toml at the same time: each through a
-  // temporary file of its own, renamed over the (identical) file.
-  fs::create_directories(options.out);
-  const std::string top = (fs::path(options.out) / "config.toml").string();
-  const std::string mine = top + "." + std::to_string(::getpid());
-  io::write_file_atomic(mine, resolved);
-  if (std::rename(mine.c_str(), top.c_str()) != 0) {
-    std::remove(mine.c_str());
-    throw io::InputError(top + ": cannot write file");
-  }
+  // temporary file of its own (io/atomic_file.h), renamed over the (identical) file.
+  io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved);
 
   // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
   // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.
@@ -313,8 +347,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       for (std::size_t j = i; j < i + runs.size(); ++j) {
         if (std::isfinite(finals[j][k])) sum += finals[j][k], ++n;
       }
+      // No finite best in any run (every robot diverged or was invalid): said, not printed as nan.
       char buf[128];
-      std::snprintf(buf, sizeof buf, "%s%s %.4f", k ? ", " : "", names[k].c_str(), n ? sum / n : NAN);
+      if (n) std::snprintf(buf, sizeof buf, "%s%s %.4f", k ? ", " : "", names[k].c_str(), sum / n);
+      else std::snprintf(buf, sizeof buf, "%s%s none (no run has a finite best)", k ? ", " : "", names[k].c_str());
       text += buf;
     }
     std::fprintf(options.log, "%s: final best fitness, mean of %zu run(s): %s\n", condition.c_str(), runs.size(),

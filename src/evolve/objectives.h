@@ -49,6 +49,9 @@ class Problem {
 
   // The text of a file describing the phenotype of `genes` (the robot JSON), or "" for none.
   virtual std::string phenotype_file(const Genes&) const { return {}; }
+  // Throws io::InputError naming `path` if a file that phenotype_file wrote no longer reads back
+  // (checked on resume: docs/reliability.md, "Input"); by default nothing is checked.
+  virtual void check_phenotype_file(const std::string& /*path*/) const {}
 };
 
 }  // namespace evovox::evolve

@@ -93,4 +93,6 @@ exec::Evaluation RobotProblem::evaluate(const Phenotype& phenotype, int objectiv
 
 std::string RobotProblem::phenotype_file(const Genes& genes) const { return io::robot_text(robot(genes)); }
 
+void RobotProblem::check_phenotype_file(const std::string& path) const { io::read_robot(path); }
+
 }  // namespace evovox::evolve

@@ -36,6 +36,7 @@ class RobotProblem : public Problem {
   double cost(const Phenotype& phenotype) const override;
   exec::Evaluation evaluate(const Phenotype& phenotype, int objective) const override;
   std::string phenotype_file(const Genes& genes) const override;
+  void check_phenotype_file(const std::string& path) const override;
 
   // The robot a genome grows (whether valid or not).
   io::Robot robot(const Genes& genes) const;

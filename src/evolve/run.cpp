@@ -122,6 +122,7 @@ class Run {
   void write_rows(int g, const std::vector<Individual>& candidates, const GenerationCounts& counts,
                   double wall_s, GenerationReport& report);
   void write_checkpoint_now();
+  void check_best_files(int generation) const;
 
   const RunSpec& spec_;
   const Problem& problem_;
@@ -184,10 +185,29 @@ void Run::continue_from(const Checkpoint& cp) {
                            " has the wrong number of genes or fitnesses; cannot resume");
     }
   }
+  check_best_files(cp.generation);
   afp_.restore(cp.generation, cp.next_id, cp.population);
   service_.cache().clear();
   for (const auto& [key, e] : cp.cache) service_.cache().insert(key, e);
   last_best_ = cp.last_best;
+}
+
+// The best-robot files of the generations the checkpoint vouches for, which it records no hash of:
+// each must read back, or the run's record is damaged (docs/reliability.md, "Input").
+void Run::check_best_files(int generation) const {
+  for (const std::string& objective : objectives_) {
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(spec_.dir) / "best" / objective, ec)) {
+      int g = -1;
+      if (std::sscanf(e.path().filename().c_str(), "gen-%d.json", &g) != 1 || g > generation) continue;
+      try {
+        problem_.check_phenotype_file(e.path().string());
+      } catch (const io::InputError& error) {
+        throw io::InputError(std::string(error.what()) + " (the best robot of generation " + std::to_string(g) +
+                             "); cannot resume: restore the file, or delete the run folder to start the run again");
+      }
+    }
+  }
 }
 
 void Run::write_checkpoint_now() {

@@ -1,0 +1,29 @@
+// An exclusive lock on a folder for as long as the object lives (docs/reliability.md, "Locking"):
+// flock on FOLDER/.lock, which holds the PID of the process that has it. A second process is
+// refused at once with an io::InUseError "FOLDER: in use by process N". The kernel drops the
+// lock when the process ends, however it ends, so a lock is never stale; the file is removed when
+// the lock is released normally, and one left by a killed process is simply locked again.
+#pragma once
+#include <string>
+
+namespace evovox::io {
+
+class FolderLock {
+ public:
+  explicit FolderLock(std::string folder);  // the folder must exist; throws InUseError, OutputError
+  ~FolderLock();
+  FolderLock(FolderLock&& other) noexcept;
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  FolderLock& operator=(FolderLock&&) = delete;
+
+ private:
+  [[noreturn]] void refuse_held();
+  std::string folder_;
+  int fd_ = -1;
+};
+
+// The PID written in FOLDER/.lock by the process holding it, or 0 if none holds it.
+long lock_holder(const std::string& folder);
+
+}  // namespace evovox::io

@@ -1,0 +1,106 @@
+// A run folder has one writer (docs/reliability.md, "Locking"), and what evolve refuses or says
+// about a results folder before and after the work (issue 18): a locked run, a run index given
+// twice, a user's config.toml, a damaged best-robot file on resume, a summary with no finite best.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "io/failures.h"
+#include "io/folder_lock.h"
+#include "temp_dir.h"
+
+#include "../cli/run_command.h"
+
+namespace evovox::evolve {
+namespace {
+
+namespace fs = std::filesystem;
+using evovox::test::CommandResult;
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// One ground run of population 4, 0.05 s simulations.
+std::string tiny(int generations, const std::string& out) {
+  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --set task.duration=0.05 " +
+         "--set evolution.population=4 --set experiment.conditions=ground --runs 1 --set evolution.generations=" +
+         std::to_string(generations) + " --threads 1 --out " + out;
+}
+
+TEST(FolderLock, ASecondHolderIsRefusedWithThePidAndTheFileGoesWithTheLock) {
+  const testing::TempDir dir;
+  const std::string folder = dir.file("x");
+  fs::create_directories(folder);
+  {
+    const io::FolderLock first(folder);
+    EXPECT_EQ(io::lock_holder(folder), ::getpid());
+    try {
+      const io::FolderLock second(folder);
+      ADD_FAILURE() << "a second lock";
+    } catch (const io::InUseError& e) {
+      EXPECT_TRUE(contains(e.what(), folder + ": in use by process " + std::to_string(::getpid()))) << e.what();
+    }
+  }
+  EXPECT_FALSE(fs::exists(fs::path(folder) / ".lock"));
+  EXPECT_EQ(io::lock_holder(folder), 0);
+  const io::FolderLock again(folder);
+}
+
+TEST(EvolveLock, ALockedRunIsRefusedAndNothingIsTouched) {
+  const testing::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(1, out)).exit_code, 0);
+  const fs::path run = fs::path(out) / "ground/run-000";
+  const auto before = fs::last_write_time(run / "checkpoint.json");
+  const io::FolderLock held(run.string());  // as another evolve would hold it
+  const CommandResult r = evovox::test::run_evovox(tiny(3, out) + " --resume");
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  EXPECT_TRUE(contains(r.output, run.string() + ": in use by process " + std::to_string(::getpid()))) << r.output;
+  EXPECT_EQ(fs::last_write_time(run / "checkpoint.json"), before);
+}
+
+TEST(EvolveLock, ARunIndexGivenTwiceIsRefused) {
+  const testing::TempDir dir;
+  const CommandResult r = evovox::test::run_evovox(tiny(1, dir.file("out")) + " --run-index 0 --run-index 0");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "--run-index 0: given twice")) << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("out")));
+}
+
+TEST(EvolveLock, AUsersConfigTomlIsNotReplaced) {
+  const testing::TempDir dir;
+  fs::create_directories(dir.file("out"));
+  std::ofstream(dir.file("out/config.toml")) << "# my own notes\n";
+  const CommandResult r = evovox::test::run_evovox(tiny(1, dir.file("out")));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "config.toml: exists and was not written by evovox evolve")) << r.output;
+  EXPECT_EQ(evovox::test::read_text(dir.file("out/config.toml")), "# my own notes\n");
+}
+
+TEST(EvolveLock, ResumeRefusesADamagedBestRobotFile) {
+  const testing::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(1, out)).exit_code, 0);
+  const std::string best = out + "/ground/run-000/best/ground/gen-0000.json";
+  ASSERT_TRUE(fs::exists(best));
+  std::ofstream(best) << "{\"format\": \"evovox-robot\"";
+  const CommandResult r = evovox::test::run_evovox(tiny(2, out) + " --resume");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, best + ": not valid JSON")) << r.output;
+  EXPECT_TRUE(contains(r.output, "(the best robot of generation 0); cannot resume")) << r.output;
+}
+
+TEST(EvolveLock, ASummaryWithEveryRobotDivergedSaysSo) {
+  const testing::TempDir dir;
+  const CommandResult r = evovox::test::run_evovox(tiny(1, dir.file("out")) + " --set task.physics.max_speed=1e-9");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "final best fitness, mean of 1 run(s): ground none (no run has a finite best)"))
+      << r.output;
+  EXPECT_FALSE(contains(r.output, "nan")) << r.output;
+}
+
+}  // namespace
+}  // namespace evovox::evolve
