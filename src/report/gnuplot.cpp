@@ -20,7 +20,11 @@ std::string shell_quoted(const std::string& s) {
 }
 
 std::string gnuplot_plot(const std::vector<std::string>& parts) {
-  if (parts.empty()) return "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nplot NaN notitle\nunset label 1\n";
+  // gnuplot refuses a plot with no defined point ("all points y value undefined"): an empty panel
+  // draws a constant below fixed ranges instead, and says so.
+  if (parts.empty())
+    return "set label 1 \"no data\" at graph 0.5, graph 0.5 center\nset xrange [0:1]\nset yrange [0:1]\n"
+           "plot -1 notitle\nunset label 1\nset autoscale\n";
   std::string out = "plot ";
   for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? ", \\\n     " : "") + parts[i];
   return out + "\n";

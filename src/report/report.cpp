@@ -11,7 +11,10 @@
 #include "io/atomic_file.h"
 #include "io/base64.h"
 #include "io/error.h"
+#include "io/failures.h"
+#include "io/temp_files.h"
 #include "report/frame_render.h"
+#include "report/missing.h"
 #include "report/paths.h"
 #include "report/recordings.h"
 #include "report/render.h"
@@ -68,6 +71,31 @@ struct TempDir {
   }
 };
 
+// The folders of a report that was killed (.report.tmp-PID, .report.old-PID), whose process is gone.
+void remove_stale_report_folders(const fs::path& dir) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    for (const std::string prefix : {".report.tmp-", ".report.old-"}) {
+      if (name.rfind(prefix, 0) != 0) continue;
+      const std::string digits = name.substr(prefix.size());
+      if (!digits.empty() && digits.size() <= 9 && digits.find_first_not_of("0123456789") == std::string::npos &&
+          !io::process_alive(std::stol(digits)))
+        fs::remove_all(e.path(), ec);
+    }
+  }
+}
+
+// DIR/report is replaced only if it is a report: a file or a folder of the user's is left alone.
+void check_replaceable(const fs::path& out) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(out, ec);
+  if (!fs::exists(status)) return;
+  if (!fs::is_directory(status) || !fs::exists(out / "report.html"))
+    throw io::OutputError(out.string() + ": exists and is not a report folder of evovox report (no report.html in "
+                          "it); move it away to write the report");
+}
+
 }  // namespace
 
 std::string report_html(const Results& results, const PageSections& sections) {
@@ -107,6 +135,11 @@ std::string report_html(const Results& results, const PageSections& sections) {
     h << "</tr>\n";
   }
   h << "</table>\n";
+  if (!sections.missing.empty()) {
+    h << "<h2>What is missing</h2>\n<ul id=\"missing\">\n";
+    for (const std::string& m : sections.missing) h << "<li>" << escape(m) << "</li>\n";
+    h << "</ul>\n";
+  }
 
   const auto section = [&](const char* title, const std::vector<EmbeddedImage>& images, bool svg) {
     if (images.empty()) return;
@@ -183,6 +216,8 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
     }
   }
   const fs::path out = fs::path(dir) / "report";
+  check_replaceable(out);
+  remove_stale_report_folders(dir);
   TempDir tmp{fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()))};
   std::error_code ec;
   fs::remove_all(tmp.path, ec);
@@ -191,6 +226,7 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
 
   files.dir = out.string();
   PageSections page;
+  page.missing = files.missing = missing_parts(results);
   for (const Figure& f : build_figures(results)) {
     draw_figure(f, tmp.path.string());
     page.figures.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});

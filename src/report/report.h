@@ -17,6 +17,7 @@ struct ReportFiles {
   std::string dir;                    // DIR/report
   std::vector<std::string> files;     // names inside it, in the order written
   std::vector<std::string> warnings;  // what was left out and why (e.g. no three.js for the replay)
+  std::vector<std::string> missing;   // what the results do not hold yet (report/missing.h)
 };
 
 // An image to embed: file name, PNG bytes, caption.
@@ -32,6 +33,7 @@ struct PageSections {
   std::vector<EmbeddedImage> paths;         // Figs. 10–12 (with .svg and .dat)
   std::vector<EmbeddedImage> frames;        // the last frame of each recording
   std::string replay;                       // the replay section (replay.h)
+  std::vector<std::string> missing;         // report/missing.h
 };
 std::string report_html(const Results& results, const PageSections& sections);
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/error.h"
+#include "io/text_file.h"
 
 namespace evovox::report {
 
@@ -31,9 +32,10 @@ double number(const std::string& text, const std::string& file, int line, const 
   if (text.empty()) return std::numeric_limits<double>::quiet_NaN();
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size())
+  // from_chars reads "nan" and "inf", which evovox never writes: an empty cell is a missing value.
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
     throw io::InputError(file + ":" + std::to_string(line) + ": column '" + column +
-                         "': expected a number, got '" + text + "'");
+                         "': expected a finite number or nothing, got '" + text + "'");
   return value;
 }
 
@@ -68,11 +70,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
   run.index = index;
   run.path = run_dir;
   const std::string file = (fs::path(run_dir) / "generations.csv").string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw io::InputError(file + ": cannot be read");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = io::read_text_file(file, "the results file");
 
   std::vector<std::string> lines;
   std::size_t start = 0;
@@ -121,6 +119,10 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     if (!std::isfinite(g) || g < 0 || g != std::floor(g))
       throw io::InputError(file + ":" + std::to_string(line_no) + ": column 'generation': expected a whole number >= 0");
     row.generation = static_cast<int>(g);
+    if (!run.rows.empty() && row.generation <= run.rows.back().generation)
+      throw io::InputError(file + ":" + std::to_string(line_no) + ": generation " + std::to_string(row.generation) +
+                           " after generation " + std::to_string(run.rows.back().generation) +
+                           " (expected one row per generation, in order)");
     for (std::size_t e = 0; e < run.envs.size(); ++e) {
       EnvGeneration eg;
       eg.best = number(cells[env_cols[e].best], file, line_no, header[env_cols[e].best]);

@@ -82,7 +82,7 @@ TEST(ResultsReader, ErrorsNameThePath) {
     read_results(dir.str());
     FAIL() << "no error";
   } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(file + ":3: column 'best_ground': expected a number, got 'abc'"),
+    EXPECT_NE(std::string(e.what()).find(file + ":3: column 'best_ground': expected a finite number or nothing, got 'abc'"),
               std::string::npos) << e.what();
   }
 
