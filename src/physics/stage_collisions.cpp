@@ -47,7 +47,7 @@ bool needs_rebuild(const Model& m, const State& st) {
 
 void find_candidates(const Model& m, State& st) {
   const double cutoff = candidate_cutoff(m), cutoff2 = cutoff * cutoff, inv_cell = 1.0 / cutoff;
-  auto cell = [&](double c) { return static_cast<int64_t>(std::floor(c * inv_cell)); };
+  auto cell = [&](double c) { const double f = std::floor(c * inv_cell); return std::isfinite(f) ? static_cast<int64_t>(std::clamp(f, -1e15, 1e15)) : int64_t{0}; };  // a non-finite position (divergence, reported later) must not overflow cx - 1
   const int ns = static_cast<int>(m.surface_voxels.size());
   for (int k = 0; k < ns; ++k) {
     const int v = m.surface_voxels[k];
