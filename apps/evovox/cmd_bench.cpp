@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bench_scenes.h"
+#include "checks.h"
 #include "commands.h"
 #include "develop/body.h"
 #include "develop/grow.h"
@@ -125,12 +126,12 @@ void run_bench(const BenchOptions& opt) {
 void add_bench_command(CLI::App& app) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the standard scenes on one thread");
-  cmd->add_option("--seconds", opt->seconds, "Simulated seconds per repetition")->check(CLI::PositiveNumber);
+  cmd->add_option("--seconds", opt->seconds, "Simulated seconds per repetition")->check(finite_positive());
   cmd->add_option("--repeats", opt->repeats, "Repetitions per scene (the best is reported)")
       ->check(CLI::Range(1, 100));
   cmd->add_option("--paper-seconds", opt->paper_seconds,
                   "Simulated seconds of the paper evaluation (robot + box, ground and water); 0 skips it")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->callback([opt] { run_bench(*opt); });
 }
 

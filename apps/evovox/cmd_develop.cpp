@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "commands.h"
 #include "develop/body.h"
 #include "develop/grow.h"
@@ -13,6 +14,7 @@
 #include "develop/random_robot.h"
 #include "develop/robot_scene.h"
 #include "develop/stats.h"
+#include "io/atomic_file.h"
 #include "io/error.h"
 #include "io/robot_json.h"
 #include "io/vxa_write.h"
@@ -44,6 +46,9 @@ void run_develop(const DevelopOptions& o) {
   if (o.genome_path.empty() == !o.seed.has_value()) {
     throw io::InputError("develop: give either --genome FILE.json or --seed N");
   }
+  // Before any work (docs/reliability.md, "Outputs").
+  if (!o.robot_path.empty()) io::check_output_path(o.robot_path, "-o");
+  if (!o.vxa_path.empty()) io::check_output_path(o.vxa_path, "--vxa");
   develop::Grower grower;
   develop::Genome genome;
   develop::GrowthResult growth;
@@ -114,7 +119,8 @@ void add_develop_command(CLI::App& app) {
                                  "genome file: {\"weights\": [245 numbers in [-1, 1]]}");
   auto* seed = cmd->add_option("--seed", options->seed,
                                "grow a random genome from this seed (invalid bodies are replaced by "
-                               "the seed's next genome, docs/model.md §4.5)");
+                               "the seed's next genome, docs/model.md §4.5)")
+                   ->check(seed_number());
   genome->excludes(seed);
   cmd->add_option("-o,--output", options->robot_path, "write the robot file (JSON)");
   cmd->add_option("--vxa", options->vxa_path, "write the robot as a VXA scene (VoxCAD, voxcraft-viz)");
@@ -128,7 +134,7 @@ void add_develop_command(CLI::App& app) {
   cmd->add_option("--stats", options->stats,
                   "print size and material statistics of the first genomes of N seeds "
                   "(from --seed, default 1)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_integer())
       ->excludes(genome);
   cmd->callback([options] { run_develop(*options); });
 }

@@ -2,6 +2,7 @@
 // environments; optionally recording the trajectory for the viewer, or a video of it.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -9,13 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "commands.h"
+#include "exit_codes.h"
+#include "io/atomic_file.h"
 #include "io/error.h"
 #include "io/robot_json.h"
 #include "physics/environment.h"
 #include "report/trajectory_file.h"
 #include "report/video.h"
+#include "task/box_layout.h"
 #include "task/evaluate.h"
+#include "task/scene.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
 
@@ -34,6 +40,7 @@ struct EvaluateOptions {
   std::string video_path;
   double video_fps = 30.0;
   std::string video_size = "640x480";
+  task::WorkLimits limits;
 };
 
 physics::Environment environment(const std::string& name) {
@@ -66,7 +73,40 @@ struct TempTrajectory {
   }
 };
 
-void run_evaluate(const EvaluateOptions& o) {
+// The scene's checks name the robot "robot"; here its file is known.
+task::TaskScene scene_of(const io::Robot& robot, const std::string& path, const physics::Environment& env,
+                         const task::TaskConfig& config) {
+  try {
+    return task::build_scene(robot, env, config);
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    throw io::InputError(m.rfind("robot: ", 0) == 0 ? path + ": " + m.substr(7) : m);
+  }
+}
+
+// Everything that can be refused before the simulation (docs/reliability.md): the outputs, a box
+// in the robot's design space, the scene, and work past --max-steps or --max-memory.
+void check_before_work(const EvaluateOptions& o, const io::Robot& robot, const task::TaskConfig& config,
+                       const physics::Environment& env) {
+  if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
+  if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
+  const auto& d = robot.design_space;
+  const std::vector<std::string> built_in = task::scenario_names();
+  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
+  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
+  task::check_boxes_clear(config, d, scenario + ": ",
+                          "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
+                              std::to_string(d[2]) + "] of " + o.robot_path);
+  const task::TaskScene scene = scene_of(robot, o.robot_path, env, config);
+  task::WorkEstimate estimate;
+  estimate.voxels = static_cast<double>(scene.def.voxels.size());
+  estimate.duration = config.duration;
+  task::check_work(estimate, o.limits, o.robot_path);  // the memory, before the compile takes it
+  estimate.dt = task::compile_task(scene).model.dt;
+  task::check_work(estimate, o.limits, o.robot_path);
+}
+
+int run_evaluate(const EvaluateOptions& o) {
   const io::Robot robot = io::read_robot(o.robot_path);
   task::TaskConfig config = task::load_scenario(o.scenario);
   if (o.duration) {
@@ -84,6 +124,7 @@ void run_evaluate(const EvaluateOptions& o) {
   }
   std::vector<physics::Environment> envs;
   for (const std::string& name : o.envs) envs.push_back(environment(name));
+  for (const physics::Environment& env : envs) check_before_work(o, robot, config, env);
 
   if (!o.json) {
     std::printf("robot: %s (%zu voxels, body hash %s)\n", o.robot_path.c_str(), robot.cells.size(),
@@ -94,12 +135,14 @@ void run_evaluate(const EvaluateOptions& o) {
   // the video's frame rate.
   const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp.path : std::string();
   const double frame_rate = !o.record_path.empty() ? o.frame_rate : vo.fps;
+  bool diverged = false;
   for (const physics::Environment& env : envs) {
     const task::EvaluationResult r = record_path.empty()
                                          ? task::evaluate(robot, env, config)
                                          : task::evaluate_and_record(robot, env, config, record_path, frame_rate);
     std::printf("%s\n", o.json ? task::result_json(r).c_str() : task::result_text(r).c_str());
     std::fflush(stdout);
+    diverged = diverged || r.diverged;
   }
   if (!o.record_path.empty() && !o.json) std::printf("wrote %s\n", o.record_path.c_str());
   if (video) {
@@ -107,6 +150,8 @@ void run_evaluate(const EvaluateOptions& o) {
     if (!o.json)
       std::printf("wrote %s (%d frames, %dx%d, %g fps)\n", o.video_path.c_str(), frames, vo.width, vo.height, vo.fps);
   }
+  if (diverged) std::fprintf(stderr, "evovox: a simulation diverged (its result above says where)\n");
+  return diverged ? kExitDiverged : kExitOk;
 }
 
 }  // namespace
@@ -126,13 +171,19 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_flag("--json", options->json, "print one JSON object per environment");
   cmd->add_option("--record", options->record_path,
                   "write the trajectory of every voxel (JSON, for the viewer)");
-  cmd->add_option("--frame-rate", options->frame_rate, "frames per simulated second in --record (default 60)");
+  cmd->add_option("--frame-rate", options->frame_rate, "frames per simulated second in --record (default 60)")
+      ->check(finite_positive());
   cmd->add_option("--video", options->video_path,
                   "write a video of the run (H.264 via ffmpeg; e.g. out.mp4): the deformed robot, box and floor, "
                   "the camera following the robot, the simulated time on each frame");
-  cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)");
+  cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)")
+      ->check(finite_positive());
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
-  cmd->callback([options] { run_evaluate(*options); });
+  add_work_limits(cmd, options->limits);
+  cmd->callback([options] {
+    const int rc = run_evaluate(*options);
+    if (rc != kExitOk) throw CLI::RuntimeError(rc);
+  });
 }
 
 }  // namespace evovox::app

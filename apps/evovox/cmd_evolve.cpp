@@ -2,6 +2,7 @@
 // arguments it runs the quick experiment (configs/quick.toml; built in, if that file is not there)
 // into results/quick. Under mpirun (docs/cluster.md) rank 0 does all of that and the other ranks
 // only evaluate its jobs.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,11 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "commands.h"
 #include "evolve/config.h"
 #include "evolve/experiment.h"
 #include "evolve/quick_config.h"
 #include "exec/mpi_backend.h"
+#include "exec/thread_pool.h"
 #include "io/error.h"
 
 namespace evovox::app {
@@ -33,6 +36,7 @@ struct EvolveOptions {
   bool print_config = false;
   bool list_keys = false;
   double mpi_timeout = 600.0;
+  task::WorkLimits limits;
 };
 
 void list_keys() {
@@ -40,6 +44,24 @@ void list_keys() {
     std::printf("%s = %s\n    %s; %s. %s\n", k.key.c_str(), k.fallback.c_str(), k.type.c_str(), k.range.c_str(),
                 k.doc.c_str());
   }
+}
+
+// One evaluation of the largest body the design space holds, in the stiffest and lightest of its
+// materials (task/work_limits.h), times the evaluations that run at once.
+void check_evaluation_work(const evolve::ExperimentConfig& c, const EvolveOptions& o) {
+  double stiffest = c.task.box_material.youngs_modulus, lightest = c.task.box_material.density;
+  for (const io::RobotMaterial& m : c.palette) {
+    stiffest = std::max(stiffest, m.youngs_modulus);
+    lightest = std::min(lightest, m.density);
+  }
+  task::WorkEstimate e;
+  e.dt = task::smallest_dt(stiffest, lightest, c.voxel_size, c.task.dt_frac);
+  e.duration = c.task.duration;
+  const double d = c.develop.design_size;
+  const auto& box = c.task.box_size;
+  e.voxels = d * d * d + static_cast<double>(c.task.boxes.size()) * box[0] * box[1] * box[2];
+  const int threads = o.threads > 0 ? o.threads : exec::hardware_threads();
+  task::check_work(e, o.limits, "evolve: one evaluation (a robot filling the design space)", threads);
 }
 
 void run_evolve(const EvolveOptions& o) {
@@ -73,6 +95,7 @@ void run_evolve(const EvolveOptions& o) {
     std::fputs(evolve::resolved_toml(config).c_str(), stdout);
     return;
   }
+  check_evaluation_work(config, o);
   evolve::ExperimentOptions options;
   options.out = o.out.empty() ? "results/" + name : o.out;
   options.threads = o.threads;
@@ -94,24 +117,25 @@ void add_evolve_command(CLI::App& app) {
   cmd->add_option("--set", options->sets, "override a config key: KEY=VALUE (repeatable), e.g. --set task.duration=1")
       ->allow_extra_args(false);
   cmd->add_option("--runs", options->runs, "runs per condition (the same as --set experiment.runs=R)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
   cmd->add_option("--out", options->out, "results folder; default results/<config name>");
   cmd->add_option("--threads", options->threads, "evaluation threads; default: every hardware thread")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
   cmd->add_flag("--resume", options->resume,
                 "continue the runs in --out from their checkpoints (runs without one start afresh)");
   cmd->add_option("--run-index", options->run_index,
                   "run only this run (0-based) of each condition, e.g. from a job array; repeatable")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_integer());
   cmd->add_option("--parallel-runs", options->parallel_runs,
                   "runs in progress at once, sharing the threads; default min(runs, 4 x threads)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_integer());
   cmd->add_option("--mpi-timeout", options->mpi_timeout,
                   "under mpirun: seconds rank 0 waits for one result before it names the rank and ends the job "
                   "(default 600)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->add_flag("--print-config", options->print_config, "print the resolved config and exit");
   cmd->add_flag("--list-keys", options->list_keys, "list every config key with its default and range, and exit");
+  add_work_limits(cmd, options->limits);
   cmd->callback([options] { run_evolve(*options); });
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "checks.h"
 #include "commands.h"
 #include "report/report.h"
 
@@ -25,11 +26,12 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--multi-target-duration", options->multi_target_duration,
                   "simulated seconds of the multi-target test, its schedule scaled to fit (default: 90 s x the run's "
                   "task.duration / 10 s; 0: no test)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->callback([dir, options, no_replays] {
     options->record = !*no_replays;
     const report::ReportFiles r = report::make_report(*dir, *options);
     for (const std::string& f : r.files) std::printf("wrote %s/%s\n", r.dir.c_str(), f.c_str());
+    for (const std::string& m : r.missing) std::printf("missing: %s\n", m.c_str());
     for (const std::string& w : r.warnings) std::fprintf(stderr, "evovox: warning: %s\n", w.c_str());
     std::printf("open %s/report.html\n", r.dir.c_str());
   });

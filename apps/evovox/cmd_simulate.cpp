@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "checks.h"
 #include "commands.h"
+#include "exit_codes.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
 #include "io/vxa_read.h"
@@ -24,6 +26,7 @@ struct SimulateOptions {
   double dt_frac = -1;   // < 0: the scene's DtFrac
   std::string record, record_voxels;
   double record_every = 0.01;
+  task::WorkLimits limits;
 };
 
 // Writes the rows of --record and --record-voxels (README.md).
@@ -44,20 +47,39 @@ struct Recorders {
   }
 };
 
-int run_simulate(const SimulateOptions& opt) {
+// The scene with the command's settings; the outputs checked before any work (docs/reliability.md).
+physics::SceneDef read_scene(const SimulateOptions& opt) {
+  if (!opt.record.empty()) io::check_output_path(opt.record, "--record");
+  if (!opt.record_voxels.empty()) io::check_output_path(opt.record_voxels, "--record-voxels");
   std::vector<std::string> warnings;
   physics::SceneDef scene = io::read_vxa(opt.scene, opt.vxd, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "evovox: warning: %s\n", w.c_str());
   if (opt.dt_frac >= 0) scene.settings.dt_frac = opt.dt_frac;
-  const double duration = opt.duration >= 0 ? opt.duration : scene.settings.duration;
-  if (!(opt.record_every > 0)) throw io::InputError("--record-every: expected a positive number of seconds");
+  if (opt.duration >= 0) scene.settings.duration = opt.duration;
+  return scene;
+}
 
+// The model, refused before its memory is taken and before its steps are taken (task/work_limits.h).
+physics::Model compile_within_limits(const physics::SceneDef& scene, const SimulateOptions& opt) {
+  task::WorkEstimate estimate;
+  estimate.voxels = static_cast<double>(scene.voxels.size());
+  estimate.duration = scene.settings.duration;
+  task::check_work(estimate, opt.limits, opt.scene);
   physics::Model model;
   try {
     model = physics::compile_model(scene);
   } catch (const std::invalid_argument& e) {
     throw io::InputError(opt.scene + ": " + e.what());
   }
+  estimate.dt = model.dt;
+  task::check_work(estimate, opt.limits, opt.scene);
+  return model;
+}
+
+int run_simulate(const SimulateOptions& opt) {
+  const physics::SceneDef scene = read_scene(opt);
+  const double duration = scene.settings.duration;
+  const physics::Model model = compile_within_limits(scene, opt);
   physics::State st = physics::make_state(model);
 
   Recorders rec;
@@ -97,7 +119,7 @@ int run_simulate(const SimulateOptions& opt) {
   if (!ok) {
     const auto& d = st.divergence;
     std::fprintf(stderr, "evovox: simulation diverged at step %ld (t = %.6f s): %s\n", d.step, d.t, d.reason);
-    return 2;
+    return kExitDiverged;
   }
   return 0;
 }
@@ -110,13 +132,14 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("scene", opt->scene, "The VXA scene file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--vxd", opt->vxd, "VXD files overlaid on the scene, in order")->check(CLI::ExistingFile);
   cmd->add_option("--duration", opt->duration, "Simulated seconds (default: the scene's stop condition)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   cmd->add_option("--dt-frac", opt->dt_frac, "Fraction of the recommended time step (default: the scene's DtFrac)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->add_option("--record", opt->record, "Write body centres of mass: t,body,com_x,com_y,com_z");
   cmd->add_option("--record-every", opt->record_every, "Sampling interval of the records in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   cmd->add_option("--record-voxels", opt->record_voxels, "Write voxel positions: t,voxel,x,y,z");
+  add_work_limits(cmd, opt->limits);
   cmd->callback([opt] {
     const int rc = run_simulate(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -1,38 +1,67 @@
 // evovox: evolves voxel soft robots. Subcommands live in cmd_*.cpp.
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <sstream>
 
 #include "commands.h"
 #include "exec/mpi_backend.h"
+#include "exit_codes.h"
+#include "io/error.h"
+#include "io/failures.h"
+#include "io/temp_files.h"
 
 namespace {
+
+using namespace evovox::app;
+
+// A command-line error is bad usage; --help and --version end well, and a command that ends
+// with a status of its own (simulate's divergence) throws CLI::RuntimeError with it.
+int parse_error_code(CLI::App& app, const CLI::ParseError& e, bool quiet) {
+  int code;
+  if (quiet) {
+    std::ostringstream ignored;
+    code = app.exit(e, ignored, ignored);
+  } else {
+    code = app.exit(e);
+  }
+  if (dynamic_cast<const CLI::RuntimeError*>(&e) || code == 0) return code;
+  return kExitBadInput;
+}
+
+int report(const char* what, const std::exception& e, bool quiet, int code) {
+  if (!quiet) std::fprintf(stderr, "evovox: %s: %s\n", what, e.what());
+  return code;
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"evovox: co-evolve soft robot bodies and brains in a voxel physics engine"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "evovox 0.1.0");
-  evovox::app::add_simulate_command(app);
-  evovox::app::add_bench_command(app);
-  evovox::app::add_develop_command(app);
-  evovox::app::add_evolve_command(app);
-  evovox::app::add_evaluate_command(app);
-  evovox::app::add_report_command(app);
+  add_simulate_command(app);
+  add_bench_command(app);
+  add_develop_command(app);
+  add_evolve_command(app);
+  add_evaluate_command(app);
+  add_report_command(app);
   // Under mpirun every rank parses the same command line; only rank 0 speaks.
   const bool quiet = evovox::exec::mpi_world().rank != 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    if (quiet) {
-      std::ostringstream ignored;
-      return app.exit(e, ignored, ignored);
-    }
-    return app.exit(e);
+    return parse_error_code(app, e, quiet);
+  } catch (const evovox::io::InputError& e) {
+    return report("error", e, quiet, kExitBadInput);
+  } catch (const evovox::io::OutputError& e) {
+    return report("error", e, quiet, kExitOutput);
+  } catch (const evovox::io::InUseError& e) {
+    return report("error", e, quiet, kExitInUse);
+  } catch (const std::bad_alloc& e) {
+    return report("error: out of memory", e, quiet, kExitInternal);
   } catch (const std::exception& e) {
-    if (!quiet) std::fprintf(stderr, "evovox: error: %s\n", e.what());
-    return 1;
+    return report("internal error", e, quiet, kExitInternal);
   }
-  return 0;
+  return kExitOk;
 }
 
 }  // namespace
@@ -40,6 +69,7 @@ int run(int argc, char** argv) {
 // MPI is initialised only when an MPI launcher started the process (exec/mpi_backend.h).
 int main(int argc, char** argv) {
   evovox::exec::mpi_init(argc, argv);
+  evovox::io::remove_temp_files_on_signals();
   const int code = run(argc, argv);
   evovox::exec::mpi_finalize();
   return code;

@@ -98,7 +98,7 @@ TEST(VideoCommand, ErrorsAreClearAndLeaveNoFile) {
   EXPECT_NE(two.output.find("--video: give exactly one --env"), std::string::npos) << two.output;
   const test::Command folder = test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot +
                                          " --duration 0.1 --env ground --video /nonexistent/dir/x.mp4");
-  EXPECT_EQ(folder.exit_code, 1);
+  EXPECT_EQ(folder.exit_code, 3);  // an output that cannot be written (README.md, "Exit codes")
   EXPECT_NE(folder.output.find("/nonexistent/dir/x.mp4"), std::string::npos) << folder.output;
   // ffmpeg itself fails (no container for the extension): its message, and nothing left behind.
   const std::string odd = (dir.path / "x.nosuchformat").string();
