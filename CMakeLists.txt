@@ -111,6 +111,10 @@ if(EVOVOX_TESTS)
       gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endforeach()
+  # The readers' mutation fuzzer (tests/fuzz/, docs/reliability.md, "Input"): a plain program
+  # that .ci/run runs for a bounded time under AddressSanitizer and UBSan.
+  add_executable(evovox_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_readers.cpp)
+  target_link_libraries(evovox_fuzz PRIVATE evovox_io evovox_develop evovox_task evovox_evolve evovox_report)
   # The MPI tests (tests/exec/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_exec AND MPIEXEC_EXECUTABLE)
