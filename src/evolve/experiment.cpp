@@ -22,6 +22,7 @@
 #include "exec/thread_pool.h"
 #include "io/atomic_file.h"
 #include "io/error.h"
+#include "io/failures.h"
 #include "io/folder_lock.h"
 
 namespace evovox::evolve {
@@ -191,7 +192,8 @@ void lock_runs(const std::vector<std::string>& dirs, bool create, std::vector<io
     std::error_code ec;
     const bool exists = fs::is_directory(dir, ec);
     if (exists == create) continue;
-    if (create) fs::create_directories(dir);
+    if (create && !fs::create_directories(dir, ec) && ec)
+      throw io::OutputError(dir + ": cannot create the run folder: " + ec.message());
     locks.emplace_back(dir);
   }
 }

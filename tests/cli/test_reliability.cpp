@@ -216,10 +216,16 @@ TEST(WorkLimits, WorkThatCannotFinishIsRefusedWithTheEstimate) {
 }
 
 TEST(WorkLimits, TheDefaultsRefuseNoPaperEvaluation) {
-  const CommandResult r = run_evovox("evaluate " + kRobot + " --env ground,water --duration 0.01");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  const CommandResult paper = run_evovox("evolve --config " + source_file("configs/paper-both.toml") + " --print-config");
-  EXPECT_EQ(paper.exit_code, 0) << paper.output;
+  // The paper's experiment passes the limits (and stops at its output, a folder under a file):
+  // the bound of one evaluation is 7.4e5 steps (the paper's ~7e5), refused only below that.
+  ScratchDir dir("rel-paper");
+  write(dir.file("file"), "");
+  const std::string paper = "evolve --config " + source_file("configs/paper-both.toml") + " --out " + dir.file("file/x");
+  const CommandResult passes = run_evovox(paper);
+  EXPECT_EQ(passes.exit_code, 3) << passes.output;
+  const CommandResult refused = run_evovox(paper + " --max-steps 1e5");
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_TRUE(contains(refused.output, "would take 7.36e+05 steps (dt 1.36e-05 s for 10 simulated s)")) << refused.output;
 }
 
 // ---- the report of an unfinished run (docs/report.md, "What is missing") -----------------------
