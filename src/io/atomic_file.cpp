@@ -38,10 +38,11 @@ std::string link_target(const std::string& path) {
 
 enum class Kind { Replace, InPlace };
 
-// How `target` is written; refuses what cannot be written (the header says which).
-Kind kind_of(const std::string& path, const std::string& target) {
+// How `path` is written; refuses what cannot be written (the header says which). stat follows
+// every link, /proc's too (/dev/stdout into a pipe), which read_symlink cannot.
+Kind kind_of(const std::string& path) {
   struct stat info {};
-  if (::stat(target.c_str(), &info) != 0) return Kind::Replace;  // a new file
+  if (::stat(path.c_str(), &info) != 0) return Kind::Replace;  // a new file (or a link to one)
   if (S_ISREG(info.st_mode)) return Kind::Replace;
   if (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode)) return Kind::InPlace;
   if (S_ISDIR(info.st_mode)) refuse(path, "is a directory; expected a file name");
@@ -71,13 +72,16 @@ int close_written(std::FILE* file, bool sync) {
 
 void check_output_path(const std::string& path, const std::string& what) {
   if (path.empty()) throw OutputError(what + ": expected a file name");
-  const std::string target = link_target(path);
-  if (kind_of(path, target) == Kind::Replace) check_folder(path, target);
+  if (kind_of(path) == Kind::Replace) check_folder(path, link_target(path));
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), target_(link_target(path_)) {
-  if (kind_of(path_, target_) == Kind::InPlace) open_in_place();
-  else open_temporary();
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (kind_of(path_) == Kind::InPlace) {
+    open_in_place();
+  } else {
+    target_ = link_target(path_);
+    open_temporary();
+  }
 }
 
 void AtomicFile::open_temporary() {
@@ -100,7 +104,7 @@ constexpr int kFifoWaitMs = 5000;
 
 void AtomicFile::open_in_place() {
   int fd = -1;
-  for (int waited = 0; (fd = ::open(target_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO &&
+  for (int waited = 0; (fd = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO &&
                        waited < kFifoWaitMs;
        waited += 50)
     ::usleep(50 * 1000);

@@ -25,7 +25,7 @@ class AtomicFile {
  private:
   void open_temporary();
   void open_in_place();
-  std::string path_, target_, temp_path_;  // temp_path_ empty: written in place
+  std::string path_, target_, temp_path_;  // target_: the link's final target; temp_path_ empty: in place
   std::FILE* file_ = nullptr;
   int temp_slot_ = -1;
 };

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "io/failures.h"
+#include "io/temp_files.h"
 
 namespace evovox::io {
 namespace {
@@ -54,6 +55,7 @@ FolderLock::FolderLock(std::string folder) : folder_(std::move(folder)) {
   }
   if (fd_ < 0) throw OutputError(path + ": cannot lock: the lock file keeps being replaced");
   write_pid(fd_);
+  slot_ = remember_temp_file(path);  // SIGTERM removes it as a normal end does (io/temp_files.h)
 }
 
 void FolderLock::refuse_held() {
@@ -67,12 +69,13 @@ void FolderLock::refuse_held() {
 }
 
 FolderLock::FolderLock(FolderLock&& other) noexcept
-    : folder_(std::move(other.folder_)), fd_(std::exchange(other.fd_, -1)) {}
+    : folder_(std::move(other.folder_)), fd_(std::exchange(other.fd_, -1)), slot_(std::exchange(other.slot_, -1)) {}
 
 // The file goes first, while the lock is held: a process that opened it meanwhile sees it unlinked.
 FolderLock::~FolderLock() {
   if (fd_ < 0) return;
   ::unlink(lock_path(folder_).c_str());
+  forget_temp_file(slot_);
   ::close(fd_);
 }
 

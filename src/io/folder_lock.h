@@ -2,7 +2,8 @@
 // flock on FOLDER/.lock, which holds the PID of the process that has it. A second process is
 // refused at once with an io::InUseError "FOLDER: in use by process N". The kernel drops the
 // lock when the process ends, however it ends, so a lock is never stale; the file is removed when
-// the lock is released normally, and one left by a killed process is simply locked again.
+// the lock is released normally or by SIGTERM, SIGINT or SIGHUP (io/temp_files.h), and one left by
+// a killed process (SIGKILL) is simply locked again.
 #pragma once
 #include <string>
 
@@ -21,6 +22,7 @@ class FolderLock {
   [[noreturn]] void refuse_held();
   std::string folder_;
   int fd_ = -1;
+  int slot_ = -1;  // io/temp_files.h
 };
 
 // The PID written in FOLDER/.lock by the process holding it, or 0 if none holds it.

@@ -11,7 +11,7 @@
 namespace evovox::io {
 namespace {
 
-constexpr int kSlots = 64;
+constexpr int kSlots = 256;
 enum SlotState : int { kFree = 0, kFilling = 1, kHeld = 2 };
 
 // Fixed storage: the signal handler may only read memory that no allocation can move.

@@ -65,6 +65,13 @@ TEST(ReliableOutputs, AFifoNoOneReadsIsRefusedAfterAWait) {
   EXPECT_TRUE(is_fifo(fifo));
 }
 
+TEST(ReliableOutputs, StdoutIntoAPipeIsWrittenThrough) {
+  // /dev/stdout -> /proc/self/fd/1 -> "pipe:[N]", a link only the kernel can follow.
+  const CommandResult r = run_command(std::string(EVOVOX_BINARY) + " simulate " + kScene +
+                                      " --duration 0.01 --record /dev/stdout | head -1");
+  EXPECT_TRUE(contains(r.output, "t,body,com_x,com_y,com_z")) << r.output;
+}
+
 TEST(ReliableOutputs, ASymlinkIsFollowedAndKept) {
   ScratchDir dir("rel-link");
   fs::create_directories(dir.path / "real");

@@ -3,6 +3,7 @@
 // twice, a user's config.toml, a damaged best-robot file on resume, a summary with no finite best.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -60,6 +61,22 @@ TEST(EvolveLock, ALockedRunIsRefusedAndNothingIsTouched) {
   EXPECT_EQ(r.exit_code, 4) << r.output;
   EXPECT_TRUE(contains(r.output, run.string() + ": in use by process " + std::to_string(::getpid()))) << r.output;
   EXPECT_EQ(fs::last_write_time(run / "checkpoint.json"), before);
+}
+
+TEST(EvolveLock, SigtermLeavesNeitherLockNorTemporaryFiles) {
+  const testing::TempDir dir;
+  const std::string out = dir.file("out");
+  // SIGTERM once the first checkpoint is there (up to 2 minutes, for the sanitizer build).
+  const std::string checkpoint = out + "/ground/run-000/checkpoint.json";
+  const CommandResult r = evovox::test::run_command(
+      std::string(EVOVOX_BINARY) + " " + tiny(1000, out) + " > /dev/null & pid=$!; for i in $(seq 1200); do [ -f " +
+      checkpoint + " ] && break; sleep 0.1; done; kill -TERM $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.output;
+  ASSERT_TRUE(fs::exists(checkpoint)) << r.output;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name != ".lock" && !contains(name, ".tmp-")) << e.path();
+  }
 }
 
 TEST(EvolveLock, ARunIndexGivenTwiceIsRefused) {
