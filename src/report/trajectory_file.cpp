@@ -21,6 +21,19 @@ double number(const nlohmann::json& v) {
   return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
+// A member or an element, null (read as NaN) where absent: the const operator[] of nlohmann asserts
+// on a missing key and reads past an array's end (found by tests/fuzz).
+const nlohmann::json& member(const nlohmann::json& v, const char* key) {
+  static const nlohmann::json null;
+  if (!v.is_object()) return null;
+  const auto it = v.find(key);
+  return it == v.end() ? null : *it;
+}
+const nlohmann::json& element(const nlohmann::json& v, std::size_t i) {
+  static const nlohmann::json null;
+  return v.is_array() && i < v.size() ? v[i] : null;
+}
+
 // An integer field of `object`, `fallback` if absent; anything but an integer of 32 bits is refused
 // (get<int> would wrap a larger one, and read a fraction as its floor).
 int integer(const nlohmann::json& object, const char* key, int fallback, const std::string& source) {
@@ -58,9 +71,9 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
       t.palette.push_back(out);
     }
     if (j.contains("boxes"))
-      for (const auto& b : j["boxes"]) t.box_centres.push_back({number(b["centre"][0]), number(b["centre"][1])});
+      for (const auto& b : j["boxes"]) t.box_centres.push_back({number(element(member(b, "centre"), 0)), number(element(member(b, "centre"), 1))});
     if (j.contains("targets"))
-      for (const auto& e : j["targets"]) t.targets.push_back({number(e["t_start"]), integer(e, "box", -1, source)});
+      for (const auto& e : j["targets"]) t.targets.push_back({number(member(e, "t_start")), integer(e, "box", -1, source)});
     for (const auto& v : j["voxels"]) {
       const TrajectoryVoxel out{integer(v, "part", -1, source), integer(v, "material", 0, source)};
       if (out.material < 0 || out.material >= static_cast<int>(t.palette.size()))
@@ -73,7 +86,7 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
       if (!f.contains("p") || !f.contains("q") || f["p"].size() != 3 * n || f["q"].size() != 4 * n)
         fail("a frame without 3 positions and 4 quaternion values per voxel");
       TrajectoryFrame out;
-      out.t = number(f["t"]);
+      out.t = number(member(f, "t"));
       out.target = integer(f, "target", -1, source);
       out.p.reserve(3 * n);
       out.q.reserve(4 * n);

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include "io/error.h"
+#include "report/trajectory_file.h"
 #include "run_command.h"
 
 namespace evovox::test {
@@ -137,6 +139,23 @@ TEST(ReliableInputs, DeeplyNestedJsonIsRefusedNotACrash) {
   const CommandResult replay = run_evovox("report " + dir.file("res") + " --no-replays --replay " + dir.file("traj.json"));
   EXPECT_EQ(replay.exit_code, 1) << replay.output.substr(0, 400);
   EXPECT_TRUE(contains(replay.output, dir.file("traj.json") + ": nested deeper")) << replay.output.substr(0, 400);
+}
+
+TEST(ReliableInputs, ATrajectoryWithMissingFieldsIsReadOrRefusedNeverUndefined) {
+  // Found by tests/fuzz: nlohmann's const operator[] asserted on a missing key ("centre",
+  // "t_start", "t") and read past an array's end.
+  const std::string text = read_text(source_file("tests/data/report/trajectory.json"));
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"{\"centre\":[15.0,0.0],", "{"},
+                                 {"\"centre\":[15.0,0.0]", "\"centre\":[]"},
+                                 {"{\"t_start\":0.0,", "{"},
+                                 {"\"t\":", "\"time\":"}}) {
+    std::string changed = text;
+    changed.replace(changed.find(from), from.size(), to);
+    try {
+      report::parse_trajectory(changed, "t.json");
+    } catch (const io::InputError&) {
+    }
+  }
 }
 
 TEST(ReliableInputs, IntegersAreNotWrappedAndNumbersNameTheFile) {

@@ -134,6 +134,7 @@ bool fuzz(const Reader& r, const fs::path& source, long iterations, double max_s
   }
   std::printf("fuzz %-10s %6ld inputs (%ld refused with io::InputError, %ld read)\n", r.name.c_str(), done, refused,
               done - refused);
+  std::fflush(stdout);
   return true;
 }
 
@@ -152,6 +153,7 @@ int main(int argc, char** argv) {
   }
   const fs::path scratch = fs::temp_directory_path() / ("evovox-fuzz-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
+  std::printf("fuzz: inputs in %s (after a crash, input-READER there is the one that crashed it)\n", scratch.c_str());
   bool ok = true;
   for (const Reader& r : readers()) ok = ok && fuzz(r, argv[1], iterations, max_seconds, scratch);
   fs::remove_all(scratch);
