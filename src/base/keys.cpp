@@ -45,7 +45,7 @@ std::string node_text(const toml::node& n) {
 }
 
 void fail_key(const Site& site, const std::string& expected, const std::string& got) {
-  throw InputError(site.where + ": " + site.key + ": expected " + expected + ", got " + got);
+  throw InputError((site.where.empty() ? "" : site.where + ": ") + site.key + ": expected " + expected + ", got " + got);
 }
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {

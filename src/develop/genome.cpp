@@ -6,17 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
+#include "base/text.h"
 
 namespace evovox::develop {
 
 using nlohmann::json;
 
 namespace {
-std::string format_weight(double w) {
-  std::ostringstream out;
-  out << w;
-  return out.str();
-}
+std::string format_weight(double w) { return format_double(w); }
 }  // namespace
 
 Genome random_genome(Rng& rng) {

@@ -10,7 +10,7 @@ namespace evovox::evolve {
 
 void validate(const AfpConfig& c, const std::string& source, const std::string& prefix) {
   const auto bad = [&](const std::string& field, const std::string& expected) {
-    throw InputError(source + ": " + prefix + field + ": expected " + expected);
+    throw InputError((source.empty() ? "" : source + ": ") + prefix + field + ": expected " + expected);
   };
   if (c.population < 1) bad("population", "an integer >= 1");
   if (c.offspring < 0) bad("offspring", "an integer >= 0");

@@ -16,6 +16,7 @@
 #include "base/error.h"
 #include "io/text_file.h"
 #include "base/keys.h"
+#include "task/box_layout.h"
 #include "task/task_keys.h"
 
 namespace evovox::experiment {
@@ -214,6 +215,29 @@ struct Context {
   }
 };
 
+// Where a key's value came from: the --set that gave it (or gave a table or array holding it:
+// task.boxes for task.boxes[0].centre), else the config file.
+std::string origin_of(const Context& ctx, std::string key) {
+  while (!key.empty()) {
+    if (const auto it = ctx.assignments.find(key); it != ctx.assignments.end()) return "--set " + it->second;
+    const std::size_t cut = key.find_last_of(".[");
+    key = cut == std::string::npos ? std::string() : key.substr(0, cut);
+  }
+  return ctx.source;
+}
+
+// Runs a check whose messages begin with their key ("develop.steps: expected ..."), and names
+// where that key came from.
+template <class Check>
+void named_by_origin(const Context& ctx, Check&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    throw InputError(origin_of(ctx, m.substr(0, m.find(':'))) + ": " + m);
+  }
+}
+
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
   if (b == std::string::npos) return "";
@@ -279,26 +303,33 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
   ctx.assignments[key] = assignment;
 }
 
-void check_whole(const ExperimentConfig& c, const std::string& source) {
+// A box where a robot may grow (task/box_layout.h): the boxes and the design size both count.
+void check_task_geometry(const ExperimentConfig& c, const Context& ctx) {
+  const int d = c.develop.design_size;
+  const std::string from = origin_of(ctx, "task.boxes") != ctx.source ? origin_of(ctx, "task.boxes")
+                                                                      : origin_of(ctx, "develop.design_size");
+  task::check_boxes_clear(c.task, {d, d, d}, from + ": task.", "develop.design_size = " + std::to_string(d));
+}
+
+void check_whole(const ExperimentConfig& c, const Context& ctx) {
   // One actuation waveform per scene (develop/robot_scene.h).
   const double period = c.palette[develop::kHardMuscle].period;
   if (c.palette[develop::kSoftMuscle].period != period) {
-    throw InputError(source + ": materials.soft_muscle.period: expected the same period as "
-                         "materials.hard_muscle.period (" + format_double(period) +
-                         " s; one actuation waveform per scene), got " +
-                         format_double(c.palette[develop::kSoftMuscle].period));
+    throw InputError(origin_of(ctx, "materials.soft_muscle.period") +
+                     ": materials.soft_muscle.period: expected the same period as "
+                     "materials.hard_muscle.period (" + format_double(period) +
+                     " s; one actuation waveform per scene), got " +
+                     format_double(c.palette[develop::kSoftMuscle].period));
   }
   if (c.develop.design_size % 2 == 0) {
-    throw InputError(source + ": develop.design_size: expected an odd integer from 3 to 255, got " +
-                         std::to_string(c.develop.design_size));
+    throw InputError(origin_of(ctx, "develop.design_size") +
+                     ": develop.design_size: expected an odd integer from 3 to 255, got " +
+                     std::to_string(c.develop.design_size));
   }
-  try {
-    develop::validate(c.develop);
-  } catch (const InputError& e) {
-    throw InputError(source + ": " + e.what());
-  }
-  validate(effective_afp(c), source, "evolution.");
-  task::validate(c.task, source, "task.");
+  named_by_origin(ctx, [&] { develop::validate(c.develop); });
+  named_by_origin(ctx, [&] { validate(effective_afp(c), "", "evolution."); });
+  named_by_origin(ctx, [&] { task::validate(c.task, "", "task."); });
+  check_task_geometry(c, ctx);
 }
 
 }  // namespace
@@ -318,7 +349,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   for (const std::string& o : overrides) apply_override(root, o, ctx);
   ExperimentConfig c;
   keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
-  check_whole(c, source);
+  check_whole(c, ctx);
   c.source = source;
   c.overrides = overrides;
   return c;
@@ -332,7 +363,7 @@ ExperimentConfig load_experiment(const std::string& path, const std::vector<std:
 
 std::string resolved_toml(const ExperimentConfig& c) {
   std::ostringstream o;
-  o << "# evovox experiment, resolved: every key with the value used (docs/evolve.md).\n";
+  o << kResolvedHeader << ": every key with the value used (docs/evolve.md).\n";
   o << "# config: " << (c.source.empty() ? "(defaults)" : c.source) << "\n";
   for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
   o << "\n" << keys().toml(c, true);

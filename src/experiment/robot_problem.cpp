@@ -94,4 +94,6 @@ exec::Evaluation RobotProblem::evaluate(const evolve::Phenotype& phenotype, int 
 
 std::string RobotProblem::phenotype_file(const evolve::Genes& genes) const { return io::robot_text(robot(genes)); }
 
+void RobotProblem::check_phenotype_file(const std::string& path) const { io::read_robot(path); }
+
 }  // namespace evovox::experiment

@@ -36,6 +36,7 @@ class RobotProblem : public evolve::Problem {
   double cost(const evolve::Phenotype& phenotype) const override;
   exec::Evaluation evaluate(const evolve::Phenotype& phenotype, int objective) const override;
   std::string phenotype_file(const evolve::Genes& genes) const override;
+  void check_phenotype_file(const std::string& path) const override;
 
   // The robot a genome grows (whether valid or not).
   develop::Robot robot(const evolve::Genes& genes) const;

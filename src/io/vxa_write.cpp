@@ -25,7 +25,7 @@ constexpr std::size_t kMaxMaterials = 255;     // one byte per voxel
 
 // Shortest text that reads back as the same double (or float).
 template <typename T>
-std::string number_text(T value) {
+std::string format_double(T value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
@@ -37,7 +37,7 @@ void add_text(pugi::xml_node parent, const char* name, const std::string& text) 
   add(parent, name).text().set(text.c_str());
 }
 void add_number(pugi::xml_node parent, const char* name, double value) {
-  add_text(parent, name, number_text(value));
+  add_text(parent, name, format_double(value));
 }
 void add_flag(pugi::xml_node parent, const char* name, bool value) {
   add_text(parent, name, value ? "1" : "0");
@@ -196,10 +196,10 @@ void add_material(pugi::xml_node palette, const physics::Material& m, std::size_
   add_text(material, "MatType", "0");
   add_text(material, "Name", m.name);
   pugi::xml_node display = add(material, "Display");
-  add_text(display, "Red", number_text(m.rgba[0]));
-  add_text(display, "Green", number_text(m.rgba[1]));
-  add_text(display, "Blue", number_text(m.rgba[2]));
-  add_text(display, "Alpha", number_text(m.rgba[3]));
+  add_text(display, "Red", format_double(m.rgba[0]));
+  add_text(display, "Green", format_double(m.rgba[1]));
+  add_text(display, "Blue", format_double(m.rgba[2]));
+  add_text(display, "Alpha", format_double(m.rgba[3]));
   pugi::xml_node mech = add(material, "Mechanical");
   add_text(mech, "MatModel", "0");
   add_number(mech, "Elastic_Mod", m.youngs_modulus);
@@ -226,7 +226,7 @@ void add_number_layers(pugi::xml_node parent, const SceneDef& scene, const Grid&
     for (std::size_t i = 0; i < per_layer; ++i) {
       const int voxel = grid.voxel_at[z * per_layer + i];
       if (i > 0) text += ',';
-      text += number_text(voxel < 0 ? 0.0 : value_of(scene.voxels[voxel]));
+      text += format_double(voxel < 0 ? 0.0 : value_of(scene.voxels[voxel]));
     }
     add_cdata_layer(parent, text);
   }

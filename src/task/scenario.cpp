@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "task/task_keys.h"
+#include "base/text.h"
 
 namespace evovox::task {
 
@@ -52,7 +53,7 @@ TaskConfig named_scenario(const std::string& name) {
 namespace {
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
-  throw InputError(source + ": " + key + ": " + what);
+  throw InputError((source.empty() ? "" : source + ": ") + key + ": " + what);
 }
 
 // What no single key can check: the schedule's order, indices into the boxes, and the box

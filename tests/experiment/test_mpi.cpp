@@ -129,9 +129,9 @@ TEST(MpiEvolve, AKilledWorkerEndsTheJobAndResumeCompletesTheRuns) {
   const Result ref = threaded(dir, tiny(3, 1, 2) + " --out " + dir.file("whole"));  // both cores: quicker
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
 
-  // Rank 1 kills itself (SIGKILL) when its 8th job arrives; mpirun then ends the job and names the
+  // Rank 1 kills itself (SIGKILL) when its 2nd job arrives (early: under load rank 0 may take most jobs itself); mpirun then ends the job and names the
   // rank. (Rank 0's own note on SIGTERM may or may not make it out before mpirun's SIGKILL.)
-  const Result killed = mpirun(dir, 3, args + " --out " + dir.file("killed"), "EVOVOX_MPI_TEST_FAULT=kill:1:8");
+  const Result killed = mpirun(dir, 3, args + " --out " + dir.file("killed"), "EVOVOX_MPI_TEST_FAULT=kill:1:2");
   EXPECT_NE(killed.exit_code, 0) << killed.out << killed.err;
   EXPECT_TRUE(contains(killed.err, "rank 1")) << killed.err;
   // The run whose job died with rank 1 cannot finish; the other may have (they run side by side,

@@ -94,7 +94,7 @@ TEST(Trajectory, PiecewiseAdvanceEqualsOneRun) {
 TEST(Trajectory, UnwritablePathIsAnError) {
   EXPECT_THROW(evaluate_and_record(testing::seed_robot(3), physics::environment_preset("ground"),
                                    testing::short_config(0.01), "/nonexistent-dir/x/traj.json"),
-               InputError);
+               OutputError);
 }
 
 }  // namespace
