@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -68,6 +69,16 @@ inline void add_work_limits(CLI::App* cmd, task::WorkLimits& limits) {
   cmd->add_option("--max-memory", limits.max_gib,
                   "refuse work whose engine needs more GiB than this (default 16; docs/reliability.md, \"Limits\")")
       ->check(finite_positive());
+}
+
+// The callback of a command that simulates: `run(options)` returns the exit status (exit_codes.h),
+// which a non-zero status passes on to main through CLI11.
+template <class Options, class Run>
+void run_simulating_command(CLI::App* cmd, std::shared_ptr<Options> options, Run run) {
+  add_work_limits(cmd, options->limits);
+  cmd->callback([options, run] {
+    if (const int status = run(*options)) throw CLI::RuntimeError(status);
+  });
 }
 
 }  // namespace evovox::app

@@ -174,11 +174,7 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)")
       ->check(finite_positive());
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
-  add_work_limits(cmd, options->limits);
-  cmd->callback([options] {
-    const int rc = run_evaluate(*options);
-    if (rc != kExitOk) throw CLI::RuntimeError(rc);
-  });
+  run_simulating_command(cmd, options, run_evaluate);
 }
 
 }  // namespace evovox::app

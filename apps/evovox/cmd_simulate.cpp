@@ -135,11 +135,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--record-every", opt->record_every, "Sampling interval of the records in seconds")
       ->check(finite_positive());
   cmd->add_option("--record-voxels", opt->record_voxels, "Write voxel positions: t,voxel,x,y,z");
-  add_work_limits(cmd, opt->limits);
-  cmd->callback([opt] {
-    const int rc = run_simulate(*opt);
-    if (rc != 0) throw CLI::RuntimeError(rc);
-  });
+  run_simulating_command(cmd, opt, run_simulate);
 }
 
 }  // namespace evovox::app
