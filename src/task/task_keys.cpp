@@ -6,68 +6,80 @@ namespace {
 
 using T = TaskConfig;
 
-// boxes = [{centre = [x, y]}, ...]: footprint centres in voxel lengths (task frame).
-Key<T> boxes_key() {
-  Key<T> k{"boxes", "array of tables {centre = [x, y]}", "each centre within 1000 voxels of the centre column",
-           "box footprint centres, in voxel lengths from the design-space centre column", {}, {}};
-  const std::string expected = "an array of tables {centre = [x, y]}, " + k.range;
-  k.set = [expected](T& c, const toml::node& n, const Site& site) {
+// An array of tables read item by item: `read(item, at, want)` makes one entry (or fails at the
+// item, "KEY[i]: expected WANT"), `text(entry)` writes it back as an inline table.
+template <class Item>
+Key<T> table_list_key(std::string name, std::string type, std::string range, std::string doc,
+                      std::vector<Item> T::*field, std::string expected, std::string want,
+                      Item (*read)(const toml::node&, const Site&, const std::string&),
+                      std::string (*text)(const Item&)) {
+  Key<T> k{std::move(name), std::move(type), std::move(range), std::move(doc), {}, {}};
+  k.set = [field, expected, want, read](T& c, const toml::node& n, const Site& site) {
     const toml::array* a = n.as_array();
     if (!a) fail_key(site, expected, describe(n));
-    std::vector<BoxSpec> boxes;
+    std::vector<Item> items;
     for (const toml::node& item : *a) {
-      const Site at{site.where, site.key + "[" + std::to_string(boxes.size()) + "]"};
-      const std::string want = "{centre = [x, y]} with x and y in [-1000, 1000]";
-      const toml::table* t = item.as_table();
-      const toml::node* centre = t && t->size() == 1 ? t->get("centre") : nullptr;
-      const toml::array* xy = centre ? centre->as_array() : nullptr;
-      if (!xy || xy->size() != 2) fail_key(at, want, node_text(item));
-      BoxSpec box;
-      for (int i = 0; i < 2; ++i) {
-        box.centre[i] = number_value(*xy->get(i), at, want);
-        if (!closed(-1000, 1000).contains(box.centre[i])) fail_key(at, want, node_text(item));
-      }
-      boxes.push_back(box);
+      items.push_back(read(item, Site{site.where, site.key + "[" + std::to_string(items.size()) + "]"}, want));
     }
-    c.boxes = boxes;
+    c.*field = items;
   };
-  k.get = [](const T& c) {
+  k.get = [field, text](const T& c) {
     std::vector<std::string> items;
-    for (const BoxSpec& b : c.boxes) items.push_back("{centre = [" + toml_double(b.centre[0]) + ", " + toml_double(b.centre[1]) + "]}");
+    for (const Item& e : c.*field) items.push_back(text(e));
     return bracketed(items);
   };
   return k;
 }
 
+BoxSpec read_box(const toml::node& item, const Site& at, const std::string& want) {
+  const toml::table* t = item.as_table();
+  const toml::node* centre = t && t->size() == 1 ? t->get("centre") : nullptr;
+  const toml::array* xy = centre ? centre->as_array() : nullptr;
+  if (!xy || xy->size() != 2) fail_key(at, want, node_text(item));
+  BoxSpec box;
+  for (int i = 0; i < 2; ++i) {
+    box.centre[i] = number_value(*xy->get(i), at, want);
+    if (!closed(-1000, 1000).contains(box.centre[i])) fail_key(at, want, node_text(item));
+  }
+  return box;
+}
+
+std::string box_text(const BoxSpec& b) {
+  return "{centre = [" + toml_double(b.centre[0]) + ", " + toml_double(b.centre[1]) + "]}";
+}
+
+TargetEntry read_target(const toml::node& item, const Site& at, const std::string& want) {
+  const toml::table* t = item.as_table();
+  const toml::node* start = t && t->size() == 2 ? t->get("t_start") : nullptr;
+  const toml::node* box = t && t->size() == 2 ? t->get("box") : nullptr;
+  if (!start || !box || !box->is_integer()) fail_key(at, want, node_text(item));
+  const double t_start = number_value(*start, at, want);
+  const long long index = box->as_integer()->get();
+  if (!non_negative().contains(t_start) || index < -1 || index > 1000000) fail_key(at, want, node_text(item));
+  return {t_start, static_cast<int>(index)};
+}
+
+std::string target_text(const TargetEntry& e) {
+  return "{t_start = " + toml_double(e.t_start) + ", box = " + std::to_string(e.box) + "}";
+}
+
+// boxes = [{centre = [x, y]}, ...]: footprint centres in voxel lengths (task frame).
+Key<T> boxes_key() {
+  const std::string range = "each centre within 1000 voxels of the centre column";
+  return table_list_key<BoxSpec>("boxes", "array of tables {centre = [x, y]}", range,
+                                 "box footprint centres, in voxel lengths from the design-space centre column",
+                                 &T::boxes, "an array of tables {centre = [x, y]}, " + range,
+                                 "{centre = [x, y]} with x and y in [-1000, 1000]", read_box, box_text);
+}
+
 // targets = [{t_start = s, box = i}, ...]: from t_start on, the target is box i (-1: none).
 Key<T> targets_key() {
-  Key<T> k{"targets", "array of tables {t_start, box}", "t_start >= 0 and sorted; box an index into boxes or -1",
-           "from t_start (s) on, the target is box `box` (-1: none)", {}, {}};
-  const std::string expected = "an array of tables {t_start, box}";
-  k.set = [expected](T& c, const toml::node& n, const Site& site) {
-    const toml::array* a = n.as_array();
-    if (!a) fail_key(site, expected, describe(n));
-    std::vector<TargetEntry> targets;
-    for (const toml::node& item : *a) {
-      const Site at{site.where, site.key + "[" + std::to_string(targets.size()) + "]"};
-      const std::string want = "{t_start = seconds >= 0, box = an index into boxes or -1}";
-      const toml::table* t = item.as_table();
-      const toml::node* start = t && t->size() == 2 ? t->get("t_start") : nullptr;
-      const toml::node* box = t && t->size() == 2 ? t->get("box") : nullptr;
-      if (!start || !box || !box->is_integer()) fail_key(at, want, node_text(item));
-      const double t_start = number_value(*start, at, want);
-      const long long index = box->as_integer()->get();
-      if (!non_negative().contains(t_start) || index < -1 || index > 1000000) fail_key(at, want, node_text(item));
-      targets.push_back({t_start, static_cast<int>(index)});
-    }
-    c.targets = targets;
-  };
-  k.get = [](const T& c) {
-    std::vector<std::string> items;
-    for (const TargetEntry& e : c.targets) items.push_back("{t_start = " + toml_double(e.t_start) + ", box = " + std::to_string(e.box) + "}");
-    return bracketed(items);
-  };
-  return k;
+  return table_list_key<TargetEntry>("targets", "array of tables {t_start, box}",
+                                     "t_start >= 0 and sorted; box an index into boxes or -1",
+                                     "from t_start (s) on, the target is box `box` (-1: none)", &T::targets,
+                                     "an array of tables {t_start, box}",
+                                     "{t_start = seconds >= 0, box = an index into boxes or -1}", read_target,
+                                     target_text);
 }
 
 std::vector<Key<T>> box_material_keys() {
