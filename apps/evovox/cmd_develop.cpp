@@ -129,7 +129,7 @@ void add_develop_command(CLI::App& app) {
   cmd->add_option("--evaluate", options->evaluate_envs,
                   "then score the robot on the paper's task (evovox evaluate) in ground, water or ground,water")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ground", "water"}));
+      ->check(CLI::IsMember(physics::environment_names()));
   cmd->add_flag("--trace", options->trace, "print the body size after every step");
   cmd->add_flag("--first", options->first,
                 "with --seed: grow the seed's first genome even if its body is invalid");

@@ -159,7 +159,7 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--env", options->envs, "environment: ground or water (ground,water: both in turn)")
       ->required()
       ->delimiter(',')
-      ->check(CLI::IsMember({"ground", "water"}));
+      ->check(CLI::IsMember(physics::environment_names()));
   cmd->add_option("--duration", options->duration, "simulated seconds (default: the scenario's, 10 s)");
   cmd->add_option("--scenario", options->scenario,
                   "scenario: paper (default), multi-target (the paper's Fig. 12) or a .toml file");

@@ -48,6 +48,9 @@ class CsvRow {
   int fields_ = 0;
 };
 
+// Names for a message: "a", "a or b", "a, b or c".
+std::string join_or(const std::vector<std::string>& names);
+
 // 16 lower-case hex digits, and back (throws std::invalid_argument).
 std::string hex64(std::uint64_t v);
 std::uint64_t parse_hex64(const std::string& s);

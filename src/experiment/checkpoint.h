@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "evolve/individual.h"
+#include "experiment/condition.h"
 #include "experiment/results_file.h"
 #include "exec/evaluation.h"
 
@@ -21,7 +22,7 @@ inline constexpr const char* kCheckpointFormat = "evovox-checkpoint";
 inline constexpr int kCheckpointVersion = 1;
 
 struct Checkpoint {
-  std::string condition;
+  Condition condition = Condition::Ground;
   int run = 0;
   std::uint64_t seed = 0;
   std::string config;    // the resolved config of the run (TOML)

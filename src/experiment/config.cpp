@@ -38,14 +38,13 @@ evolve::AfpConfig effective_afp(const ExperimentConfig& c) {
   return afp;
 }
 
-std::vector<std::string> condition_names() { return {"ground", "water", "both"}; }
-
-std::vector<physics::Environment> condition_environments(const ExperimentConfig& c,
-                                                         const std::string& condition) {
-  if (condition == "ground") return {c.ground};
-  if (condition == "water") return {c.water};
-  if (condition == "both") return {c.ground, c.water};
-  throw InputError("unknown condition '" + condition + "' (expected ground, water or both)");
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& c, Condition condition) {
+  switch (condition) {
+    case Condition::Ground: return {c.ground};
+    case Condition::Water: return {c.water};
+    case Condition::Both: return {c.ground, c.water};
+  }
+  throw std::logic_error("condition_environments: not a condition");
 }
 
 namespace {
@@ -77,7 +76,15 @@ std::vector<Key<C>> build_keys() {
   // [experiment]
   s.push_back(list_key<C>(
       "experiment.conditions", condition_names(), 0,
-      [](C& c, const std::vector<std::string>& v) { c.conditions = v; }, [](const C& c) { return c.conditions; },
+      [](C& c, const std::vector<std::string>& names) {
+        c.conditions.clear();
+        for (const std::string& n : names) c.conditions.push_back(parse_condition(n));
+      },
+      [](const C& c) {
+        std::vector<std::string> names;
+        for (Condition k : c.conditions) names.push_back(to_string(k));
+        return names;
+      },
       "conditions to run: ground only, water only, both (objectives: fitness per environment and age)"));
   s.push_back(int_key<C, int>("experiment.runs", [](C& c) -> int& { return c.runs; }, 1, 100000,
                            "independent runs per condition"));

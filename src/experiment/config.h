@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "develop/config.h"
+#include "experiment/condition.h"
 #include "evolve/afp.h"
 #include "evolve/crossover.h"
 #include "experiment/network_units.h"
@@ -28,7 +29,7 @@ const char* best_robots_name(BestRobots b);  // "every", "changed", "none"
 
 struct ExperimentConfig {
   // [experiment]
-  std::vector<std::string> conditions = {"ground", "water", "both"};
+  std::vector<Condition> conditions = {Condition::Ground, Condition::Water, Condition::Both};
   int runs = 30;
   std::int64_t seed = 1;
 
@@ -45,8 +46,8 @@ struct ExperimentConfig {
   std::vector<develop::RobotMaterial> palette;  // the paper's four materials (develop/materials.h)
 
   // [environment.ground], [environment.water]
-  physics::Environment ground = physics::environment_preset("ground");
-  physics::Environment water = physics::environment_preset("water");
+  physics::Environment ground = physics::environment_preset(physics::EnvironmentKind::Ground);
+  physics::Environment water = physics::environment_preset(physics::EnvironmentKind::Water);
 
   // [task]
   task::TaskConfig task;
@@ -65,11 +66,8 @@ struct ExperimentConfig {
 // The AFP settings with evolution.offspring = 0 resolved to the population size.
 evolve::AfpConfig effective_afp(const ExperimentConfig& config);
 
-// The condition names: "ground", "water", "both".
-std::vector<std::string> condition_names();
-// The environments of a condition, in objective order ("both": ground, then water).
-std::vector<physics::Environment> condition_environments(const ExperimentConfig& config,
-                                                         const std::string& condition);
+// The environments of a condition, in objective order (Both: ground, then water).
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& config, Condition condition);
 
 // Reads `path` and applies `overrides` ("KEY=VALUE" each; VALUE in TOML syntax, or a bare word
 // taken as a string, or for a list of strings a comma-separated list). Throws InputError.

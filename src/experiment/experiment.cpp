@@ -136,7 +136,7 @@ class Progress : public RunObserver {
   std::string label(const RunSpec& spec) const {
     char buf[64];
     std::snprintf(buf, sizeof buf, " run %d/%d", spec.index + 1, runs_);
-    return spec.condition + buf;
+    return to_string(spec.condition) + std::string(buf);
   }
 
   std::mutex mutex_;
@@ -153,7 +153,7 @@ class Progress : public RunObserver {
 
 ProblemFactory or_default(const ProblemFactory& factory) {
   if (factory) return factory;
-  return [](const ExperimentConfig& c, const std::string& condition) {
+  return [](const ExperimentConfig& c, Condition condition) {
     return std::unique_ptr<evolve::Problem>(std::make_unique<RobotProblem>(c, condition));
   };
 }
@@ -219,12 +219,12 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   };
   std::vector<Planned> plan;
   for (std::size_t c = 0; c < config.conditions.size(); ++c) {
-    const std::string& condition = config.conditions[c];
+    const Condition condition = config.conditions[c];
     std::shared_ptr<evolve::Problem> problem = make(config, condition);
     for (const int r : runs) {
       Planned p;
       p.problem_index = static_cast<int>(c);
-      p.spec.dir = (fs::path(options.out) / condition / run_folder_name(r)).string();
+      p.spec.dir = (fs::path(options.out) / to_string(condition) / run_folder_name(r)).string();
       p.spec.condition = condition;
       p.spec.index = r;
       p.spec.seed = evolve::run_seed(static_cast<std::uint64_t>(config.seed), r);
@@ -277,7 +277,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     for (std::size_t c = 0; c < config.conditions.size(); ++c) {
       objectives.push_back(plan[c * runs.size()].problem->objective_names());
     }
-    dispatcher->start(resolved, config.conditions, objectives);
+    std::vector<std::string> problems;  // the conditions, named in messages
+    for (Condition c : config.conditions) problems.push_back(to_string(c));
+    dispatcher->start(resolved, problems, objectives);
     for (std::size_t c = 0; c < job_runners.size(); ++c) job_runners[c] = &dispatcher->runner(static_cast<int>(c));
   }
   // Under mpirun, rank 0's output is a pseudo-terminal even when the job's log is a file: plain lines.
@@ -339,7 +341,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
 
   // Mean final best per condition and objective.
   std::size_t i = 0;
-  for (const std::string& condition : config.conditions) {
+  for (const Condition condition : config.conditions) {
     const std::vector<std::string> names = plan[i].problem->objective_names();
     std::string text;
     for (std::size_t k = 0; k < names.size(); ++k) {
@@ -354,7 +356,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       else std::snprintf(buf, sizeof buf, "%s%s none (no run has a finite best)", k ? ", " : "", names[k].c_str());
       text += buf;
     }
-    std::fprintf(options.log, "%s: final best fitness, mean of %zu run(s): %s\n", condition.c_str(), runs.size(),
+    std::fprintf(options.log, "%s: final best fitness, mean of %zu run(s): %s\n", to_string(condition), runs.size(),
                  text.c_str());
     i += runs.size();
   }
@@ -372,7 +374,7 @@ void serve_experiment_worker(int threads, const ProblemFactory& factory) {
     // Rank 0's resolved config, not this rank's command line: the ranks cannot disagree.
     const ExperimentConfig config = parse_experiment(resolved, "(the resolved config of MPI rank 0)");
     auto problems = std::make_shared<std::vector<std::unique_ptr<evolve::Problem>>>();
-    for (const std::string& condition : config.conditions) problems->push_back(make(config, condition));
+    for (const Condition condition : config.conditions) problems->push_back(make(config, condition));
     return exec::RemoteEvaluator([problems](const exec::RemoteJob& job) {
       if (job.problem < 0 || static_cast<std::size_t>(job.problem) >= problems->size()) {
         throw std::runtime_error("no problem " + std::to_string(job.problem) + " on this rank");

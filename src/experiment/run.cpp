@@ -58,8 +58,8 @@ int best_index(const std::vector<evolve::Individual>& population, std::size_t k)
 
 void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t objectives, const std::string& cp_path) {
   if (cp.condition != spec_.condition || cp.run != spec_.index || cp.seed != spec_.seed) {
-    throw InputError(cp_path + ": belongs to condition " + cp.condition + ", run " + std::to_string(cp.run) +
-                         ", seed " + hex64(cp.seed) + ", not to condition " + spec_.condition + ", run " +
+    throw InputError(cp_path + ": belongs to condition " + to_string(cp.condition) + ", run " + std::to_string(cp.run) +
+                         ", seed " + hex64(cp.seed) + ", not to condition " + to_string(spec_.condition) + ", run " +
                          std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "; cannot resume");
   }
   const std::vector<std::string> differ = incompatible_keys(cp.config, spec_.config_text);
@@ -351,7 +351,7 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
     out.start = RunStart::Fresh;
   }
   io::write_file_atomic(path("config.toml"),
-                        spec_.config_text + "\n# this run: condition " + spec_.condition + ", run " +
+                        spec_.config_text + "\n# this run: condition " + to_string(spec_.condition) + ", run " +
                             std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n");
   out.first_generation = afp_.generation() + 1;
   if (observer_) observer_->on_start(spec_, out.first_generation);

@@ -25,7 +25,7 @@ namespace evovox::experiment {
 
 struct RunSpec {
   std::string dir;        // the run folder
-  std::string condition;  // recorded and checked on resume
+  Condition condition = Condition::Ground;  // recorded and checked on resume
   int index = 0;
   std::uint64_t seed = 0;  // the run seed (evolve::run_seed(experiment seed, index))
   evolve::AfpConfig afp;

@@ -1,24 +1,43 @@
 #include "environment.h"
 
+#include <array>
+
 #include "base/error.h"
+#include "base/text.h"
 
 namespace evovox::physics {
 
-std::vector<std::string> environment_names() { return {"ground", "water"}; }
+namespace {
+// The one place an environment's name is spelled, in EnvironmentKind order.
+constexpr std::array<const char*, kEnvironmentCount> kNames = {"ground", "water"};
+}  // namespace
 
-Environment environment_preset(const std::string& name, const std::string& source) {
+const char* to_string(EnvironmentKind kind) { return kNames.at(static_cast<std::size_t>(kind)); }
+
+std::vector<std::string> environment_names() { return {kNames.begin(), kNames.end()}; }
+
+EnvironmentKind parse_environment(std::string_view name, const std::string& source) {
+  for (std::size_t i = 0; i < kNames.size(); ++i)
+    if (name == kNames[i]) return static_cast<EnvironmentKind>(i);
+  throw InputError(source + ": unknown environment '" + std::string(name) + "' (expected " +
+                   join_or(environment_names()) + ")");
+}
+
+Environment environment_preset(EnvironmentKind kind) {
   Environment env;
-  env.name = name;
-  if (name == "ground") {
+  env.kind = kind;
+  if (kind == EnvironmentKind::Ground) {
     env.fluid_density = 1.2;  // air
     env.global_damping = 1.8e-5;
-  } else if (name == "water") {
+  } else {
     env.fluid_density = 995.0;  // [reading] the paper's 9.95e3 is a typo; water at 30 degC
     env.global_damping = 8.9e-4;
-  } else {
-    throw InputError(source + ": unknown environment '" + name + "' (expected ground or water)");
   }
   return env;
+}
+
+Environment environment_preset(std::string_view name, const std::string& source) {
+  return environment_preset(parse_environment(name, source));
 }
 
 void apply_environment(const Environment& env, Settings& settings) {

@@ -46,7 +46,8 @@ void missing_in_config(const Results& results, std::vector<std::string>& out) {
   } catch (const InputError&) {
     return;
   }
-  for (const std::string& condition : config.conditions) {
+  for (const experiment::Condition c : config.conditions) {
+    const std::string condition = experiment::to_string(c);
     const auto started = std::count_if(results.runs.begin(), results.runs.end(),
                                        [&](const RunData& r) { return r.condition == condition; });
     if (started == 0) out.push_back("condition " + condition + ": no run started");

@@ -182,7 +182,7 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     char run[16];
     std::snprintf(run, sizeof run, "%03d", r.best.run);
     h << "<tr><td class=\"l\">" << escape(r.name) << "</td><td class=\"l\">" << escape(r.best.condition)
-      << "</td><td class=\"l\">" << escape(r.env.name) << (r.multi_target ? " (multi-target)" : "") << "</td><td>"
+      << "</td><td class=\"l\">" << escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "") << "</td><td>"
       << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << escape(r.best.robot_path)
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
@@ -263,7 +263,7 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
       f.name = "trajectories_" + env;
       f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
       for (std::size_t i = 0; i < plan.size(); ++i)
-        if (!plan[i].multi_target && plan[i].env.name == env)
+        if (!plan[i].multi_target && physics::to_string(plan[i].env.kind) == env)
           f.panels.push_back(path_panel("condition " + plan[i].best.condition + " (run " +
                                             std::to_string(plan[i].best.run) + ", gen " +
                                             std::to_string(plan[i].best.generation) + ")",

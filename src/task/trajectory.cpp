@@ -100,7 +100,7 @@ EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics:
   TaskSimulation sim(robot, env, config);
   io::AtomicFile file(path);
 
-  std::string head = header_json(sim, scene, env.name, frame_rate);
+  std::string head = header_json(sim, scene, physics::to_string(env.kind), frame_rate);
   head.pop_back();  // the closing brace: frames and the result follow
   file.write(head + ",\n\"frames\":[\n");
   bool first = true;

@@ -29,7 +29,7 @@ void write(const std::string& path, const std::string& text) {
 
 Checkpoint sample() {
   Checkpoint c;
-  c.condition = "both";
+  c.condition = Condition::Both;
   c.run = 3;
   c.seed = 0xfedcba9876543210ULL;
   c.config = "[evolution]\npopulation = 2\n";
@@ -67,7 +67,7 @@ TEST(Checkpoint, RoundTripsExactly) {
   const Checkpoint c = sample();
   const std::string text = checkpoint_text(c);
   const Checkpoint d = parse_checkpoint(text, "cp.json");
-  EXPECT_EQ(d.condition, "both");
+  EXPECT_EQ(d.condition, Condition::Both);
   EXPECT_EQ(d.run, 3);
   EXPECT_EQ(d.seed, c.seed);
   EXPECT_EQ(d.config, c.config);

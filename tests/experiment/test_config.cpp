@@ -37,7 +37,7 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 
 TEST(Config, DefaultsAreThePapers) {
   const ExperimentConfig c;
-  EXPECT_EQ(c.conditions, (std::vector<std::string>{"ground", "water", "both"}));
+  EXPECT_EQ(c.conditions, (std::vector<Condition>{Condition::Ground, Condition::Water, Condition::Both}));
   EXPECT_EQ(c.runs, 30);
   EXPECT_EQ(c.afp.population, 30);
   EXPECT_EQ(c.generations, 200);
@@ -53,9 +53,22 @@ TEST(Config, DefaultsAreThePapers) {
   EXPECT_EQ(c.water.fluid_density, 995.0);
 }
 
+TEST(Condition, NamesReadBackToTheirConditions) {
+  EXPECT_EQ(condition_names(), (std::vector<std::string>{"ground", "water", "both"}));
+  for (const Condition c : {Condition::Ground, Condition::Water, Condition::Both})
+    EXPECT_EQ(parse_condition(to_string(c)), c);
+  try {
+    parse_condition("lava", "--set experiment.conditions");
+    FAIL() << "lava is not a condition";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--set experiment.conditions: unknown condition 'lava' (expected ground, water or both)");
+  }
+}
+
 TEST(Config, PaperConfigsAreThePaperExactly) {
-  const std::pair<const char*, std::vector<std::string>> files[] = {
-      {"paper-ground.toml", {"ground"}}, {"paper-water.toml", {"water"}}, {"paper-both.toml", {"both"}}};
+  const std::pair<const char*, std::vector<Condition>> files[] = {{"paper-ground.toml", {Condition::Ground}},
+                                                                  {"paper-water.toml", {Condition::Water}},
+                                                                  {"paper-both.toml", {Condition::Both}}};
   const std::string defaults = resolved_toml(ExperimentConfig{});
   for (const auto& [file, conditions] : files) {
     const ExperimentConfig c = load_experiment(kConfigs + file);
@@ -87,7 +100,7 @@ TEST(Config, ResolvedConfigReadsBackToTheSameConfig) {
   EXPECT_EQ(back.afp.population, 7);
   EXPECT_EQ(back.task.duration, 0.25);
   EXPECT_EQ(back.palette[3].density, 950.0);
-  EXPECT_EQ(back.conditions, (std::vector<std::string>{"water", "both"}));
+  EXPECT_EQ(back.conditions, (std::vector<Condition>{Condition::Water, Condition::Both}));
   EXPECT_EQ(back.water.drag_mode, physics::DragMode::OneSided);
   EXPECT_EQ(task::task_hash(back.water, back.task), task::task_hash(c.water, c.task));
   // The defaults round-trip too, the task's keys included.
@@ -104,7 +117,7 @@ TEST(Config, SetOverridesAndIsRecorded) {
        "output.best_robots=changed", "task.box.size=[2, 2, 2]", "evolution.distinct_parents=false"});
   EXPECT_EQ(c.afp.population, 5);
   EXPECT_EQ(c.task.duration, 0.1);
-  EXPECT_EQ(c.conditions, std::vector<std::string>{"ground"});
+  EXPECT_EQ(c.conditions, std::vector<Condition>{Condition::Ground});
   EXPECT_EQ(c.crossover_units, UnitSet::Output);
   EXPECT_EQ(c.best_robots, BestRobots::Changed);
   EXPECT_EQ(c.task.box_size, (std::array<int, 3>{2, 2, 2}));

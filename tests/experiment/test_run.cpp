@@ -30,7 +30,7 @@ std::map<std::string, std::string> files_of(const fs::path& dir) { return test::
 RunSpec spec_for(const std::string& dir, int generations, const std::string& config = "") {
   RunSpec s;
   s.dir = dir;
-  s.condition = "synthetic";
+  s.condition = Condition::Water;  // any: recorded and checked on resume
   s.index = 0;
   s.seed = evolve::run_seed(5, 0);
   s.afp.population = 8;

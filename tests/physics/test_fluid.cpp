@@ -71,6 +71,20 @@ TEST(Fluid, EnvironmentPresets) {
   EXPECT_THROW(physics::environment_preset("space"), InputError);
 }
 
+TEST(Fluid, EnvironmentNamesReadBackToTheirKinds) {
+  EXPECT_EQ(physics::environment_names(), (std::vector<std::string>{"ground", "water"}));
+  for (const auto kind : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water}) {
+    EXPECT_EQ(physics::parse_environment(physics::to_string(kind)), kind);
+    EXPECT_EQ(physics::environment_preset(physics::to_string(kind)).kind, kind);
+  }
+  try {
+    physics::parse_environment("space", "--env");
+    FAIL() << "space is not an environment";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--env: unknown environment 'space' (expected ground or water)");
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Buoyancy and terminal speed
 

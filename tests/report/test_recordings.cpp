@@ -42,13 +42,13 @@ TEST(Recordings, TaskSettingsComeFromTheRunsResolvedConfig) {
   const Results results = read_results(dir.str());
   const RunTask t = run_task(results, (dir.path / "ground/run-000").string(), "ground");
   EXPECT_DOUBLE_EQ(t.task.duration, 0.1);
-  EXPECT_EQ(t.env.name, "ground");
+  EXPECT_EQ(t.env.kind, physics::EnvironmentKind::Ground);
   EXPECT_EQ(t.source, (dir.path / "ground/run-000/config.toml").string());
   // No config in the run: the experiment's; none at all: the paper's defaults.
   const RunTask none = run_task(results, (dir.path / "ground/run-001").string(), "water");
   EXPECT_EQ(none.source, "defaults");
   EXPECT_DOUBLE_EQ(none.task.duration, 10.0);
-  EXPECT_EQ(none.env.name, "water");
+  EXPECT_EQ(none.env.kind, physics::EnvironmentKind::Water);
   std::ofstream(dir.path / "config.toml") << "[task]\nduration = 0.5\n";
   EXPECT_DOUBLE_EQ(run_task(results, (dir.path / "ground/run-001").string(), "water").task.duration, 0.5);
   // A bad config names its file.
