@@ -128,7 +128,7 @@ if(EVOVOX_TESTS)
         EVOVOX_BINARY="$<TARGET_FILE:evovox>"
         EVOVOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
       add_dependencies(test_${module} evovox)
-      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+      gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${module})
     endif()
   endforeach()
   # The readers' mutation fuzzer (tests/fuzz/, docs/reliability.md, "Input"): a plain program
