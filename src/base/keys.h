@@ -10,12 +10,14 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <type_traits>
 #include <string>
 #include <vector>
 
 #include <toml++/toml.h>
 
 #include "base/error.h"
+#include "base/name_table.h"
 #include "base/text.h"
 
 namespace evovox {
@@ -160,6 +162,16 @@ Key<Config> choice_key(std::string name, std::vector<std::string> choices,
   };
   k.get = [read](const Config& c) { return toml_string(read(c)); };
   return k;
+}
+
+// One of an enum's names (base/name_table.h): the table reads, writes and lists them.
+template <class Config, class Enum, std::size_t N>
+Key<Config> enum_key(std::string name, const NameTable<Enum, N>& table,
+                     std::type_identity_t<std::function<Enum&(Config&)>> ref,
+                     std::string doc) {
+  return choice_key<Config>(
+      std::move(name), table.list(), [table, ref](Config& c, const std::string& v) { ref(c) = table.parse(v, table.what); },
+      [table, ref](const Config& c) { return std::string(table.name(ref(unconst(c)))); }, std::move(doc));
 }
 
 // A list of strings from `choices`; `size` > 0 asks for exactly that many (repeats allowed), 0 for

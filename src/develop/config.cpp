@@ -35,26 +35,4 @@ void validate(const DevelopConfig& c) {
   }
 }
 
-const char* action_name(Action action) {
-  switch (action) {
-    case Action::None: return "none";
-    case Action::Remove: return "remove";
-    case Action::AddPosX: return "+x";
-    case Action::AddNegX: return "-x";
-    case Action::AddPosY: return "+y";
-    case Action::AddNegY: return "-y";
-    case Action::AddPosZ: return "+z";
-    case Action::AddNegZ: return "-z";
-  }
-  return "unknown";
-}
-
-const char* neighbourhood_name(Neighbourhood n) {
-  return n == Neighbourhood::Moore26 ? "moore26" : "face6";
-}
-
-const char* position_input_name(PositionInput p) {
-  return p == PositionInput::Centred ? "centred" : "unit";
-}
-
 }  // namespace evovox::develop

@@ -3,12 +3,14 @@
 #pragma once
 #include <array>
 
+#include "base/name_table.h"
 #include "develop/materials.h"
 
 namespace evovox::develop {
 
 // What a voxel does in one step, chosen by its (xadd, yadd, zadd) bits.
 enum class Action : int { None, Remove, AddPosX, AddNegX, AddPosY, AddNegY, AddPosZ, AddNegZ };
+inline constexpr NameTable<Action, 8> kActionNames{"action", {"none", "remove", "+x", "-x", "+y", "-y", "+z", "-z"}};
 
 // Which surrounding cells the two morphogen inputs look at; each morphogen is a count of matching
 // voxels divided by the number of cells in the neighbourhood.
@@ -16,12 +18,14 @@ enum class Neighbourhood : int {
   Moore26,  // the 26 cells sharing a face, edge or corner (default) [reading]
   Face6,    // the 6 face neighbours
 };
+inline constexpr NameTable<Neighbourhood, 2> kNeighbourhoodNames{"neighbourhood", {"moore26", "face6"}};
 
 // How a cell coordinate i in 0..D-1 becomes a network input.
 enum class PositionInput : int {
   Centred,  // (i - c) / c with c = (D - 1) / 2: in [-1, 1], 0 at the centre (default) [reading]
   Unit,     // i / (D - 1): in [0, 1]
 };
+inline constexpr NameTable<PositionInput, 2> kPositionInputNames{"position input", {"centred", "unit"}};
 
 // The action table of docs/model.md §4.2, indexed by 4*xadd + 2*yadd + zadd.
 inline constexpr std::array<Action, 8> kPaperActions = {
@@ -53,8 +57,5 @@ struct DevelopConfig {
 // Throws InputError naming the setting ("develop.<name>") when a value is out of range.
 void validate(const DevelopConfig& config);
 
-const char* action_name(Action action);  // "none", "remove", "+x", "-x", "+y", "-y", "+z", "-z"
-const char* neighbourhood_name(Neighbourhood n);   // "moore26", "face6"
-const char* position_input_name(PositionInput p);  // "centred", "unit"
 
 }  // namespace evovox::develop

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/name_table.h"
+
 namespace evovox::evolve {
 
 using Genes = std::vector<double>;
@@ -15,8 +17,7 @@ enum class Origin : int {
   Crossover,  // parent 1 with one unit's incoming weights blended with parent 2 (BLX-α)
   Copy,       // a copy of parent 1 (no crossover drawn)
 };
-const char* origin_name(Origin origin);  // "random", "crossover", "copy"
-Origin origin_from_name(const std::string& name);  // throws std::invalid_argument
+inline constexpr NameTable<Origin, 3> kOriginNames{"origin", {"random", "crossover", "copy"}};
 
 inline constexpr std::int64_t kNoParent = -1;
 

@@ -26,7 +26,7 @@ double number_of(const Json& j) {
 Json individual_json(const evolve::Individual& ind) {
   Json j;
   j["id"] = ind.id;
-  j["origin"] = evolve::origin_name(ind.origin);
+  j["origin"] = evolve::kOriginNames.name(ind.origin);
   j["parent1"] = ind.parent1;
   j["parent2"] = ind.parent2;
   j["birth"] = ind.birth;
@@ -48,7 +48,7 @@ Json individual_json(const evolve::Individual& ind) {
 evolve::Individual individual_of(const Json& j) {
   evolve::Individual ind;
   ind.id = j.at("id").get<std::uint64_t>();
-  ind.origin = evolve::origin_from_name(j.at("origin").get<std::string>());
+  ind.origin = evolve::kOriginNames.parse(j.at("origin").get<std::string>(), "origin");
   ind.parent1 = j.at("parent1").get<std::int64_t>();
   ind.parent2 = j.at("parent2").get<std::int64_t>();
   ind.birth = j.at("birth").get<int>();
@@ -149,7 +149,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
   if (hex64(fnv1a(j.dump())) != checksum) throw corrupt("checksum mismatch: the file was changed or cut short");
   try {
     Checkpoint c;
-    c.condition = parse_condition(j.at("condition").get<std::string>(), path + ": condition");
+    c.condition = parse_condition(j.at("condition").get<std::string>(), "condition");
     c.run = j.at("run").get<int>();
     c.seed = parse_hex64(j.at("seed").get<std::string>());
     c.generation = j.at("generation").get<int>();
@@ -172,6 +172,8 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw corrupt(std::string("a field is missing or has the wrong type: ") + e.what());
   } catch (const std::invalid_argument& e) {
+    throw corrupt(e.what());
+  } catch (const InputError& e) {  // a name not in its table (a condition, an origin)
     throw corrupt(e.what());
   }
 }

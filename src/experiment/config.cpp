@@ -21,15 +21,6 @@
 
 namespace evovox::experiment {
 
-const char* best_robots_name(BestRobots b) {
-  switch (b) {
-    case BestRobots::Every: return "every";
-    case BestRobots::Changed: return "changed";
-    case BestRobots::None: return "none";
-  }
-  return "unknown";
-}
-
 ExperimentConfig::ExperimentConfig() : palette(develop::paper_palette()) { afp.offspring = 0; }
 
 evolve::AfpConfig effective_afp(const ExperimentConfig& c) {
@@ -52,14 +43,6 @@ namespace {
 using C = ExperimentConfig;
 
 const std::vector<std::string> kMaterialKeys = {"hard_muscle", "soft_muscle", "bone", "fat"};
-
-std::vector<std::string> action_names() {
-  std::vector<std::string> names;
-  for (int a = 0; a <= static_cast<int>(develop::Action::AddNegZ); ++a) {
-    names.push_back(develop::action_name(static_cast<develop::Action>(a)));
-  }
-  return names;
-}
 
 std::vector<std::string> material_names() {
   std::vector<std::string> names;
@@ -105,11 +88,8 @@ std::vector<Key<C>> build_keys() {
                       closed(0, 1), "probability that a child is a crossover rather than a copy of parent 1"));
   s.push_back(num_key<C>("evolution.blx_alpha", [](C& c) -> double& { return c.afp.blx_alpha; }, closed(0, 10),
                       "alpha of BLX-alpha"));
-  s.push_back(choice_key<C>(
-      "evolution.crossover_units", unit_set_names(),
-      [](C& c, const std::string& v) { c.crossover_units = unit_set_from_name(v); },
-      [](const C& c) { return std::string(unit_set_name(c.crossover_units)); },
-      "units whose incoming weights a crossover blends (one, drawn uniformly) [reading]"));
+  s.push_back(enum_key<C>("evolution.crossover_units", kUnitSetNames, [](C& c) -> UnitSet& { return c.crossover_units; },
+                          "units whose incoming weights a crossover blends (one, drawn uniformly) [reading]"));
   s.push_back(int_key<C, int>("evolution.tournament_size", [](C& c) -> int& { return c.afp.tournament_size; }, 2,
                            1000, "individuals drawn per Pareto tournament"));
   s.push_back(bool_key<C>("evolution.distinct_parents", [](C& c) -> bool& { return c.afp.distinct_parents; },
@@ -123,28 +103,20 @@ std::vector<Key<C>> build_keys() {
                            16581375, "voxel cap of a body"));
   s.push_back(num_key<C>("develop.threshold", [](C& c) -> double& { return c.develop.threshold; }, finite(),
                       "an output's bit is 1 above this [reading]"));
-  s.push_back(choice_key<C>(
-      "develop.neighbourhood", {"moore26", "face6"},
-      [](C& c, const std::string& v) {
-        c.develop.neighbourhood = v == "moore26" ? develop::Neighbourhood::Moore26 : develop::Neighbourhood::Face6;
-      },
-      [](const C& c) { return std::string(develop::neighbourhood_name(c.develop.neighbourhood)); },
-      "cells the morphogen inputs count [reading]"));
-  s.push_back(choice_key<C>(
-      "develop.position_input", {"centred", "unit"},
-      [](C& c, const std::string& v) {
-        c.develop.position_input = v == "centred" ? develop::PositionInput::Centred : develop::PositionInput::Unit;
-      },
-      [](const C& c) { return std::string(develop::position_input_name(c.develop.position_input)); },
-      "x, y, z inputs: centred in [-1, 1] or unit in [0, 1] [reading]"));
+  s.push_back(enum_key<C>("develop.neighbourhood", develop::kNeighbourhoodNames,
+                          [](C& c) -> develop::Neighbourhood& { return c.develop.neighbourhood; },
+                          "cells the morphogen inputs count [reading]"));
+  s.push_back(enum_key<C>("develop.position_input", develop::kPositionInputNames,
+                          [](C& c) -> develop::PositionInput& { return c.develop.position_input; },
+                          "x, y, z inputs: centred in [-1, 1] or unit in [0, 1] [reading]"));
   s.push_back(list_key<C>(
-      "develop.actions", action_names(), 8,
+      "develop.actions", develop::kActionNames.list(), 8,
       [](C& c, const std::vector<std::string>& v) {
-        for (int i = 0; i < 8; ++i) c.develop.actions[i] = static_cast<develop::Action>(index_of(action_names(), v[i]));
+        for (int i = 0; i < 8; ++i) c.develop.actions[i] = develop::kActionNames.parse(v[i], "develop.actions");
       },
       [](const C& c) {
         std::vector<std::string> v;
-        for (develop::Action a : c.develop.actions) v.push_back(develop::action_name(a));
+        for (develop::Action a : c.develop.actions) v.push_back(develop::kActionNames.name(a));
         return v;
       },
       "action of bits (xadd, yadd, zadd) = 000, 001, ..., 111 [reading]"));
@@ -190,13 +162,8 @@ std::vector<Key<C>> build_keys() {
   append(nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment.water",
                                               [](C& c) -> physics::Environment& { return c.water; }));
   // [output]
-  s.push_back(choice_key<C>(
-      "output.best_robots", {"every", "changed", "none"},
-      [](C& c, const std::string& v) {
-        c.best_robots = v == "every" ? BestRobots::Every : v == "changed" ? BestRobots::Changed : BestRobots::None;
-      },
-      [](const C& c) { return std::string(best_robots_name(c.best_robots)); },
-      "best robot file per environment: every generation, only when the best changes, or none"));
+  s.push_back(enum_key<C>("output.best_robots", kBestRobotsNames, [](C& c) -> BestRobots& { return c.best_robots; },
+                          "best robot file per environment: every generation, only when the best changes, or none"));
   s.push_back(bool_key<C>("output.population", [](C& c) -> bool& { return c.population_csv; },
                        "write population.csv (every generation's population and its non-dominated set)"));
   // [task]: the task's own keys, as in a scenario file

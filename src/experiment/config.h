@@ -25,7 +25,7 @@ namespace evovox::experiment {
 
 // What the best robot of each generation is written for.
 enum class BestRobots : int { Every, Changed, None };
-const char* best_robots_name(BestRobots b);  // "every", "changed", "none"
+inline constexpr NameTable<BestRobots, 3> kBestRobotsNames{"best robots", {"every", "changed", "none"}};
 
 struct ExperimentConfig {
   // [experiment]

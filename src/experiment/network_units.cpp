@@ -6,25 +6,6 @@
 
 namespace evovox::experiment {
 
-const char* unit_set_name(UnitSet set) {
-  switch (set) {
-    case UnitSet::Any: return "any";
-    case UnitSet::Hidden: return "hidden";
-    case UnitSet::Output: return "output";
-    case UnitSet::Genome: return "genome";
-  }
-  return "unknown";
-}
-
-std::vector<std::string> unit_set_names() { return {"any", "hidden", "output", "genome"}; }
-
-UnitSet unit_set_from_name(const std::string& name) {
-  for (UnitSet s : {UnitSet::Any, UnitSet::Hidden, UnitSet::Output, UnitSet::Genome}) {
-    if (name == unit_set_name(s)) return s;
-  }
-  throw std::invalid_argument("unknown unit set '" + name + "'");
-}
-
 std::vector<evolve::Unit> network_units(UnitSet set) {
   using namespace develop;
   std::vector<evolve::Unit> units;

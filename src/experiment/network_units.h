@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "base/name_table.h"
+
 #include "evolve/crossover.h"
 
 namespace evovox::experiment {
@@ -15,9 +17,7 @@ enum class UnitSet : int {
   Output,  // the 5 output units (the paper: "selects one of the output units")
   Genome,  // one unit holding every gene: BLX-α on the whole genome
 };
-const char* unit_set_name(UnitSet set);            // "any", "hidden", "output", "genome"
-UnitSet unit_set_from_name(const std::string& name);  // throws std::invalid_argument
-std::vector<std::string> unit_set_names();
+inline constexpr NameTable<UnitSet, 4> kUnitSetNames{"unit set", {"any", "hidden", "output", "genome"}};
 
 // The units of the 245-gene network genome (hidden units first, in gene order).
 std::vector<evolve::Unit> network_units(UnitSet set);

@@ -236,7 +236,7 @@ void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, c
   std::string rows;
   for (const evolve::Individual& ind : candidates) {
     CsvRow row;
-    row.add(ind.id).add(ind.birth).add(evolve::origin_name(ind.origin));
+    row.add(ind.id).add(ind.birth).add(evolve::kOriginNames.name(ind.origin));
     row.add(ind.parent1 == evolve::kNoParent ? std::string() : std::to_string(ind.parent1));
     row.add(ind.parent2 == evolve::kNoParent ? std::string() : std::to_string(ind.parent2));
     row.add(ind.birth_age).add(ind.invalid_before).add(hex64(ind.key));

@@ -427,8 +427,9 @@ physics::DragMode read_drag_mode(Reader& reader, pugi::xml_node node) {
   std::string word(trim(element_text(node)));
   std::transform(word.begin(), word.end(), word.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  if (word == "two-sided" || word == "0") return physics::DragMode::TwoSided;
-  if (word == "one-sided" || word == "1") return physics::DragMode::OneSided;
+  const std::vector<std::string> names = physics::kDragModeNames.list();
+  for (std::size_t i = 0; i < names.size(); ++i)  // a name, or its number
+    if (word == names[i] || word == std::to_string(i)) return static_cast<physics::DragMode>(i);
   reader.fail(node, "expected two-sided or one-sided (or 0 or 1), got " + quoted(word));
 }
 

@@ -186,8 +186,7 @@ void add_environment(pugi::xml_node vxa, const physics::Settings& s, const Therm
   add_flag(fluid, "Enabled", s.fluid.enabled);
   add_number(fluid, "Density", s.fluid.density);
   add_number(fluid, "DragCoefficient", s.fluid.drag_coefficient);
-  add_text(fluid, "DragMode",
-           s.fluid.drag_mode == physics::DragMode::OneSided ? "one-sided" : "two-sided");
+  add_text(fluid, "DragMode", physics::kDragModeNames.name(s.fluid.drag_mode));
 }
 
 void add_material(pugi::xml_node palette, const physics::Material& m, std::size_t index) {

@@ -1,26 +1,17 @@
 #include "environment.h"
 
-#include <array>
-
-#include "base/error.h"
-#include "base/text.h"
+#include "base/name_table.h"
 
 namespace evovox::physics {
 
 namespace {
-// The one place an environment's name is spelled, in EnvironmentKind order.
-constexpr std::array<const char*, kEnvironmentCount> kNames = {"ground", "water"};
+constexpr NameTable<EnvironmentKind, kEnvironmentCount> kNames{"environment", {"ground", "water"}};
 }  // namespace
 
-const char* to_string(EnvironmentKind kind) { return kNames.at(static_cast<std::size_t>(kind)); }
-
-std::vector<std::string> environment_names() { return {kNames.begin(), kNames.end()}; }
-
+const char* to_string(EnvironmentKind kind) { return kNames.name(kind); }
+std::vector<std::string> environment_names() { return kNames.list(); }
 EnvironmentKind parse_environment(std::string_view name, const std::string& source) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (name == kNames[i]) return static_cast<EnvironmentKind>(i);
-  throw InputError(source + ": unknown environment '" + std::string(name) + "' (expected " +
-                   join_or(environment_names()) + ")");
+  return kNames.parse(name, source);
 }
 
 Environment environment_preset(EnvironmentKind kind) {

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "base/name_table.h"
+
 namespace evovox::physics {
 
 struct Material {
@@ -30,7 +32,8 @@ struct VoxelDef {
   std::array<double, 3> ext_moment = {0, 0, 0};    // constant world-frame moment, N m
 };
 
-enum class DragMode { TwoSided, OneSided };
+enum class DragMode : int { TwoSided, OneSided };
+inline constexpr NameTable<DragMode, 2> kDragModeNames{"drag mode", {"two-sided", "one-sided"}};
 
 struct Fluid {
   bool enabled = false;

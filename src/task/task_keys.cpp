@@ -139,11 +139,8 @@ std::vector<Key<E>> build_environment_keys() {
                  "zeta_g, the environment's global damper"),
       num_key<E>("drag_coefficient", [](E& e) -> double& { return e.drag_coefficient; }, non_negative(),
                  "C_D per exposed face [reading]"),
-      choice_key<E>(
-          "drag_mode", {"two-sided", "one-sided"},
-          [](E& e, const std::string& v) { e.drag_mode = v == "two-sided" ? physics::DragMode::TwoSided : physics::DragMode::OneSided; },
-          [](const E& e) { return std::string(e.drag_mode == physics::DragMode::TwoSided ? "two-sided" : "one-sided"); },
-          "face drag law (docs/model.md §2.7)"),
+      enum_key<E>("drag_mode", physics::kDragModeNames, [](E& e) -> physics::DragMode& { return e.drag_mode; },
+                  "face drag law (docs/model.md §2.7)"),
       bool_key<E>("fluid", [](E& e) -> bool& { return e.fluid; }, "buoyancy and drag on"),
   };
 }
