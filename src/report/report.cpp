@@ -195,124 +195,183 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
 
 }  // namespace
 
-ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
-  const Results results = read_results(dir);
-  std::vector<Replay> given;
-  for (const std::string& path : options.replays) given.push_back(read_replay(path));
+namespace {
+
+// What the page sections of make_report share: its inputs, read before anything is written, and
+// what has been made so far (docs/report.md lists the sections in this order).
+struct Report {
+  Results results;
+  ReportOptions options;
+  std::vector<Replay> given;      // --replay files
+  std::vector<Recording> plan;    // the report's own recordings (recordings.h)
+  std::string three, no_three;    // the three.js module, or why there is none
+  fs::path tmp;                   // the folder being written
+  PageSections page;
+  ReportFiles files;
+  std::vector<task::EvaluationResult> evaluated;  // per entry of plan
+  std::vector<TrajectoryFile> trajectories;       // per entry of plan
+  std::vector<Replay> replays;                    // the page's replays, in menu order
+};
+
+// A gnuplot figure (NAME.png, .svg, .dat, .gp) shown in `images`.
+void embed_plot(Report& r, std::vector<EmbeddedImage>& images, const std::string& name, const std::string& caption) {
+  images.push_back({name + ".png", read_binary(r.tmp / (name + ".png")), caption});
+  for (const char* ext : {".png", ".svg", ".dat", ".gp"}) r.files.files.push_back(name + ext);
+}
+
+// A PNG file shown in `images`.
+void embed_png(Report& r, std::vector<EmbeddedImage>& images, const std::string& name, const std::string& caption) {
+  images.push_back({name, read_binary(r.tmp / name), caption});
+  r.files.files.push_back(name);
+}
+
+// Every input read and checked (results, --replay files, robots and configs of the recordings,
+// three.js) before anything is simulated or written.
+Report read_inputs(const std::string& dir, const ReportOptions& options) {
+  Report r;
+  r.results = read_results(dir);
+  r.options = options;
+  for (const std::string& path : options.replays) r.given.push_back(read_replay(path));
   RecordingOptions recording_options;
   recording_options.multi_target_duration = options.multi_target_duration;
-  const std::vector<Recording> plan = options.record ? plan_recordings(results, recording_options) : std::vector<Recording>{};
-  ReportFiles files;
-  std::string three, no_three;  // the module, or why there is none
-  if (!given.empty() || !options.three.empty()) {
-    three = read_binary(find_three(options.three));
-  } else if (!plan.empty()) {
+  if (options.record) r.plan = plan_recordings(r.results, recording_options);
+  if (!r.given.empty() || !options.three.empty()) {
+    r.three = read_binary(find_three(options.three));
+  } else if (!r.plan.empty()) {
     try {
-      three = read_binary(find_three(""));
+      r.three = read_binary(find_three(""));
     } catch (const InputError& e) {
-      no_three = e.what();
-      files.warnings.push_back("no 3D replay in report.html: " + no_three);
+      r.no_three = e.what();
+      r.files.warnings.push_back("no 3D replay in report.html: " + r.no_three);
     }
   }
-  const fs::path out = fs::path(dir) / "report";
-  check_replaceable(out);
+  return r;
+}
+
+// The temporary folder DIR/.report.tmp-PID, made empty.
+fs::path open_folder(const std::string& dir) {
+  check_replaceable(fs::path(dir) / "report");
   remove_stale_report_folders(dir);
-  TempDir tmp{fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()))};
+  const fs::path tmp = fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()));
   std::error_code ec;
-  fs::remove_all(tmp.path, ec);
-  if (!fs::create_directories(tmp.path, ec) || ec)
-    throw InputError(tmp.path.string() + ": cannot create the folder (" + ec.message() + ")");
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp, ec) || ec)
+    throw InputError(tmp.string() + ": cannot create the folder (" + ec.message() + ")");
+  return tmp;
+}
 
-  files.dir = out.string();
-  PageSections page;
-  page.missing = files.missing = missing_parts(results);
-  for (const Figure& f : build_figures(results)) {
-    draw_figure(f, tmp.path.string());
-    page.figures.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
-    for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
+void add_missing(Report& r) { r.page.missing = r.files.missing = missing_parts(r.results); }
+
+// Figs. 4–7.
+void add_figures(Report& r) {
+  for (const Figure& f : build_figures(r.results)) {
+    draw_figure(f, r.tmp.string());
+    embed_plot(r, r.page.figures, f.name, f.title);
   }
-  for (const std::string& c : results.conditions)
-    for (const std::string& e : results.environments()) {
+}
+
+// Figs. 8–9.
+void add_morphologies(Report& r) {
+  for (const std::string& c : r.results.conditions)
+    for (const std::string& e : r.results.environments()) {
       const std::string name = "morphology_" + c + "_" + e + ".png";
-      if (!write_morphology_panel(results, c, e, (tmp.path / name).string())) continue;
-      page.morphologies.push_back({name, read_binary(tmp.path / name),
-                                   "Best robot in " + e + " at evenly spaced generations, condition " + c +
-                                       " (rows: runs, up to five)"});
-      files.files.push_back(name);
+      if (!write_morphology_panel(r.results, c, e, (r.tmp / name).string())) continue;
+      embed_png(r, r.page.morphologies, name,
+                "Best robot in " + e + " at evenly spaced generations, condition " + c + " (rows: runs, up to five)");
     }
+}
 
-  std::vector<Replay> replays;
-  if (!plan.empty()) {
-    const fs::path traj_dir = tmp.path / "trajectories";
-    fs::create_directories(traj_dir, ec);
-    if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
-    const std::vector<task::EvaluationResult> evaluated = record(plan, traj_dir.string(), options.threads);
-    page.recordings = recordings_table(plan, evaluated);
-    std::vector<TrajectoryFile> trajectories;
-    for (const Recording& r : plan) {
-      const std::string path = (traj_dir / (r.name + ".json")).string();
-      files.files.push_back("trajectories/" + r.name + ".json");
-      Replay replay = read_replay(path);
-      replay.name = r.name + ".json";
-      replays.push_back(std::move(replay));
-      trajectories.push_back(read_trajectory(path));
-    }
-    // Figs. 10–11: one figure per environment, one panel per condition.
-    for (const std::string& env : results.environments()) {
-      PathFigure f;
-      f.name = "trajectories_" + env;
-      f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
-      for (std::size_t i = 0; i < plan.size(); ++i)
-        if (!plan[i].multi_target && plan[i].env.name == env)
-          f.panels.push_back(path_panel("condition " + plan[i].best.condition + " (run " +
-                                            std::to_string(plan[i].best.run) + ", gen " +
-                                            std::to_string(plan[i].best.generation) + ")",
-                                        trajectories[i], plan[i].density()));
-      if (f.panels.empty()) continue;
-      draw_path_figure(f, tmp.path.string());
-      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
-      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
-    }
-    // Fig. 12: the multi-target test.
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      if (!plan[i].multi_target) continue;
-      PathFigure f;
-      f.name = "multi_target";
-      char title[160];
-      std::snprintf(title, sizeof title, "Multi-target test (%.3g s), best ground robot of condition %s", plan[i].task.duration,
-                    plan[i].best.condition.c_str());
-      f.title = title;
-      f.panels.push_back(path_panel("", trajectories[i], plan[i].density(), true));
-      draw_path_figure(f, tmp.path.string());
-      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")),
-                            f.title + ": robot and box paths, the targets marked in the order of the schedule"});
-      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
-    }
-    // The last frame of each recording, in its deformed pose.
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      const TrajectoryFile& t = trajectories[i];
-      const int last = static_cast<int>(t.frames.size()) - 1;
-      const std::string name = "frame_" + plan[i].name + ".png";
-      const int w = 640, h = 480;
-      write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
-                      plan[i].best.condition + " / " + frame_label(t, last), (tmp.path / name).string());
-      page.frames.push_back({name, read_binary(tmp.path / name), "Last frame: " + plan[i].title});
-      files.files.push_back(name);
-    }
+// The recordings into trajectories/, their table, and their trajectories read back.
+void add_recordings(Report& r) {
+  if (r.plan.empty()) return;
+  const fs::path traj_dir = r.tmp / "trajectories";
+  std::error_code ec;
+  fs::create_directories(traj_dir, ec);
+  if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
+  r.evaluated = record(r.plan, traj_dir.string(), r.options.threads);
+  r.page.recordings = recordings_table(r.plan, r.evaluated);
+  for (const Recording& rec : r.plan) {
+    const std::string path = (traj_dir / (rec.name + ".json")).string();
+    r.files.files.push_back("trajectories/" + rec.name + ".json");
+    Replay replay = read_replay(path);
+    replay.name = rec.name + ".json";
+    r.replays.push_back(std::move(replay));
+    r.trajectories.push_back(read_trajectory(path));
   }
-  for (Replay& r : given) replays.push_back(std::move(r));
-  if (!replays.empty()) {
-    if (no_three.empty())
-      page.replay = replay_section(replays, three);
-    else
-      page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(no_three) +
+}
+
+// Figs. 10–11: one figure per environment, one panel per condition.
+void add_path_figures(Report& r) {
+  for (const std::string& env : r.results.environments()) {
+    PathFigure f;
+    f.name = "trajectories_" + env;
+    f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
+    for (std::size_t i = 0; i < r.plan.size(); ++i)
+      if (!r.plan[i].multi_target && r.plan[i].env.name == env)
+        f.panels.push_back(path_panel("condition " + r.plan[i].best.condition + " (run " +
+                                          std::to_string(r.plan[i].best.run) + ", gen " +
+                                          std::to_string(r.plan[i].best.generation) + ")",
+                                      r.trajectories[i], r.plan[i].density()));
+    if (f.panels.empty()) continue;
+    draw_path_figure(f, r.tmp.string());
+    embed_plot(r, r.page.paths, f.name, f.title);
+  }
+}
+
+// Fig. 12: the multi-target test.
+void add_multi_target_figure(Report& r) {
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    if (!r.plan[i].multi_target) continue;
+    PathFigure f;
+    f.name = "multi_target";
+    char title[160];
+    std::snprintf(title, sizeof title, "Multi-target test (%.3g s), best ground robot of condition %s",
+                  r.plan[i].task.duration, r.plan[i].best.condition.c_str());
+    f.title = title;
+    f.panels.push_back(path_panel("", r.trajectories[i], r.plan[i].density(), true));
+    draw_path_figure(f, r.tmp.string());
+    embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets marked in the order of the schedule");
+  }
+}
+
+// The last frame of each recording, in its deformed pose.
+void add_frames(Report& r) {
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    const TrajectoryFile& t = r.trajectories[i];
+    const int last = static_cast<int>(t.frames.size()) - 1;
+    const std::string name = "frame_" + r.plan[i].name + ".png";
+    const int w = 640, h = 480;
+    write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
+                    r.plan[i].best.condition + " / " + frame_label(t, last), (r.tmp / name).string());
+    embed_png(r, r.page.frames, name, "Last frame: " + r.plan[i].title);
+  }
+}
+
+// The 3D replay of the recordings, then of the --replay files.
+void add_replay(Report& r) {
+  for (Replay& replay : r.given) r.replays.push_back(std::move(replay));
+  if (r.replays.empty()) return;
+  if (r.no_three.empty())
+    r.page.replay = replay_section(r.replays, r.three);
+  else
+    r.page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(r.no_three) +
                     ". The trajectory files are in <code>trajectories/</code>.</p>\n";
-  }
-  io::write_file_atomic((tmp.path / "report.html").string(), report_html(results, page));
-  files.files.push_back("report.html");
+}
 
-  // Swap the complete folder into place.
+void write_page(Report& r) {
+  io::write_file_atomic((r.tmp / "report.html").string(), report_html(r.results, r.page));
+  r.files.files.push_back("report.html");
+}
+
+// The page sections in the order they are made.
+using Section = void (*)(Report&);
+constexpr Section kSections[] = {add_missing, add_figures,       add_morphologies, add_recordings, add_path_figures,
+                                 add_multi_target_figure, add_frames, add_replay, write_page};
+
+// Moves the complete folder `tmp` to `out`, replacing an old report as a whole.
+void swap_into_place(const std::string& dir, TempDir& tmp, const fs::path& out) {
   const fs::path old = fs::path(dir) / (".report.old-" + std::to_string(::getpid()));
+  std::error_code ec;
   fs::remove_all(old, ec);
   if (fs::exists(out)) {
     fs::rename(out, old, ec);
@@ -326,7 +385,18 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   }
   tmp.keep = true;
   fs::remove_all(old, ec);
-  return files;
+}
+
+}  // namespace
+
+ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
+  Report r = read_inputs(dir, options);
+  TempDir tmp{open_folder(dir)};
+  r.tmp = tmp.path;
+  r.files.dir = (fs::path(dir) / "report").string();
+  for (const Section section : kSections) section(r);
+  swap_into_place(dir, tmp, r.files.dir);
+  return r.files;
 }
 
 }  // namespace evovox::report
