@@ -54,6 +54,37 @@ void write_block(std::ostringstream& out, const std::string& header, const Path&
   out << "\n\n";
 }
 
+// The extent of every point of a panel, paths and numbers: x min, x max, y min, y max.
+std::array<double, 4> panel_extent(const PathPanel& p) {
+  std::array<double, 4> e = {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+  const auto add = [&](double x, double y) {
+    e = {std::min(e[0], x), std::max(e[1], x), std::min(e[2], y), std::max(e[3], y)};
+  };
+  for (const PathPoint& q : p.robot) add(q.x, q.y);
+  for (const Path& box : p.boxes)
+    for (const PathPoint& q : box) add(q.x, q.y);
+  for (const TargetMark& m : p.targets) add(m.label_x, m.label_y);
+  return e;
+}
+
+// `set Xrange` over kMinPathSpan around the centre for an axis of smaller span, else autoscaled.
+std::string axis_range(const std::string& axis, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi - lo < kMinPathSpan)) return "set autoscale " + axis + "\n";
+  const double c = 0.5 * (lo + hi);
+  return "set " + axis + "range [" + gnuplot_number(c - kMinPathSpan / 2) + ":" + gnuplot_number(c + kMinPathSpan / 2) +
+         "]\n";
+}
+
+// The plot commands of the schedule's marks: a square at each box's start, its number beside it
+// on a thin leader line, and the schedule in the key.
+void target_parts(const std::string& block, const std::vector<TargetMark>& marks, std::vector<std::string>& parts) {
+  parts.push_back(block + " using 1:2 with points pointtype 4 pointsize 3 linewidth 1.5 linecolor rgb \"#555555\" "
+                          "title \"targets, in order:\"");
+  parts.push_back(block + " using 1:2:($3-$1):($4-$2) with vectors nohead linewidth 0.5 linecolor rgb \"#888888\" notitle");
+  parts.push_back(block + " using 3:4:5 with labels font \"sans,10\" notitle");
+  for (const TargetMark& m : marks) parts.push_back("keyentry title " + gnuplot_quoted(m.label));
+}
+
 }  // namespace
 
 Path robot_path(const TrajectoryFile& trajectory, const std::vector<double>& density) {
@@ -75,12 +106,36 @@ PathPanel path_panel(const std::string& title, const TrajectoryFile& trajectory,
     for (const TrajectoryTarget& e : trajectory.targets) {
       if (e.box < 0 || e.box >= boxes || panel.boxes[e.box].empty()) continue;
       const PathPoint& start = panel.boxes[e.box].front();
-      panel.targets.push_back({start.x, start.y,
-                               std::to_string(++order) + ": box " + std::to_string(e.box) + " from " + short_number(e.t_start) +
-                                   " s"});
+      const std::string number = std::to_string(++order);
+      panel.targets.push_back({start.x, start.y, number,
+                               number + ": box " + std::to_string(e.box) + " from " + short_number(e.t_start) + " s"});
     }
+    place_target_labels(panel.targets);
   }
   return panel;
+}
+
+void place_target_labels(std::vector<TargetMark>& marks) {
+  double cx = 0.0, cy = 0.0;
+  for (const TargetMark& m : marks) {
+    cx += m.x / static_cast<double>(marks.size());
+    cy += m.y / static_cast<double>(marks.size());
+  }
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    TargetMark& m = marks[i];
+    const double len = std::hypot(m.x - cx, m.y - cy);
+    const double ux = len > 1e-9 ? (m.x - cx) / len : 0.0, uy = len > 1e-9 ? (m.y - cy) / len : 1.0;
+    const auto too_close = [&](double d) {
+      for (std::size_t j = 0; j < i; ++j)
+        if (std::hypot(marks[j].label_x - (m.x + d * ux), marks[j].label_y - (m.y + d * uy)) < kTargetLabelSeparation)
+          return true;
+      return false;
+    };
+    double d = kTargetLabelOffset;
+    while (too_close(d)) d += kTargetLabelSeparation / 2;
+    m.label_x = m.x + d * ux;
+    m.label_y = m.y + d * uy;
+  }
 }
 
 int PathFigure::width() const { return std::max(800, 420 * static_cast<int>(panels.size())); }
@@ -96,7 +151,8 @@ std::string path_dat_text(const PathFigure& figure) {
     if (!p.targets.empty()) {
       out << "# panel: " << p.title << "; series: targets\n# x y label\n";
       for (const TargetMark& m : p.targets)
-        out << gnuplot_number(m.x) << ' ' << gnuplot_number(m.y) << ' ' << gnuplot_quoted(m.label) << "\n";
+        out << gnuplot_number(m.x) << ' ' << gnuplot_number(m.y) << ' ' << gnuplot_number(m.label_x) << ' '
+            << gnuplot_number(m.label_y) << ' ' << gnuplot_quoted(m.number) << ' ' << gnuplot_quoted(m.label) << "\n";
       out << "\n\n";
     }
   }
@@ -128,12 +184,9 @@ std::string path_gnuplot_script(const PathFigure& figure) {
     };
     path(p.robot, "#000000", "robot");
     for (std::size_t k = 0; k < p.boxes.size(); ++k) path(p.boxes[k], box_colour(static_cast<int>(k)), "box " + std::to_string(k));
-    if (!p.targets.empty()) {
-      const std::string i = " index " + std::to_string(index++);
-      parts.push_back(dat + i + " using 1:2 with points pointtype 4 pointsize 3 linewidth 1.5 linecolor rgb \"#555555\" title \"targets, in order\"");
-      parts.push_back(dat + i + " using 1:2:3 with labels offset 0,2 font \"sans,9\" notitle");
-    }
-    body << gnuplot_plot(parts);
+    if (!p.targets.empty()) target_parts(dat + " index " + std::to_string(index++), p.targets, parts);
+    const std::array<double, 4> e = panel_extent(p);
+    body << axis_range("x", e[0], e[1]) << axis_range("y", e[2], e[3]) << gnuplot_plot(parts);
   }
   if (multi) body << "unset multiplot\n";
 

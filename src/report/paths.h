@@ -24,8 +24,23 @@ Path box_path(const TrajectoryFile& trajectory, int box);
 
 struct TargetMark {
   double x = 0.0, y = 0.0;  // the box's centre at t = 0, voxel lengths
-  std::string label;        // "box k from t s"
+  std::string number;       // its place in the schedule, "1", "2", ...: drawn next to the mark
+  std::string label;        // "1: box k from t s": in the key
+  double label_x = 0.0, label_y = 0.0;  // where the number is drawn (place_target_labels)
 };
+
+// Voxel lengths: the least distance between two marks' numbers, and from a mark to its number
+// (the box's half width, 1.5, and a margin).
+constexpr double kTargetLabelSeparation = 3.0;
+constexpr double kTargetLabelOffset = 2.5;
+// Places each mark's number kTargetLabelOffset outwards from the marks' centre (upwards for a
+// mark at the centre), and further out while it is closer than kTargetLabelSeparation to an
+// earlier number, so that numbers never overlap however close the boxes are.
+void place_target_labels(std::vector<TargetMark>& marks);
+
+// An axis whose points span less than this (voxel lengths) is drawn over this span around their
+// centre: a robot moving only along x has a y span of ~1e-12, whose tick labels would overlap.
+constexpr double kMinPathSpan = 4.0;
 
 struct PathPanel {
   std::string title;
@@ -35,7 +50,7 @@ struct PathPanel {
 };
 
 // One panel from a trajectory: the robot's and every box's path; with `mark_targets`, each box
-// of the target schedule marked where it starts, labelled with its order and start time.
+// of the target schedule marked where it starts, numbered in its order (its start time in the key).
 PathPanel path_panel(const std::string& title, const TrajectoryFile& trajectory,
                      const std::vector<double>& density = {}, bool mark_targets = false);
 
@@ -48,7 +63,7 @@ struct PathFigure {
 };
 
 // The .dat file: per panel, one block (gnuplot index) for the robot, one per box, then one of the
-// target marks if any; path blocks have columns t x y, the marks x y label.
+// target marks if any; path blocks have columns t x y, the marks x y label_x label_y number label.
 std::string path_dat_text(const PathFigure& figure);
 std::string path_gnuplot_script(const PathFigure& figure);
 // Writes NAME.dat and NAME.gp into `dir` and runs gnuplot there (std::runtime_error on failure).

@@ -93,6 +93,41 @@ TEST(Recordings, PlansTheBestRobotsAndTheMultiTargetTest) {
   EXPECT_EQ(plan_recordings(results, none).size(), 1u);
 }
 
+TEST(Paths, TargetNumbersAreApartHoweverCloseTheMarks) {
+  // Two marks at one place, a third 1 voxel away: the numbers still keep their distance.
+  std::vector<TargetMark> marks = {{0, 0, "1", "", 0, 0}, {0, 0, "2", "", 0, 0}, {1, 0, "3", "", 0, 0}};
+  place_target_labels(marks);
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    EXPECT_GE(std::hypot(marks[i].label_x - marks[i].x, marks[i].label_y - marks[i].y), kTargetLabelOffset - 1e-12);
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE(std::hypot(marks[i].label_x - marks[j].label_x, marks[i].label_y - marks[j].label_y),
+                kTargetLabelSeparation) << i << " " << j;
+  }
+  // Far apart, each number sits just outside its mark, away from the others.
+  std::vector<TargetMark> apart = {{10, 0, "1", "", 0, 0}, {-10, 0, "2", "", 0, 0}};
+  place_target_labels(apart);
+  EXPECT_DOUBLE_EQ(apart[0].label_x, 10 + kTargetLabelOffset);
+  EXPECT_DOUBLE_EQ(apart[1].label_x, -10 - kTargetLabelOffset);
+  EXPECT_DOUBLE_EQ(apart[0].label_y, 0.0);
+}
+
+TEST(Paths, AnAxisOfAlmostNoSpanGetsASensibleRange) {
+  PathFigure f;
+  f.name = "flat";
+  f.title = "a robot moving along x only";
+  PathPanel p;
+  for (int k = 0; k <= 10; ++k) p.robot.push_back({0.1 * k, 0.5 * k, 1e-12 * (k % 2)});
+  f.panels.push_back(p);
+  const std::string script = path_gnuplot_script(f);
+  EXPECT_NE(script.find("set yrange [-2:2]\n"), std::string::npos) << script;  // kMinPathSpan around y = 0
+  EXPECT_NE(script.find("set autoscale x\n"), std::string::npos) << script;   // x spans 5 voxels
+  test::ScratchResults dir("flat");
+  draw_path_figure(f, dir.str());
+  const std::string svg = test::slurp((dir.path / "flat.svg").string());
+  EXPECT_EQ(svg.find("e-1"), std::string::npos);  // no tick label like 1e-12
+  EXPECT_NE(svg.find("<text> 1.5</text>"), std::string::npos) << svg;  // ticks over the y range [-2, 2]
+}
+
 TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   test::ScratchResults dir("paths");
   const Results results = read_results(dir.str());
@@ -122,6 +157,9 @@ TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   EXPECT_NEAR(panel.targets[1].x, 5.0, 1e-4);  // box 1 at (5, 14)
   EXPECT_NEAR(panel.targets[1].y, 14.0, 1e-4);
   EXPECT_EQ(panel.targets[0].label, "1: box 0 from 0 s");
+  EXPECT_EQ(panel.targets[0].number, "1");
+  // The numbers outwards from the marks' centre: box 0 at (15, 0) has its number to its right.
+  EXPECT_GT(panel.targets[0].label_x, 15.0 + kTargetLabelOffset / 2);
 }
 
 }  // namespace
