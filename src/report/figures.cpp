@@ -28,7 +28,21 @@ std::string condition_colour(const std::string& condition) {
   return kOthers[std::hash<std::string>{}(condition) % 5];
 }
 
-using Value = std::function<double(const EnvGeneration&)>;
+// Mean, sample sd, min and max of `values` (not empty).
+Band band_of(int generation, const std::vector<double>& values) {
+  Band b;
+  b.generation = generation;
+  b.runs = static_cast<int>(values.size());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  b.mean = sum / b.runs;
+  double sq = 0.0;
+  for (double v : values) sq += (v - b.mean) * (v - b.mean);
+  b.sd = b.runs > 1 ? std::sqrt(sq / (b.runs - 1)) : 0.0;
+  b.min = *std::min_element(values.begin(), values.end());
+  b.max = *std::max_element(values.begin(), values.end());
+  return b;
+}
 
 // Statistics per generation of value(row) over the runs of `condition` in `env`.
 std::vector<Band> bands(const Results& results, const std::string& condition, const std::string& env,
@@ -44,20 +58,7 @@ std::vector<Band> bands(const Results& results, const std::string& condition, co
     }
   }
   std::vector<Band> out;
-  for (const auto& [g, values] : by_gen) {
-    Band b;
-    b.generation = g;
-    b.runs = static_cast<int>(values.size());
-    double sum = 0.0;
-    for (double v : values) sum += v;
-    b.mean = sum / b.runs;
-    double sq = 0.0;
-    for (double v : values) sq += (v - b.mean) * (v - b.mean);
-    b.sd = b.runs > 1 ? std::sqrt(sq / (b.runs - 1)) : 0.0;
-    b.min = *std::min_element(values.begin(), values.end());
-    b.max = *std::max_element(values.begin(), values.end());
-    out.push_back(b);
-  }
+  for (const auto& [g, values] : by_gen) out.push_back(band_of(g, values));
   return out;
 }
 
@@ -75,7 +76,90 @@ std::vector<std::string> conditions_with(const Results& results, const std::stri
 std::string quoted(const std::string& s) { return gnuplot_quoted(s); }
 std::string num(double v) { return gnuplot_number(v); }
 
+// Fig. 7 as the paper draws it: per environment, the final share of muscle voxels per condition.
+Figure final_share_figure(const Results& results) {
+  Figure f;
+  f.name = "muscle_share_final";
+  f.title = "Share of muscle voxels in the final best robot (mean over runs, bar: min-max)";
+  f.xlabel = "condition";
+  f.ylabel = "muscle voxels (%)";
+  const std::vector<std::string> envs = results.environments();
+  for (const std::string& c : results.conditions)  // in the results' order: ground, water, both
+    if (std::any_of(envs.begin(), envs.end(), [&](const std::string& env) {
+          const std::vector<std::string> with = conditions_with(results, env);
+          return std::find(with.begin(), with.end(), c) != with.end();
+        }))
+      f.categories.push_back(c);
+  for (const std::string& env : envs) {
+    Panel p;
+    p.title = "environment: " + env;
+    for (const std::string& c : conditions_with(results, env)) {
+      const Band b = final_band(results, c, env, muscle_share);
+      p.series.push_back({c, condition_colour(c), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}});
+    }
+    f.panels.push_back(p);
+  }
+  return f;
+}
+
+// The plot commands of a panel's series: per generation, a line and its min-max band.
+std::vector<std::string> line_parts(const std::string& dat, const Panel& p, int& index) {
+  std::vector<std::string> parts;
+  for (const Series& s : p.series) {
+    const std::string block = dat + " index " + std::to_string(index++);
+    if (s.points.empty()) continue;
+    const std::string colour = quoted(s.colour);
+    parts.push_back(block + " using 1:4:5 with filledcurves fillcolor rgb " + colour +
+                    " fillstyle transparent solid 0.2 noborder notitle");
+    parts.push_back(block + " using 1:2 with linespoints pointtype 7 pointsize 0.4 linewidth 2 linecolor rgb " +
+                    colour + " title " + quoted(s.title));
+  }
+  return parts;
+}
+
+// The plot commands of a bar chart's panel: a bar per series at its category, a min-max error bar.
+std::vector<std::string> bar_parts(const std::string& dat, const Figure& f, const Panel& p, int& index) {
+  std::vector<std::string> parts;
+  for (const Series& s : p.series) {
+    const std::string block = dat + " index " + std::to_string(index++);
+    if (s.points.empty()) continue;
+    const auto at = std::find(f.categories.begin(), f.categories.end(), s.title) - f.categories.begin();
+    const std::string x = "(" + std::to_string(at + 1) + ")";
+    parts.push_back(block + " using " + x + ":2 with boxes fillcolor rgb " + quoted(s.colour) + " notitle");
+    parts.push_back(block + " using " + x + ":2:4:5 with yerrorbars pointtype 7 pointsize 0.4 linecolor rgb \"#000000\" notitle");
+  }
+  return parts;
+}
+
+// The axis settings of a bar chart: its categories as x tics, shares from 0 to 100 %.
+std::string bar_settings(const Figure& f) {
+  std::ostringstream out;
+  out << "set xtics (";
+  for (std::size_t i = 0; i < f.categories.size(); ++i) out << (i ? ", " : "") << quoted(f.categories[i]) << ' ' << i + 1;
+  out << ")\nset xrange [0.4:" << f.categories.size() + 0.6 << "]\nset yrange [0:100]\n"
+      << "set boxwidth 0.6\nset style fill solid 0.6 border rgb \"#000000\"\nset key off\n";
+  return out.str();
+}
+
 }  // namespace
+
+double muscle_share(const EnvGeneration& g) {
+  return g.counts[0] > 0 ? 100.0 * muscle(g.counts) / g.counts[0] : std::nan("");
+}
+
+Band final_band(const Results& results, const std::string& condition, const std::string& env, const Value& value) {
+  std::vector<double> values;
+  int generation = 0;
+  for (const RunData& run : results.runs) {
+    const int e = run.env_index(env);
+    if (run.condition != condition || e < 0 || run.rows.empty()) continue;
+    const double v = value(run.rows.back().env[e]);
+    if (!std::isfinite(v)) continue;
+    values.push_back(v);
+    generation = std::max(generation, run.rows.back().generation);
+  }
+  return values.empty() ? Band{} : band_of(generation, values);
+}
 
 int Figure::width() const { return std::max(800, 420 * static_cast<int>(panels.size())); }
 int Figure::height() const { return 480; }
@@ -120,12 +204,13 @@ std::vector<Figure> build_figures(const Results& results) {
     Panel p;
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back({c, condition_colour(c), bands(results, c, env, [](const EnvGeneration& g) {
-                            return g.counts[0] > 0 ? 100.0 * muscle(g.counts) / g.counts[0] : std::nan("");
-                          })});
+      p.series.push_back({c, condition_colour(c), bands(results, c, env, muscle_share)});
     share.panels.push_back(p);
   }
-  if (!share.panels.empty()) figures.push_back(share);
+  if (!share.panels.empty()) {
+    figures.push_back(share);
+    figures.push_back(final_share_figure(results));
+  }
   return figures;
 }
 
@@ -154,21 +239,7 @@ std::string gnuplot_script(const Figure& figure) {
   int index = 0;
   for (const Panel& p : figure.panels) {
     body << "set title " << quoted(multi ? p.title : figure.title) << "\n";
-    std::vector<std::string> parts;
-    for (const Series& s : p.series) {
-      if (s.points.empty()) {
-        ++index;
-        continue;
-      }
-      const std::string colour = quoted(s.colour);
-      parts.push_back(dat + " index " + std::to_string(index) +
-                      " using 1:4:5 with filledcurves fillcolor rgb " + colour +
-                      " fillstyle transparent solid 0.2 noborder notitle");
-      parts.push_back(dat + " index " + std::to_string(index) + " using 1:2 with linespoints pointtype 7 pointsize 0.4 linewidth 2 linecolor rgb " +
-                      colour + " title " + quoted(s.title));
-      ++index;
-    }
-    body << gnuplot_plot(parts);
+    body << gnuplot_plot(figure.categories.empty() ? line_parts(dat, p, index) : bar_parts(dat, figure, p, index));
   }
   if (multi) body << "unset multiplot\n";
 
@@ -177,6 +248,7 @@ std::string gnuplot_script(const Figure& figure) {
          << "set datafile missing \"NaN\"\n"
          << "set key top left\nset grid\n"
          << "set xlabel " << quoted(figure.xlabel) << "\nset ylabel " << quoted(figure.ylabel) << "\n";
+  if (!figure.categories.empty()) script << bar_settings(figure);
   script << gnuplot_outputs(figure.name, figure.width(), figure.height(), body.str());
   return script.str();
 }

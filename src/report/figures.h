@@ -1,7 +1,8 @@
 // The paper's plots (docs/model.md §7, Figs. 4–7) from a results folder: the numbers (mean, sd,
-// min and max over runs per generation), their .dat files and gnuplot scripts, and the
-// PNG + SVG that gnuplot draws from them.
+// min and max over runs per generation, or of the runs' final values), their .dat files and
+// gnuplot scripts, and the PNG + SVG that gnuplot draws from them.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,23 @@ struct Figure {
   std::string name;   // file stem: NAME.png, NAME.svg, NAME.dat, NAME.gp
   std::string title, xlabel, ylabel;
   std::vector<Panel> panels;  // side by side
+  // Non-empty: a bar chart of final values (Fig. 7 as the paper draws it), each series one bar
+  // at x = 1 + the index of its title here, with a min-max error bar.
+  std::vector<std::string> categories;
   int width() const;          // pixels of the PNG
   int height() const;
 };
 
-// Fig. 4: fitness_<env>; Figs. 5–6: voxels_<env>; Fig. 7: muscle_share. Only figures with data.
+// A number of one environment's columns of a generations.csv row.
+using Value = std::function<double(const EnvGeneration&)>;
+// Muscle voxels / voxels of the best robot, in %; NaN without a count.
+double muscle_share(const EnvGeneration& g);
+// The statistics of value(each run's last row) over the runs of `condition` in `env` that have a
+// finite one (runs 0: none); generation is the latest of those last generations.
+Band final_band(const Results& results, const std::string& condition, const std::string& env, const Value& value);
+
+// Fig. 4: fitness_<env>; Figs. 5–6: voxels_<env>; Fig. 7: muscle_share (per generation) and
+// muscle_share_final (the final rates per condition, as the paper draws it). Only figures with data.
 std::vector<Figure> build_figures(const Results& results);
 
 // The .dat file: one gnuplot data block (index) per series, panel by panel, with columns

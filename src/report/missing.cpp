@@ -36,14 +36,19 @@ void missing_in_runs(const Results& results, std::vector<std::string>& out) {
 }
 
 // The conditions and runs of DIR/config.toml (evovox evolve's resolved config) that have no run
-// folder yet; nothing if that file is absent or unreadable.
+// folder yet; if that file is absent or unreadable, that.
 void missing_in_config(const Results& results, std::vector<std::string>& out) {
   const std::string path = (std::filesystem::path(results.dir) / "config.toml").string();
-  if (!std::filesystem::is_regular_file(path)) return;
+  const std::string no_scale = "; the comparison with the paper has no run scale";
+  if (!std::filesystem::is_regular_file(path)) {
+    out.push_back(path + ": no such file" + no_scale);
+    return;
+  }
   experiment::ExperimentConfig config;
   try {
     config = experiment::load_experiment(path);
-  } catch (const InputError&) {
+  } catch (const InputError& e) {
+    out.push_back(std::string(e.what()) + no_scale);
     return;
   }
   for (const std::string& condition : config.conditions) {
@@ -57,6 +62,23 @@ void missing_in_config(const Results& results, std::vector<std::string>& out) {
 }
 
 }  // namespace
+
+std::vector<std::string> missing_recordings(const Results& results, const std::vector<Recording>& plan,
+                                            bool multi_target) {
+  std::vector<std::string> out;
+  if (same_robot_recordings(plan).empty())
+    out.push_back("Fig. 10 (one robot in both environments): no final best robot files of condition " +
+                  kMultiObjectiveCondition + " in two environments");
+  for (const std::string& env : results.environments()) {
+    const bool tested = std::any_of(plan.begin(), plan.end(), [&](const Recording& r) {
+      return r.multi_target && r.env.name == env;
+    });
+    if (multi_target && !tested)
+      out.push_back("Fig. 12 (multi-target test) in " + env + ": no final best " + env + " robot file of condition " +
+                    env + " or " + kMultiObjectiveCondition);
+  }
+  return out;
+}
 
 std::vector<std::string> missing_parts(const Results& results) {
   std::vector<std::string> out;

@@ -92,42 +92,89 @@ std::vector<double> Recording::density() const {
   return d;
 }
 
-std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options) {
-  std::vector<Recording> plan;
-  const std::vector<BestRobot> best = final_best_robots(results);
-  for (const BestRobot& b : best) {
-    Recording r;
-    r.name = b.condition + "_" + b.env;
-    r.title = "condition " + b.condition + ", " + b.env + " (run " + std::to_string(b.run) + ", generation " +
-              std::to_string(b.generation) + ")";
-    r.best = b;
-    r.robot = io::read_robot(b.robot_path);
-    const RunTask t = run_task(results, b.run_dir, b.env);
-    r.env = t.env;
-    r.task = t.task;
-    r.config_source = t.source;
-    plan.push_back(std::move(r));
+namespace {
+
+Recording best_recording(const Results& results, const BestRobot& b) {
+  Recording r;
+  r.name = b.condition + "_" + b.env;
+  r.title = "condition " + b.condition + ", " + b.env + " (run " + std::to_string(b.run) + ", generation " +
+            std::to_string(b.generation) + ")";
+  r.best = b;
+  r.robot = io::read_robot(b.robot_path);
+  const RunTask t = run_task(results, b.run_dir, b.env);
+  r.env = t.env;
+  r.task = t.task;
+  r.config_source = t.source;
+  return r;
+}
+
+// Fig. 10: the robot of the first recording of condition both, recorded in the environments of
+// the condition's other recordings too, with its run's settings for each.
+void add_same_robot(const Results& results, std::vector<Recording>& plan) {
+  std::vector<Recording> added;
+  const Recording* first = nullptr;
+  for (const Recording& r : plan) {
+    if (r.best.condition != kMultiObjectiveCondition) continue;
+    if (!first) {
+      first = &r;
+      continue;
+    }
+    Recording s = *first;
+    const RunTask t = run_task(results, s.best.run_dir, r.env.name);
+    s.env = t.env;
+    s.task = t.task;
+    s.config_source = t.source;
+    s.name = first->name + "_in_" + r.env.name;
+    s.title = "condition " + s.best.condition + ", the final best " + s.best.env + " robot (run " +
+              std::to_string(s.best.run) + ", generation " + std::to_string(s.best.generation) + ") in " + r.env.name;
+    s.same_robot = true;
+    added.push_back(std::move(s));
   }
-  if (options.multi_target_duration == 0.0) return plan;
-  for (const char* condition : {"ground", "both"}) {
+  for (Recording& s : added) plan.push_back(std::move(s));
+}
+
+// Fig. 12 in `env`: the multi-target test of the best recording there of the condition named
+// `env` (the single-objective one), else of condition both; none if neither has one.
+void add_multi_target(std::vector<Recording>& plan, const std::string& env, double duration_option) {
+  for (const std::string& condition : {env, kMultiObjectiveCondition}) {
     const auto it = std::find_if(plan.begin(), plan.end(), [&](const Recording& r) {
-      return !r.multi_target && r.best.condition == condition && r.best.env == "ground";
+      return !r.multi_target && !r.same_robot && r.best.condition == condition && r.best.env == env;
     });
     if (it == plan.end()) continue;
     Recording m = *it;
-    const double duration = options.multi_target_duration > 0 ? options.multi_target_duration
-                                                              : default_multi_target_duration(it->task);
+    const double duration = duration_option > 0 ? duration_option : default_multi_target_duration(it->task);
     m.task = multi_target_task(it->task, duration);
-    m.name = "multi_target_" + m.best.condition;
-    m.title = "multi-target test, best ground robot of condition " + m.best.condition + " (run " +
+    m.name = "multi_target_" + env;
+    m.title = "multi-target test, best " + env + " robot of condition " + m.best.condition + " (run " +
               std::to_string(m.best.run) + ", generation " + std::to_string(m.best.generation) + ")";
     m.multi_target = true;
     // Enough frames for the paths and the replay, but a bounded file: at most about 300.
     m.frame_rate = std::min(15.0, 300.0 / duration);
     plan.push_back(std::move(m));
-    break;
+    return;
   }
+}
+
+}  // namespace
+
+std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options) {
+  std::vector<Recording> plan;
+  for (const BestRobot& b : final_best_robots(results)) plan.push_back(best_recording(results, b));
+  add_same_robot(results, plan);
+  if (options.multi_target_duration == 0.0) return plan;
+  for (const std::string& env : results.environments()) add_multi_target(plan, env, options.multi_target_duration);
   return plan;
+}
+
+std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& plan) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const Recording& r = plan[i];
+    if (r.same_robot || (out.empty() && !r.multi_target && r.best.condition == kMultiObjectiveCondition))
+      out.push_back(i);
+  }
+  if (out.size() < 2) out.clear();
+  return out;
 }
 
 std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, const std::string& dir, int threads) {

@@ -1,7 +1,9 @@
 // The evaluations that `evovox report` records itself: the final best robot of each condition in
-// each of its environments, re-evaluated with its run's task settings, and the paper's
-// multi-target test (Fig. 12) of the best ground robot. Their trajectory files feed the 3D
-// replay, the top-view path figures (paths.h) and the frame renders (frame_render.h).
+// each of its environments, re-evaluated with its run's task settings; the final best robot of
+// condition both by its first objective also in its other environments (the paper's Fig. 10: one
+// robot in both); and the paper's multi-target test (Fig. 12) of the final best robot of each
+// environment. Their trajectory files feed the 3D replay, the top-view path figures (paths.h) and
+// the frame renders (frame_render.h).
 #pragma once
 #include <string>
 #include <vector>
@@ -44,15 +46,18 @@ task::TaskConfig multi_target_task(const task::TaskConfig& run_task, double dura
 double default_multi_target_duration(const task::TaskConfig& run_task);
 
 struct Recording {
-  std::string name;  // file stem: "<condition>_<env>", or "multi_target_<condition>"
+  // File stem: "<condition>_<env>"; "<condition>_<best env>_in_<env>" (same_robot);
+  // "multi_target_<env>".
+  std::string name;
   std::string title; // for captions and menus
-  BestRobot best;
+  BestRobot best;    // the robot, chosen by its fitness in best.env
   develop::Robot robot;
-  physics::Environment env;
+  physics::Environment env;  // where it is recorded
   task::TaskConfig task;
   double frame_rate = 60.0;
   std::string config_source;
   bool multi_target = false;
+  bool same_robot = false;  // Fig. 10: recorded in an environment other than best.env
   std::vector<double> density() const;  // per palette entry of the trajectory: robot's, then the boxes'
 };
 
@@ -60,10 +65,19 @@ struct RecordingOptions {
   // Simulated seconds of the multi-target test: < 0: default_multi_target_duration; 0: none.
   double multi_target_duration = -1.0;
 };
-// One recording per final best robot, and the multi-target test of the best ground robot of the
-// condition "ground" (else "both"). Reads every robot and config first (InputError naming
-// the file); simulates nothing.
+// The condition whose robots are evolved in every environment: the paper's "both".
+inline const std::string kMultiObjectiveCondition = "both";
+
+// One recording per final best robot; the final best robot of condition both in its first
+// environment (ground) recorded in each of its other ones (same_robot); and, per environment,
+// the multi-target test of the final best robot there of the condition named like the environment
+// (else of both). Reads every robot and config first (InputError naming the file); simulates
+// nothing.
 std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options = {});
+
+// Fig. 10's recordings, one per environment: the first of condition both, then its same_robot
+// recordings; empty if there are fewer than two.
+std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& plan);
 
 // Evaluates each recording with task::evaluate_and_record into dir/<name>.json, on up to
 // `threads` threads (0: the hardware's). Results in the order of `plan`.

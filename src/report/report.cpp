@@ -12,6 +12,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/temp_files.h"
+#include "report/comparison.h"
 #include "report/frame_render.h"
 #include "report/missing.h"
 #include "report/paths.h"
@@ -139,6 +140,7 @@ std::string report_html(const Results& results, const PageSections& sections) {
     for (const std::string& m : sections.missing) h << "<li>" << escape(m) << "</li>\n";
     h << "</ul>\n";
   }
+  h << sections.comparison;
 
   const auto section = [&](const char* title, const std::vector<EmbeddedImage>& images, bool svg) {
     if (images.empty()) return;
@@ -171,8 +173,9 @@ namespace {
 std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results) {
   std::ostringstream h;
   h << "<p>The final best robot of each condition in each of its environments (from the run with the highest "
-       "final best fitness), re-evaluated with its run's task settings and recorded; the multi-target test "
-       "(paper Fig. 12) with the best ground robot. Trajectory files: <code>trajectories/</code>.</p>\n"
+       "final best fitness), re-evaluated with its run's task settings and recorded; the final best ground robot "
+       "of condition both in its other environments too (paper Fig. 10); the multi-target test (paper Fig. 12) "
+       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>.</p>\n"
        "<table id=\"recordings\">\n<tr><th>recording</th><th>condition</th><th>environment</th><th>run</th>"
        "<th>generation</th><th>robot file</th><th>voxels</th><th>simulated (s)</th><th>fitness</th>"
        "<th>D_box</th><th>D_robot</th><th>task settings</th></tr>\n";
@@ -182,7 +185,8 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     char run[16];
     std::snprintf(run, sizeof run, "%03d", r.best.run);
     h << "<tr><td class=\"l\">" << escape(r.name) << "</td><td class=\"l\">" << escape(r.best.condition)
-      << "</td><td class=\"l\">" << escape(r.env.name) << (r.multi_target ? " (multi-target)" : "") << "</td><td>"
+      << "</td><td class=\"l\">" << escape(r.env.name) << (r.multi_target ? " (multi-target)" : "")
+      << (r.same_robot ? " (the best " + escape(r.best.env) + " robot)" : "") << "</td><td>"
       << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << escape(r.best.robot_path)
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
@@ -260,7 +264,42 @@ fs::path open_folder(const std::string& dir) {
   return tmp;
 }
 
-void add_missing(Report& r) { r.page.missing = r.files.missing = missing_parts(r.results); }
+void add_missing(Report& r) {
+  r.page.missing = missing_parts(r.results);
+  if (r.options.record) {
+    const std::vector<std::string> more = missing_recordings(r.results, r.plan, r.options.multi_target_duration != 0);
+    r.page.missing.insert(r.page.missing.end(), more.begin(), more.end());
+  }
+  r.files.missing = r.page.missing;
+}
+
+std::string scale_text(const RunScale& s) {
+  std::ostringstream h;
+  h << s.generations << " generations, population " << s.population << ", " << s.runs << (s.runs == 1 ? " run" : " runs")
+    << " per condition, "
+    << s.duration << " s per evaluation";
+  return h.str();
+}
+
+// The final numbers against the paper's (comparison.h), with the scale of the runs behind them.
+void add_comparison(Report& r) {
+  const RunScale scale = run_scale(r.results), paper = paper_scale();
+  std::ostringstream h;
+  h << "<h2>Comparison with the paper</h2>\n<p>These runs: "
+    << (scale.known ? scale_text(scale) + " (<code>" + escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
+    << ". The paper: " << scale_text(paper) << ". Numbers: the mean over a condition's runs of the best robot of "
+    << "their last generation.";
+  if (!scale.known || smaller_than_paper(scale))
+    h << " These runs are far smaller than the paper's (the quick experiment is a few minutes on two cores): "
+         "their numbers are not expected to match it.";
+  h << "</p>\n<table id=\"comparison\">\n<tr><th>quantity</th><th>paper</th><th>this report</th>"
+       "<th>matches when</th><th>matches / does not</th></tr>\n";
+  for (const ComparisonRow& row : compare_with_paper(r.results))
+    h << "<tr><td class=\"l\">" << escape(row.quantity) << "</td><td>" << escape(row.paper) << "</td><td>"
+      << escape(row.report) << "</td><td class=\"l\">" << escape(row.rule) << "</td><td class=\"l\">"
+      << escape(row.verdict) << "</td></tr>\n";
+  r.page.comparison = h.str() + "</table>\n";
+}
 
 // Figs. 4–7.
 void add_figures(Report& r) {
@@ -300,14 +339,14 @@ void add_recordings(Report& r) {
   }
 }
 
-// Figs. 10–11: one figure per environment, one panel per condition.
+// Fig. 11: one figure per environment, one panel per condition.
 void add_path_figures(Report& r) {
   for (const std::string& env : r.results.environments()) {
     PathFigure f;
     f.name = "trajectories_" + env;
     f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
     for (std::size_t i = 0; i < r.plan.size(); ++i)
-      if (!r.plan[i].multi_target && r.plan[i].env.name == env)
+      if (!r.plan[i].multi_target && !r.plan[i].same_robot && r.plan[i].env.name == env)
         f.panels.push_back(path_panel("condition " + r.plan[i].best.condition + " (run " +
                                           std::to_string(r.plan[i].best.run) + ", gen " +
                                           std::to_string(r.plan[i].best.generation) + ")",
@@ -318,20 +357,36 @@ void add_path_figures(Report& r) {
   }
 }
 
-// Fig. 12: the multi-target test.
+// Fig. 10: one robot of condition both in each of its environments, side by side.
+void add_same_robot_figure(Report& r) {
+  const std::vector<std::size_t> same = same_robot_recordings(r.plan);
+  if (same.empty()) return;
+  const BestRobot& b = r.plan[same[0]].best;
+  PathFigure f;
+  f.name = "same_robot";
+  f.title = "One robot in each environment: the final best " + b.env + " robot of condition " + b.condition + " (run " +
+            std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
+  for (std::size_t i : same)
+    f.panels.push_back(path_panel(r.plan[i].env.name, r.trajectories[i], r.plan[i].density()));
+  draw_path_figure(f, r.tmp.string());
+  embed_plot(r, r.page.paths, f.name, f.title + ": paths of the robot (black) and the box");
+}
+
+// Fig. 12: the multi-target test of the best robot of each environment, a panel each.
 void add_multi_target_figure(Report& r) {
+  PathFigure f;
+  f.name = "multi_target";
   for (std::size_t i = 0; i < r.plan.size(); ++i) {
     if (!r.plan[i].multi_target) continue;
-    PathFigure f;
-    f.name = "multi_target";
-    char title[160];
-    std::snprintf(title, sizeof title, "Multi-target test (%.3g s), best ground robot of condition %s",
-                  r.plan[i].task.duration, r.plan[i].best.condition.c_str());
-    f.title = title;
-    f.panels.push_back(path_panel("", r.trajectories[i], r.plan[i].density(), true));
-    draw_path_figure(f, r.tmp.string());
-    embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets marked in the order of the schedule");
+    char title[200];
+    std::snprintf(title, sizeof title, "%s (%.3g s): best %s robot of condition %s", r.plan[i].env.name.c_str(),
+                  r.plan[i].task.duration, r.plan[i].best.env.c_str(), r.plan[i].best.condition.c_str());
+    f.panels.push_back(path_panel(title, r.trajectories[i], r.plan[i].density(), true));
   }
+  if (f.panels.empty()) return;
+  f.title = "Multi-target test";
+  draw_path_figure(f, r.tmp.string());
+  embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets numbered in the order of the schedule");
 }
 
 // The last frame of each recording, in its deformed pose.
@@ -365,7 +420,8 @@ void write_page(Report& r) {
 
 // The page sections in the order they are made.
 using Section = void (*)(Report&);
-constexpr Section kSections[] = {add_missing, add_figures,       add_morphologies, add_recordings, add_path_figures,
+constexpr Section kSections[] = {add_missing,      add_comparison,          add_figures, add_morphologies,
+                                 add_recordings,   add_same_robot_figure,   add_path_figures,
                                  add_multi_target_figure, add_frames, add_replay, write_page};
 
 // Moves the complete folder `tmp` to `out`, replacing an old report as a whole.

@@ -34,6 +34,7 @@ struct PageSections {
   std::vector<EmbeddedImage> frames;        // the last frame of each recording
   std::string replay;                       // the replay section (replay.h)
   std::vector<std::string> missing;         // report/missing.h
+  std::string comparison;                   // the final numbers against the paper's (HTML)
 };
 std::string report_html(const Results& results, const PageSections& sections);
 

@@ -93,6 +93,39 @@ TEST(Recordings, PlansTheBestRobotsAndTheMultiTargetTest) {
   EXPECT_EQ(plan_recordings(results, none).size(), 1u);
 }
 
+TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
+  test::ScratchResults dir("plan-both");
+  // Condition both: robot files in both environments (those of ground/run-000), and one run config.
+  for (const char* env : {"ground", "water"}) {
+    fs::create_directories(dir.path / "both/run-000/best" / env);
+    fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0002.json", dir.path / "both/run-000/best" / env / "gen-0002.json");
+  }
+  std::ofstream(dir.path / "both/run-000/config.toml") << "[task]\nduration = 0.2\n";
+  const std::vector<Recording> plan = plan_recordings(read_results(dir.str()));
+  std::vector<std::string> names;
+  for (const Recording& r : plan) names.push_back(r.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"ground_ground", "both_ground", "both_water", "both_ground_in_water",
+                                             "multi_target_ground", "multi_target_water"}));
+  ASSERT_EQ(plan.size(), 6u);
+  // Fig. 10: the final best ground robot of condition both, recorded in water with its run's settings.
+  const Recording& in_water = plan[3];
+  EXPECT_TRUE(in_water.same_robot);
+  EXPECT_EQ(in_water.best.env, "ground");
+  EXPECT_EQ(in_water.env.name, "water");
+  EXPECT_EQ(in_water.best.robot_path, plan[1].best.robot_path);
+  EXPECT_DOUBLE_EQ(in_water.task.duration, 0.2);
+  EXPECT_EQ(same_robot_recordings(plan), (std::vector<std::size_t>{1, 3}));
+  // Fig. 12: in ground the robot of condition ground, in water (no condition water) that of both.
+  EXPECT_EQ(plan[4].best.condition, "ground");
+  EXPECT_EQ(plan[4].env.name, "ground");
+  EXPECT_EQ(plan[5].best.condition, "both");
+  EXPECT_EQ(plan[5].best.env, "water");
+  EXPECT_EQ(plan[5].env.name, "water");
+  EXPECT_NEAR(plan[5].task.duration, 1.8, 1e-12);  // 90 s × 0.2 s / 10 s
+  EXPECT_EQ(plan[5].task.targets.size(), 5u);
+
+}
+
 TEST(Paths, TargetNumbersAreApartHoweverCloseTheMarks) {
   // Two marks at one place, a third 1 voxel away: the numbers still keep their distance.
   std::vector<TargetMark> marks = {{0, 0, "1", "", 0, 0}, {0, 0, "2", "", 0, 0}, {1, 0, "3", "", 0, 0}};

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,7 @@ using test::run_evovox;
 using test::ScratchResults;
 
 const std::vector<std::string> kFigures = {"fitness_ground", "fitness_water", "voxels_ground", "voxels_water",
-                                           "muscle_share"};
+                                           "muscle_share", "muscle_share_final"};
 
 TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
@@ -57,6 +58,36 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   ASSERT_EQ(share.panels.size(), 2u);
   EXPECT_DOUBLE_EQ(share.panels[0].series[0].points[0].mean, 55.0);  // (50 % + 60 %) / 2
   EXPECT_DOUBLE_EQ(share.panels[1].series[0].points[0].mean, 50.0);  // water, both: 4/8 and 2/4
+
+  // Fig. 7 as the paper draws it: the final rate per condition, one bar each, per environment.
+  const Figure& final_share = figures[5];
+  EXPECT_EQ(final_share.categories, (std::vector<std::string>{"ground", "both"}));
+  ASSERT_EQ(final_share.panels.size(), 2u);
+  ASSERT_EQ(final_share.panels[0].series.size(), 2u);
+  ASSERT_EQ(final_share.panels[0].series[0].points.size(), 1u);
+  const Band& g = final_share.panels[0].series[0].points[0];  // ground runs at generation 2: 2/3 and 6/10
+  EXPECT_EQ(g.generation, 2);
+  EXPECT_EQ(g.runs, 2);
+  EXPECT_NEAR(g.mean, (200.0 / 3 + 60.0) / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(g.min, 60.0);
+  EXPECT_NEAR(g.max, 200.0 / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(final_share.panels[0].series[1].points[0].mean, 57.5);  // both: 15/20 and 12/30
+  EXPECT_EQ(final_share.panels[1].series[0].title, "both");
+  EXPECT_DOUBLE_EQ(final_share.panels[1].series[0].points[0].mean, 50.0);
+  // Bars at x = 1 + the condition's index in both panels, so a condition has one place.
+  const std::string script = gnuplot_script(final_share);
+  EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)"), std::string::npos) << script;
+  EXPECT_NE(script.find("index 1 using (2):2 with boxes"), std::string::npos) << script;
+  EXPECT_NE(script.find("index 2 using (2):2:4:5 with yerrorbars"), std::string::npos) << script;
+}
+
+TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
+  Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  results.runs[0].rows.back().env[0].counts[0] = std::nan("");  // ground/run-000's last row: no count
+  const Band b = final_band(results, "ground", "ground", muscle_share);
+  EXPECT_EQ(b.runs, 1);
+  EXPECT_DOUBLE_EQ(b.mean, 60.0);
+  EXPECT_EQ(final_band(results, "water", "water", muscle_share).runs, 0);  // no such condition
 }
 
 ReportOptions no_recordings() {
@@ -99,6 +130,10 @@ TEST(Report, WritesFiguresDataAndAPage) {
   const auto share = test::dat_blocks(test::slurp(dir.report("muscle_share.dat")));
   ASSERT_EQ(share.size(), 3u);  // ground: ground, both; water: both
   EXPECT_DOUBLE_EQ(share[0][0][1], 55.0);
+  const auto final_share = test::dat_blocks(test::slurp(dir.report("muscle_share_final.dat")));
+  ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs
+  ASSERT_EQ(final_share[1].size(), 1u);
+  EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2}));
 
   const std::string html = test::slurp(dir.report("report.html"));
   std::size_t images = 0;
@@ -115,6 +150,37 @@ TEST(Report, WritesFiguresDataAndAPage) {
                       "<td>30 (12 / 18)</td><td>4 (2 / 2)</td></tr>"), std::string::npos);
   for (const fs::directory_entry& e : fs::directory_iterator(dir.path))
     EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
+}
+
+TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
+  ScratchResults dir("comparison");
+  make_report(dir.str(), no_recordings());
+  std::string html = test::slurp(dir.report("report.html"));
+  EXPECT_NE(html.find("<table id=\"comparison\">"), std::string::npos);
+  EXPECT_NE(html.find("These runs: scale unknown (no config.toml). The paper: 200 generations, population 30, 30 runs "
+                      "per condition, 10 s per evaluation."), std::string::npos) << html;
+  EXPECT_NE(html.find("config.toml: no such file; the comparison with the paper has no run scale"), std::string::npos);
+  // Ground runs end with 3 and 10 voxels (2 and 6 muscle): 6.5 voxels, 63.3 % muscle.
+  EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground)</td><td>\u2248 110</td>"
+                      "<td>6.5 (2 runs)</td><td class=\"l\">within 20 % of 110</td><td class=\"l\">does not</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td class=\"l\">muscle share of the best ground robot (%)</td><td>\u2248 70 %</td>"
+                      "<td>63.3 (2 runs)</td><td class=\"l\">within 10 points of 70</td><td class=\"l\">matches</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<td>no data</td><td class=\"l\">within 20 % of 60</td><td class=\"l\">no data</td>"),
+            std::string::npos);  // no condition water
+  // Final best fitness in ground: both (0.4 + 0.1) / 2 below ground (0.3 + 0.25) / 2.
+  EXPECT_NE(html.find("<td>both 0.250, ground 0.275</td><td class=\"l\">both \u2265 ground</td>"
+                      "<td class=\"l\">does not</td>"), std::string::npos);
+
+  std::ofstream(dir.path / "config.toml") << "[experiment]\nconditions = [\"ground\", \"both\"]\nruns = 2\n"
+                                             "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
+  make_report(dir.str(), no_recordings());
+  html = test::slurp(dir.report("report.html"));
+  EXPECT_NE(html.find("These runs: 2 generations, population 4, 2 runs per condition, 0.5 s per evaluation (<code>" +
+                      (dir.path / "config.toml").string() + "</code>)."), std::string::npos) << html;
+  EXPECT_NE(html.find("These runs are far smaller than the paper's"), std::string::npos);
+  EXPECT_EQ(html.find("has no run scale"), std::string::npos);
 }
 
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
@@ -188,6 +254,12 @@ TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   ScratchResults dir("cli");
   const Command r = run_evovox("report " + dir.str() + " --multi-target-duration 0.2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Only condition ground has robot files: no Fig. 10, and no robot for the test in water.
+  EXPECT_NE(r.output.find("missing: Fig. 10 (one robot in both environments): no final best robot files of condition "
+                          "both in two environments"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing: Fig. 12 (multi-target test) in water: no final best water robot file of "
+                          "condition water or both"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Fig. 12 (multi-target test) in ground"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("open " + dir.report("report.html")), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("report.html")));
   EXPECT_TRUE(fs::exists(dir.report("fitness_ground.png")));
@@ -196,6 +268,7 @@ TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   EXPECT_NE(test::slurp(dir.report("report.html")).find("id=\"replay-data-0\""), std::string::npos);
   const Command none = run_evovox("report " + dir.str() + " --no-replays");
   ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_EQ(none.output.find("Fig. 1"), std::string::npos) << none.output;  // not asked for: not missing
   EXPECT_FALSE(fs::exists(dir.report("trajectories")));
   EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
   const Command replay = run_evovox("report " + dir.str() + " --no-replays --replay " + EVOVOX_TEST_DATA +

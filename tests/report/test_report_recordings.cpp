@@ -2,9 +2,11 @@
 // figures (Figs. 10–12) with their numbers, the last-frame renders, and their replays on the page.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "report/paths.h"
 #include "report/report.h"
 #include "report/trajectory_file.h"
 #include "report_test_util.h"
@@ -48,14 +50,18 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   ReportOptions options = quick();
   options.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
   const ReportFiles files = make_report(dir.str(), options);
-  for (const char* name : {"ground_ground", "both_ground", "both_water", "multi_target_ground"})
+  const char* const recordings[] = {"ground_ground", "both_ground", "both_water", "both_ground_in_water",
+                                    "multi_target_ground", "multi_target_water"};
+  for (const char* name : recordings)
     EXPECT_TRUE(fs::is_regular_file(dir.report(std::string("trajectories/") + name + ".json"))) << name;
 
-  // Fig. 10: ground, a panel per condition; Fig. 11: water, condition both only; Fig. 12.
+  // Fig. 10: the best ground robot of condition both in ground and in water; Fig. 11: ground, a
+  // panel per condition, and water, condition both only; Fig. 12: a panel per environment.
+  expect_image(dir.report("same_robot.png"), 840, 480);
   expect_image(dir.report("trajectories_ground.png"), 840, 480);
   expect_image(dir.report("trajectories_water.png"), 800, 480);
-  expect_image(dir.report("multi_target.png"), 800, 480);
-  for (const char* name : {"trajectories_ground", "trajectories_water", "multi_target"}) {
+  expect_image(dir.report("multi_target.png"), 840, 480);
+  for (const char* name : {"same_robot", "trajectories_ground", "trajectories_water", "multi_target"}) {
     EXPECT_TRUE(fs::exists(dir.report(std::string(name) + ".svg"))) << name;
     EXPECT_TRUE(fs::exists(dir.report(std::string(name) + ".gp"))) << name;
   }
@@ -77,27 +83,53 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   EXPECT_NEAR(blocks[1].front()[1], 15.0, 1e-4);
   EXPECT_NEAR(blocks[1].front()[2], 0.0, 1e-4);
   const auto multi = test::dat_blocks(test::slurp(dir.report("multi_target.dat")));
-  ASSERT_EQ(multi.size(), 7u);  // robot, 5 boxes, the targets
+  ASSERT_EQ(multi.size(), 14u);  // per environment: robot, 5 boxes, the targets
   EXPECT_NEAR(multi[0].back()[0], 0.3, 1e-3);
-  ASSERT_EQ(multi[6].size(), 5u);
-  EXPECT_NEAR(multi[6][2][0], -12.0, 1e-4);  // box 2 at (-12, 9)
-  EXPECT_NEAR(multi[6][2][1], 9.0, 1e-4);
+  EXPECT_NEAR(multi[7].back()[0], 0.3, 1e-3);
+  for (int targets : {6, 13}) {
+    ASSERT_EQ(multi[targets].size(), 5u);
+    EXPECT_NEAR(multi[targets][2][0], -12.0, 1e-4);  // box 2 at (-12, 9)
+    EXPECT_NEAR(multi[targets][2][1], 9.0, 1e-4);
+  }
+  // Fig. 12's numbers (columns 3, 4) are apart from each other and from their marks.
+  for (const auto& row : multi[6]) EXPECT_GE(std::hypot(row[2] - row[0], row[3] - row[1]), kTargetLabelOffset - 1e-6);
+  for (std::size_t i = 0; i < 5; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE(std::hypot(multi[6][i][2] - multi[6][j][2], multi[6][i][3] - multi[6][j][3]), kTargetLabelSeparation)
+          << i << " " << j;
+
+  // Fig. 10: the ground panel is the recording both_ground (the same numbers as its panel in
+  // Fig. 11), the water panel the same robot in water: the same voxels, another path.
+  const auto same = test::dat_blocks(test::slurp(dir.report("same_robot.dat")));
+  ASSERT_EQ(same.size(), 4u);  // ground: robot, box 0; water: robot, box 0
+  EXPECT_EQ(same[0], blocks[2]);
+  const TrajectoryFile in_ground = read_trajectory(dir.report("trajectories/both_ground.json"));
+  const TrajectoryFile in_water = read_trajectory(dir.report("trajectories/both_ground_in_water.json"));
+  EXPECT_EQ(in_ground.env, "ground");
+  EXPECT_EQ(in_water.env, "water");
+  EXPECT_EQ(in_water.voxels.size(), in_ground.voxels.size());
+  ASSERT_EQ(same[2].size(), in_water.frames.size());
+  EXPECT_NEAR(same[2].front()[1], same[0].front()[1], 1e-3);  // the same start
+  EXPECT_NE(same[2].back(), same[0].back());
 
   // The last frame of each recording, rendered in its pose.
-  for (const char* name : {"ground_ground", "both_ground", "both_water", "multi_target_ground"})
-    expect_image(dir.report(std::string("frame_") + name + ".png"), 640, 480);
+  for (const char* name : recordings) expect_image(dir.report(std::string("frame_") + name + ".png"), 640, 480);
 
   // The page: the recordings' table, the path figures and frames, and every replay embedded.
   const std::string html = test::slurp(dir.report("report.html"));
   EXPECT_NE(html.find("<table id=\"recordings\">"), std::string::npos);
-  for (const char* id : {"trajectories_ground.png", "trajectories_water.png", "multi_target.png",
-                         "frame_ground_ground.png", "frame_both_water.png"})
+  for (const char* id : {"same_robot.png", "trajectories_ground.png", "trajectories_water.png", "multi_target.png",
+                         "frame_ground_ground.png", "frame_both_water.png", "frame_both_ground_in_water.png"})
     EXPECT_NE(html.find(std::string("<figure id=\"") + id + "\"><img"), std::string::npos) << id;
   EXPECT_NE(html.find("<option value=\"0\">ground_ground.json (ground, 7 frames)</option>"), std::string::npos);
   EXPECT_NE(html.find("both_water.json (water, 7 frames)"), std::string::npos);
-  EXPECT_NE(html.find("multi_target_ground.json (ground, "), std::string::npos);
-  EXPECT_NE(html.find("<option value=\"4\">trajectory.json (ground, 4 frames)</option>"), std::string::npos);
-  for (int i = 0; i < 5; ++i)
+  EXPECT_NE(html.find("<option value=\"3\">both_ground_in_water.json (water, 7 frames)</option>"), std::string::npos);
+  EXPECT_NE(html.find("<option value=\"4\">multi_target_ground.json (ground, "), std::string::npos);
+  EXPECT_NE(html.find("<option value=\"5\">multi_target_water.json (water, "), std::string::npos);
+  EXPECT_NE(html.find("<option value=\"6\">trajectory.json (ground, 4 frames)</option>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"l\">water (the best ground robot)</td>"), std::string::npos);
+  for (const std::string& m : files.missing) EXPECT_EQ(m.rfind("Fig. ", 0), std::string::npos) << m;  // all recorded
+  for (int i = 0; i < 7; ++i)
     EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-" +
                         std::to_string(i) + "\">{\"format\":\"evovox-trajectory\""), std::string::npos) << i;
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
