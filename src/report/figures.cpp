@@ -83,14 +83,8 @@ Figure final_share_figure(const Results& results) {
   f.title = "Share of muscle voxels in the final best robot (mean over runs, bar: min-max)";
   f.xlabel = "condition";
   f.ylabel = "muscle voxels (%)";
-  const std::vector<std::string> envs = results.environments();
-  for (const std::string& c : results.conditions)  // in the results' order: ground, water, both
-    if (std::any_of(envs.begin(), envs.end(), [&](const std::string& env) {
-          const std::vector<std::string> with = conditions_with(results, env);
-          return std::find(with.begin(), with.end(), c) != with.end();
-        }))
-      f.categories.push_back(c);
-  for (const std::string& env : envs) {
+  f.categories = results.conditions;  // each has a run; a bar's place is the same in every panel
+  for (const std::string& env : results.environments()) {
     Panel p;
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env)) {
