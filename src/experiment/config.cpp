@@ -29,6 +29,10 @@ evolve::AfpConfig effective_afp(const ExperimentConfig& c) {
   return afp;
 }
 
+const physics::Environment& config_environment(const ExperimentConfig& c, physics::EnvironmentKind kind) {
+  return kind == physics::EnvironmentKind::Ground ? c.ground : c.water;
+}
+
 std::vector<physics::Environment> condition_environments(const ExperimentConfig& c, Condition condition) {
   switch (condition) {
     case Condition::Ground: return {c.ground};

@@ -66,6 +66,8 @@ struct ExperimentConfig {
 // The AFP settings with evolution.offspring = 0 resolved to the population size.
 evolve::AfpConfig effective_afp(const ExperimentConfig& config);
 
+// The config's settings of one environment ([environment.ground] or [environment.water]).
+const physics::Environment& config_environment(const ExperimentConfig& config, physics::EnvironmentKind kind);
 // The environments of a condition, in objective order (Both: ground, then water).
 std::vector<physics::Environment> condition_environments(const ExperimentConfig& config, Condition condition);
 

@@ -12,6 +12,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/temp_files.h"
+#include "report/comparison.h"
 #include "report/frame_render.h"
 #include "report/missing.h"
 #include "report/paths.h"
@@ -139,6 +140,7 @@ std::string report_html(const Results& results, const PageSections& sections) {
     for (const std::string& m : sections.missing) h << "<li>" << escape(m) << "</li>\n";
     h << "</ul>\n";
   }
+  h << sections.comparison;
 
   const auto section = [&](const char* title, const std::vector<EmbeddedImage>& images, bool svg) {
     if (images.empty()) return;
@@ -171,8 +173,9 @@ namespace {
 std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results) {
   std::ostringstream h;
   h << "<p>The final best robot of each condition in each of its environments (from the run with the highest "
-       "final best fitness), re-evaluated with its run's task settings and recorded; the multi-target test "
-       "(paper Fig. 12) with the best ground robot. Trajectory files: <code>trajectories/</code>.</p>\n"
+       "final best fitness), re-evaluated with its run's task settings and recorded; the final best ground robot "
+       "of condition both in its other environments too (paper Fig. 10); the multi-target test (paper Fig. 12) "
+       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>.</p>\n"
        "<table id=\"recordings\">\n<tr><th>recording</th><th>condition</th><th>environment</th><th>run</th>"
        "<th>generation</th><th>robot file</th><th>voxels</th><th>simulated (s)</th><th>fitness</th>"
        "<th>D_box</th><th>D_robot</th><th>task settings</th></tr>\n";
@@ -182,7 +185,8 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     char run[16];
     std::snprintf(run, sizeof run, "%03d", r.best.run);
     h << "<tr><td class=\"l\">" << escape(r.name) << "</td><td class=\"l\">" << escape(r.best.condition)
-      << "</td><td class=\"l\">" << escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "") << "</td><td>"
+      << "</td><td class=\"l\">" << escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
+      << (r.same_robot ? " (the best " + escape(r.best.env) + " robot)" : "") << "</td><td>"
       << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << escape(r.best.robot_path)
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
@@ -195,124 +199,235 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
 
 }  // namespace
 
-ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
-  const Results results = read_results(dir);
-  std::vector<Replay> given;
-  for (const std::string& path : options.replays) given.push_back(read_replay(path));
+namespace {
+
+// What the page sections of make_report share: its inputs, read before anything is written, and
+// what has been made so far (docs/report.md lists the sections in this order).
+struct Report {
+  Results results;
+  ReportOptions options;
+  std::vector<Replay> given;      // --replay files
+  std::vector<Recording> plan;    // the report's own recordings (recordings.h)
+  std::string three, no_three;    // the three.js module, or why there is none
+  fs::path tmp;                   // the folder being written
+  PageSections page;
+  ReportFiles files;
+  std::vector<task::EvaluationResult> evaluated;  // per entry of plan
+  std::vector<TrajectoryFile> trajectories;       // per entry of plan
+  std::vector<Replay> replays;                    // the page's replays, in menu order
+};
+
+// A gnuplot figure (NAME.png, .svg, .dat, .gp) shown in `images`.
+void embed_plot(Report& r, std::vector<EmbeddedImage>& images, const std::string& name, const std::string& caption) {
+  images.push_back({name + ".png", read_binary(r.tmp / (name + ".png")), caption});
+  for (const char* ext : {".png", ".svg", ".dat", ".gp"}) r.files.files.push_back(name + ext);
+}
+
+// A PNG file shown in `images`.
+void embed_png(Report& r, std::vector<EmbeddedImage>& images, const std::string& name, const std::string& caption) {
+  images.push_back({name, read_binary(r.tmp / name), caption});
+  r.files.files.push_back(name);
+}
+
+// Every input read and checked (results, --replay files, robots and configs of the recordings,
+// three.js) before anything is simulated or written.
+Report read_inputs(const std::string& dir, const ReportOptions& options) {
+  Report r;
+  r.results = read_results(dir);
+  r.options = options;
+  for (const std::string& path : options.replays) r.given.push_back(read_replay(path));
   RecordingOptions recording_options;
   recording_options.multi_target_duration = options.multi_target_duration;
-  const std::vector<Recording> plan = options.record ? plan_recordings(results, recording_options) : std::vector<Recording>{};
-  ReportFiles files;
-  std::string three, no_three;  // the module, or why there is none
-  if (!given.empty() || !options.three.empty()) {
-    three = read_binary(find_three(options.three));
-  } else if (!plan.empty()) {
+  if (options.record) r.plan = plan_recordings(r.results, recording_options);
+  if (!r.given.empty() || !options.three.empty()) {
+    r.three = read_binary(find_three(options.three));
+  } else if (!r.plan.empty()) {
     try {
-      three = read_binary(find_three(""));
+      r.three = read_binary(find_three(""));
     } catch (const InputError& e) {
-      no_three = e.what();
-      files.warnings.push_back("no 3D replay in report.html: " + no_three);
+      r.no_three = e.what();
+      r.files.warnings.push_back("no 3D replay in report.html: " + r.no_three);
     }
   }
-  const fs::path out = fs::path(dir) / "report";
-  check_replaceable(out);
+  return r;
+}
+
+// The temporary folder DIR/.report.tmp-PID, made empty.
+fs::path open_folder(const std::string& dir) {
+  check_replaceable(fs::path(dir) / "report");
   remove_stale_report_folders(dir);
-  TempDir tmp{fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()))};
+  const fs::path tmp = fs::path(dir) / (".report.tmp-" + std::to_string(::getpid()));
   std::error_code ec;
-  fs::remove_all(tmp.path, ec);
-  if (!fs::create_directories(tmp.path, ec) || ec)
-    throw InputError(tmp.path.string() + ": cannot create the folder (" + ec.message() + ")");
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp, ec) || ec)
+    throw InputError(tmp.string() + ": cannot create the folder (" + ec.message() + ")");
+  return tmp;
+}
 
-  files.dir = out.string();
-  PageSections page;
-  page.missing = files.missing = missing_parts(results);
-  for (const Figure& f : build_figures(results)) {
-    draw_figure(f, tmp.path.string());
-    page.figures.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
-    for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
+void add_missing(Report& r) {
+  r.page.missing = missing_parts(r.results);
+  if (r.options.record) {
+    const std::vector<std::string> more = missing_recordings(r.results, r.plan, r.options.multi_target_duration != 0);
+    r.page.missing.insert(r.page.missing.end(), more.begin(), more.end());
   }
-  for (const std::string& c : results.conditions)
-    for (const std::string& e : results.environments()) {
+  r.files.missing = r.page.missing;
+}
+
+std::string scale_text(const RunScale& s) {
+  std::ostringstream h;
+  h << s.generations << " generations, population " << s.population << ", " << s.runs << (s.runs == 1 ? " run" : " runs")
+    << " per condition, "
+    << s.duration << " s per evaluation";
+  return h.str();
+}
+
+// The final numbers against the paper's (comparison.h), with the scale of the runs behind them.
+void add_comparison(Report& r) {
+  const RunScale scale = run_scale(r.results), paper = paper_scale();
+  std::ostringstream h;
+  h << "<h2>Comparison with the paper</h2>\n<p>These runs: "
+    << (scale.known ? scale_text(scale) + " (<code>" + escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
+    << ". The paper: " << scale_text(paper) << ". Numbers: the mean over a condition's runs of the best robot of "
+    << "their last generation.";
+  if (!scale.known || smaller_than_paper(scale))
+    h << " These runs are far smaller than the paper's (the quick experiment is a few minutes on two cores): "
+         "their numbers are not expected to match it.";
+  h << "</p>\n<table id=\"comparison\">\n<tr><th>quantity</th><th>paper</th><th>this report</th>"
+       "<th>matches when</th><th>matches / does not</th></tr>\n";
+  for (const ComparisonRow& row : compare_with_paper(r.results))
+    h << "<tr><td class=\"l\">" << escape(row.quantity) << "</td><td>" << escape(row.paper) << "</td><td>"
+      << escape(row.report) << "</td><td class=\"l\">" << escape(row.rule) << "</td><td class=\"l\">"
+      << escape(row.verdict) << "</td></tr>\n";
+  r.page.comparison = h.str() + "</table>\n";
+}
+
+// Figs. 4–7.
+void add_figures(Report& r) {
+  for (const Figure& f : build_figures(r.results)) {
+    draw_figure(f, r.tmp.string());
+    embed_plot(r, r.page.figures, f.name, f.title);
+  }
+}
+
+// Figs. 8–9.
+void add_morphologies(Report& r) {
+  for (const std::string& c : r.results.conditions)
+    for (const std::string& e : r.results.environments()) {
       const std::string name = "morphology_" + c + "_" + e + ".png";
-      if (!write_morphology_panel(results, c, e, (tmp.path / name).string())) continue;
-      page.morphologies.push_back({name, read_binary(tmp.path / name),
-                                   "Best robot in " + e + " at evenly spaced generations, condition " + c +
-                                       " (rows: runs, up to five)"});
-      files.files.push_back(name);
+      if (!write_morphology_panel(r.results, c, e, (r.tmp / name).string())) continue;
+      embed_png(r, r.page.morphologies, name,
+                "Best robot in " + e + " at evenly spaced generations, condition " + c + " (rows: runs, up to five)");
     }
+}
 
-  std::vector<Replay> replays;
-  if (!plan.empty()) {
-    const fs::path traj_dir = tmp.path / "trajectories";
-    fs::create_directories(traj_dir, ec);
-    if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
-    const std::vector<task::EvaluationResult> evaluated = record(plan, traj_dir.string(), options.threads);
-    page.recordings = recordings_table(plan, evaluated);
-    std::vector<TrajectoryFile> trajectories;
-    for (const Recording& r : plan) {
-      const std::string path = (traj_dir / (r.name + ".json")).string();
-      files.files.push_back("trajectories/" + r.name + ".json");
-      Replay replay = read_replay(path);
-      replay.name = r.name + ".json";
-      replays.push_back(std::move(replay));
-      trajectories.push_back(read_trajectory(path));
-    }
-    // Figs. 10–11: one figure per environment, one panel per condition.
-    for (const std::string& env : results.environments()) {
-      PathFigure f;
-      f.name = "trajectories_" + env;
-      f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
-      for (std::size_t i = 0; i < plan.size(); ++i)
-        if (!plan[i].multi_target && physics::to_string(plan[i].env.kind) == env)
-          f.panels.push_back(path_panel("condition " + plan[i].best.condition + " (run " +
-                                            std::to_string(plan[i].best.run) + ", gen " +
-                                            std::to_string(plan[i].best.generation) + ")",
-                                        trajectories[i], plan[i].density()));
-      if (f.panels.empty()) continue;
-      draw_path_figure(f, tmp.path.string());
-      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")), f.title});
-      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
-    }
-    // Fig. 12: the multi-target test.
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      if (!plan[i].multi_target) continue;
-      PathFigure f;
-      f.name = "multi_target";
-      char title[160];
-      std::snprintf(title, sizeof title, "Multi-target test (%.3g s), best ground robot of condition %s", plan[i].task.duration,
-                    plan[i].best.condition.c_str());
-      f.title = title;
-      f.panels.push_back(path_panel("", trajectories[i], plan[i].density(), true));
-      draw_path_figure(f, tmp.path.string());
-      page.paths.push_back({f.name + ".png", read_binary(tmp.path / (f.name + ".png")),
-                            f.title + ": robot and box paths, the targets marked in the order of the schedule"});
-      for (const char* ext : {".png", ".svg", ".dat", ".gp"}) files.files.push_back(f.name + ext);
-    }
-    // The last frame of each recording, in its deformed pose.
-    for (std::size_t i = 0; i < plan.size(); ++i) {
-      const TrajectoryFile& t = trajectories[i];
-      const int last = static_cast<int>(t.frames.size()) - 1;
-      const std::string name = "frame_" + plan[i].name + ".png";
-      const int w = 640, h = 480;
-      write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
-                      plan[i].best.condition + " / " + frame_label(t, last), (tmp.path / name).string());
-      page.frames.push_back({name, read_binary(tmp.path / name), "Last frame: " + plan[i].title});
-      files.files.push_back(name);
-    }
+// The recordings into trajectories/, their table, and their trajectories read back.
+void add_recordings(Report& r) {
+  if (r.plan.empty()) return;
+  const fs::path traj_dir = r.tmp / "trajectories";
+  std::error_code ec;
+  fs::create_directories(traj_dir, ec);
+  if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
+  r.evaluated = record(r.plan, traj_dir.string(), r.options.threads);
+  r.page.recordings = recordings_table(r.plan, r.evaluated);
+  for (const Recording& rec : r.plan) {
+    const std::string path = (traj_dir / (rec.name + ".json")).string();
+    r.files.files.push_back("trajectories/" + rec.name + ".json");
+    Replay replay = read_replay(path);
+    replay.name = rec.name + ".json";
+    r.replays.push_back(std::move(replay));
+    r.trajectories.push_back(read_trajectory(path));
   }
-  for (Replay& r : given) replays.push_back(std::move(r));
-  if (!replays.empty()) {
-    if (no_three.empty())
-      page.replay = replay_section(replays, three);
-    else
-      page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(no_three) +
+}
+
+// Fig. 11: one figure per environment, one panel per condition.
+void add_path_figures(Report& r) {
+  for (const std::string& env : r.results.environments()) {
+    PathFigure f;
+    f.name = "trajectories_" + env;
+    f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
+    for (std::size_t i = 0; i < r.plan.size(); ++i)
+      if (!r.plan[i].multi_target && !r.plan[i].same_robot && physics::to_string(r.plan[i].env.kind) == env)
+        f.panels.push_back(path_panel("condition " + r.plan[i].best.condition + " (run " +
+                                          std::to_string(r.plan[i].best.run) + ", gen " +
+                                          std::to_string(r.plan[i].best.generation) + ")",
+                                      r.trajectories[i], r.plan[i].density()));
+    if (f.panels.empty()) continue;
+    draw_path_figure(f, r.tmp.string());
+    embed_plot(r, r.page.paths, f.name, f.title);
+  }
+}
+
+// Fig. 10: one robot of condition both in each of its environments, side by side.
+void add_same_robot_figure(Report& r) {
+  const std::vector<std::size_t> same = same_robot_recordings(r.plan);
+  if (same.empty()) return;
+  const BestRobot& b = r.plan[same[0]].best;
+  PathFigure f;
+  f.name = "same_robot";
+  f.title = "One robot in each environment: the final best " + b.env + " robot of condition " + b.condition + " (run " +
+            std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
+  for (std::size_t i : same)
+    f.panels.push_back(path_panel(physics::to_string(r.plan[i].env.kind), r.trajectories[i], r.plan[i].density()));
+  draw_path_figure(f, r.tmp.string());
+  embed_plot(r, r.page.paths, f.name, f.title + ": paths of the robot (black) and the box");
+}
+
+// Fig. 12: the multi-target test of the best robot of each environment, a panel each.
+void add_multi_target_figure(Report& r) {
+  PathFigure f;
+  f.name = "multi_target";
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    if (!r.plan[i].multi_target) continue;
+    char title[200];
+    std::snprintf(title, sizeof title, "%s (%.3g s): best %s robot of condition %s", physics::to_string(r.plan[i].env.kind),
+                  r.plan[i].task.duration, r.plan[i].best.env.c_str(), r.plan[i].best.condition.c_str());
+    f.panels.push_back(path_panel(title, r.trajectories[i], r.plan[i].density(), true));
+  }
+  if (f.panels.empty()) return;
+  f.title = "Multi-target test";
+  draw_path_figure(f, r.tmp.string());
+  embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets numbered in the order of the schedule");
+}
+
+// The last frame of each recording, in its deformed pose.
+void add_frames(Report& r) {
+  for (std::size_t i = 0; i < r.plan.size(); ++i) {
+    const TrajectoryFile& t = r.trajectories[i];
+    const int last = static_cast<int>(t.frames.size()) - 1;
+    const std::string name = "frame_" + r.plan[i].name + ".png";
+    const int w = 640, h = 480;
+    write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
+                    r.plan[i].best.condition + " / " + frame_label(t, last), (r.tmp / name).string());
+    embed_png(r, r.page.frames, name, "Last frame: " + r.plan[i].title);
+  }
+}
+
+// The 3D replay of the recordings, then of the --replay files.
+void add_replay(Report& r) {
+  for (Replay& replay : r.given) r.replays.push_back(std::move(replay));
+  if (r.replays.empty()) return;
+  if (r.no_three.empty())
+    r.page.replay = replay_section(r.replays, r.three);
+  else
+    r.page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(r.no_three) +
                     ". The trajectory files are in <code>trajectories/</code>.</p>\n";
-  }
-  io::write_file_atomic((tmp.path / "report.html").string(), report_html(results, page));
-  files.files.push_back("report.html");
+}
 
-  // Swap the complete folder into place.
+void write_page(Report& r) {
+  io::write_file_atomic((r.tmp / "report.html").string(), report_html(r.results, r.page));
+  r.files.files.push_back("report.html");
+}
+
+// The page sections in the order they are made.
+using Section = void (*)(Report&);
+constexpr Section kSections[] = {add_missing,      add_comparison,          add_figures, add_morphologies,
+                                 add_recordings,   add_same_robot_figure,   add_path_figures,
+                                 add_multi_target_figure, add_frames, add_replay, write_page};
+
+// Moves the complete folder `tmp` to `out`, replacing an old report as a whole.
+void swap_into_place(const std::string& dir, TempDir& tmp, const fs::path& out) {
   const fs::path old = fs::path(dir) / (".report.old-" + std::to_string(::getpid()));
+  std::error_code ec;
   fs::remove_all(old, ec);
   if (fs::exists(out)) {
     fs::rename(out, old, ec);
@@ -326,7 +441,18 @@ ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
   }
   tmp.keep = true;
   fs::remove_all(old, ec);
-  return files;
+}
+
+}  // namespace
+
+ReportFiles make_report(const std::string& dir, const ReportOptions& options) {
+  Report r = read_inputs(dir, options);
+  TempDir tmp{open_folder(dir)};
+  r.tmp = tmp.path;
+  r.files.dir = (fs::path(dir) / "report").string();
+  for (const Section section : kSections) section(r);
+  swap_into_place(dir, tmp, r.files.dir);
+  return r.files;
 }
 
 }  // namespace evovox::report

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "experiment/condition.h"
 #include "io/text_file.h"
 
 namespace evovox::report {
@@ -39,11 +40,10 @@ double number(const std::string& text, const std::string& file, int line, const 
   return value;
 }
 
+// The paper's conditions in their order (experiment/condition.h), then any other name.
 int condition_rank(const std::string& c) {
-  if (c == "ground") return 0;
-  if (c == "water") return 1;
-  if (c == "both") return 2;
-  return 3;
+  const std::vector<std::string> names = experiment::condition_names();
+  return static_cast<int>(std::find(names.begin(), names.end(), c) - names.begin());
 }
 
 }  // namespace

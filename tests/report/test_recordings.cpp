@@ -93,6 +93,74 @@ TEST(Recordings, PlansTheBestRobotsAndTheMultiTargetTest) {
   EXPECT_EQ(plan_recordings(results, none).size(), 1u);
 }
 
+TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
+  test::ScratchResults dir("plan-both");
+  // Condition both: robot files in both environments (those of ground/run-000), and one run config.
+  for (const char* env : {"ground", "water"}) {
+    fs::create_directories(dir.path / "both/run-000/best" / env);
+    fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0002.json", dir.path / "both/run-000/best" / env / "gen-0002.json");
+  }
+  std::ofstream(dir.path / "both/run-000/config.toml") << "[task]\nduration = 0.2\n";
+  const std::vector<Recording> plan = plan_recordings(read_results(dir.str()));
+  std::vector<std::string> names;
+  for (const Recording& r : plan) names.push_back(r.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"ground_ground", "both_ground", "both_water", "both_ground_in_water",
+                                             "multi_target_ground", "multi_target_water"}));
+  ASSERT_EQ(plan.size(), 6u);
+  // Fig. 10: the final best ground robot of condition both, recorded in water with its run's settings.
+  const Recording& in_water = plan[3];
+  EXPECT_TRUE(in_water.same_robot);
+  EXPECT_EQ(in_water.best.env, "ground");
+  EXPECT_EQ(in_water.env.kind, physics::EnvironmentKind::Water);
+  EXPECT_EQ(in_water.best.robot_path, plan[1].best.robot_path);
+  EXPECT_DOUBLE_EQ(in_water.task.duration, 0.2);
+  EXPECT_EQ(same_robot_recordings(plan), (std::vector<std::size_t>{1, 3}));
+  // Fig. 12: in ground the robot of condition ground, in water (no condition water) that of both.
+  EXPECT_EQ(plan[4].best.condition, "ground");
+  EXPECT_EQ(plan[4].env.kind, physics::EnvironmentKind::Ground);
+  EXPECT_EQ(plan[5].best.condition, "both");
+  EXPECT_EQ(plan[5].best.env, "water");
+  EXPECT_EQ(plan[5].env.kind, physics::EnvironmentKind::Water);
+  EXPECT_NEAR(plan[5].task.duration, 1.8, 1e-12);  // 90 s × 0.2 s / 10 s
+  EXPECT_EQ(plan[5].task.targets.size(), 5u);
+
+}
+
+TEST(Paths, TargetNumbersAreApartHoweverCloseTheMarks) {
+  // Two marks at one place, a third 1 voxel away: the numbers still keep their distance.
+  std::vector<TargetMark> marks = {{0, 0, "1", "", 0, 0}, {0, 0, "2", "", 0, 0}, {1, 0, "3", "", 0, 0}};
+  place_target_labels(marks);
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    EXPECT_GE(std::hypot(marks[i].label_x - marks[i].x, marks[i].label_y - marks[i].y), kTargetLabelOffset - 1e-12);
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE(std::hypot(marks[i].label_x - marks[j].label_x, marks[i].label_y - marks[j].label_y),
+                kTargetLabelSeparation) << i << " " << j;
+  }
+  // Far apart, each number sits just outside its mark, away from the others.
+  std::vector<TargetMark> apart = {{10, 0, "1", "", 0, 0}, {-10, 0, "2", "", 0, 0}};
+  place_target_labels(apart);
+  EXPECT_DOUBLE_EQ(apart[0].label_x, 10 + kTargetLabelOffset);
+  EXPECT_DOUBLE_EQ(apart[1].label_x, -10 - kTargetLabelOffset);
+  EXPECT_DOUBLE_EQ(apart[0].label_y, 0.0);
+}
+
+TEST(Paths, AnAxisOfAlmostNoSpanGetsASensibleRange) {
+  PathFigure f;
+  f.name = "flat";
+  f.title = "a robot moving along x only";
+  PathPanel p;
+  for (int k = 0; k <= 10; ++k) p.robot.push_back({0.1 * k, 0.5 * k, 1e-12 * (k % 2)});
+  f.panels.push_back(p);
+  const std::string script = path_gnuplot_script(f);
+  EXPECT_NE(script.find("set yrange [-2:2]\n"), std::string::npos) << script;  // kMinPathSpan around y = 0
+  EXPECT_NE(script.find("set autoscale x\n"), std::string::npos) << script;   // x spans 5 voxels
+  test::ScratchResults dir("flat");
+  draw_path_figure(f, dir.str());
+  const std::string svg = test::slurp((dir.path / "flat.svg").string());
+  EXPECT_EQ(svg.find("e-1"), std::string::npos);  // no tick label like 1e-12
+  EXPECT_NE(svg.find("<text> 1.5</text>"), std::string::npos) << svg;  // ticks over the y range [-2, 2]
+}
+
 TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   test::ScratchResults dir("paths");
   const Results results = read_results(dir.str());
@@ -122,6 +190,9 @@ TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   EXPECT_NEAR(panel.targets[1].x, 5.0, 1e-4);  // box 1 at (5, 14)
   EXPECT_NEAR(panel.targets[1].y, 14.0, 1e-4);
   EXPECT_EQ(panel.targets[0].label, "1: box 0 from 0 s");
+  EXPECT_EQ(panel.targets[0].number, "1");
+  // The numbers outwards from the marks' centre: box 0 at (15, 0) has its number to its right.
+  EXPECT_GT(panel.targets[0].label_x, 15.0 + kTargetLabelOffset / 2);
 }
 
 }  // namespace
