@@ -1,5 +1,7 @@
 #include "develop/body.h"
 
+#include <utility>
+
 #include "develop/lattice.h"
 #include "develop/materials.h"
 #include "base/error.h"
@@ -24,22 +26,24 @@ const char* validity_name(Validity v) {
 
 Validity check_validity(const Body& body) {
   if (body.cells.empty()) return Validity::Empty;
-  bool muscle = false;
-  for (const develop::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
-  if (!muscle) return Validity::NoMuscle;
-  // Growth keeps the body connected; checked anyway (defensively, docs/model.md §4.5).
+  // Growth keeps the body connected unless develop.removals = together (docs/model.md §4.3), whose
+  // split bodies are reported as such before the muscle check.
   Lattice lattice(body.design_size);
   for (const develop::RobotCell& c : body.cells) lattice.set(lattice.index(c.x, c.y, c.z), c.material);
-  return lattice.component_count() == 1 ? Validity::Valid : Validity::Disconnected;
+  if (lattice.component_count() != 1) return Validity::Disconnected;
+  bool muscle = false;
+  for (const develop::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
+  return muscle ? Validity::Valid : Validity::NoMuscle;
 }
 
 std::uint64_t body_hash(const Body& body) { return develop::body_hash(body.cells); }
 
-develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size) {
+develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size,
+                          std::vector<RobotMaterial> palette) {
   develop::Robot robot;
   robot.voxel_size = voxel_size;
   robot.design_space = {body.design_size, body.design_size, body.design_size};
-  robot.palette = paper_palette();
+  robot.palette = std::move(palette);
   robot.cells = body.cells;
   if (genome) robot.genome.assign(genome->begin(), genome->end());
   return robot;

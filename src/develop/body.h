@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "develop/genome.h"
+#include "develop/materials.h"
 #include "develop/robot.h"
 
 namespace evovox::develop {
@@ -28,8 +29,9 @@ Validity check_validity(const Body& body);
 // develop::body_hash of the cells: the evaluation cache key.
 std::uint64_t body_hash(const Body& body);
 
-// The robot file of a body grown from `genome` (nullptr: none), with the paper's palette.
-develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size = 0.01);
+// The robot file of a body grown from `genome` (nullptr: none), with `palette` (the paper's).
+develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size = 0.01,
+                          std::vector<RobotMaterial> palette = paper_palette());
 // The body of a robot file (design space must be a cube; materials must be 0..3).
 Body body_of(const develop::Robot& robot);
 

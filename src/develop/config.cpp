@@ -57,4 +57,16 @@ const char* position_input_name(PositionInput p) {
   return p == PositionInput::Centred ? "centred" : "unit";
 }
 
+const char* morphogen_divisor_name(MorphogenDivisor d) {
+  return d == MorphogenDivisor::Cells ? "cells" : "occupied";
+}
+
+const char* material_update_name(MaterialUpdate m) {
+  return m == MaterialUpdate::EveryStep ? "every-step" : "when-added";
+}
+
+const char* removals_name(Removals r) { return r == Removals::OneByOne ? "one-by-one" : "together"; }
+
+const char* bias_units_name(BiasUnits b) { return b == BiasUnits::InputAndHidden ? "input-and-hidden" : "input"; }
+
 }  // namespace evovox::develop

@@ -17,6 +17,30 @@ enum class Neighbourhood : int {
   Face6,    // the 6 face neighbours
 };
 
+// What the morphogen counts are divided by (docs/model.md §4.1).
+enum class MorphogenDivisor : int {
+  Cells,     // the neighbourhood's cells, occupied or not: 26 (default) [reading]
+  Occupied,  // the occupied cells among them (0 when none): the two shares add up to 1
+};
+
+// When a voxel's material is set (docs/model.md §4.2).
+enum class MaterialUpdate : int {
+  EveryStep,  // a voxel takes the material its own outputs name, every step (default) [reading]
+  WhenAdded,  // fixed when the voxel is added (its parent's outputs; the seed's own first output)
+};
+
+// How the removals of one growth step are applied (docs/model.md §4.3).
+enum class Removals : int {
+  OneByOne,  // in ascending cell order, each skipped if it would split the body (default) [reading]
+  Together,  // all at once; a body that splits ends its growth and is invalid (replaced, §4.5)
+};
+
+// Which layers feed a bias unit (docs/model.md §4.1).
+enum class BiasUnits : int {
+  InputAndHidden,  // the hidden and the output units have a bias weight: 245 genes (default) [reading]
+  Input,           // only the hidden units: 240 genes; the output units' bias weights are unused
+};
+
 // How a cell coordinate i in 0..D-1 becomes a network input.
 enum class PositionInput : int {
   Centred,  // (i - c) / c with c = (D - 1) / 2: in [-1, 1], 0 at the centre (default) [reading]
@@ -45,6 +69,10 @@ struct DevelopConfig {
   double threshold = 0.5;  // an output's bit is 1 if the output exceeds this [reading]
   Neighbourhood neighbourhood = Neighbourhood::Moore26;  // morphogen neighbourhood [reading]
   PositionInput position_input = PositionInput::Centred;  // x, y, z inputs [reading]
+  MorphogenDivisor morphogen_divisor = MorphogenDivisor::Cells;  // [reading]
+  MaterialUpdate materials = MaterialUpdate::EveryStep;          // [reading]
+  Removals removals = Removals::OneByOne;                        // [reading]
+  BiasUnits bias_units = BiasUnits::InputAndHidden;              // [reading]
   std::array<Action, 8> actions = kPaperActions;          // action table [reading]
   std::array<int, 4> material_bits = kPaperMaterialBits;  // (m1, m2) -> material [reading]
   int max_attempts = 1000;  // §4.5: random genomes tried for a valid body before giving up
@@ -56,5 +84,9 @@ void validate(const DevelopConfig& config);
 const char* action_name(Action action);  // "none", "remove", "+x", "-x", "+y", "-y", "+z", "-z"
 const char* neighbourhood_name(Neighbourhood n);   // "moore26", "face6"
 const char* position_input_name(PositionInput p);  // "centred", "unit"
+const char* morphogen_divisor_name(MorphogenDivisor d);  // "cells", "occupied"
+const char* material_update_name(MaterialUpdate m);      // "every-step", "when-added"
+const char* removals_name(Removals r);                   // "one-by-one", "together"
+const char* bias_units_name(BiasUnits b);                // "input-and-hidden", "input"
 
 }  // namespace evovox::develop

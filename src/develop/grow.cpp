@@ -29,6 +29,8 @@ void Grower::reset() {
   const int c = config_.design_size / 2;
   voxels_.push_back(lattice_.index(c, c, c));
   lattice_.set(voxels_.back(), kFat);
+  seed_material_pending_ = true;
+  split_ = false;
 }
 
 void Grower::reset(const std::vector<develop::RobotCell>& cells) {
@@ -45,11 +47,13 @@ void Grower::reset(const std::vector<develop::RobotCell>& cells) {
     lattice_.set(index, c.material);
   }
   std::sort(voxels_.begin(), voxels_.end());
+  seed_material_pending_ = false;
+  split_ = false;
 }
 
 NetworkInputs Grower::inputs(int index, int n) const {
   const auto [x, y, z] = lattice_.cell(index);
-  const auto [muscle, passive] = lattice_.morphogens(index, config_.neighbourhood);
+  const auto [muscle, passive] = lattice_.morphogens(index, config_.neighbourhood, config_.morphogen_divisor);
   const double t = config_.steps > 0 ? static_cast<double>(n) / config_.steps : 0.0;
   return {t, position_[x], position_[y], position_[z], muscle, passive};
 }
@@ -57,7 +61,8 @@ NetworkInputs Grower::inputs(int index, int n) const {
 bool Grower::step(const Genome& genome, int n) {
   // Every decision comes from the state at the start of the step (synchronous update).
   decisions_.clear();
-  for (int index : voxels_) decisions_.push_back(decide(evaluate(genome, inputs(index, n)), config_));
+  const bool output_bias = config_.bias_units == BiasUnits::InputAndHidden;
+  for (int index : voxels_) decisions_.push_back(decide(evaluate(genome, inputs(index, n), output_bias), config_));
   return apply(decisions_);
 }
 
@@ -74,49 +79,82 @@ int Grower::add_target(int index, Action action) const {
 }
 
 bool Grower::apply(const std::vector<Decision>& decisions) {
-  const std::size_t n = voxels_.size();
-  if (decisions.size() != n) throw std::invalid_argument("Grower::apply: one decision per voxel");
-  bool changed = false;
+  if (decisions.size() != voxels_.size()) throw std::invalid_argument("Grower::apply: one decision per voxel");
+  bool changed = apply_materials(decisions);
+  removed_.assign(voxels_.size(), 0);
+  const bool together = config_.removals == Removals::Together;
+  changed = (together ? remove_together(decisions) : remove_one_by_one(decisions)) || changed;
+  // Then additions, in ascending order of the parent; a removed voxel's action was Remove, so it
+  // never adds. A cell emptied by a removal of this step may be refilled.
+  changed = add_voxels(decisions) || changed;
+  if (changed) commit();
+  split_ = together && changed && lattice_.component_count() > 1;
+  return changed;
+}
 
-  for (std::size_t i = 0; i < n; ++i) {
+bool Grower::apply_materials(const std::vector<Decision>& decisions) {
+  // materials = when-added: a voxel keeps the material it was added with; only the seed, which no
+  // parent added, takes the material its own first output names.
+  if (config_.materials == MaterialUpdate::WhenAdded && !seed_material_pending_) return false;
+  seed_material_pending_ = false;
+  bool changed = false;
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
     if (lattice_.material(voxels_[i]) != decisions[i].material) {
       lattice_.set(voxels_[i], decisions[i].material);
       changed = true;
     }
   }
+  return changed;
+}
 
-  // Removals first, one at a time in ascending order, each checked against the body as it is now.
-  removed_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+// One at a time in ascending order, each checked against the body as it is now.
+bool Grower::remove_one_by_one(const std::vector<Decision>& decisions) {
+  bool changed = false;
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
     if (decisions[i].action != Action::Remove) continue;
     if (lattice_.count() <= 1 || !lattice_.stays_connected_without(voxels_[i])) continue;
     lattice_.clear(voxels_[i]);
     removed_[i] = 1;
     changed = true;
   }
+  return changed;
+}
 
-  // Then additions, in ascending order of the parent; a removed voxel's action was Remove, so it
-  // never adds. A cell emptied by a removal of this step may be refilled.
+// All of the step's removals at once, unless they would leave no voxel; whether the body split is
+// known after the additions (apply).
+bool Grower::remove_together(const std::vector<Decision>& decisions) {
+  const auto removes = [&](std::size_t i) { return decisions[i].action == Action::Remove; };
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < voxels_.size(); ++i) count += removes(i) ? 1 : 0;
+  if (count == 0 || count >= voxels_.size()) return false;
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
+    if (!removes(i)) continue;
+    lattice_.clear(voxels_[i]);
+    removed_[i] = 1;
+  }
+  return true;
+}
+
+bool Grower::add_voxels(const std::vector<Decision>& decisions) {
   added_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
     const int target = add_target(voxels_[i], decisions[i].action);
     if (target < 0 || lattice_.outside(target) || lattice_.occupied(target)) continue;
     if (lattice_.count() >= config_.max_voxels) continue;
     lattice_.set(target, decisions[i].material);
     added_.push_back(target);
-    changed = true;
   }
+  return !added_.empty();
+}
 
-  if (changed) {
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!removed_[i]) voxels_[kept++] = voxels_[i];
-    }
-    voxels_.resize(kept);
-    voxels_.insert(voxels_.end(), added_.begin(), added_.end());
-    std::sort(voxels_.begin(), voxels_.end());
+void Grower::commit() {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < voxels_.size(); ++i) {
+    if (!removed_[i]) voxels_[kept++] = voxels_[i];
   }
-  return changed;
+  voxels_.resize(kept);
+  voxels_.insert(voxels_.end(), added_.begin(), added_.end());
+  std::sort(voxels_.begin(), voxels_.end());
 }
 
 Body Grower::body() const {
@@ -137,6 +175,10 @@ GrowthResult Grower::grow(const Genome& genome, bool trace) {
   for (int n = 0; n < config_.steps; ++n) {
     if (step(genome, n)) result.settled_at = n + 1;
     if (trace) result.sizes.push_back(lattice_.count());
+    if (split_) {
+      result.split_at = n + 1;
+      break;
+    }
   }
   result.body = body();
   return result;

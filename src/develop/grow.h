@@ -3,7 +3,9 @@
 // the step; then materials are applied; then removals in ascending cell order (skipped if the body
 // would be left empty or split); then additions in ascending order of the parent (skipped if the
 // target is outside the design space, occupied — also by an addition of this step — or the cap is
-// reached). A new voxel takes the material its parent's output named.
+// reached). A new voxel takes the material its parent's output named. The readings of
+// DevelopConfig (materials, removals, morphogen divisor, bias units) change these rules as
+// docs/model.md §4 says.
 #pragma once
 #include <vector>
 
@@ -20,6 +22,9 @@ struct GrowthResult {
   // The number of steps after which the body no longer changed (cells or materials): the body
   // after step `settled_at` (1-based) is the final body; 0 if no step changed the seed voxel.
   int settled_at = 0;
+  // develop.removals = together: the step (1-based) whose removals split the body, which ends the
+  // growth (the body is then invalid, docs/model.md §4.5); 0: none did.
+  int split_at = 0;
   std::vector<int> sizes;  // voxels after each step, when a trace was asked for
 };
 
@@ -37,6 +42,8 @@ class Grower {
   bool step(const Genome& genome, int n);  // step n (0-based); true if the body changed
   // Applies decisions[i] to voxels()[i]; true if the body changed.
   bool apply(const std::vector<Decision>& decisions);
+  // Whether the last apply() split the body (removals = together only).
+  bool split() const { return split_; }
   NetworkInputs inputs(int index, int n) const;  // inputs of the voxel at lattice index in step n
 
   const DevelopConfig& config() const { return config_; }
@@ -46,6 +53,11 @@ class Grower {
 
  private:
   int add_target(int index, Action action) const;  // lattice index an addition aims at
+  bool apply_materials(const std::vector<Decision>& decisions);
+  bool remove_one_by_one(const std::vector<Decision>& decisions);
+  bool remove_together(const std::vector<Decision>& decisions);
+  bool add_voxels(const std::vector<Decision>& decisions);
+  void commit();  // voxels_ from removed_ and added_
 
   DevelopConfig config_;
   Lattice lattice_;
@@ -54,6 +66,8 @@ class Grower {
   std::vector<Decision> decisions_;
   std::vector<char> removed_;
   std::vector<int> added_;
+  bool seed_material_pending_ = false;  // materials = when-added: the seed's first output sets it
+  bool split_ = false;
 };
 
 // Convenience: one growth with a fresh Grower.

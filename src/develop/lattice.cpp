@@ -51,7 +51,7 @@ const std::vector<int>& Lattice::neighbourhood(Neighbourhood n) const {
   return n == Neighbourhood::Moore26 ? moore_offsets_ : face_list_;
 }
 
-std::array<double, 2> Lattice::morphogens(int index, Neighbourhood n) const {
+std::array<double, 2> Lattice::morphogens(int index, Neighbourhood n, MorphogenDivisor divisor) const {
   const std::vector<int>& offsets = neighbourhood(n);
   int muscle = 0, passive = 0;
   for (int offset : offsets) {
@@ -62,6 +62,11 @@ std::array<double, 2> Lattice::morphogens(int index, Neighbourhood n) const {
     } else {
       ++passive;
     }
+  }
+  if (divisor == MorphogenDivisor::Occupied) {
+    if (muscle + passive == 0) return {0.0, 0.0};
+    const double occupied = muscle + passive;
+    return {muscle / occupied, passive / occupied};
   }
   const double cells = static_cast<double>(offsets.size());
   return {muscle / cells, passive / cells};

@@ -37,8 +37,10 @@ class Lattice {
   // Index offsets of a morphogen neighbourhood (26 or 6 cells).
   const std::vector<int>& neighbourhood(Neighbourhood n) const;
 
-  // Fractions of the neighbourhood's cells holding a muscle / a bone or fat voxel.
-  std::array<double, 2> morphogens(int index, Neighbourhood n) const;
+  // The counts of the neighbourhood's cells holding a muscle / a bone or fat voxel, divided by the
+  // neighbourhood's size or by the occupied cells among them (0 when none).
+  std::array<double, 2> morphogens(int index, Neighbourhood n,
+                                   MorphogenDivisor divisor = MorphogenDivisor::Cells) const;
 
   // Whether the occupied voxels stay face-connected if `index` is removed (breadth-first flood
   // fill from one of its face neighbours until all of them are reached). Uses scratch buffers.

@@ -4,7 +4,7 @@
 
 namespace evovox::develop {
 
-NetworkOutputs evaluate(const Genome& g, const NetworkInputs& in) {
+NetworkOutputs evaluate(const Genome& g, const NetworkInputs& in, bool output_bias) {
   std::array<double, kHidden> hidden;
   for (int h = 0; h < kHidden; ++h) {
     const double* w = &g[hidden_weight_index(h, 0)];
@@ -15,7 +15,7 @@ NetworkOutputs evaluate(const Genome& g, const NetworkInputs& in) {
   NetworkOutputs out;
   for (int o = 0; o < kOutputs; ++o) {
     const double* w = &g[output_weight_index(o, 0)];
-    double sum = w[kHidden];  // bias
+    double sum = output_bias ? w[kHidden] : 0.0;  // bias
     for (int h = 0; h < kHidden; ++h) sum += w[h] * hidden[h];
     out[o] = std::max(0.0, sum);
   }

@@ -13,7 +13,9 @@ using NetworkInputs = std::array<double, kInputs>;
 // (xadd, yadd, zadd, m1, m2), each max(0, .).
 using NetworkOutputs = std::array<double, kOutputs>;
 
-NetworkOutputs evaluate(const Genome& genome, const NetworkInputs& inputs);
+// `output_bias` false: the output units have no bias (develop.bias_units = input; the genome's five
+// output-bias weights are unused).
+NetworkOutputs evaluate(const Genome& genome, const NetworkInputs& inputs, bool output_bias = true);
 
 // What one voxel does in one step.
 struct Decision {

@@ -18,7 +18,7 @@ struct RandomGenomeStats {
   std::array<long, 4> voxels_per_material = {0, 0, 0, 0};  // summed over all bodies
   std::array<double, 4> mean_share = {0, 0, 0, 0};  // per-body share of each material, averaged
   int no_muscle = 0;     // invalid: no muscle voxel
-  int disconnected = 0;  // invalid: more than one body (never expected)
+  int disconnected = 0;  // invalid: more than one body (only with develop.removals = together)
   int steps = 0;         // the config's steps, for reading settled_at
 
   int genomes() const { return static_cast<int>(sizes.size()); }

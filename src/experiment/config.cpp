@@ -130,6 +130,35 @@ std::vector<Key<C>> build_keys() {
       },
       [](const C& c) { return std::string(develop::position_input_name(c.develop.position_input)); },
       "x, y, z inputs: centred in [-1, 1] or unit in [0, 1] [reading]"));
+  s.push_back(choice_key<C>(
+      "develop.morphogen_divisor", {"cells", "occupied"},
+      [](C& c, const std::string& v) {
+        c.develop.morphogen_divisor = v == "cells" ? develop::MorphogenDivisor::Cells : develop::MorphogenDivisor::Occupied;
+      },
+      [](const C& c) { return std::string(develop::morphogen_divisor_name(c.develop.morphogen_divisor)); },
+      "morphogen counts divided by the neighbourhood's cells or by its occupied cells [reading]"));
+  s.push_back(choice_key<C>(
+      "develop.materials", {"every-step", "when-added"},
+      [](C& c, const std::string& v) {
+        c.develop.materials = v == "every-step" ? develop::MaterialUpdate::EveryStep : develop::MaterialUpdate::WhenAdded;
+      },
+      [](const C& c) { return std::string(develop::material_update_name(c.develop.materials)); },
+      "a voxel's material set by its outputs every step, or fixed when it is added [reading]"));
+  s.push_back(choice_key<C>(
+      "develop.removals", {"one-by-one", "together"},
+      [](C& c, const std::string& v) {
+        c.develop.removals = v == "one-by-one" ? develop::Removals::OneByOne : develop::Removals::Together;
+      },
+      [](const C& c) { return std::string(develop::removals_name(c.develop.removals)); },
+      "a step's removals checked one by one (a split is skipped), or together (a split body is replaced) "
+      "[reading]"));
+  s.push_back(choice_key<C>(
+      "develop.bias_units", {"input-and-hidden", "input"},
+      [](C& c, const std::string& v) {
+        c.develop.bias_units = v == "input" ? develop::BiasUnits::Input : develop::BiasUnits::InputAndHidden;
+      },
+      [](const C& c) { return std::string(develop::bias_units_name(c.develop.bias_units)); },
+      "layers with a bias unit: input and hidden (245 genes) or input only (240) [reading]"));
   s.push_back(list_key<C>(
       "develop.actions", action_names(), 8,
       [](C& c, const std::vector<std::string>& v) {

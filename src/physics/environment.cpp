@@ -21,10 +21,21 @@ Environment environment_preset(const std::string& name, const std::string& sourc
   return env;
 }
 
+const char* global_damper_name(GlobalDamper d) {
+  switch (d) {
+    case GlobalDamper::Ratio: return "ratio";
+    case GlobalDamper::Off: return "off";
+    case GlobalDamper::Viscosity: return "viscosity";
+  }
+  return "unknown";
+}
+
 void apply_environment(const Environment& env, Settings& settings) {
-  settings.gravity = true;
-  settings.floor = true;
-  settings.global_damping = env.global_damping;
+  settings.gravity = env.gravity;
+  settings.floor = env.floor;
+  settings.friction = env.friction;
+  settings.global_damping = env.global_damper == GlobalDamper::Ratio ? env.global_damping : 0.0;
+  settings.fluid.viscosity = env.global_damper == GlobalDamper::Viscosity ? env.global_damping : 0.0;
   settings.fluid.enabled = env.fluid;
   settings.fluid.density = env.fluid_density;
   settings.fluid.drag_coefficient = env.drag_coefficient;

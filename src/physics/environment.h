@@ -8,13 +8,25 @@
 
 namespace evovox::physics {
 
+// How the paper's "global damper" number (Table 1) is read (docs/readings.md).
+enum class GlobalDamper {
+  Ratio,      // a damping ratio zeta_g, Voxelyze's global damping (default) [reading]
+  Off,        // no global damper
+  Viscosity,  // the medium's dynamic viscosity in Pa s: a linear viscous drag (docs/fluid.md)
+};
+const char* global_damper_name(GlobalDamper d);  // "ratio", "off", "viscosity"
+
 struct Environment {
   std::string name;
   double fluid_density = 0.0;      // kg/m^3 of the medium
   double drag_coefficient = 1.0;   // per face [reading]
   DragMode drag_mode = DragMode::TwoSided;
-  double global_damping = 0.0;     // zeta_g
+  double global_damping = 0.0;     // the paper's global damper, read as `global_damper` says
+  GlobalDamper global_damper = GlobalDamper::Ratio;
   bool fluid = true;               // buoyancy and drag on (negligible in air)
+  bool gravity = true;             // [reading] the paper's water has gravity and a seabed
+  bool floor = true;
+  bool friction = true;            // floor friction (the materials' mu_s, mu_k)
 };
 
 // "ground" (air: 1.2 kg/m^3, zeta_g 1.8e-5) or "water" (995 kg/m^3, zeta_g 8.9e-4).
@@ -22,7 +34,8 @@ struct Environment {
 Environment environment_preset(const std::string& name, const std::string& source = "environment");
 std::vector<std::string> environment_names();
 
-// Sets the medium, the global damping, gravity and the floor of `settings`.
+// Sets the medium, the global damper (as a ratio or a viscosity), gravity, the floor and its
+// friction of `settings`.
 void apply_environment(const Environment& env, Settings& settings);
 
 }  // namespace evovox::physics

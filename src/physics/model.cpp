@@ -21,6 +21,7 @@ void validate(const SceneDef& scene) {
   if (!(st.dt_frac > 0)) fail("DtFrac must be > 0, got " + std::to_string(st.dt_frac));
   if (st.bond_damping < 0 || st.collision_damping < 0 || st.global_damping < 0)
     fail("damping ratios must be >= 0");
+  if (!(st.fluid.viscosity >= 0)) fail("fluid viscosity must be >= 0");
   if (!(st.temp_period > 0)) fail("temperature period must be > 0");
   if (!(st.collision_margin > 0)) fail("collision margin must be > 0");
   for (int a = 0; a < 3; ++a)
@@ -169,8 +170,8 @@ Model compile(const SceneDef& scene) {
     m.inv_inertia.push_back(1.0 / inertia);
     m.youngs.push_back(E);
     m.cte.push_back(mat.cte);
-    m.mu_static.push_back(mat.mu_static);
-    m.mu_kinetic.push_back(mat.mu_kinetic);
+    m.mu_static.push_back(scene.settings.friction ? mat.mu_static : 0.0);
+    m.mu_kinetic.push_back(scene.settings.friction ? mat.mu_kinetic : 0.0);
     m.amplitude.push_back(v.amplitude);
     m.phase.push_back(v.phase);
     m.fixed.push_back(mat.fixed ? 1 : 0);

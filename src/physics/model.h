@@ -36,8 +36,9 @@ struct Model {
   std::vector<int32_t> fixed_voxels;    // the voxels with fixed[i]
   std::vector<Vec3> initial_position, initial_velocity;
   Vec3Columns ext_force, ext_moment;  // SoA, read across voxels each step
-  std::vector<double> global_damp_lin;  // zeta_g * 2 sqrt(m E s)
-  std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3)
+  // zeta_g * 2 sqrt(m E s), plus the medium's viscous drag (fluid_model.cpp)
+  std::vector<double> global_damp_lin;
+  std::vector<double> global_damp_ang;  // zeta_g * 2 sqrt(I E s^3), plus the viscous drag
   std::vector<double> floor_stiffness;  // 2 E s
   std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
   std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink

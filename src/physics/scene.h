@@ -37,6 +37,9 @@ struct Fluid {
   double density = 0.0;           // kg/m^3
   double drag_coefficient = 1.0;  // per face [reading]
   DragMode drag_mode = DragMode::TwoSided;
+  // Pa s, dynamic viscosity: a linear (Stokes-like) drag on every exposed face, folded into the
+  // global damper's coefficients (docs/fluid.md, "Viscous drag"); 0: none.
+  double viscosity = 0.0;
 };
 
 struct Settings {
@@ -48,6 +51,7 @@ struct Settings {
   bool gravity = true;
   double gravity_acc = -9.80665;   // m/s^2 along z
   bool floor = true;
+  bool friction = true;            // false: floor friction off (mu_s = mu_k = 0 for every voxel)
   bool collisions = false;         // voxel-voxel contacts
   double temp_period = 0.02;       // s, period of the actuation waveform
   double temp_offset = 0.0;        // degC added to every voxel's temperature

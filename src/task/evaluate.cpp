@@ -16,10 +16,10 @@ namespace evovox::task {
 
 using physics::Vec3;
 
-Score score(Vec3 box_start, Vec3 box_end, Vec3 robot_end, double voxel_size) {
+Score score(Vec3 box_start, Vec3 box_end, Vec3 robot_end, double unit) {
   Score s;
-  s.d_box = physics::length(box_end - box_start) / voxel_size;
-  s.d_robot = physics::length(box_end - robot_end) / voxel_size;
+  s.d_box = physics::length(box_end - box_start) / unit;
+  s.d_robot = physics::length(box_end - robot_end) / unit;
   s.fitness = fitness_value(s.d_box, s.d_robot);
   return s;
 }
@@ -154,9 +154,10 @@ std::string result_text(const EvaluationResult& r) {
                   r.env.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
   } else {
     std::snprintf(buf, sizeof buf,
-                  "%s: fitness %.6f (D_box %.4f, D_robot %.4f voxels); %d voxels, %.3f s simulated in "
+                  "%s: fitness %.6f (D_box %.4f, D_robot %.4f %s); %d voxels, %.3f s simulated in "
                   "%ld steps of %.4g s, wall %.2f s",
-                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.voxels, r.t_end, r.steps, r.dt, r.wall_s);
+                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.unit.c_str(), r.voxels, r.t_end, r.steps, r.dt,
+                  r.wall_s);
   }
   return buf;
 }

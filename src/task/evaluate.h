@@ -25,8 +25,9 @@ struct EvaluationResult {
   bool diverged = false;           // then fitness, d_box and d_robot are NaN (no fitness)
   std::string reason;              // why it diverged: step, time and cause; empty otherwise
   double fitness = kNoValue;       // (1 + d_box) / (1 + d_robot); NaN if diverged or no box
-  double d_box = kNoValue;         // voxel lengths: scored box, initial to final centre
-  double d_robot = kNoValue;       // voxel lengths: robot's final centre to the box's final centre
+  double d_box = kNoValue;         // voxel lengths (or metres, fitness_unit): scored box, initial to final centre
+  double d_robot = kNoValue;       // the same unit: robot's final centre to the box's final centre
+  std::string unit = "voxels";     // of d_box and d_robot: fitness_unit_name of the task config
   int scored_box = -1;             // the box scored (-1: none)
   long steps = 0;
   double dt = 0.0;                 // s, the fixed step
@@ -46,8 +47,9 @@ inline double fitness_value(double d_box, double d_robot) { return (1.0 + d_box)
 struct Score {
   double d_box = kNoValue, d_robot = kNoValue, fitness = kNoValue;
 };
-// D_box, D_robot (Euclidean, 3-D, in voxel lengths `voxel_size`) and f from the centres (m).
-Score score(physics::Vec3 box_start, physics::Vec3 box_end, physics::Vec3 robot_end, double voxel_size);
+// D_box, D_robot (Euclidean, 3-D, in units of `unit` metres: the voxel size, or 1 for metres) and
+// f from the centres (m).
+Score score(physics::Vec3 box_start, physics::Vec3 box_end, physics::Vec3 robot_end, double unit);
 
 // Simulates the locomotion stage and scores it. Throws InputError for an invalid config or
 // scene (empty robot, overlapping boxes); divergence is a result, not an error.

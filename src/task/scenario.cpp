@@ -82,6 +82,8 @@ void validate(const TaskConfig& c, const std::string& source, const std::string&
   check_across_keys(c, source, prefix);
 }
 
+const char* fitness_unit_name(FitnessUnit u) { return u == FitnessUnit::Voxels ? "voxels" : "metres"; }
+
 int target_at(const TaskConfig& c, double t) {
   int target = -1;
   for (const TargetEntry& e : c.targets) {

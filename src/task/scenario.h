@@ -33,6 +33,13 @@ struct TargetEntry {
   friend bool operator==(const TargetEntry&, const TargetEntry&) = default;
 };
 
+// The unit of D_box and D_robot in the fitness (docs/model.md §5).
+enum class FitnessUnit {
+  Voxels,  // voxel lengths (default) [reading]
+  Metres,  // SI metres: distances voxel_size times smaller, so f is closer to 1
+};
+const char* fitness_unit_name(FitnessUnit u);  // "voxels", "metres"
+
 struct TaskConfig {
   double duration = 10.0;  // s, the locomotion stage (docs/model.md §5)
   // s of simulated time between recomputations of the phases (docs/model.md §4.4); 0: every step.
@@ -46,6 +53,7 @@ struct TaskConfig {
   // The box whose displacement and distance give the fitness: -1 = the target at the end of the
   // simulation (box 0 if there is none then) [reading: the paper scores its only box].
   int scored_box = -1;
+  FitnessUnit fitness_unit = FitnessUnit::Voxels;  // D_box and D_robot in voxel lengths [reading]
 
   // Engine settings of the evaluation (docs/model.md §2–3). The environment (medium, global damping)
   // comes separately, as a physics::Environment.

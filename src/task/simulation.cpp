@@ -70,6 +70,7 @@ EvaluationResult TaskSimulation::result() const {
   const physics::Model& m = task_.model;
   EvaluationResult r;
   r.env = env_name_;
+  r.unit = fitness_unit_name(config_.fitness_unit);
   r.steps = state_.step;
   r.dt = m.dt;
   r.t_end = state_.t;
@@ -96,7 +97,8 @@ EvaluationResult TaskSimulation::result() const {
     return r;  // no fitness
   }
   if (r.scored_box >= 0) {
-    const Score sc = score(r.box_start[r.scored_box], r.box_end[r.scored_box], r.robot_end, m.s);
+    const double unit = config_.fitness_unit == FitnessUnit::Voxels ? m.s : 1.0;
+    const Score sc = score(r.box_start[r.scored_box], r.box_end[r.scored_box], r.robot_end, unit);
     r.d_box = sc.d_box;
     r.d_robot = sc.d_robot;
     r.fitness = sc.fitness;

@@ -120,6 +120,11 @@ std::vector<Key<T>> build_task_keys() {
                  "s between recomputations of the muscle phases (0: every step)"),
       int_key<T, int>("scored_box", [](T& c) -> int& { return c.scored_box; }, -1, 1000000,
                       "the box whose displacement is scored; -1: the target at the end", "-1 or a box index"),
+      choice_key<T>(
+          "fitness_unit", {"voxels", "metres"},
+          [](T& c, const std::string& v) { c.fitness_unit = v == "voxels" ? FitnessUnit::Voxels : FitnessUnit::Metres; },
+          [](const T& c) { return std::string(fitness_unit_name(c.fitness_unit)); },
+          "unit of D_box and D_robot in f = (1 + D_box) / (1 + D_robot) [reading]"),
       boxes_key(),
       targets_key(),
   };
@@ -136,7 +141,7 @@ std::vector<Key<E>> build_environment_keys() {
       num_key<E>("fluid_density", [](E& e) -> double& { return e.fluid_density; }, non_negative(),
                  "kg/m^3 of the medium (buoyancy, drag)"),
       num_key<E>("global_damping", [](E& e) -> double& { return e.global_damping; }, non_negative(),
-                 "zeta_g, the environment's global damper"),
+                 "the paper's global damper: zeta_g, or mu in Pa s (global_damper)"),
       num_key<E>("drag_coefficient", [](E& e) -> double& { return e.drag_coefficient; }, non_negative(),
                  "C_D per exposed face [reading]"),
       choice_key<E>(
@@ -145,6 +150,18 @@ std::vector<Key<E>> build_environment_keys() {
           [](const E& e) { return std::string(e.drag_mode == physics::DragMode::TwoSided ? "two-sided" : "one-sided"); },
           "face drag law (docs/model.md §2.7)"),
       bool_key<E>("fluid", [](E& e) -> bool& { return e.fluid; }, "buoyancy and drag on"),
+      choice_key<E>(
+          "global_damper", {"ratio", "off", "viscosity"},
+          [](E& e, const std::string& v) {
+            e.global_damper = v == "ratio" ? physics::GlobalDamper::Ratio
+                              : v == "off" ? physics::GlobalDamper::Off
+                                           : physics::GlobalDamper::Viscosity;
+          },
+          [](const E& e) { return std::string(physics::global_damper_name(e.global_damper)); },
+          "global_damping read as a damping ratio, ignored, or a viscosity in Pa s [reading] (docs/readings.md)"),
+      bool_key<E>("gravity", [](E& e) -> bool& { return e.gravity; }, "gravity (and with it buoyancy) on [reading]"),
+      bool_key<E>("floor", [](E& e) -> bool& { return e.floor; }, "the floor (in water the seabed) on [reading]"),
+      bool_key<E>("friction", [](E& e) -> bool& { return e.friction; }, "floor friction on [reading]"),
   };
 }
 

@@ -62,6 +62,11 @@ TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
       [](auto& e) { e.drag_mode = physics::DragMode::OneSided; },
       [](auto& e) { e.global_damping = 2e-5; },
       [](auto& e) { e.fluid = false; },
+      [](auto& e) { e.global_damper = physics::GlobalDamper::Off; },
+      [](auto& e) { e.global_damper = physics::GlobalDamper::Viscosity; },
+      [](auto& e) { e.gravity = false; },
+      [](auto& e) { e.floor = false; },
+      [](auto& e) { e.friction = false; },
   };
   using TaskEdit = std::function<void(TaskConfig&)>;
   const std::vector<TaskEdit> task_edits = {
@@ -89,6 +94,7 @@ TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
       [](auto& c) { c.collision_damping = 0.4; },
       [](auto& c) { c.max_speed = 50; },
       [](auto& c) { c.max_strain = 50; },
+      [](auto& c) { c.fitness_unit = FitnessUnit::Metres; },
   };
   std::set<std::uint64_t> keys = {base};
   for (size_t i = 0; i < env_edits.size(); ++i) {
