@@ -1,5 +1,7 @@
 // `evovox develop`: grows the body of one genome (a file, or a seed's random genome) and writes it
 // as a robot file and/or a VXA scene; `--stats N` summarises the bodies of N random genomes.
+// --config and --set choose the growth readings ([develop]), the robot's materials ([materials])
+// and, for --evaluate, the environments and the task, as for evolve (docs/evolve.md).
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -9,6 +11,7 @@
 #include "base/text.h"
 #include "checks.h"
 #include "commands.h"
+#include "config_options.h"
 #include "develop/body.h"
 #include "develop/grow.h"
 #include "develop/materials.h"
@@ -20,7 +23,7 @@
 #include "io/atomic_file.h"
 #include "io/robot_json.h"
 #include "io/vxa_write.h"
-#include "physics/environment.h"
+#include "experiment/config.h"
 #include "task/evaluate.h"
 
 namespace evovox::app {
@@ -36,22 +39,35 @@ struct DevelopOptions {
   bool first = false;
   int stats = 0;
   std::vector<std::string> evaluate_envs;  // --evaluate: score the robot in these environments
+  ConfigOptions config;
 };
 
-void print_stats(const DevelopOptions& o) {
-  const develop::RandomGenomeStats stats = develop::random_genome_stats(o.seed.value_or(1), o.stats);
+void print_stats(const DevelopOptions& o, const experiment::ExperimentConfig& config) {
+  const develop::RandomGenomeStats stats = develop::random_genome_stats(o.seed.value_or(1), o.stats, config.develop);
   std::fputs(develop::format_stats(stats).c_str(), stdout);
 }
 
+// The config of --config and --set; develop uses the growth, the materials and, to --evaluate,
+// the environments and the task.
+experiment::ExperimentConfig develop_config(const DevelopOptions& o) {
+  experiment::ExperimentConfig config = load_config(o.config);
+  std::vector<std::string> used = {"develop.", "materials."};
+  if (!o.evaluate_envs.empty()) used.insert(used.end(), {"environment.", "task."});
+  check_sets_used(o.config, used, "develop",
+                  o.evaluate_envs.empty() ? "environment.* and task.* only with --evaluate" : "it evolves nothing");
+  return config;
+}
+
 void run_develop(const DevelopOptions& o) {
-  if (o.stats > 0) return print_stats(o);
+  const experiment::ExperimentConfig config = develop_config(o);
+  if (o.stats > 0) return print_stats(o, config);
   if (o.genome_path.empty() == !o.seed.has_value()) {
     throw InputError("develop: give either --genome FILE.json or --seed N");
   }
   // Before any work (docs/reliability.md, "Outputs").
   if (!o.robot_path.empty()) io::check_output_path(o.robot_path, "-o");
   if (!o.vxa_path.empty()) io::check_output_path(o.vxa_path, "--vxa");
-  develop::Grower grower;
+  develop::Grower grower(config.develop);
   develop::Genome genome;
   develop::GrowthResult growth;
   if (!o.genome_path.empty()) {
@@ -82,7 +98,10 @@ void run_develop(const DevelopOptions& o) {
     std::printf("%s%s %d", m ? ", " : "", develop::material_name(m), counts[m]);
   }
   std::printf(")\n");
-  if (growth.settled_at == 0) {
+  if (growth.split_at > 0) {
+    std::printf("growth ended at step %d: its removals split the body (develop.removals = together)\n",
+                growth.split_at);
+  } else if (growth.settled_at == 0) {
     std::printf("growth stopped changing: no step changed the seed voxel\n");
   } else {
     std::printf("growth stopped changing after step %d of %d\n", growth.settled_at,
@@ -94,7 +113,7 @@ void run_develop(const DevelopOptions& o) {
                                  : (std::string("no (") + develop::validity_name(validity) + ")").c_str());
   std::printf("body hash: %s\n", hex64(develop::body_hash(body)).c_str());
 
-  const develop::Robot robot = develop::make_robot(body, &genome);
+  const develop::Robot robot = develop::make_robot(body, &genome, config.voxel_size, config.palette);
   if (!o.robot_path.empty()) {
     io::write_robot(robot, o.robot_path);
     std::printf("wrote %s\n", o.robot_path.c_str());
@@ -106,7 +125,8 @@ void run_develop(const DevelopOptions& o) {
     std::printf("wrote %s\n", o.vxa_path.c_str());
   }
   for (const std::string& env : o.evaluate_envs) {
-    const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), task::TaskConfig{});
+    const task::EvaluationResult r =
+        task::evaluate(robot, experiment::condition_environments(config, env).front(), config.task);
     std::printf("%s\n", task::result_text(r).c_str());
   }
 }
@@ -138,6 +158,9 @@ void add_develop_command(CLI::App& app) {
                   "(from --seed, default 1)")
       ->check(positive_integer())
       ->excludes(genome);
+  add_config_options(cmd, options->config,
+                     "experiment file (TOML) whose [develop], [materials] and, for --evaluate, [environment.*] and "
+                     "[task] keys are used; default: docs/model.md's values");
   cmd->callback([options] { run_develop(*options); });
 }
 

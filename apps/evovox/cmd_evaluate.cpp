@@ -1,5 +1,7 @@
 // `evovox evaluate`: one robot file, scored on the box-pushing task (docs/model.md §5) in one or more
-// environments; optionally recording the trajectory for the viewer, or a video of it.
+// environments; optionally recording the trajectory for the viewer, or a video of it. --config and
+// --set choose the environments' and the task's keys, as for evolve (docs/evolve.md); the robot
+// file brings its own body, materials and voxel size.
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,12 +14,13 @@
 
 #include "base/text.h"
 #include "commands.h"
+#include "config_options.h"
 #include "base/error.h"
 #include "checks.h"
 #include "exit_codes.h"
 #include "io/atomic_file.h"
 #include "io/robot_json.h"
-#include "physics/environment.h"
+#include "experiment/config.h"
 #include "report/trajectory_file.h"
 #include "report/video.h"
 #include "task/box_layout.h"
@@ -42,9 +45,18 @@ struct EvaluateOptions {
   double video_fps = 30.0;
   std::string video_size = "640x480";
   task::WorkLimits limits;
+  ConfigOptions config;
 };
 
-physics::Environment environment(const std::string& name) { return physics::environment_preset(name, "--env"); }
+// The environments and the task: --scenario's task, then --config and --set over it key by key.
+experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o) {
+  experiment::ExperimentConfig base;
+  base.task = task::load_scenario(o.scenario);
+  experiment::ExperimentConfig config = load_config(o.config, {}, base);
+  check_sets_used(o.config, {"environment.", "task."}, "evaluate",
+                  "the robot file brings its body and materials; grow another with evovox develop --set");
+  return config;
+}
 
 report::VideoOptions video_options(const EvaluateOptions& o) {
   report::VideoOptions v;
@@ -103,7 +115,8 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
 
 int run_evaluate(const EvaluateOptions& o) {
   const develop::Robot robot = io::read_robot(o.robot_path);
-  task::TaskConfig config = task::load_scenario(o.scenario);
+  const experiment::ExperimentConfig setup = evaluate_config(o);
+  task::TaskConfig config = setup.task;
   if (o.duration) {
     config.duration = *o.duration;
     task::validate(config, "--duration");
@@ -118,7 +131,7 @@ int run_evaluate(const EvaluateOptions& o) {
     report::find_ffmpeg();  // before simulating: a missing ffmpeg is an error at once
   }
   std::vector<physics::Environment> envs;
-  for (const std::string& name : o.envs) envs.push_back(environment(name));
+  for (const std::string& name : o.envs) envs.push_back(experiment::condition_environments(setup, name).front());
   for (const physics::Environment& env : envs) check_before_work(o, robot, config, env);
 
   if (!o.json) {
@@ -174,6 +187,9 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)")
       ->check(finite_positive());
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
+  add_config_options(cmd, options->config,
+                     "experiment file (TOML) whose [environment.*] and [task] keys are used (over --scenario's "
+                     "task); default: docs/model.md's values");
   run_simulating_command(cmd, options, run_evaluate);
 }
 

@@ -13,6 +13,7 @@
 
 #include "checks.h"
 #include "commands.h"
+#include "config_options.h"
 #include "experiment/config.h"
 #include "experiment/experiment.h"
 #include "experiment/quick_config.h"
@@ -25,8 +26,7 @@ namespace evovox::app {
 namespace {
 
 struct EvolveOptions {
-  std::string config;
-  std::vector<std::string> sets;
+  ConfigOptions config;
   int runs = 0;
   std::string out;
   int threads = 0;
@@ -38,13 +38,6 @@ struct EvolveOptions {
   double mpi_timeout = 600.0;
   task::WorkLimits limits;
 };
-
-void list_keys() {
-  for (const experiment::KeyInfo& k : experiment::config_keys()) {
-    std::printf("%s = %s\n    %s; %s. %s\n", k.key.c_str(), k.fallback.c_str(), k.type.c_str(), k.range.c_str(),
-                k.doc.c_str());
-  }
-}
 
 // One evaluation of the largest body the design space holds, in the stiffest and lightest of its
 // materials (task/work_limits.h), times the evaluations that run at once.
@@ -64,6 +57,21 @@ void check_evaluation_work(const experiment::ExperimentConfig& c, const EvolveOp
   task::check_work(e, o.limits, "evolve: one evaluation (a robot filling the design space)", threads);
 }
 
+// The experiment of --config and --set; without --config the quick experiment, from
+// configs/quick.toml or, where that file is not, built in.
+experiment::ExperimentConfig evolve_config(const EvolveOptions& o) {
+  std::vector<std::string> runs;
+  if (o.runs > 0) runs.push_back("experiment.runs=" + std::to_string(o.runs));
+  ConfigOptions from = o.config;
+  if (from.config.empty() && std::filesystem::exists(experiment::kQuickConfigPath)) {
+    from.config = experiment::kQuickConfigPath;
+  }
+  if (!from.config.empty()) return load_config(from, runs);
+  std::vector<std::string> overrides = from.sets;
+  overrides.insert(overrides.end(), runs.begin(), runs.end());
+  return experiment::parse_experiment(experiment::kQuickConfig, "(built-in quick.toml)", overrides);
+}
+
 void run_evolve(const EvolveOptions& o) {
   const exec::MpiWorld world = exec::mpi_world();
   if (world.rank != 0) {
@@ -75,22 +83,9 @@ void run_evolve(const EvolveOptions& o) {
   struct StopWorkers {
     ~StopWorkers() { exec::mpi_stop_workers(); }
   } stop_workers;
-  if (o.list_keys) return list_keys();
-  std::vector<std::string> overrides = o.sets;
-  if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
-
-  experiment::ExperimentConfig config;
-  std::string name;
-  if (!o.config.empty()) {
-    config = experiment::load_experiment(o.config, overrides);
-    name = std::filesystem::path(o.config).stem().string();
-  } else if (std::filesystem::exists(experiment::kQuickConfigPath)) {
-    config = experiment::load_experiment(experiment::kQuickConfigPath, overrides);
-    name = "quick";
-  } else {
-    config = experiment::parse_experiment(experiment::kQuickConfig, "(built-in quick.toml)", overrides);
-    name = "quick";
-  }
+  if (o.list_keys) return print_config_keys();
+  const experiment::ExperimentConfig config = evolve_config(o);
+  const std::string name = o.config.config.empty() ? "quick" : std::filesystem::path(o.config.config).stem().string();
   if (o.print_config) {
     std::fputs(experiment::resolved_toml(config).c_str(), stdout);
     return;
@@ -113,9 +108,7 @@ void add_evolve_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "evolve", "Evolve robots with Age-Fitness Pareto Optimization (docs/model.md §6); no arguments: the quick "
                 "experiment into results/quick");
-  cmd->add_option("--config", options->config, "experiment file (TOML); default configs/quick.toml");
-  cmd->add_option("--set", options->sets, "override a config key: KEY=VALUE (repeatable), e.g. --set task.duration=1")
-      ->allow_extra_args(false);
+  add_config_options(cmd, options->config, "experiment file (TOML); default configs/quick.toml");
   cmd->add_option("--runs", options->runs, "runs per condition (the same as --set experiment.runs=R)")
       ->check(positive_integer());
   cmd->add_option("--out", options->out, "results folder; default results/<config name>");

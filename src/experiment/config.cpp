@@ -364,7 +364,7 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
-                                  const std::vector<std::string>& overrides) {
+                                  const std::vector<std::string>& overrides, const ExperimentConfig& base) {
   toml::table root;
   try {
     root = toml::parse(std::string_view(text), std::string_view(source));
@@ -376,7 +376,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   Context ctx;
   ctx.source = source;
   for (const std::string& o : overrides) apply_override(root, o, ctx);
-  ExperimentConfig c;
+  ExperimentConfig c = base;
   keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
   check_whole(c, ctx);
   c.source = source;
@@ -384,8 +384,9 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   return c;
 }
 
-ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides);
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides,
+                                 const ExperimentConfig& base) {
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base);
 }
 
 // ---- writing ------------------------------------------------------------------------------------

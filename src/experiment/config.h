@@ -72,11 +72,15 @@ std::vector<physics::Environment> condition_environments(const ExperimentConfig&
                                                          const std::string& condition);
 
 // Reads `path` and applies `overrides` ("KEY=VALUE" each; VALUE in TOML syntax, or a bare word
-// taken as a string, or for a list of strings a comma-separated list). Throws InputError.
-ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {});
+// taken as a string, or for a list of strings a comma-separated list). Throws InputError. `base`
+// holds the value of every key the file and the overrides leave alone (evovox evaluate's
+// --scenario gives the [task] this way).
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {},
+                                 const ExperimentConfig& base = ExperimentConfig());
 // The same from TOML text; `source` names it in messages.
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
-                                  const std::vector<std::string>& overrides = {});
+                                  const std::vector<std::string>& overrides = {},
+                                  const ExperimentConfig& base = ExperimentConfig());
 
 // The resolved config: every key with its value, as TOML that parse_experiment reads back to the
 // same config; comments record the source file and the overrides.

@@ -49,9 +49,7 @@ std::vector<std::string> RobotProblem::trait_names() const {
 develop::Robot RobotProblem::robot(const evolve::Genes& genes) const {
   const develop::Genome g = genome_of(genes);
   const develop::GrowthResult growth = develop::grow(g, develop_);
-  develop::Robot r = develop::make_robot(growth.body, &g, voxel_size_);
-  r.palette = palette_;
-  return r;
+  return develop::make_robot(growth.body, &g, voxel_size_, palette_);
 }
 
 std::unique_ptr<evolve::Phenotype> RobotProblem::develop(const evolve::Genes& genes) const {
@@ -65,8 +63,7 @@ std::unique_ptr<evolve::Phenotype> RobotProblem::develop(const evolve::Genes& ge
   const std::array<int, 4> counts = develop::material_counts(growth.body);
   p->traits = {static_cast<int>(growth.body.cells.size()), counts[develop::kHardMuscle],
                counts[develop::kSoftMuscle], counts[develop::kBone], counts[develop::kFat]};
-  p->robot = develop::make_robot(growth.body, &g, voxel_size_);
-  p->robot.palette = palette_;
+  p->robot = develop::make_robot(growth.body, &g, voxel_size_, palette_);
   return p;
 }
 
