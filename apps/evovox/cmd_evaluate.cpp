@@ -48,10 +48,24 @@ struct EvaluateOptions {
   ConfigOptions config;
 };
 
+// No box of `config` in the robot's design space, named by the scenario.
+void check_boxes(const EvaluateOptions& o, const develop::Robot& robot, const task::TaskConfig& config) {
+  const auto& d = robot.design_space;
+  const std::vector<std::string> built_in = task::scenario_names();
+  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
+  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
+  task::check_boxes_clear(config, d, scenario + ": ",
+                          "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
+                              std::to_string(d[2]) + "] of " + o.robot_path);
+}
+
 // The environments and the task: --scenario's task, then --config and --set over it key by key.
-experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o) {
+// The scenario's boxes are checked against the robot's design space first, so that a box in it
+// is named by the scenario and the robot rather than by the config's develop.design_size.
+experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o, const develop::Robot& robot) {
   experiment::ExperimentConfig base;
   base.task = task::load_scenario(o.scenario);
+  check_boxes(o, robot, base.task);
   experiment::ExperimentConfig config = load_config(o.config, {}, base);
   check_sets_used(o.config, {"environment.", "task."}, "evaluate",
                   "the robot file brings its body and materials; grow another with evovox develop --set");
@@ -97,13 +111,7 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
                        const physics::Environment& env) {
   if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
   if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
-  const auto& d = robot.design_space;
-  const std::vector<std::string> built_in = task::scenario_names();
-  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
-  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
-  task::check_boxes_clear(config, d, scenario + ": ",
-                          "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
-                              std::to_string(d[2]) + "] of " + o.robot_path);
+  check_boxes(o, robot, config);
   const task::TaskScene scene = scene_of(robot, o.robot_path, env, config);
   task::WorkEstimate estimate;
   estimate.voxels = static_cast<double>(scene.def.voxels.size());
@@ -115,7 +123,7 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
 
 int run_evaluate(const EvaluateOptions& o) {
   const develop::Robot robot = io::read_robot(o.robot_path);
-  const experiment::ExperimentConfig setup = evaluate_config(o);
+  const experiment::ExperimentConfig setup = evaluate_config(o, robot);
   task::TaskConfig config = setup.task;
   if (o.duration) {
     config.duration = *o.duration;

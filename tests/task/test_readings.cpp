@@ -114,13 +114,14 @@ TEST(Readings, TheBoxMaterialIsTheBoxKeys) {
 }
 
 TEST(Readings, AFrictionlessBoxSlidesFartherThanThePapersBox) {
-  // The same pushing robot on the ground; the box's own friction is all that differs.
+  // The pushing robot of test_pusher.cpp, the paper's 10 s on the ground; the box's own friction
+  // is all that differs: nothing holds a frictionless box once it is pushed.
   const develop::Robot robot = io::read_robot(std::string(EVOVOX_TEST_DATA) + "/task/pusher.json");
-  TaskConfig slippery = short_config(2.0);
+  TaskConfig slippery;
   slippery.box_material.mu_static = slippery.box_material.mu_kinetic = 0.0;
-  const EvaluationResult paper = evaluate(robot, physics::environment_preset("ground"), short_config(2.0));
+  const EvaluationResult paper = evaluate(robot, physics::environment_preset("ground"), TaskConfig{});
   const EvaluationResult ice = evaluate(robot, physics::environment_preset("ground"), slippery);
-  ASSERT_GT(paper.d_box, 0.1);
+  ASSERT_GT(paper.d_box, 10.0);
   EXPECT_GT(ice.d_box, paper.d_box);
 }
 
