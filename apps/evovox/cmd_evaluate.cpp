@@ -1,5 +1,7 @@
 // `evovox evaluate`: one robot file, scored on the box-pushing task (docs/model.md §5) in one or more
-// environments; optionally recording the trajectory for the viewer, or a video of it.
+// environments; optionally recording the trajectory for the viewer, or a video of it. --config and
+// --set choose the environments' and the task's keys, as for evolve (docs/evolve.md); the robot
+// file brings its own body, materials and voxel size.
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,12 +14,13 @@
 
 #include "base/text.h"
 #include "commands.h"
+#include "config_options.h"
 #include "base/error.h"
 #include "checks.h"
 #include "exit_codes.h"
 #include "io/atomic_file.h"
 #include "io/robot_json.h"
-#include "physics/environment.h"
+#include "experiment/config.h"
 #include "report/trajectory_file.h"
 #include "report/video.h"
 #include "task/box_layout.h"
@@ -42,9 +45,32 @@ struct EvaluateOptions {
   double video_fps = 30.0;
   std::string video_size = "640x480";
   task::WorkLimits limits;
+  ConfigOptions config;
 };
 
-physics::Environment environment(const std::string& name) { return physics::environment_preset(name, "--env"); }
+// No box of `config` in the robot's design space, named by the scenario.
+void check_boxes(const EvaluateOptions& o, const develop::Robot& robot, const task::TaskConfig& config) {
+  const auto& d = robot.design_space;
+  const std::vector<std::string> built_in = task::scenario_names();
+  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
+  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
+  task::check_boxes_clear(config, d, scenario + ": ",
+                          "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
+                              std::to_string(d[2]) + "] of " + o.robot_path);
+}
+
+// The environments and the task: --scenario's task, then --config and --set over it key by key.
+// The scenario's boxes are checked against the robot's design space first, so that a box in it
+// is named by the scenario and the robot rather than by the config's develop.design_size.
+experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o, const develop::Robot& robot) {
+  experiment::ExperimentConfig base;
+  base.task = task::load_scenario(o.scenario);
+  check_boxes(o, robot, base.task);
+  experiment::ExperimentConfig config = load_config(o.config, {}, base);
+  check_sets_used(o.config, {"environment.", "task."}, "evaluate",
+                  "the robot file brings its body and materials; grow another with evovox develop --set");
+  return config;
+}
 
 report::VideoOptions video_options(const EvaluateOptions& o) {
   report::VideoOptions v;
@@ -85,13 +111,7 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
                        const physics::Environment& env) {
   if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
   if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
-  const auto& d = robot.design_space;
-  const std::vector<std::string> built_in = task::scenario_names();
-  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
-  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
-  task::check_boxes_clear(config, d, scenario + ": ",
-                          "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
-                              std::to_string(d[2]) + "] of " + o.robot_path);
+  check_boxes(o, robot, config);
   const task::TaskScene scene = scene_of(robot, o.robot_path, env, config);
   task::WorkEstimate estimate;
   estimate.voxels = static_cast<double>(scene.def.voxels.size());
@@ -103,7 +123,8 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
 
 int run_evaluate(const EvaluateOptions& o) {
   const develop::Robot robot = io::read_robot(o.robot_path);
-  task::TaskConfig config = task::load_scenario(o.scenario);
+  const experiment::ExperimentConfig setup = evaluate_config(o, robot);
+  task::TaskConfig config = setup.task;
   if (o.duration) {
     config.duration = *o.duration;
     task::validate(config, "--duration");
@@ -118,7 +139,8 @@ int run_evaluate(const EvaluateOptions& o) {
     report::find_ffmpeg();  // before simulating: a missing ffmpeg is an error at once
   }
   std::vector<physics::Environment> envs;
-  for (const std::string& name : o.envs) envs.push_back(environment(name));
+  for (const std::string& name : o.envs)
+    envs.push_back(experiment::config_environment(setup, physics::parse_environment(name, "--env")));
   for (const physics::Environment& env : envs) check_before_work(o, robot, config, env);
 
   if (!o.json) {
@@ -174,6 +196,9 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)")
       ->check(finite_positive());
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
+  add_config_options(cmd, options->config,
+                     "experiment file (TOML) whose [environment.*] and [task] keys are used (over --scenario's "
+                     "task); default: docs/model.md's values");
   run_simulating_command(cmd, options, run_evaluate);
 }
 

@@ -113,6 +113,19 @@ std::vector<Key<C>> build_keys() {
   s.push_back(enum_key<C>("develop.position_input", develop::kPositionInputNames,
                           [](C& c) -> develop::PositionInput& { return c.develop.position_input; },
                           "x, y, z inputs: centred in [-1, 1] or unit in [0, 1] [reading]"));
+  s.push_back(enum_key<C>("develop.morphogen_divisor", develop::kMorphogenDivisorNames,
+                          [](C& c) -> develop::MorphogenDivisor& { return c.develop.morphogen_divisor; },
+                          "morphogen counts divided by the neighbourhood's cells or by its occupied cells [reading]"));
+  s.push_back(enum_key<C>("develop.materials", develop::kMaterialUpdateNames,
+                          [](C& c) -> develop::MaterialUpdate& { return c.develop.materials; },
+                          "a voxel's material set by its outputs every step, or fixed when it is added [reading]"));
+  s.push_back(enum_key<C>("develop.removals", develop::kRemovalsNames,
+                          [](C& c) -> develop::Removals& { return c.develop.removals; },
+                          "a step's removals checked one by one (a split is skipped), or together (a split body is "
+                          "replaced) [reading]"));
+  s.push_back(enum_key<C>("develop.bias_units", develop::kBiasUnitsNames,
+                          [](C& c) -> develop::BiasUnits& { return c.develop.bias_units; },
+                          "layers with a bias unit: input and hidden (245 genes) or input only (240) [reading]"));
   s.push_back(list_key<C>(
       "develop.actions", develop::kActionNames.list(), 8,
       [](C& c, const std::vector<std::string>& v) {
@@ -313,7 +326,7 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
-                                  const std::vector<std::string>& overrides) {
+                                  const std::vector<std::string>& overrides, const ExperimentConfig& base) {
   toml::table root;
   try {
     root = toml::parse(std::string_view(text), std::string_view(source));
@@ -325,7 +338,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   Context ctx;
   ctx.source = source;
   for (const std::string& o : overrides) apply_override(root, o, ctx);
-  ExperimentConfig c;
+  ExperimentConfig c = base;
   keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
   check_whole(c, ctx);
   c.source = source;
@@ -333,8 +346,9 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   return c;
 }
 
-ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides);
+ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides,
+                                 const ExperimentConfig& base) {
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base);
 }
 
 // ---- writing ------------------------------------------------------------------------------------

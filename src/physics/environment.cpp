@@ -32,9 +32,11 @@ Environment environment_preset(std::string_view name, const std::string& source)
 }
 
 void apply_environment(const Environment& env, Settings& settings) {
-  settings.gravity = true;
-  settings.floor = true;
-  settings.global_damping = env.global_damping;
+  settings.gravity = env.gravity;
+  settings.floor = env.floor;
+  settings.friction = env.friction;
+  settings.global_damping = env.global_damper == GlobalDamper::Ratio ? env.global_damping : 0.0;
+  settings.fluid.viscosity = env.global_damper == GlobalDamper::Viscosity ? env.global_damping : 0.0;
   settings.fluid.enabled = env.fluid;
   settings.fluid.density = env.fluid_density;
   settings.fluid.drag_coefficient = env.drag_coefficient;

@@ -82,6 +82,7 @@ void validate(const TaskConfig& c, const std::string& source, const std::string&
   check_across_keys(c, source, prefix);
 }
 
+
 int target_at(const TaskConfig& c, double t) {
   int target = -1;
   for (const TargetEntry& e : c.targets) {
