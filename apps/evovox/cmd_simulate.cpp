@@ -112,9 +112,7 @@ int run_simulate(const SimulateOptions& opt) {
   std::printf("wall         %.3f s\n", wall);
   std::printf("throughput   %.3f M voxel-steps/s\n", voxel_steps / wall / 1e6);
   if (!ok) {
-    const auto& d = st.divergence;
-    std::fprintf(stderr, "evovox: simulation diverged at step %ld (t = %.6f s): %s\n", d.step, d.t,
-                 physics::to_string(d).c_str());
+    std::fprintf(stderr, "evovox: %s\n", physics::divergence_message(st.divergence).c_str());
     return kExitDiverged;
   }
   return 0;

@@ -26,4 +26,10 @@ std::string to_string(const Divergence& d) {
   return text;
 }
 
+std::string divergence_message(const Divergence& d) {
+  char head[96] = {};
+  std::snprintf(head, sizeof head, "simulation diverged at step %ld (t = %.6f s): ", d.step, d.t);
+  return head + to_string(d);
+}
+
 }  // namespace evovox::physics

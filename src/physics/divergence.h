@@ -27,5 +27,8 @@ struct Divergence {
 // The reason, as result files write it (fitness "reason", checkpoints, simulate): e.g.
 // "voxel 3 speed 130 m/s exceeds the limit 100 m/s"; empty for None.
 std::string to_string(const Divergence& d);
+// With the step and time: "simulation diverged at step 812 (t = 0.081200 s): voxel 3 speed ...", as
+// `evovox simulate` and the Python module's Simulation (docs/python.md) report it.
+std::string divergence_message(const Divergence& d);
 
 }  // namespace evovox::physics
