@@ -91,24 +91,17 @@ std::string frame_json(const TaskSimulation& sim) {
 
 }  // namespace
 
-EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics::Environment& env,
-                                     const TaskConfig& config, const std::string& path, double frame_rate) {
+EvaluationResult evaluate_frames(const develop::Robot& robot, const physics::Environment& env,
+                                 const TaskConfig& config, double frame_rate,
+                                 const std::function<void(const TaskSimulation&)>& frame) {
   if (!(frame_rate > 0) || !std::isfinite(frame_rate))
     throw InputError("--frame-rate: must be a positive number of frames per second");
   const auto start = std::chrono::steady_clock::now();
-  const TaskScene scene = build_scene(robot, env, config);
   TaskSimulation sim(robot, env, config);
-  io::AtomicFile file(path);
-
-  std::string head = header_json(sim, scene, env.name, frame_rate);
-  head.pop_back();  // the closing brace: frames and the result follow
-  file.write(head + ",\n\"frames\":[\n");
-  bool first = true;
   double last_t = -1.0;
   auto capture = [&] {
     if (sim.diverged() || sim.t() == last_t) return;
-    file.write((first ? "" : ",\n") + frame_json(sim));
-    first = false;
+    frame(sim);
     last_t = sim.t();
   };
   for (long k = 0;; ++k) {
@@ -120,9 +113,26 @@ EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics:
   }
   sim.advance_to(config.duration);
   capture();
-
   EvaluationResult r = sim.result();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics::Environment& env,
+                                     const TaskConfig& config, const std::string& path, double frame_rate) {
+  const TaskScene scene = build_scene(robot, env, config);
+  io::AtomicFile file(path);
+  bool first = true;
+  // The header needs the compiled simulation: it is written with the first frame.
+  const EvaluationResult r = evaluate_frames(robot, env, config, frame_rate, [&](const TaskSimulation& sim) {
+    if (first) {
+      std::string head = header_json(sim, scene, env.name, frame_rate);
+      head.pop_back();  // the closing brace: frames and the result follow
+      file.write(head + ",\n\"frames\":[\n");
+    }
+    file.write((first ? "" : ",\n") + frame_json(sim));
+    first = false;
+  });
   file.write("\n],\n\"result\":" + result_json(r) + "}\n");
   file.commit();
   return r;
