@@ -15,7 +15,7 @@
 #include "commands.h"
 #include "experiment/config.h"
 #include "experiment/experiment.h"
-#include "experiment/quick_config.h"
+#include "experiment/launch.h"
 #include "exec/mpi_backend.h"
 #include "base/error.h"
 #include "exec/thread_pool.h"
@@ -46,24 +46,6 @@ void list_keys() {
   }
 }
 
-// One evaluation of the largest body the design space holds, in the stiffest and lightest of its
-// materials (task/work_limits.h), times the evaluations that run at once.
-void check_evaluation_work(const experiment::ExperimentConfig& c, const EvolveOptions& o) {
-  double stiffest = c.task.box_material.youngs_modulus, lightest = c.task.box_material.density;
-  for (const develop::RobotMaterial& m : c.palette) {
-    stiffest = std::max(stiffest, m.youngs_modulus);
-    lightest = std::min(lightest, m.density);
-  }
-  task::WorkEstimate e;
-  e.dt = task::smallest_dt(stiffest, lightest, c.voxel_size, c.task.dt_frac);
-  e.duration = c.task.duration;
-  const double d = c.develop.design_size;
-  const auto& box = c.task.box_size;
-  e.voxels = d * d * d + static_cast<double>(c.task.boxes.size()) * box[0] * box[1] * box[2];
-  const int threads = o.threads > 0 ? o.threads : exec::hardware_threads();
-  task::check_work(e, o.limits, "evolve: one evaluation (a robot filling the design space)", threads);
-}
-
 void run_evolve(const EvolveOptions& o) {
   const exec::MpiWorld world = exec::mpi_world();
   if (world.rank != 0) {
@@ -79,25 +61,15 @@ void run_evolve(const EvolveOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
 
-  experiment::ExperimentConfig config;
-  std::string name;
-  if (!o.config.empty()) {
-    config = experiment::load_experiment(o.config, overrides);
-    name = std::filesystem::path(o.config).stem().string();
-  } else if (std::filesystem::exists(experiment::kQuickConfigPath)) {
-    config = experiment::load_experiment(experiment::kQuickConfigPath, overrides);
-    name = "quick";
-  } else {
-    config = experiment::parse_experiment(experiment::kQuickConfig, "(built-in quick.toml)", overrides);
-    name = "quick";
-  }
+  const experiment::NamedConfig named = experiment::load_config_or_quick(o.config, overrides);
+  const experiment::ExperimentConfig& config = named.config;
   if (o.print_config) {
     std::fputs(experiment::resolved_toml(config).c_str(), stdout);
     return;
   }
-  check_evaluation_work(config, o);
+  experiment::check_evaluation_work(config, o.threads, o.limits);
   experiment::ExperimentOptions options;
-  options.out = o.out.empty() ? "results/" + name : o.out;
+  options.out = o.out.empty() ? "results/" + named.name : o.out;
   options.threads = o.threads;
   options.resume = o.resume;
   options.run_indices = o.run_index;

@@ -332,6 +332,15 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
   check_task_geometry(c, ctx);
 }
 
+// The keys of `root` over the defaults, every value and the whole checked.
+ExperimentConfig configure(const toml::table& root, const Context& ctx) {
+  ExperimentConfig c;
+  keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
+  check_whole(c, ctx);
+  c.source = ctx.source;
+  return c;
+}
+
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
@@ -347,12 +356,15 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   Context ctx;
   ctx.source = source;
   for (const std::string& o : overrides) apply_override(root, o, ctx);
-  ExperimentConfig c;
-  keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
-  check_whole(c, ctx);
-  c.source = source;
+  ExperimentConfig c = configure(root, ctx);
   c.overrides = overrides;
   return c;
+}
+
+ExperimentConfig experiment_from_toml(const toml::table& root, const std::string& source) {
+  Context ctx;
+  ctx.source = source;
+  return configure(root, ctx);
 }
 
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides) {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "develop/config.h"
 #include "evolve/afp.h"
 #include "evolve/crossover.h"
@@ -77,6 +79,10 @@ ExperimentConfig load_experiment(const std::string& path, const std::vector<std:
 // The same from TOML text; `source` names it in messages.
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
                                   const std::vector<std::string>& overrides = {});
+
+// The same from a table laid out as a config file (built in code: the Python module's keyword
+// settings, docs/python.md); `source` names it in messages.
+ExperimentConfig experiment_from_toml(const toml::table& root, const std::string& source);
 
 // The resolved config: every key with its value, as TOML that parse_experiment reads back to the
 // same config; comments record the source file and the overrides.

@@ -1,0 +1,27 @@
+// What `evovox evolve` does before run_experiment, shared with the Python module's evolve()
+// (docs/python.md): which config it reads, the results folder it defaults to, and the work check
+// of one evaluation (docs/reliability.md, "Limits").
+#pragma once
+#include <string>
+#include <vector>
+
+#include "experiment/config.h"
+#include "task/work_limits.h"
+
+namespace evovox::experiment {
+
+struct NamedConfig {
+  ExperimentConfig config;
+  std::string name;  // the config file's stem ("quick" for the default): results/<name>
+};
+
+// The config file `path` with `overrides` (--set); with no path, configs/quick.toml when that file
+// is in the working folder, else the built-in quick config (quick_config.h). Throws InputError.
+NamedConfig load_config_or_quick(const std::string& path, const std::vector<std::string>& overrides);
+
+// Refuses (InputError) an experiment whose one evaluation of the largest body the design space
+// holds, in the stiffest and lightest of its materials, times the `threads` evaluations that run at
+// once (0: every hardware thread), is past `limits` (task/work_limits.h).
+void check_evaluation_work(const ExperimentConfig& config, int threads, const task::WorkLimits& limits);
+
+}  // namespace evovox::experiment
