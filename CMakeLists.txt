@@ -46,6 +46,31 @@ if(EVOVOX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (python/, docs/python.md), built for Debian's interpreter by default: numpy and
+# pybind11 come from Debian packages (scripts/setup.sh), which a python3 earlier on PATH (pyenv) does
+# not see. Off under the sanitizers: a sanitized extension needs libasan preloaded into an
+# unsanitized interpreter, whose own allocations LeakSanitizer then reports; the library code under
+# the module is the code the sanitized C++ tests run.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and tested with")
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG QUIET)
+set(evovox_python_found OFF)
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND AND NOT EVOVOX_SANITIZE)
+  set(evovox_python_found ON)
+endif()
+option(EVOVOX_PYTHON "Build the Python module evovox (needs pybind11-dev, python3-dev, python3-numpy)" ${evovox_python_found})
+if(EVOVOX_PYTHON)
+  if(NOT (Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND))
+    message(FATAL_ERROR "EVOVOX_PYTHON is ON but Python 3 with numpy, or pybind11, was not found "
+                        "(bash scripts/setup.sh, or -DEVOVOX_PYTHON=OFF)")
+  endif()
+  # The module links the static libraries into a shared object. Calls within a library stay direct
+  # (-fno-semantic-interposition: nothing interposes them), so the engine runs as fast as without
+  # (docs/python.md, "Speed").
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
@@ -105,6 +130,19 @@ add_executable(evovox ${app_sources} ${CMAKE_BINARY_DIR}/generated/bench_blob110
 target_include_directories(evovox PRIVATE ${CMAKE_SOURCE_DIR}/apps/evovox)
 target_link_libraries(evovox PRIVATE evovox_experiment evovox_report CLI11::CLI11)
 
+if(EVOVOX_PYTHON)
+  # python/*.cpp into build/python/evovox.cpython-*.so: `PYTHONPATH=build/python python3 -c "import evovox"`.
+  file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/*.cpp)
+  pybind11_add_module(evovox_python ${python_sources})
+  set_target_properties(evovox_python PROPERTIES OUTPUT_NAME evovox LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+  target_compile_definitions(evovox_python PRIVATE EVOVOX_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(evovox_python PRIVATE evovox_experiment evovox_report Python3::NumPy)
+  # Installed into the prefix's site-packages: PYTHONPATH=PREFIX/lib/python3.X/site-packages.
+  set(EVOVOX_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+      CACHE STRING "Where cmake --install puts the Python module, under the prefix")
+  install(TARGETS evovox_python LIBRARY DESTINATION ${EVOVOX_PYTHON_INSTALL_DIR})
+endif()
+
 if(EVOVOX_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -135,6 +173,19 @@ if(EVOVOX_TESTS)
   # that .ci/run runs for a bounded time under AddressSanitizer and UBSan.
   add_executable(evovox_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz/fuzz_readers.cpp)
   target_link_libraries(evovox_fuzz PRIVATE evovox_experiment evovox_report)
+  # The Python tests and examples (python/tests/, examples/, docs/python.md), against the module and
+  # the program of this build; the examples at a tiny scale.
+  if(EVOVOX_PYTHON)
+    set(evovox_python_env PYTHONPATH=${CMAKE_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
+        EVOVOX_BINARY=$<TARGET_FILE:evovox> EVOVOX_SOURCE_DIR=${CMAKE_SOURCE_DIR})
+    add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+    add_test(NAME python.example_deap_ga COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/deap_ga.py
+             --population 4 --generations 1 --duration 0.2 --threads 2)
+    add_test(NAME python.example_plot_trajectory COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/plot_trajectory.py
+             --seed 1 --duration 0.2 --out ${CMAKE_BINARY_DIR}/python/trajectory.png)
+    set_tests_properties(python.pytest python.example_deap_ga python.example_plot_trajectory PROPERTIES
+                         ENVIRONMENT "${evovox_python_env}" TIMEOUT 600)
+  endif()
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)

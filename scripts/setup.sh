@@ -11,6 +11,7 @@ PACKAGES=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev
   libcairo2-dev gnuplot-nox ffmpeg nodejs chromium
   openmpi-bin libopenmpi-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-deap python3-matplotlib
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

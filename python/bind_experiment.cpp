@@ -1,0 +1,86 @@
+// Experiments and reports (docs/python.md, "Experiments"): what `evovox evolve` and `evovox
+// report` run, from the same library calls, with the GIL released while they run.
+#include <optional>
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "experiment/experiment.h"
+#include "experiment/launch.h"
+#include "module.h"
+#include "report/report.h"
+
+namespace evovox::python {
+
+namespace {
+
+// `set` as --set KEY=VALUE overrides, in the dict's order.
+std::vector<std::string> overrides_of(const py::dict& set) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : set) {
+    const std::string key = py::str(k);
+    out.push_back(key + "=" + settings_text(v, "evovox.evolve: set", key));
+  }
+  return out;
+}
+
+py::dict evolve(const std::optional<std::string>& config, const std::optional<std::string>& out, const py::dict& set,
+                int threads, bool resume) {
+  const experiment::NamedConfig named = experiment::load_config_or_quick(config.value_or(""), overrides_of(set));
+  experiment::check_evaluation_work(named.config, threads, task::WorkLimits{});
+  experiment::ExperimentOptions options;
+  options.out = out.value_or("results/" + named.name);
+  options.threads = threads;
+  options.resume = resume;
+  options.progress = 0;  // plain lines: a notebook is no terminal
+  experiment::ExperimentSummary s;
+  {
+    py::gil_scoped_release release;
+    s = experiment::run_experiment(named.config, options);
+  }
+  py::dict d;
+  d["out"] = options.out;
+  d["runs_computed"] = s.runs_computed;
+  d["runs_resumed"] = s.runs_resumed;
+  d["runs_complete"] = s.runs_complete;
+  d["generations_computed"] = s.generations_computed;
+  d["wall_s"] = s.wall_s;
+  return d;
+}
+
+py::dict report(const std::string& folder, const std::vector<std::string>& replays, bool record,
+                std::optional<double> multi_target_duration) {
+  report::ReportOptions options;
+  options.replays = replays;
+  options.record = record;
+  if (multi_target_duration) options.multi_target_duration = *multi_target_duration;
+  report::ReportFiles r;
+  {
+    py::gil_scoped_release release;
+    r = report::make_report(folder, options);
+  }
+  py::dict d;
+  d["dir"] = r.dir;
+  d["files"] = r.files;
+  d["missing"] = r.missing;
+  d["warnings"] = r.warnings;
+  return d;
+}
+
+}  // namespace
+
+void bind_experiment(py::module_& m) {
+  m.def("evolve", &evolve, py::arg("config") = py::none(), py::arg("out") = py::none(), py::arg("set") = py::dict(),
+        py::arg("threads") = 0, py::arg("resume") = false,
+        "Run an experiment, as `evovox evolve --config CONFIG --out OUT --set KEY=VALUE... --threads N`: no config "
+        "is the quick one, no out is results/<config name>. `set` maps config keys (docs/evolve.md) to values, "
+        "e.g. {'evolution.generations': 3, 'experiment.conditions': ['ground']}; a bad key or value raises "
+        "ValueError with the CLI's message. Progress is printed to stdout, one line per generation. Returns the "
+        "summary: out, runs_computed, runs_resumed, runs_complete, generations_computed, wall_s.");
+  m.def("report", &report, py::arg("folder"), py::arg("replays") = std::vector<std::string>{},
+        py::arg("record") = true, py::arg("multi_target_duration") = py::none(),
+        "Write the report of a results folder, as `evovox report FOLDER` (docs/report.md); record=False is "
+        "--no-replays. Returns dir, files, missing and warnings.");
+}
+
+}  // namespace evovox::python

@@ -1,0 +1,119 @@
+// Genomes, growth and robots (docs/python.md, "Robots"): the same functions as `evovox develop`.
+#include <vector>
+
+#include <pybind11/stl.h>
+
+#include "base/error.h"
+#include "base/text.h"
+#include "develop/body.h"
+#include "develop/grow.h"
+#include "develop/materials.h"
+#include "develop/random_robot.h"
+#include "experiment/config.h"
+#include "io/robot_json.h"
+#include "module.h"
+#include "task/scene.h"
+
+namespace evovox::python {
+
+namespace {
+
+Genome genome_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& weights) {
+  if (weights.ndim() != 1) throw InputError("Genome: weights: expected a 1-D array of 245 numbers");
+  return {develop::genome_from_weights(std::vector<double>(weights.data(), weights.data() + weights.size()),
+                                       "Genome")};
+}
+
+py::array_t<double> weights_of(const Genome& g) {
+  return py::array_t<double>(static_cast<py::ssize_t>(g.weights.size()), g.weights.data());
+}
+
+// As `evovox develop --seed N`: the first genome of the seed's stream that grows a valid body
+// (docs/model.md §4.5), or with `first` the stream's first genome whatever it grows.
+Genome random_genome(std::uint64_t seed, bool first) {
+  if (first) return {develop::random_genome(seed)};
+  Rng rng(seed);
+  develop::Grower grower;
+  return {develop::grow_random_valid(rng, grower).genome};
+}
+
+// The [develop] keys of an experiment config (docs/evolve.md), checked as a config file's.
+develop::Robot develop_robot(const Genome& genome, const py::kwargs& settings) {
+  toml::table root;
+  root.insert("develop", settings_table(settings, "evovox.develop"));
+  const develop::DevelopConfig config = experiment::experiment_from_toml(root, "evovox.develop").develop;
+  py::gil_scoped_release release;
+  return develop::make_robot(develop::Grower(config).grow(genome.weights).body, &genome.weights);
+}
+
+py::array_t<int> cells_of(const develop::Robot& r) {
+  py::array_t<int> out({static_cast<py::ssize_t>(r.cells.size()), py::ssize_t{4}});
+  auto a = out.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    const develop::RobotCell& c = r.cells[static_cast<std::size_t>(i)];
+    a(i, 0) = c.x, a(i, 1) = c.y, a(i, 2) = c.z, a(i, 3) = c.material;
+  }
+  return out;
+}
+
+py::dict counts_of(const develop::Robot& r) {
+  py::dict d;
+  const std::vector<int> counts = develop::material_counts(r);
+  for (std::size_t m = 0; m < counts.size(); ++m) d[py::str(r.palette[m].name)] = counts[m];
+  return d;
+}
+
+void bind_genome(py::module_& m) {
+  py::class_<Genome>(m, "Genome",
+                              "The 245 weights of the growth network, each in [-1, 1] (docs/model.md §4.1).")
+      .def(py::init(&genome_of), py::arg("weights"), "From 245 numbers in [-1, 1]; others raise ValueError.")
+      .def_property_readonly("weights", &weights_of, "The weights as a float64 array (a copy).")
+      .def("__len__", [](const Genome& g) { return g.weights.size(); });
+  m.def("random_genome", &random_genome, py::arg("seed"), py::arg("first") = false,
+        "The genome `evovox develop --seed SEED` grows: the first of the seed's stream whose body is valid "
+        "(docs/model.md §4.5); first=True: the stream's first genome, valid or not (--first).");
+  m.def("develop", &develop_robot, py::arg("genome"),
+        "Grow a genome into a Robot with the paper's palette. Settings are the [develop] keys of an experiment "
+        "config (docs/evolve.md), e.g. develop(g, steps=50); a bad key or value raises ValueError.");
+}
+
+void bind_robot_class(py::module_& m) {
+  py::class_<develop::Robot>(m, "Robot", "A robot: a grown body, its palette and genome (docs/develop.md).")
+      .def_static("read", &io::read_robot, py::arg("path"), "Read a robot file (evovox develop -o).")
+      .def("write", [](const develop::Robot& r, const std::string& path) { io::write_robot(r, path); },
+           py::arg("path"), "Write the robot file, as `evovox develop -o` does (atomically).")
+      .def("to_scene", [](const develop::Robot& r, const std::string& env, const py::kwargs& settings) {
+            return task::build_scene(r, environment(env), task_config(settings, "paper", "Robot.to_scene")).def;
+          }, py::arg("env") = "ground",
+          "The evaluation scene (docs/task.md): the robot and the box in environment `env`; keyword arguments "
+          "are task keys as for evaluate().")
+      .def_property_readonly("cells", &cells_of, "Cells as an (n, 4) int array of x, y, z, material (palette index).")
+      .def_property_readonly("materials", [](const develop::Robot& r) {
+            std::vector<std::string> names;
+            for (const develop::RobotMaterial& mat : r.palette) names.push_back(mat.name);
+            return names;
+          }, "The palette's material names.")
+      .def_property_readonly("counts", &counts_of, "Voxels of each material, by name.")
+      .def_property_readonly("body_hash", [](const develop::Robot& r) { return hex64(develop::body_hash(r.cells)); },
+                             "The body hash (16 hex digits), as in the robot file and evaluation caches.")
+      .def_property_readonly("validity", [](const develop::Robot& r) {
+            return std::string(develop::validity_name(develop::check_validity(develop::body_of(r))));
+          }, "'valid', or why the body is not (docs/model.md §4.5).")
+      .def_property_readonly("design_space", [](const develop::Robot& r) { return r.design_space; })
+      .def_property_readonly("voxel_size", [](const develop::Robot& r) { return r.voxel_size; }, "m")
+      .def_property_readonly("genome", [](const develop::Robot& r) -> py::object {
+            if (r.genome.empty()) return py::none();
+            return py::cast(Genome{develop::genome_from_weights(r.genome, "Robot.genome")});
+          }, "The Genome that grew it, or None.")
+      .def("__len__", [](const develop::Robot& r) { return r.cells.size(); }, "The number of voxels.")
+      .def("__eq__", [](const develop::Robot& a, const develop::Robot& b) { return a == b; });
+}
+
+}  // namespace
+
+void bind_robot(py::module_& m) {
+  bind_genome(m);
+  bind_robot_class(m);
+}
+
+}  // namespace evovox::python

@@ -1,0 +1,27 @@
+// `import evovox` (docs/python.md): the module, its exceptions and its version. The library's error
+// types become Python's: InputError -> ValueError (the message the CLI prints), OutputError ->
+// OSError; divergence in Simulation -> evovox.DivergedError, a RuntimeError.
+#include "base/error.h"
+#include "module.h"
+
+PYBIND11_MODULE(evovox, m) {
+  namespace py = pybind11;
+  using namespace evovox::python;
+  m.doc() = "evovox: grow, simulate, score and evolve soft robots (docs/python.md).";
+  py::register_exception<DivergedError>(m, "DivergedError", PyExc_RuntimeError);
+  // Translators run newest first; what this one does not catch goes on to the next.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const evovox::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const evovox::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
+  bind_scene(m);
+  bind_robot(m);
+  bind_evaluate(m);
+  bind_experiment(m);
+  m.attr("__version__") = EVOVOX_VERSION;
+}

@@ -1,0 +1,64 @@
+// Python values as TOML nodes (module.h): the key tables then check them as they check a file.
+#include <memory>
+
+#include "base/error.h"
+#include "base/keys.h"
+#include "module.h"
+#include "task/scenario_toml.h"
+
+namespace evovox::python {
+
+namespace {
+
+std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key);
+
+toml::array array_of(const py::handle& items, const std::string& source, const std::string& key) {
+  toml::array a;
+  for (const py::handle& item : items) a.push_back(std::move(*node_of(item, source, key)));
+  return a;
+}
+
+toml::table table_of(const py::dict& d, const std::string& source, const std::string& prefix) {
+  toml::table t;
+  for (const auto& [k, v] : d) {
+    const std::string name = py::str(k);
+    t.insert_or_assign(name, std::move(*node_of(v, source, prefix.empty() ? name : prefix + "." + name)));
+  }
+  return t;
+}
+
+// bool before int: a Python bool is an int.
+std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return std::make_unique<toml::value<bool>>(v.cast<bool>());
+  if (py::isinstance<py::int_>(v)) return std::make_unique<toml::value<int64_t>>(v.cast<int64_t>());
+  if (py::isinstance<py::float_>(v)) return std::make_unique<toml::value<double>>(v.cast<double>());
+  if (py::isinstance<py::str>(v)) return std::make_unique<toml::value<std::string>>(v.cast<std::string>());
+  if (py::isinstance<py::dict>(v)) return std::make_unique<toml::table>(table_of(v.cast<py::dict>(), source, key));
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v) || py::isinstance<py::array>(v)) {
+    const py::object items = py::isinstance<py::array>(v) ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
+    return std::make_unique<toml::array>(array_of(items, source, key));
+  }
+  // numpy's scalars: integers have __index__, floats __float__.
+  if (py::hasattr(v, "__index__")) return std::make_unique<toml::value<int64_t>>(py::int_(py::reinterpret_borrow<py::object>(v)).cast<int64_t>());
+  if (py::hasattr(v, "__float__")) return std::make_unique<toml::value<double>>(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
+  throw InputError(source + ": " + key + ": expected a bool, int, float, str, list or dict, got a " +
+                   std::string(py::str(v.get_type().attr("__name__"))));
+}
+
+}  // namespace
+
+toml::table settings_table(const py::dict& settings, const std::string& source) {
+  return table_of(settings, source, "");
+}
+
+std::string settings_text(const py::handle& value, const std::string& source, const std::string& key) {
+  return node_text(*node_of(value, source, key));
+}
+
+task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source) {
+  return task::task_config_from_toml(settings_table(settings, source), source, task::load_scenario(scenario));
+}
+
+physics::Environment environment(const std::string& name) { return physics::environment_preset(name, "env"); }
+
+}  // namespace evovox::python

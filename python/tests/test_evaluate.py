@@ -1,0 +1,121 @@
+"""Evaluations from Python, against `evovox evaluate --json` of the same build."""
+import json
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import evovox
+from conftest import SOURCE_DIR, cli_error, run_cli
+
+PUSHER = SOURCE_DIR / "tests" / "data" / "task" / "pusher.json"
+
+
+def without_wall(result_json):
+    fields = json.loads(result_json)
+    del fields["wall_s"]
+    return fields
+
+
+def cli_results(robot, *args):
+    code, out, err = run_cli("evaluate", robot, "--json", *args)
+    assert code in (0, 2), err
+    return [json.loads(line) for line in out.splitlines()]
+
+
+@pytest.mark.parametrize("env", ["ground", "water"])
+def test_same_fitness_bits_as_the_program(robot_file, env):
+    [cli] = cli_results(robot_file, "--env", env, "--duration", 0.5)
+    ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env=env, duration=0.5)
+    assert ours.fitness.hex() == float(cli["fitness"]).hex()
+    del cli["wall_s"]
+    assert without_wall(ours.to_json()) == cli
+    assert ours.robot_end.shape == (3,) and ours.box_end.shape == (1, 3)
+
+
+def test_task_settings_are_the_scenario_keys(robot_file, tmp_path):
+    scenario = tmp_path / "small.toml"
+    scenario.write_text('duration = 0.3\n[box]\nsize = [2, 2, 2]\n[physics]\ndt_frac = 0.5\n')
+    [cli] = cli_results(robot_file, "--env", "ground", "--scenario", scenario)
+    robot = evovox.Robot.read(str(robot_file))
+    ours = evovox.evaluate(robot, duration=0.3, box={"size": [2, 2, 2]}, physics={"dt_frac": 0.5})
+    del cli["wall_s"]
+    assert without_wall(ours.to_json()) == cli
+    from_file = evovox.evaluate(robot, scenario=str(scenario))
+    assert without_wall(from_file.to_json()) == cli
+
+
+@pytest.mark.parametrize("setting, toml", [({"durationz": 1.0}, "durationz = 1.0"),
+                                           ({"duration": -1.0}, "duration = -1.0"),
+                                           ({"physics": {"dt_frac": "fast"}}, '[physics]\ndt_frac = "fast"')])
+def test_bad_settings_raise_the_programs_message(robot_file, tmp_path, setting, toml):
+    scenario = tmp_path / "bad.toml"
+    scenario.write_text(toml + "\n")
+    cli = cli_error("evaluate", robot_file, "--env", "ground", "--scenario", scenario)
+    with pytest.raises(ValueError) as e:
+        evovox.evaluate(evovox.Robot.read(str(robot_file)), **setting)
+    # The program names FILE:LINE, the module the call; the rest is the same text.
+    assert str(e.value).startswith("evovox.evaluate: ")
+    assert str(e.value).split(": ", 1)[1] == cli.split(": ", 1)[1]
+
+
+def test_a_bad_environment_is_refused(robot_file):
+    with pytest.raises(ValueError, match="env.*ground.*water"):
+        evovox.evaluate(evovox.Robot.read(str(robot_file)), env="lava")
+
+
+def test_divergence_is_a_result_with_the_programs_reason(robot_file, tmp_path):
+    scenario = tmp_path / "fast.toml"
+    scenario.write_text("[physics]\nmax_speed = 1e-9\n")
+    [cli] = cli_results(robot_file, "--env", "ground", "--scenario", scenario)
+    ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), physics={"max_speed": 1e-9})
+    assert ours.diverged and cli["diverged"] and ours.reason == cli["reason"]
+    assert np.isnan(ours.fitness)
+
+
+def test_record_keeps_the_trajectory_and_the_result(robot_file):
+    robot = evovox.Robot.read(str(robot_file))
+    plain = evovox.evaluate(robot, duration=0.2)
+    recorded = evovox.evaluate(robot, duration=0.2, record=True, frame_rate=50)
+    assert without_wall(recorded.to_json()) == without_wall(plain.to_json())
+    traj = recorded.trajectory
+    frames, n = len(traj["t"]), recorded.scene_voxels
+    assert frames == 11 and traj["t"][0] == 0.0 and traj["t"][-1] == plain.t_end  # 0, 0.02, ..., 0.18, the end
+    assert traj["positions"].shape == (frames, n, 3) and traj["positions"].dtype == np.float64
+    assert traj["orientations"].shape == (frames, n, 4)
+    assert list(traj["part"]).count(-1) == len(robot) and plain.trajectory is None
+    robot_rows = traj["part"] == -1
+    np.testing.assert_allclose(traj["positions"][0][robot_rows].mean(axis=0), plain.robot_start, atol=0.01)
+
+
+def test_evaluate_many_equals_evaluate(robot_file):
+    robots = [evovox.Robot.read(str(robot_file)), evovox.Robot.read(str(PUSHER)),
+              evovox.develop(evovox.random_genome(2))]
+    many = evovox.evaluate_many(robots, env="water", threads=2, duration=0.2)
+    assert [without_wall(r.to_json()) for r in many] == \
+        [without_wall(evovox.evaluate(r, env="water", duration=0.2).to_json()) for r in robots]
+
+
+def test_evaluations_in_two_threads_overlap(robot_file):
+    """The GIL is released while evaluating: two Python threads are inside evaluate() at once. Were
+    it held, the second thread could not start its call until the first returned, and the two
+    intervals would share at most the few bytecodes around each call."""
+    robot = evovox.Robot.read(str(robot_file))
+    intervals = [None, None]
+    barrier = threading.Barrier(2)
+
+    def work(k):
+        barrier.wait()
+        start = time.perf_counter()
+        evovox.evaluate(robot, duration=1.0)
+        intervals[k] = (start, time.perf_counter())
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    shared = min(end for _, end in intervals) - max(start for start, _ in intervals)
+    shortest = min(end - start for start, end in intervals)
+    assert shared > 0.5 * shortest, intervals
