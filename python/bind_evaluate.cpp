@@ -56,14 +56,14 @@ struct Result {
 Result evaluate_one(const develop::Robot& robot, const std::string& env, bool record, double frame_rate,
                     const std::string& scenario, const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate");
-  const physics::Environment environment_ = environment(env);
+  const physics::Environment medium = environment(env);
   Frames frames;
   task::EvaluationResult r;
   {
     py::gil_scoped_release release;
-    r = record ? task::evaluate_frames(robot, environment_, config, frame_rate,
+    r = record ? task::evaluate_frames(robot, medium, config, frame_rate,
                                        [&](const task::TaskSimulation& sim) { frames.add(sim); })
-               : task::evaluate(robot, environment_, config);
+               : task::evaluate(robot, medium, config);
   }
   return {r, record ? py::object(frames.arrays()) : py::none()};
 }
@@ -71,12 +71,12 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
 std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, const std::string& env, int threads,
                                   const std::string& scenario, const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
-  const physics::Environment environment_ = environment(env);
+  const physics::Environment medium = environment(env);
   std::vector<task::EvaluationResult> results(robots.size());
   {
     py::gil_scoped_release release;
     exec::ThreadPool pool(threads > 0 ? threads : exec::hardware_threads());
-    pool.run(robots.size(), [&](std::size_t i) { results[i] = task::evaluate(robots[i], environment_, config); });
+    pool.run(robots.size(), [&](std::size_t i) { results[i] = task::evaluate(robots[i], medium, config); });
   }
   std::vector<Result> out;
   for (const task::EvaluationResult& r : results) out.push_back({r});
