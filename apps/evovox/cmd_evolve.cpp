@@ -16,7 +16,7 @@
 #include "config_options.h"
 #include "experiment/config.h"
 #include "experiment/experiment.h"
-#include "experiment/quick_config.h"
+#include "experiment/launch.h"
 #include "exec/mpi_backend.h"
 #include "base/error.h"
 #include "exec/thread_pool.h"
@@ -39,39 +39,6 @@ struct EvolveOptions {
   task::WorkLimits limits;
 };
 
-// One evaluation of the largest body the design space holds, in the stiffest and lightest of its
-// materials (task/work_limits.h), times the evaluations that run at once.
-void check_evaluation_work(const experiment::ExperimentConfig& c, const EvolveOptions& o) {
-  double stiffest = c.task.box_material.youngs_modulus, lightest = c.task.box_material.density;
-  for (const develop::RobotMaterial& m : c.palette) {
-    stiffest = std::max(stiffest, m.youngs_modulus);
-    lightest = std::min(lightest, m.density);
-  }
-  task::WorkEstimate e;
-  e.dt = task::smallest_dt(stiffest, lightest, c.voxel_size, c.task.dt_frac);
-  e.duration = c.task.duration;
-  const double d = c.develop.design_size;
-  const auto& box = c.task.box_size;
-  e.voxels = d * d * d + static_cast<double>(c.task.boxes.size()) * box[0] * box[1] * box[2];
-  const int threads = o.threads > 0 ? o.threads : exec::hardware_threads();
-  task::check_work(e, o.limits, "evolve: one evaluation (a robot filling the design space)", threads);
-}
-
-// The experiment of --config and --set; without --config the quick experiment, from
-// configs/quick.toml or, where that file is not, built in.
-experiment::ExperimentConfig evolve_config(const EvolveOptions& o) {
-  std::vector<std::string> runs;
-  if (o.runs > 0) runs.push_back("experiment.runs=" + std::to_string(o.runs));
-  ConfigOptions from = o.config;
-  if (from.config.empty() && std::filesystem::exists(experiment::kQuickConfigPath)) {
-    from.config = experiment::kQuickConfigPath;
-  }
-  if (!from.config.empty()) return load_config(from, runs);
-  std::vector<std::string> overrides = from.sets;
-  overrides.insert(overrides.end(), runs.begin(), runs.end());
-  return experiment::parse_experiment(experiment::kQuickConfig, "(built-in quick.toml)", overrides);
-}
-
 void run_evolve(const EvolveOptions& o) {
   const exec::MpiWorld world = exec::mpi_world();
   if (world.rank != 0) {
@@ -84,15 +51,17 @@ void run_evolve(const EvolveOptions& o) {
     ~StopWorkers() { exec::mpi_stop_workers(); }
   } stop_workers;
   if (o.list_keys) return print_config_keys();
-  const experiment::ExperimentConfig config = evolve_config(o);
-  const std::string name = o.config.config.empty() ? "quick" : std::filesystem::path(o.config.config).stem().string();
+  std::vector<std::string> overrides = o.config.sets;
+  if (o.runs > 0) overrides.push_back("experiment.runs=" + std::to_string(o.runs));
+  const experiment::NamedConfig named = experiment::load_config_or_quick(o.config.config, overrides);
+  const experiment::ExperimentConfig& config = named.config;
   if (o.print_config) {
     std::fputs(experiment::resolved_toml(config).c_str(), stdout);
     return;
   }
-  check_evaluation_work(config, o);
+  experiment::check_evaluation_work(config, o.threads, o.limits);
   experiment::ExperimentOptions options;
-  options.out = o.out.empty() ? "results/" + name : o.out;
+  options.out = o.out.empty() ? "results/" + named.name : o.out;
   options.threads = o.threads;
   options.resume = o.resume;
   options.run_indices = o.run_index;
