@@ -54,9 +54,9 @@ struct Result {
 };
 
 Result evaluate_one(const develop::Robot& robot, const std::string& env, bool record, double frame_rate,
-                    const std::string& scenario, const py::kwargs& settings) {
+                    const std::string& scenario, const py::dict& environment_settings, const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate");
-  const physics::Environment medium = environment(env);
+  const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate");
   Frames frames;
   task::EvaluationResult r;
   {
@@ -69,9 +69,10 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
 }
 
 std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, const std::string& env, int threads,
-                                  const std::string& scenario, const py::kwargs& settings) {
+                                  const std::string& scenario, const py::dict& environment_settings,
+                                  const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
-  const physics::Environment medium = environment(env);
+  const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate_many");
   std::vector<task::EvaluationResult> results(robots.size());
   {
     py::gil_scoped_release release;
@@ -135,15 +136,18 @@ void bind_evaluate(py::module_& m) {
   bind_result(m);
   m.def("evaluate", &evaluate_one, py::arg("robot"), py::arg("env") = "ground", py::arg("record") = false,
         py::arg("frame_rate") = task::kDefaultFrameRate, py::arg("scenario") = "paper",
+        py::arg("environment") = py::dict(),
         "Score a Robot on the box-pushing task in `env` ('ground' or 'water'), as `evovox evaluate --env ENV`. "
         "Keyword arguments are the task's keys over the scenario's (docs/task.md): duration=2.0, "
         "phase_update_interval=..., scored_box=..., boxes=[{'centre': [x, y]}], box={'size': [2, 2, 2]}, "
-        "physics={'dt_frac': 0.5}; a bad key or value raises ValueError. record=True keeps the trajectory "
+        "physics={'dt_frac': 0.5}; a bad key or value raises ValueError. environment={...} sets the keys of "
+        "`env`'s [environment.<env>] section (docs/readings.md), e.g. environment={'gravity': False, "
+        "'global_damper': 'viscosity'}, as --set environment.<env>.KEY=VALUE. record=True keeps the trajectory "
         "(frame_rate frames per simulated second) as arrays in Result.trajectory.");
   m.def("evaluate_many", &evaluate_many, py::arg("robots"), py::arg("env") = "ground", py::arg("threads") = 0,
-        py::arg("scenario") = "paper",
+        py::arg("scenario") = "paper", py::arg("environment") = py::dict(),
         "Score many Robots in `env` on `threads` threads (0: every hardware thread), the GIL released; returns "
-        "the Results in the robots' order (each equal to evaluate()'s). Keyword task settings as for evaluate().");
+        "the Results in the robots' order (each equal to evaluate()'s). Keyword task settings and environment= as for evaluate().");
 }
 
 }  // namespace evovox::python

@@ -43,7 +43,10 @@ std::string settings_text(const py::handle& value, const std::string& source, co
 // The task config of keyword task settings over a scenario ("paper", "multi-target" or a .toml
 // file), read by the scenario file's key table (task/task_keys.h); `source` names the call.
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source);
-// An environment preset by name ("ground", "water"), as --env.
-physics::Environment environment(const std::string& name);
+// An environment preset by name ("ground", "water"), as --env, with `settings` (the keys of an
+// [environment.<env>] section: gravity=False, global_damper="viscosity", ...) over it, read by the
+// environment's key table (task/task_keys.h); `source` names the call.
+physics::Environment environment(const std::string& name, const py::dict& settings = {},
+                                 const std::string& source = "env");
 
 }  // namespace evovox::python

@@ -5,6 +5,7 @@
 #include "base/keys.h"
 #include "module.h"
 #include "task/scenario_toml.h"
+#include "task/task_keys.h"
 
 namespace evovox::python {
 
@@ -59,6 +60,12 @@ task::TaskConfig task_config(const py::dict& settings, const std::string& scenar
   return task::task_config_from_toml(settings_table(settings, source), source, task::load_scenario(scenario));
 }
 
-physics::Environment environment(const std::string& name) { return physics::environment_preset(name, "env"); }
+physics::Environment environment(const std::string& name, const py::dict& settings, const std::string& source) {
+  physics::Environment env = physics::environment_preset(name, "env");
+  const std::string where = source + ": environment";  // "evovox.evaluate: environment: gravity: ..."
+  task::environment_keys().apply(settings_table(settings, where), env,
+                                 [&where](const std::string&, const toml::node&) { return where; });
+  return env;
+}
 
 }  // namespace evovox::python

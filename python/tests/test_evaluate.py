@@ -60,6 +60,29 @@ def test_bad_settings_raise_the_programs_message(robot_file, tmp_path, setting, 
     assert str(e.value).split(": ", 1)[1] == cli.split(": ", 1)[1]
 
 
+@pytest.mark.parametrize("env, key, value", [("water", "global_damper", "off"), ("water", "gravity", False),
+                                             ("ground", "friction", False)])
+def test_environment_settings_are_the_environment_keys(robot_file, env, key, value):
+    toml = {"off": "off", False: "false"}[value]
+    [cli] = cli_results(robot_file, "--env", env, "--duration", 0.3, "--set", f"environment.{env}.{key}={toml}")
+    [default] = cli_results(robot_file, "--env", env, "--duration", 0.3)
+    ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env=env, duration=0.3, environment={key: value})
+    assert ours.fitness.hex() == float(cli["fitness"]).hex()
+    assert cli["fitness"] != default["fitness"]  # the key changes the evaluation
+    [many] = evovox.evaluate_many([evovox.Robot.read(str(robot_file))], env=env, duration=0.3,
+                                  environment={key: value})
+    assert many.fitness.hex() == ours.fitness.hex()
+
+
+def test_bad_environment_settings_name_the_key(robot_file):
+    robot = evovox.Robot.read(str(robot_file))
+    expected = r'^evovox.evaluate: environment: gravity: expected true or false, got the string "maybe"'
+    with pytest.raises(ValueError, match=expected):
+        evovox.evaluate(robot, env="water", environment={"gravity": "maybe"})
+    with pytest.raises(ValueError, match=r"^evovox.evaluate: environment: unknown key 'gravityz'"):
+        evovox.evaluate(robot, env="water", environment={"gravityz": False})
+
+
 def test_a_bad_environment_is_refused(robot_file):
     with pytest.raises(ValueError, match="env.*ground.*water"):
         evovox.evaluate(evovox.Robot.read(str(robot_file)), env="lava")
