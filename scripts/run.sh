@@ -6,6 +6,10 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -G Ninja
 cmake --build build
+# The Python module (docs/python.md) into this user's site-packages, where python3 finds it.
+if compgen -G "build/python/evovox*.so" > /dev/null; then
+  cmake --install build --prefix "$HOME/.local" > /dev/null
+fi
 # A second run continues (or finds complete) the runs already in results/quick.
 resume=()
 [ -f results/quick/config.toml ] && resume=(--resume)
