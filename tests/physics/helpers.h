@@ -76,6 +76,22 @@ inline physics::Material floor_material() {
   return m;
 }
 
+// The slide reference's start: a 2x2x2 block of floor_material settled for 0.2 s, then every
+// voxel given 0.5 m/s along x and set slipping.
+inline void start_slide(const physics::Model& m, physics::State& st) {
+  EXPECT_TRUE(physics::run_until(m, st, 0.2));
+  for (int i = 0; i < m.n_voxels; ++i) {
+    st.lin_mom[i] = {0.5 * m.mass[i], st.lin_mom[i].y, st.lin_mom[i].z};
+    st.stuck[i] = 0;
+  }
+}
+// The mass-weighted mean x velocity.
+inline double mean_vx(const physics::Model& m, const physics::State& st) {
+  double p = 0, mass = 0;
+  for (int i = 0; i < m.n_voxels; ++i) p += st.lin_mom[i].x, mass += m.mass[i];
+  return p / mass;
+}
+
 // Runs until t_end, calling sample(state) at t = 0 and at the first step at or after each
 // multiple of `every` (the reference CSVs' sampling rule).
 template <class Sample>

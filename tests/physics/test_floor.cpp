@@ -101,19 +101,13 @@ struct SlideTrace {
 SlideTrace run_slide() {
   const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, floor_material(), floor_settings()));
   physics::State st = physics::make_state(m);
-  EXPECT_TRUE(physics::run_until(m, st, 0.2));
-  for (int i = 0; i < m.n_voxels; ++i) {
-    st.lin_mom[i] = {0.5 * m.mass[i], st.lin_mom[i].y, st.lin_mom[i].z};
-    st.stuck[i] = 0;
-  }
+  start_slide(m, st);
   const double x0 = physics::centre_of_mass(m, st).x, t0 = st.t;
   SlideTrace tr;
   EXPECT_TRUE(run_sampled(m, st, 0.3, 1e-4, [&](const physics::State& state) {
-    double p = 0, mass = 0;
-    for (int i = 0; i < m.n_voxels; ++i) { p += state.lin_mom[i].x; mass += m.mass[i]; }
     tr.t.push_back(state.t - t0);
     tr.dx.push_back(physics::centre_of_mass(m, state).x - x0);
-    tr.vx.push_back(p / mass);
+    tr.vx.push_back(mean_vx(m, state));
   }));
   return tr;
 }

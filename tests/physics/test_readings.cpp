@@ -92,16 +92,10 @@ TEST(Friction, OffABlockSlidesOnAtItsSpeed) {
   s.friction = false;
   const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, floor_material(), s));
   physics::State st = physics::make_state(m);
-  ASSERT_TRUE(physics::run_until(m, st, 0.2));
-  for (int i = 0; i < m.n_voxels; ++i) {
-    st.lin_mom[i] = {0.5 * m.mass[i], st.lin_mom[i].y, st.lin_mom[i].z};
-    st.stuck[i] = 0;
-  }
+  start_slide(m, st);
   const double x0 = physics::centre_of_mass(m, st).x, t0 = st.t;
   ASSERT_TRUE(physics::run_until(m, st, 0.5));
-  double p = 0, mass = 0;
-  for (int i = 0; i < m.n_voxels; ++i) p += st.lin_mom[i].x, mass += m.mass[i];
-  EXPECT_NEAR(p / mass, 0.5, 1e-9);
+  EXPECT_NEAR(mean_vx(m, st), 0.5, 1e-9);
   EXPECT_NEAR(physics::centre_of_mass(m, st).x - x0, 0.5 * (st.t - t0), 1e-9);
 }
 
