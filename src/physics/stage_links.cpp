@@ -212,7 +212,10 @@ struct PackedFrame {
   QuatR to_neg, to_pos;
   Real beyond;
 };
-[[gnu::always_inline]] inline PackedFrame packed_frame(Vec3R u, QuatR q_rel, Real rest, bool small) {
+// squares is |d|^2 - rest^2, formed in double: the stretch |d| - rest is squares / (|d| + rest),
+// with no cancellation in float (|d| from the rounded u loses ~1e-9 m of it, which is more than
+// the stretch of a link turned by 0.4 rad, ~1e-5 m, can afford).
+[[gnu::always_inline]] inline PackedFrame packed_frame(Vec3R u, QuatR q_rel, Real rest, Real squares, bool small) {
   const Vec3R d{u.x + rest, u.y, u.z};
   const Real lateral2 = u.y * u.y + u.z * u.z, length = std::sqrt(d.x * d.x + lateral2);
   // rotation_onto_x(d) is (|d| + d.x, 0, d.z, -d.y) normalised; its squared norm is 2|d|(|d| + d.x).
@@ -221,8 +224,7 @@ struct PackedFrame {
   PackedFrame f;
   f.to_neg = select(small, QuatR{}, QuatR{ahead * inv_norm, 0, d.z * inv_norm, -d.y * inv_norm});
   f.to_pos = f.to_neg * q_rel;
-  // |d| - rest as u.x + lateral^2 / (|d| + d.x): no cancellation of |d| against rest.
-  const Real stretch = u.x + Real(2) * length * lateral2 * inv_norm2;
+  const Real stretch = squares / (length + rest);
   f.u = {small ? u.x : stretch, small ? u.y : Real(0), small ? u.z : Real(0)};
   Real r2_neg, r2_pos;
   f.t1 = rotation_vector_half(f.to_neg, r2_neg);
@@ -243,7 +245,7 @@ void large_angle_forces(const BeamConstants& kc, LinkPacked& p, int n) {
   for (int r = 0; r < n; ++r) {
     const QuatR q_rel{in[kRelW][r], in[kRelX][r], in[kRelY][r], in[kRelZ][r]};
     const Real small = in[kNewSmall][r], inv_rest = in[kInvRest][r];
-    const PackedFrame f = packed_frame(load3(in, kLocalUx, r), q_rel, x[kPackedRest][r], small != 0);
+    const PackedFrame f = packed_frame(load3(in, kLocalUx, r), q_rel, x[kPackedRest][r], x[kPackedSquares][r], small != 0);
     // No damping on the first step or across a mode switch (docs/model.md §2.3).
     const Real damp = small == prev[kSmallAngle][r] ? prev[kDampingValid][r] : Real(0);
     const BeamForces b = beam_forces(kc, x[kPackedModulus][r], x[kPackedModulusSqrt][r], inv_rest, f.u, f.t1, f.t2,
@@ -306,7 +308,10 @@ int pack_flagged(const Block& b, LinkPacked& p, int count) {
   const auto x = p.extra.view();
   for (int r = 0; r < n; ++r) {
     const int k = p.row[r];
-    x[kPackedRest][r] = static_cast<Real>(b.g[kRest][k]);
+    const double rest = b.g[kRest][k];
+    x[kPackedRest][r] = static_cast<Real>(rest);
+    x[kPackedSquares][r] =
+        static_cast<Real>(b.g[kDx][k] * b.g[kDx][k] + b.g[kDy][k] * b.g[kDy][k] + b.g[kDz][k] * b.g[kDz][k] - rest * rest);
     x[kPackedModulus][r] = b.link.modulus[k], x[kPackedModulusSqrt][r] = b.link.modulus_sqrt[k];
     x[kPackedDampNeg][r] = b.link.damp_neg[k], x[kPackedDampPos][r] = b.link.damp_pos[k];
   }

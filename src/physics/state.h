@@ -37,9 +37,10 @@ static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w
 // The large-angle pass's scratch: the block's links that the small-angle passes leave (in or
 // switching to or from large-angle mode, or beyond their series), packed into the first rows,
 // in the layouts of the block's own columns, and the rest of their inputs and results.
+// kPackedSquares: |d|^2 - rest^2, from the gathered offset in double.
 enum LinkPackedExtra : int {
-  kPackedRest, kPackedModulus, kPackedModulusSqrt, kPackedDampNeg, kPackedDampPos, kPackedStrain, kPackedBeyond,
-  kPackedExtraColumns
+  kPackedRest, kPackedSquares, kPackedModulus, kPackedModulusSqrt, kPackedDampNeg, kPackedDampPos, kPackedStrain,
+  kPackedBeyond, kPackedExtraColumns
 };
 struct LinkPacked {
   Columns<Real, kLocalColumns, kLinkBlock> local;

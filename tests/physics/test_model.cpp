@@ -1,11 +1,16 @@
 // Compiling a scene into a Model, the link kinematics, divergence and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
+#include <type_traits>
+#include <vector>
 
 #include "base/error.h"
 #include "helpers.h"
+#include "physics/beam.h"
 #include "physics/link_frame.h"
 #include "physics/measure.h"
 
@@ -161,6 +166,67 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   EXPECT_NEAR(f.u.x, std::hypot(0.01, 0.001) - 0.01, 1e-15);
   EXPECT_NEAR(f.theta1.z, -std::atan2(0.001, 0.01), 1e-12);  // q_a turns d back onto +x
   (void)st;
+}
+
+// The link stage's vectorised passes against link_frame in double and beam.h (the scalar path's
+// formulas), link by link, on a 3x3x3 block whose voxels are displaced by up to 15 % of the
+// pitch and turned by up to 0.2 rad: links stay in, enter and leave large-angle mode, most rotate
+// within the large-angle pass's series (0.4 rad), some beyond it. One step from rest with the
+// bond dashpots off, so the forces depend on this step's frame alone. Tolerances, about 10x the
+// largest differences measured: in float 5e-6 of each force's (moment's) largest component
+// (measured 4.6e-7: the pass forms its frame in float from the rounded u and q_rel) and 1e-6 of
+// the strain (1.7e-7); in double 1e-10 (5.7e-12: the rotation series' own error, ~1e-11 of the
+// angle) and 1e-12 (1.4e-14).
+TEST(Links, LargeAnglePassMatchesTheDoubleFrame) {
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  physics::State st = physics::make_state(m);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> shift(-0.15 * m.s, 0.15 * m.s), turn(-0.2, 0.2), coin(0, 1);
+  for (int i = 0; i < m.n_voxels; ++i) {
+    st.position[i] = physics::Vec3(st.position[i]) + physics::Vec3{shift(rng), shift(rng), shift(rng)};
+    st.orientation[i] = physics::from_rotation_vector({turn(rng), turn(rng), turn(rng)});
+  }
+  std::vector<physics::Flag> mode(m.n_links());
+  for (int l = 0; l < m.n_links(); ++l) {
+    mode[l] = coin(rng) < 0.5;  // the previous step's mode
+    st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(mode[l]);
+  }
+  const physics::State before = st;
+  physics::step(m, st);
+  const physics::BeamConstants k(m.s);
+  const bool in_float = std::is_same_v<physics::Real, float>;
+  const double tol = in_float ? 5e-6 : 1e-10, strain_tol = in_float ? 1e-6 : 1e-12;
+  int packed = 0, beyond = 0, small = 0;
+  for (int l = 0; l < m.n_links(); ++l) {
+    const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2, n = m.link_neg[l], p = m.link_pos[l];
+    const physics::Vec3 offset = physics::Vec3(before.position[p]) - physics::Vec3(before.position[n]);
+    const double rest = 0.5 * (before.rest_size[n] + before.rest_size[p]);
+    const physics::LinkFrame<double> f =
+        physics::link_frame<double>(axis, offset, before.orientation[n], before.orientation[p], rest, mode[l]);
+    const physics::Vec3R u = physics::cast<physics::Real>(f.u), t1 = physics::cast<physics::Real>(f.theta1),
+                         t2 = physics::cast<physics::Real>(f.theta2);
+    const physics::BeamForces b = physics::beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l],
+                                                       static_cast<physics::Real>(1 / rest), u, t1, t2, {}, {}, {}, 0, 0);
+    const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
+    const physics::Vec3R expected[4] = {physics::rotate_inv(to_neg, b.f1), physics::rotate_inv(to_neg, b.m1),
+                                        physics::rotate_inv(to_pos, b.f2), physics::rotate_inv(to_pos, b.m2)};
+    const physics::LinkForce column[4] = {physics::kF1x, physics::kM1x, physics::kF2x, physics::kM2x};
+    for (int e = 0; e < 4; ++e) {
+      const physics::Vec3 want(physics::cast<double>(physics::from_link_axis(axis, expected[e])));
+      const double scale = std::max({std::abs(want.x), std::abs(want.y), std::abs(want.z)});
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(st.link_force[physics::column_after(column[e], c)][l], (&want.x)[c], tol * scale)
+            << "link " << l << " axis " << axis << " end/kind " << e << " component " << c << " mode " << mode[l];
+    }
+    EXPECT_EQ(physics::link_small_angle(st, l), mode[l] != 0) << "link " << l;
+    EXPECT_NEAR(st.link_strain[l], std::abs(f.u.x / rest), strain_tol * std::abs(f.u.x / rest)) << "link " << l;
+    const bool past_series = std::max(length(f.theta1), length(f.theta2)) > 0.4;
+    (mode[l] ? small : past_series ? beyond : packed) += 1;
+  }
+  // The scene covers what the test is about: large-angle links in and beyond the pass's series.
+  EXPECT_GE(packed, 10);
+  EXPECT_GE(beyond, 1);
+  EXPECT_GE(small, 1);
 }
 
 TEST(Divergence, IsReportedWithStepAndReason) {
