@@ -3,12 +3,10 @@
 //
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
 // branch-free loops, which the compiler vectorises, compute the small-angle case for the whole
-// block (kinematics, then forces) straight into the output and history columns. The few links
-// that are (or switch to or from) large-angle, or rotate more than that series allows, are then
-// packed into dense rows and redone by a third vectorised loop, in either mode; only links that
-// rotate beyond its series too (over 0.4 rad) take the scalar path. All paths evaluate the same
-// formulas (link_frame.h, beam.h); none divides more than it must (a SIMD division costs ~8
-// cycles).
+// block (kinematics, then forces) straight into the output and history columns; then the few
+// links that are (or switch to) large-angle, or rotate more than the series allows, are redone
+// on the scalar path, only in blocks that have one. Both paths evaluate the same formulas
+// (link_frame.h, beam.h); neither divides more than it must (a SIMD division costs ~8 cycles).
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -22,25 +20,23 @@
 namespace evovox::physics {
 namespace {
 
-// The largest squared tan(angle/2) that rotation_vector's series covers (and the largest
-// squared tan(angle/4) that rotation_vector_half's does).
+// The largest squared tan(angle/2) that rotation_vector's series covers.
 constexpr Real kSeriesLimit = 0.01;
 
-// Row l of the columns x and the two after it, of the per-link history or forces (whole
-// layouts or views of them).
-template <class C, class Column>
-Vec3R load3(const C& c, Column x, int l) {
+// Row l of the columns x and the two after it, of the per-link history or forces.
+template <auto kCount>
+Vec3R load3(const Columns<Real, kCount>& c, decltype(kCount) x, int l) {
   return {c[x][l], c[column_after(x, 1)][l], c[column_after(x, 2)][l]};
 }
-template <class C, class Column>
-void store3(C& c, Column x, int l, Vec3R v) {
+template <auto kCount>
+void store3(Columns<Real, kCount>& c, decltype(kCount) x, int l, Vec3R v) {
   c[x][l] = v.x;
   c[column_after(x, 1)][l] = v.y;
   c[column_after(x, 2)][l] = v.z;
 }
 
-template <int Axis, class Out>
-void store_forces(Out& out, int l, const BeamForces& b, QuatR to_neg, QuatR to_pos, bool rotate_neg) {
+template <int Axis>
+void store_forces(LinkForceColumns& out, int l, const BeamForces& b, QuatR to_neg, QuatR to_pos, bool rotate_neg) {
   store3(out, kF1x, l, from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.f1) : b.f1));
   store3(out, kM1x, l, from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.m1) : b.m1));
   store3(out, kF2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.f2)));
@@ -106,7 +102,7 @@ struct BlockOut {
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
 // (docs/engine.md, "Precision"). Two passes instead of one keep each loop within the vector
-// registers (no spills). The strain of a link that changes mode is left to the large-angle pass.
+// registers (no spills). The strain of a link that changes mode is left to the scalar path.
 template <int Axis>
 void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::View c, const BlockOut& o, int count) {
 #pragma GCC ivdep
@@ -122,7 +118,6 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     const Real inv_rest = static_cast<Real>(1.0 / rest);
     const bool stays_small = was_small & small;
     c[kInvRest][k] = inv_rest;
-    c[kNewSmall][k] = small ? Real(1) : Real(0);
     c[kLocalUx][k] = u.x, c[kLocalUy][k] = u.y, c[kLocalUz][k] = u.z;
     const QuatR q = cast<Real>(q_rel);
     c[kRelW][k] = q.w, c[kRelX][k] = q.x, c[kRelY][k] = q.y, c[kRelZ][k] = q.z;
@@ -132,7 +127,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     o.next[kDampingValid][k] = 1;
     const Real strain = stays_small ? std::abs(u.x * inv_rest) : Real(0);
     o.strain[k] = strain;
-    c[kRedo][k] = stays_small ? Real(0) : Real(1);
+    c[kScalar][k] = stays_small ? Real(0) : Real(1);
   }
 }
 
@@ -141,9 +136,9 @@ struct BlockConstants {
   const Real *__restrict modulus, *__restrict modulus_sqrt, *__restrict damp_neg, *__restrict damp_pos;
 };
 
-// What the small-angle passes leave to the caller: links for the large-angle pass, a broken strain limit.
+// What the vectorised pass leaves to the caller: links for the scalar path, a broken strain limit.
 struct BlockFlags {
-  bool redo, over;
+  bool scalar, over;
 };
 
 // Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
@@ -151,7 +146,7 @@ struct BlockFlags {
 template <int Axis>
 BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, Real max_strain,
                               LinkLocalColumns::View c, const BlockOut& o, int count) {
-  RealBits any_redo = 0;  // flag_bits ORed
+  RealBits any_scalar = 0;  // flag_bits ORed
   // For floats >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
   // max_strain exactly when bits(max_strain) - bits(strain) is negative: the OR keeps that sign.
   const RealSignedBits max_bits = std::bit_cast<RealSignedBits>(max_strain);
@@ -180,162 +175,13 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     o.f[kF2x][k] = f2.x, o.f[kF2y][k] = f2.y, o.f[kF2z][k] = f2.z;
     o.f[kM2x][k] = m2.x, o.f[kM2y][k] = m2.y, o.f[kM2z][k] = m2.z;
     o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
-    // Not small-angle before and after, or beyond the series: the large-angle pass redoes it.
-    const Real redo = r2 < kSeriesLimit ? c[kRedo][k] : Real(1);
-    c[kRedo][k] = redo;
-    any_redo |= flag_bits(redo);
+    // Not small-angle before and after, or beyond the series: the scalar path redoes it.
+    const Real scalar = r2 < kSeriesLimit ? c[kScalar][k] : Real(1);
+    c[kScalar][k] = scalar;
+    any_scalar |= flag_bits(scalar);
     any_over |= static_cast<RealBits>(max_bits - std::bit_cast<RealSignedBits>(o.strain[k]));
   }
-  return {any_redo != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
-}
-
-// Rotation vector of the unit quaternion q (the shorter of q and -q) by the half-angle series:
-// angle = 4 atan(r) with r = s / (1 + |w|) = tan(angle / 4), so the series covers twice
-// rotation_vector's range, up to 0.4 rad (r^2 < kSeriesLimit). r2 is returned for that check.
-[[gnu::always_inline]] inline Vec3R rotation_vector_half(QuatR q, Real& r2) {
-  const Real sign = std::copysign(Real(1), q.w);
-  const Real inv = Real(1) / (Real(1) + sign * q.w);
-  r2 = (q.x * q.x + q.y * q.y + q.z * q.z) * (inv * inv);
-  const Real k = sign * (Real(4) * inv) * atan_series(r2);
-  return {k * q.x, k * q.y, k * q.z};
-}
-
-template <class T>
-[[gnu::always_inline]] inline QuatT<T> select(bool c, QuatT<T> a, QuatT<T> b) {
-  return {c ? a.w : b.w, c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
-}
-
-// link_frame's result in the link's new mode, from pass 1's u = d - rest e_x and q_rel, without
-// branches; `beyond` is 1 where a rotation is past rotation_vector_half's series.
-struct PackedFrame {
-  Vec3R u, t1, t2;
-  QuatR to_neg, to_pos;
-  Real beyond;
-};
-// squares is |d|^2 - rest^2, formed in double: the stretch |d| - rest is squares / (|d| + rest),
-// with no cancellation in float (|d| from the rounded u loses ~1e-9 m of it, which is more than
-// the stretch of a link turned by 0.4 rad, ~1e-5 m, can afford).
-[[gnu::always_inline]] inline PackedFrame packed_frame(Vec3R u, QuatR q_rel, Real rest, Real squares, bool small) {
-  const Vec3R d{u.x + rest, u.y, u.z};
-  const Real lateral2 = u.y * u.y + u.z * u.z, length = std::sqrt(d.x * d.x + lateral2);
-  // rotation_onto_x(d) is (|d| + d.x, 0, d.z, -d.y) normalised; its squared norm is 2|d|(|d| + d.x).
-  const Real ahead = length + d.x, inv_norm2 = Real(1) / (Real(2) * length * ahead);
-  const Real inv_norm = std::sqrt(inv_norm2);
-  PackedFrame f;
-  f.to_neg = select(small, QuatR{}, QuatR{ahead * inv_norm, 0, d.z * inv_norm, -d.y * inv_norm});
-  f.to_pos = f.to_neg * q_rel;
-  const Real stretch = squares / (length + rest);
-  f.u = {small ? u.x : stretch, small ? u.y : Real(0), small ? u.z : Real(0)};
-  Real r2_neg, r2_pos;
-  f.t1 = rotation_vector_half(f.to_neg, r2_neg);
-  f.t2 = rotation_vector_half(f.to_pos, r2_pos);
-  f.beyond = (r2_neg < kSeriesLimit) & (r2_pos < kSeriesLimit) ? Real(0) : Real(1);
-  return f;
-}
-
-// The large-angle pass over the n packed links: link_scalar's work, in Real and vectorised.
-template <int Axis>
-void large_angle_forces(const BeamConstants& kc, LinkPacked& p, int n) {
-  const auto in = p.local.view();
-  const auto prev = p.prev.view();
-  const auto next = p.next.view();
-  const auto out = p.force.view();
-  const auto x = p.extra.view();
-#pragma GCC ivdep
-  for (int r = 0; r < n; ++r) {
-    const QuatR q_rel{in[kRelW][r], in[kRelX][r], in[kRelY][r], in[kRelZ][r]};
-    const Real small = in[kNewSmall][r], inv_rest = in[kInvRest][r];
-    const PackedFrame f = packed_frame(load3(in, kLocalUx, r), q_rel, x[kPackedRest][r], x[kPackedSquares][r], small != 0);
-    // No damping on the first step or across a mode switch (docs/model.md §2.3).
-    const Real damp = small == prev[kSmallAngle][r] ? prev[kDampingValid][r] : Real(0);
-    const BeamForces b = beam_forces(kc, x[kPackedModulus][r], x[kPackedModulusSqrt][r], inv_rest, f.u, f.t1, f.t2,
-                                     Real(0.5) * (f.u - load3(prev, kUx, r)), Real(0.5) * (f.t1 - load3(prev, kT1x, r)),
-                                     Real(0.5) * (f.t2 - load3(prev, kT2x, r)), damp * x[kPackedDampNeg][r],
-                                     damp * x[kPackedDampPos][r]);
-    store_forces<Axis>(out, r, b, f.to_neg, f.to_pos, true);  // to_neg is the identity when small
-    store3(next, kUx, r, f.u);
-    store3(next, kT1x, r, f.t1);
-    store3(next, kT2x, r, f.t2);
-    next[kSmallAngle][r] = small;
-    next[kDampingValid][r] = 1;
-    x[kPackedStrain][r] = std::abs(f.u.x * inv_rest);
-    x[kPackedBeyond][r] = f.beyond;
-  }
-}
-
-// Rows row[0, n) of a block's columns to the first n rows of packed ones (kPack), or back. A row
-// at a time, so that the loop over the columns unrolls (n is a few rows, the columns a dozen).
-template <bool kPack, class T, class U, auto kCount, int kDstRows, int kSrcRows>
-void copy_rows(ColumnsView<T, kCount, kDstRows> dst, ColumnsView<U, kCount, kSrcRows> src, const int32_t* row, int n) {
-  using Column = decltype(kCount);
-  for (int r = 0; r < n; ++r) {
-    const int from = kPack ? row[r] : r, to = kPack ? r : row[r];
-    for (int c = 0; c < static_cast<int>(kCount); ++c) dst[static_cast<Column>(c)][to] = src[static_cast<Column>(c)][from];
-  }
-}
-
-// The block's end-voxel data and its output columns, as the passes see them.
-struct Block {
-  LinkGatheredColumns::ConstView g;
-  LinkLocalColumns::ConstView c;
-  BlockConstants link;
-  BlockOut o;
-};
-
-// The rows whose flag is set, in order, into row; returns their number. Most links are not
-// flagged: a chunk of 8 without a flag costs one OR reduction, the others a branch-free scan.
-int flagged_rows(const Real* flag, int count, int32_t* row) {
-  int n = 0;
-  for (int first = 0; first < count; first += 8) {
-    const int end = std::min(first + 8, count);
-    RealBits any = 0;
-    for (int k = first; k < end; ++k) any |= flag_bits(flag[k]);
-    if (any == 0) continue;
-    for (int k = first; k < end; ++k) {
-      row[n] = k;
-      n += flag[k] != 0;
-    }
-  }
-  return n;
-}
-
-// Packs the links that pass 2 flagged (kRedo) and their inputs into the first rows of p;
-// returns their number.
-int pack_flagged(const Block& b, LinkPacked& p, int count) {
-  const int n = flagged_rows(b.c[kRedo], count, p.row);
-  copy_rows<true>(p.local.view(), b.c, p.row, n);
-  copy_rows<true>(p.prev.view(), b.o.prev, p.row, n);
-  const auto x = p.extra.view();
-  for (int r = 0; r < n; ++r) {
-    const int k = p.row[r];
-    const double rest = b.g[kRest][k];
-    x[kPackedRest][r] = static_cast<Real>(rest);
-    x[kPackedSquares][r] =
-        static_cast<Real>(b.g[kDx][k] * b.g[kDx][k] + b.g[kDy][k] * b.g[kDy][k] + b.g[kDz][k] * b.g[kDz][k] - rest * rest);
-    x[kPackedModulus][r] = b.link.modulus[k], x[kPackedModulusSqrt][r] = b.link.modulus_sqrt[k];
-    x[kPackedDampNeg][r] = b.link.damp_neg[k], x[kPackedDampPos][r] = b.link.damp_pos[k];
-  }
-  return n;
-}
-
-// The flagged links through the large-angle pass, and its results back into the block; those
-// beyond its series through the scalar path. Returns whether one broke the strain limit.
-template <int Axis>
-bool flagged_links(const Model& m, State& st, const BeamConstants& k, Real max_strain, const Block& b, int first,
-                   int count) {
-  LinkPacked& p = st.link_packed;
-  const int n = pack_flagged(b, p, count);
-  large_angle_forces<Axis>(k, p, n);
-  copy_rows<false>(b.o.next, p.next.view(), p.row, n);
-  copy_rows<false>(b.o.f, p.force.view(), p.row, n);
-  bool over = false;
-  for (int r = 0; r < n; ++r) {
-    const int l = first + p.row[r];
-    b.o.strain[p.row[r]] = p.extra[kPackedStrain][r];
-    const Real strain = p.extra[kPackedBeyond][r] != 0 ? link_scalar<Axis>(m, st, k, l) : p.extra[kPackedStrain][r];
-    over |= !(strain <= max_strain);
-  }
-  return over;
+  return {any_scalar != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
 }
 
 // Returns whether a link of the axis broke the strain limit.
@@ -356,7 +202,9 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
     const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
-    if (flags.redo) over |= flagged_links<Axis>(m, st, k, max_strain, Block{g, c, link, o}, first, count);
+    if (!flags.scalar) continue;
+    for (int j = 0; j < count; ++j)
+      if (c[kScalar][j] != 0) over |= !(link_scalar<Axis>(m, st, k, first + j) <= max_strain);
   }
   return over;
 }

@@ -8,14 +8,6 @@
 
 namespace evovox::physics {
 
-void LinkPacked::resize() {
-  local.resize();
-  prev.resize();
-  next.resize();
-  force.resize();
-  extra.resize();
-}
-
 State make_state(const Model& m) {
   State st;
   const int n = m.n_voxels, nl = m.n_links();
@@ -45,7 +37,6 @@ State make_state(const Model& m) {
   st.link_force.resize(nl + 1);
   st.link_gathered.resize();
   st.link_local.resize();
-  st.link_packed.resize();
   st.link_strain.assign(nl, Real(0));
   st.voxel_work.resize(n);
   if (m.settings.fluid.enabled) st.fluid_work.resize();

@@ -23,33 +23,13 @@ static_assert(kF2x - kF1x == kM2x - kM1x, "the pos end's columns follow the neg 
 // stage_links works on blocks of this many links, so its scratch stays in the L1 cache. Its
 // scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
 // mean rest size), and what the kinematics pass leaves to the forces pass in Real (u, q_rel,
-// 1/rest, the new mode, and the flag for the large-angle pass). docs/engine.md, "The link stage,
-// laid out for SIMD".
+// 1/rest, and the flag for the scalar path). docs/engine.md, "The link stage, laid out for SIMD".
 inline constexpr int kLinkBlock = 128;
 enum LinkGathered : int { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kGatheredColumns };
-enum LinkLocal : int {
-  kLocalUx, kLocalUy, kLocalUz, kRelW, kRelX, kRelY, kRelZ, kInvRest, kNewSmall, kRedo, kLocalColumns
-};
+enum LinkLocal : int { kLocalUx, kLocalUy, kLocalUz, kRelW, kRelX, kRelY, kRelZ, kInvRest, kScalar, kLocalColumns };
 using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
 using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
 static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
-
-// The large-angle pass's scratch: the block's links that the small-angle passes leave (in or
-// switching to or from large-angle mode, or beyond their series), packed into the first rows,
-// in the layouts of the block's own columns, and the rest of their inputs and results.
-// kPackedSquares: |d|^2 - rest^2, from the gathered offset in double.
-enum LinkPackedExtra : int {
-  kPackedRest, kPackedSquares, kPackedModulus, kPackedModulusSqrt, kPackedDampNeg, kPackedDampPos, kPackedStrain,
-  kPackedBeyond, kPackedExtraColumns
-};
-struct LinkPacked {
-  Columns<Real, kLocalColumns, kLinkBlock> local;
-  Columns<Real, kHistoryColumns, kLinkBlock> prev, next;
-  Columns<Real, kForceColumns, kLinkBlock> force;
-  Columns<Real, kPackedExtraColumns, kLinkBlock> extra;
-  int32_t row[kLinkBlock];  // the block row each packed row came from
-  void resize();
-};
 
 // stage_voxels' scratch, per voxel: the six faces' link forces summed in the body frame (pass 1),
 // and 1 where the voxel turned beyond the rotation series (pass 2, for pass 3).
@@ -87,7 +67,6 @@ struct State {
   // The stages' scratch (the layouts above); the fluid's is sized only when the fluid is on.
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
-  LinkPacked link_packed;
   VoxelWorkColumns voxel_work;
   FluidWorkColumns fluid_work;
 

@@ -168,35 +168,41 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   (void)st;
 }
 
-// The link stage's vectorised passes against link_frame in double and beam.h (the scalar path's
-// formulas), link by link, on a 3x3x3 block whose voxels are displaced by up to 15 % of the
-// pitch and turned by up to 0.2 rad: links stay in, enter and leave large-angle mode, most rotate
-// within the large-angle pass's series (0.4 rad), some beyond it. One step from rest with the
+// Links on each path of the link stage after one step (LinksAgainstTheDoubleFrame).
+struct LinkPaths {
+  int stays_small = 0, large = 0, beyond = 0;  // beyond: large-angle and turned past 0.4 rad
+};
+
+// Both paths of the link stage (the vectorised small-angle passes; the scalar path for links in or
+// switching to or from large-angle mode) against link_frame in double and beam.h, link by link,
+// on a 3x3x3 block whose voxels are displaced by up to `shift` of the pitch and turned by up to
+// `turn` rad about each axis, with a random previous mode per link. One step from rest with the
 // bond dashpots off, so the forces depend on this step's frame alone. Tolerances, about 10x the
-// largest differences measured: in float 5e-6 of each force's (moment's) largest component
-// (measured 4.6e-7: the pass forms its frame in float from the rounded u and q_rel) and 1e-6 of
-// the strain (1.7e-7); in double 1e-10 (5.7e-12: the rotation series' own error, ~1e-11 of the
-// angle) and 1e-12 (1.4e-14).
-TEST(Links, LargeAnglePassMatchesTheDoubleFrame) {
+// largest differences measured: in float 1e-5 of each force's (moment's) largest component
+// (measured 1.0e-6 on the small-angle path, whose u and q_rel are rounded to float and whose
+// lateral forces are differences of larger terms, b1 u_y - b2 theta_z; 7.1e-8 on the scalar path)
+// and 1e-6 of the strain (8.8e-8); in double 1e-10 (the rotation series' bound, ~1e-11 of the
+// angle; measured 0) and 1e-14 (1.9e-16).
+LinkPaths links_against_the_double_frame(double shift, double turn) {
   const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
   physics::State st = physics::make_state(m);
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> shift(-0.15 * m.s, 0.15 * m.s), turn(-0.2, 0.2), coin(0, 1);
+  std::uniform_real_distribution<double> offset_of(-shift * m.s, shift * m.s), turn_of(-turn, turn), coin(0, 1);
   for (int i = 0; i < m.n_voxels; ++i) {
-    st.position[i] = physics::Vec3(st.position[i]) + physics::Vec3{shift(rng), shift(rng), shift(rng)};
-    st.orientation[i] = physics::from_rotation_vector({turn(rng), turn(rng), turn(rng)});
+    st.position[i] = physics::Vec3(st.position[i]) + physics::Vec3{offset_of(rng), offset_of(rng), offset_of(rng)};
+    st.orientation[i] = physics::from_rotation_vector({turn_of(rng), turn_of(rng), turn_of(rng)});
   }
-  std::vector<physics::Flag> mode(m.n_links());
+  std::vector<physics::Flag> was_small(m.n_links()), mode(m.n_links());
   for (int l = 0; l < m.n_links(); ++l) {
-    mode[l] = coin(rng) < 0.5;  // the previous step's mode
+    was_small[l] = mode[l] = coin(rng) < 0.8;  // the previous step's mode
     st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(mode[l]);
   }
   const physics::State before = st;
   physics::step(m, st);
   const physics::BeamConstants k(m.s);
   const bool in_float = std::is_same_v<physics::Real, float>;
-  const double tol = in_float ? 5e-6 : 1e-10, strain_tol = in_float ? 1e-6 : 1e-12;
-  int packed = 0, beyond = 0, small = 0;
+  const double tol = in_float ? 1e-5 : 1e-10, strain_tol = in_float ? 1e-6 : 1e-14;
+  LinkPaths paths;
   for (int l = 0; l < m.n_links(); ++l) {
     const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2, n = m.link_neg[l], p = m.link_pos[l];
     const physics::Vec3 offset = physics::Vec3(before.position[p]) - physics::Vec3(before.position[n]);
@@ -220,13 +226,21 @@ TEST(Links, LargeAnglePassMatchesTheDoubleFrame) {
     }
     EXPECT_EQ(physics::link_small_angle(st, l), mode[l] != 0) << "link " << l;
     EXPECT_NEAR(st.link_strain[l], std::abs(f.u.x / rest), strain_tol * std::abs(f.u.x / rest)) << "link " << l;
-    const bool past_series = std::max(length(f.theta1), length(f.theta2)) > 0.4;
-    (mode[l] ? small : past_series ? beyond : packed) += 1;
+    const bool past = std::max(length(f.theta1), length(f.theta2)) > 0.4;
+    (was_small[l] && mode[l] ? paths.stays_small : past ? paths.beyond : paths.large) += 1;
   }
-  // The scene covers what the test is about: large-angle links in and beyond the pass's series.
-  EXPECT_GE(packed, 10);
-  EXPECT_GE(beyond, 1);
-  EXPECT_GE(small, 1);
+  return paths;
+}
+
+// Each scene covers the path it is for: small displacements and turns keep most links small-angle;
+// large ones put most in large-angle mode, some turned past 0.4 rad.
+TEST(Links, SmallAnglePathMatchesTheDoubleFrame) {
+  EXPECT_GE(links_against_the_double_frame(0.01, 0.02).stays_small, 30);
+}
+TEST(Links, LargeAnglePathMatchesTheDoubleFrame) {
+  const LinkPaths paths = links_against_the_double_frame(0.15, 0.2);
+  EXPECT_GE(paths.large, 20);
+  EXPECT_GE(paths.beyond, 1);
 }
 
 TEST(Divergence, IsReportedWithStepAndReason) {
