@@ -103,6 +103,9 @@ TEST(Model, TimeStepFollowsTheStiffestLink) {
   EXPECT_NEAR(physics::compile_model(scene).dt, 0.5 * 2.2508e-5, 1e-9);
 }
 
+// The axis of link l (links are grouped by axis: Model::axis_begin).
+int link_axis(const physics::Model& m, int l) { return l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2; }
+
 // Positions and orientations of a rigidly rotated lattice.
 void rotate_rigidly(const physics::Model& m, physics::State& st, physics::Quat q) {
   for (int i = 0; i < m.n_voxels; ++i) {
@@ -118,7 +121,7 @@ TEST(Links, RigidRotationGivesNoForceInEitherMode) {
     for (int l = 0; l < m.n_links(); ++l) {
       physics::State st = physics::make_state(m);
       rotate_rigidly(m, st, q);
-      const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2;
+      const int axis = link_axis(m, l);
       physics::Flag current = mode;
       const physics::Vec3 offset = physics::Vec3(st.position[m.link_pos[l]]) - st.position[m.link_neg[l]];
       const physics::LinkFrame<double> f = physics::link_frame<double>(axis, offset, q, q, 0.01, current);
@@ -168,23 +171,15 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   (void)st;
 }
 
-// Links on each path of the link stage after one step (LinksAgainstTheDoubleFrame).
+// Links on each path of the link stage after one step (links_against_the_double_frame).
 struct LinkPaths {
   int stays_small = 0, large = 0, beyond = 0;  // beyond: large-angle and turned past 0.4 rad
 };
 
-// Both paths of the link stage (the vectorised small-angle passes; the scalar path for links in or
-// switching to or from large-angle mode) against link_frame in double and beam.h, link by link,
-// on a 3x3x3 block whose voxels are displaced by up to `shift` of the pitch and turned by up to
-// `turn` rad about each axis, with a random previous mode per link. One step from rest with the
-// bond dashpots off, so the forces depend on this step's frame alone. Tolerances, about 10x the
-// largest differences measured: in float 1e-5 of each force's (moment's) largest component
-// (measured 1.0e-6 on the small-angle path, whose u and q_rel are rounded to float and whose
-// lateral forces are differences of larger terms, b1 u_y - b2 theta_z; 7.1e-8 on the scalar path)
-// and 1e-6 of the strain (8.8e-8); in double 1e-10 (the rotation series' bound, ~1e-11 of the
-// angle; measured 0) and 1e-14 (1.9e-16).
-LinkPaths links_against_the_double_frame(double shift, double turn) {
-  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+// m's initial state with each voxel displaced by up to `shift` of the pitch and turned by up to
+// `turn` rad about each axis, and each link's previous mode random (80 % small-angle), returned in
+// was_small.
+physics::State perturbed_state(const physics::Model& m, double shift, double turn, std::vector<physics::Flag>& was_small) {
   physics::State st = physics::make_state(m);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset_of(-shift * m.s, shift * m.s), turn_of(-turn, turn), coin(0, 1);
@@ -192,42 +187,72 @@ LinkPaths links_against_the_double_frame(double shift, double turn) {
     st.position[i] = physics::Vec3(st.position[i]) + physics::Vec3{offset_of(rng), offset_of(rng), offset_of(rng)};
     st.orientation[i] = physics::from_rotation_vector({turn_of(rng), turn_of(rng), turn_of(rng)});
   }
-  std::vector<physics::Flag> was_small(m.n_links()), mode(m.n_links());
+  was_small.assign(m.n_links(), 0);
   for (int l = 0; l < m.n_links(); ++l) {
-    was_small[l] = mode[l] = coin(rng) < 0.8;  // the previous step's mode
-    st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(mode[l]);
+    was_small[l] = coin(rng) < 0.8;
+    st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(was_small[l]);
   }
-  const physics::State before = st;
+  return st;
+}
+
+// Link l's frame in state st by link_frame in double (mode: the previous mode, then the new one),
+// its |axial strain|, and its undamped beam forces F1, M1, F2, M2 from beam.h, in the end voxels'
+// frames.
+struct ReferenceLink {
+  physics::LinkFrame<double> frame;
+  double strain;
+  physics::Vec3 force[4];
+};
+ReferenceLink reference_link(const physics::Model& m, const physics::State& st, int l, physics::Flag& mode) {
+  const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
+  const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
+  const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
+  ReferenceLink r{physics::link_frame<double>(axis, offset, st.orientation[n], st.orientation[p], rest, mode), 0, {}};
+  const physics::LinkFrame<double>& f = r.frame;
+  r.strain = std::abs(f.u.x / rest);
+  const physics::BeamForces b = physics::beam_forces(
+      physics::BeamConstants(m.s), m.link_modulus[l], m.link_modulus_sqrt[l], static_cast<physics::Real>(1 / rest),
+      physics::cast<physics::Real>(f.u), physics::cast<physics::Real>(f.theta1), physics::cast<physics::Real>(f.theta2),
+      {}, {}, {}, 0, 0);
+  const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
+  const physics::Vec3R in_voxel[4] = {physics::rotate_inv(to_neg, b.f1), physics::rotate_inv(to_neg, b.m1),
+                                      physics::rotate_inv(to_pos, b.f2), physics::rotate_inv(to_pos, b.m2)};
+  for (int e = 0; e < 4; ++e) r.force[e] = physics::cast<double>(physics::from_link_axis(axis, in_voxel[e]));
+  return r;
+}
+
+// Both paths of the link stage (the vectorised small-angle passes; the scalar path for links in or
+// switching to or from large-angle mode) against reference_link, link by link, on a perturbed
+// 3x3x3 block. One step from there with the bond dashpots off, so the forces depend on this
+// step's frame alone. Tolerances, about 10x the largest differences measured: in float 1e-5 of
+// each force's (moment's) largest component (measured 1.0e-6 on the small-angle path, whose u and
+// q_rel are rounded to float and whose lateral forces are differences of larger terms,
+// b1 u_y - b2 theta_z; 7.1e-8 on the scalar path) and 1e-6 of the strain (8.8e-8); in double
+// 1e-10 (the rotation series' bound, ~1e-11 of the angle; measured 0) and 1e-14 (1.9e-16).
+LinkPaths links_against_the_double_frame(double shift, double turn) {
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  std::vector<physics::Flag> was_small;
+  const physics::State before = perturbed_state(m, shift, turn, was_small);
+  physics::State st = before;
   physics::step(m, st);
-  const physics::BeamConstants k(m.s);
   const bool in_float = std::is_same_v<physics::Real, float>;
   const double tol = in_float ? 1e-5 : 1e-10, strain_tol = in_float ? 1e-6 : 1e-14;
+  const physics::LinkForce column[4] = {physics::kF1x, physics::kM1x, physics::kF2x, physics::kM2x};
   LinkPaths paths;
   for (int l = 0; l < m.n_links(); ++l) {
-    const int axis = l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2, n = m.link_neg[l], p = m.link_pos[l];
-    const physics::Vec3 offset = physics::Vec3(before.position[p]) - physics::Vec3(before.position[n]);
-    const double rest = 0.5 * (before.rest_size[n] + before.rest_size[p]);
-    const physics::LinkFrame<double> f =
-        physics::link_frame<double>(axis, offset, before.orientation[n], before.orientation[p], rest, mode[l]);
-    const physics::Vec3R u = physics::cast<physics::Real>(f.u), t1 = physics::cast<physics::Real>(f.theta1),
-                         t2 = physics::cast<physics::Real>(f.theta2);
-    const physics::BeamForces b = physics::beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l],
-                                                       static_cast<physics::Real>(1 / rest), u, t1, t2, {}, {}, {}, 0, 0);
-    const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
-    const physics::Vec3R expected[4] = {physics::rotate_inv(to_neg, b.f1), physics::rotate_inv(to_neg, b.m1),
-                                        physics::rotate_inv(to_pos, b.f2), physics::rotate_inv(to_pos, b.m2)};
-    const physics::LinkForce column[4] = {physics::kF1x, physics::kM1x, physics::kF2x, physics::kM2x};
+    physics::Flag mode = was_small[l];
+    const ReferenceLink want = reference_link(m, before, l, mode);
     for (int e = 0; e < 4; ++e) {
-      const physics::Vec3 want(physics::cast<double>(physics::from_link_axis(axis, expected[e])));
-      const double scale = std::max({std::abs(want.x), std::abs(want.y), std::abs(want.z)});
+      const physics::Vec3 w = want.force[e];
+      const double scale = std::max({std::abs(w.x), std::abs(w.y), std::abs(w.z)});
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(st.link_force[physics::column_after(column[e], c)][l], (&want.x)[c], tol * scale)
-            << "link " << l << " axis " << axis << " end/kind " << e << " component " << c << " mode " << mode[l];
+        EXPECT_NEAR(st.link_force[physics::column_after(column[e], c)][l], (&w.x)[c], tol * scale)
+            << "link " << l << " end/kind " << e << " component " << c << " mode " << mode;
     }
-    EXPECT_EQ(physics::link_small_angle(st, l), mode[l] != 0) << "link " << l;
-    EXPECT_NEAR(st.link_strain[l], std::abs(f.u.x / rest), strain_tol * std::abs(f.u.x / rest)) << "link " << l;
-    const bool past = std::max(length(f.theta1), length(f.theta2)) > 0.4;
-    (was_small[l] && mode[l] ? paths.stays_small : past ? paths.beyond : paths.large) += 1;
+    EXPECT_EQ(physics::link_small_angle(st, l), mode != 0) << "link " << l;
+    EXPECT_NEAR(st.link_strain[l], want.strain, strain_tol * want.strain) << "link " << l;
+    const bool past = std::max(length(want.frame.theta1), length(want.frame.theta2)) > 0.4;
+    (was_small[l] && mode ? paths.stays_small : past ? paths.beyond : paths.large) += 1;
   }
   return paths;
 }
