@@ -3,33 +3,21 @@
 #pragma once
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 
 #include "columns.h"
+#include "lanes.h"
 #include "vec.h"
 
 namespace evovox::physics {
 namespace gather_detail {
 
-// Four doubles as one value: GCC lowers these to whatever vector instructions the target has.
-using Double4 = double __attribute__((vector_size(32)));
-inline Double4 load4(const double* p) {
-  Double4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store4(double* p, Double4 v) { std::memcpy(p, &v, sizeof v); }
-
 // The quaternions of voxels a, b, e, d into rows k..k+3 of the four columns c.
 [[gnu::always_inline]] inline void gather4(const Quat* __restrict q, int a, int b, int e, int d,
                                            double* const c[4], int k) {
-  const Double4 qa = load4(&q[a].w), qb = load4(&q[b].w), qe = load4(&q[e].w), qd = load4(&q[d].w);
-  const Double4 ab_wy = __builtin_shufflevector(qa, qb, 0, 4, 2, 6), ab_xz = __builtin_shufflevector(qa, qb, 1, 5, 3, 7);
-  const Double4 ed_wy = __builtin_shufflevector(qe, qd, 0, 4, 2, 6), ed_xz = __builtin_shufflevector(qe, qd, 1, 5, 3, 7);
-  store4(c[0] + k, __builtin_shufflevector(ab_wy, ed_wy, 0, 1, 4, 5));
-  store4(c[1] + k, __builtin_shufflevector(ab_xz, ed_xz, 0, 1, 4, 5));
-  store4(c[2] + k, __builtin_shufflevector(ab_wy, ed_wy, 2, 3, 6, 7));
-  store4(c[3] + k, __builtin_shufflevector(ab_xz, ed_xz, 2, 3, 6, 7));
+  lanes::Double4 r[4] = {lanes::load_double4(&q[a].w), lanes::load_double4(&q[b].w), lanes::load_double4(&q[e].w),
+                         lanes::load_double4(&q[d].w)};
+  lanes::transpose(r);
+  for (int j = 0; j < 4; ++j) lanes::store(c[j] + k, r[j]);
 }
 
 }  // namespace gather_detail

@@ -209,9 +209,11 @@ Model compile(const SceneDef& scene) {
     }
   }
   m.axis_begin[3] = m.n_links();
-  m.face_row = m.voxel_link;
-  for (int32_t& r : m.face_row)
-    if (r == kNoLink) r = m.n_links();
+  m.face_row.resize(m.voxel_link.size());
+  for (size_t r = 0; r < m.face_row.size(); ++r) {
+    const int l = m.voxel_link[r];  // + faces (even) are the neg end of their link
+    m.face_row[r] = l == kNoLink ? 2 * m.n_links() : r % 2 == 0 ? neg_end(l) : pos_end(l);
+  }
   for (int i = 0; i < n; ++i)
     if (m.fixed[i]) m.fixed_voxels.push_back(i);
   (void)Z;

@@ -16,6 +16,10 @@ namespace evovox::physics {
 enum Face : int { PosX = 0, NegX = 1, PosY = 2, NegY = 3, PosZ = 4, NegZ = 5 };
 inline constexpr int kNoLink = -1;
 
+// The rows of a link's two end records in State::link_end_force (Model::face_row points at them).
+inline int neg_end(int link) { return 2 * link; }
+inline int pos_end(int link) { return 2 * link + 1; }
+
 struct Model {
   Settings settings;
   double s = 0.01;   // voxel edge (m)
@@ -42,7 +46,7 @@ struct Model {
   std::vector<double> floor_stiffness;  // 2 E s
   std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
   std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink
-  std::vector<int32_t> face_row;        // the same with n_links (State's zero row) for kNoLink
+  std::vector<int32_t> face_row;        // the same as State::link_end_force rows (its zero record for kNoLink)
 
   // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
   std::array<int, 4> axis_begin = {0, 0, 0, 0};

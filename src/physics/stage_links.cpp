@@ -1,11 +1,12 @@
-// Beam forces of every link (docs/model.md §2.2-2.3), in each end voxel's body frame, into the SoA
-// link_force columns that stage_voxels gathers. Links are independent: order is irrelevant.
+// Beam forces of every link (docs/model.md §2.2-2.3), in each end voxel's body frame, into the
+// per-end records that stage_voxels sums by face. Links are independent: order is irrelevant.
 //
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
 // branch-free loops, which the compiler vectorises, compute the small-angle case for the whole
 // block (kinematics, then forces) straight into the output and history columns; then the few
 // links that are (or switch to) large-angle, or rotate more than the series allows, are redone
-// on the scalar path, only in blocks that have one. Both paths evaluate the same formulas
+// on the scalar path, only in blocks that have one; last, the block's forces go from columns into
+// the records by transposes. Both paths evaluate the same formulas
 // (link_frame.h, beam.h); neither divides more than it must (a SIMD division costs ~8 cycles).
 #include <algorithm>
 #include <bit>
@@ -14,6 +15,7 @@
 
 #include "beam.h"
 #include "block_gather.h"
+#include "lanes.h"
 #include "link_frame.h"
 #include "stages.h"
 
@@ -23,13 +25,13 @@ namespace {
 // The largest squared tan(angle/2) that rotation_vector's series covers.
 constexpr Real kSeriesLimit = 0.01;
 
-// Row l of the columns x and the two after it, of the per-link history or forces.
-template <auto kCount>
-Vec3R load3(const Columns<Real, kCount>& c, decltype(kCount) x, int l) {
+// Row l of the columns x and the two after it, of the per-link history or the block's forces.
+template <auto kCount, int kRows>
+Vec3R load3(const Columns<Real, kCount, kRows>& c, decltype(kCount) x, int l) {
   return {c[x][l], c[column_after(x, 1)][l], c[column_after(x, 2)][l]};
 }
-template <auto kCount>
-void store3(Columns<Real, kCount>& c, decltype(kCount) x, int l, Vec3R v) {
+template <auto kCount, int kRows>
+void store3(Columns<Real, kCount, kRows>& c, decltype(kCount) x, int l, Vec3R v) {
   c[x][l] = v.x;
   c[column_after(x, 1)][l] = v.y;
   c[column_after(x, 2)][l] = v.z;
@@ -43,10 +45,11 @@ void store_forces(LinkForceColumns& out, int l, const BeamForces& b, QuatR to_ne
   store3(out, kM2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.m2)));
 }
 
-// The full scalar path: either mode, with the switch and its damping skip.
-// Returns the link's |axial strain|, also kept in link_strain.
+// The full scalar path: either mode, with the switch and its damping skip; its forces go into
+// row `row` of the block's force columns. Returns the link's |axial strain|, also kept in
+// link_strain.
 template <int Axis>
-Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
+Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, int row) {
   const LinkHistoryColumns& prev = st.history[st.current];
   LinkHistoryColumns& next = st.history[1 - st.current];
   const int n = m.link_neg[l], p = m.link_pos[l];
@@ -63,7 +66,7 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l) {
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
-  store_forces<Axis>(st.link_force, l, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
+  store_forces<Axis>(st.link_block_force, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
   store3(next, kUx, l, u);
   store3(next, kT1x, l, t1);
   store3(next, kT2x, l, t2);
@@ -184,6 +187,22 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
   return {any_scalar != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
 }
 
+// The block's force columns into the links' end records (LinkEndForce, state.h): F1, M1 into
+// the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
+// group past `count` reads rows the block has but does not use, and stores only the links it
+// has; the records' pads are never written (0 from make_state).
+void store_end_forces(LinkForceColumns::ConstView f, LinkEndForce* __restrict out, int count) {
+  for (int k = 0; k < count; k += 8) {
+    const int n = std::min(8, count - k);
+    for (int end = 0; end < 2; ++end) {
+      const LinkForce first = end == 0 ? kF1x : kF2x;
+      const Real* const col[6] = {f[first], f[column_after(first, 1)], f[column_after(first, 2)],
+                                  f[column_after(first, 3)], f[column_after(first, 4)], f[column_after(first, 5)]};
+      lanes::columns_to_records(col, k, out[2 * k + end].v, 2 * LinkEndForce::kFields, n);
+    }
+  }
+}
+
 // Returns whether a link of the axis broke the strain limit.
 template <int Axis>
 bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
@@ -196,15 +215,16 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
   for (int first = m.axis_begin[Axis]; first < m.axis_begin[Axis + 1]; first += kLinkBlock) {
     const int count = std::min(kLinkBlock, m.axis_begin[Axis + 1] - first);
     gather(m, st, g, first, count);
-    const BlockOut o{st.link_force.view(first), next.view(first), prev.view(first), st.link_strain.data() + first};
+    const BlockOut o{st.link_block_force.view(), next.view(first), prev.view(first), st.link_strain.data() + first};
     small_angle_kinematics<Axis>(g, c, o, count);
     const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
     const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
-    if (!flags.scalar) continue;
-    for (int j = 0; j < count; ++j)
-      if (c[kScalar][j] != 0) over |= !(link_scalar<Axis>(m, st, k, first + j) <= max_strain);
+    if (flags.scalar)
+      for (int j = 0; j < count; ++j)
+        if (c[kScalar][j] != 0) over |= !(link_scalar<Axis>(m, st, k, first + j, j) <= max_strain);
+    store_end_forces(st.link_block_force.view(), st.link_end_force.data() + neg_end(first), count);
   }
   return over;
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "lanes.h"
 #include "stages.h"
 
 namespace evovox::physics {
@@ -37,25 +38,32 @@ void stage_clear_forces(const Model&, State& st) {
 namespace {
 
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
-// columns (+ faces, even, see this voxel as the neg end: F1, M1). Index loads; not vectorised
-// (a version with gathers, one row column per face, ran slower here).
+// columns. Each face's force and moment are one record (LinkEndForce, state.h), read as two
+// vectors of four; four voxels at a time, so that a 4x4 transpose turns their sums into rows of
+// the columns. The last group repeats the last voxel into the padding rows (voxel_work has a
+// multiple of 4).
 void sum_link_forces(const Model& m, State& st) {
-  const LinkForceColumns::ConstView f = st.link_force.view();
-  const VoxelWorkColumns::View out = st.voxel_work.view();
+  const LinkEndForce* __restrict rec = st.link_end_force.data();
   const int32_t* __restrict rows = m.face_row.data();
-  for (int i = 0; i < m.n_voxels; ++i) {
-    const int32_t* row = rows + 6 * i;
-    // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
-    // link's equal and opposite forces still cancel across the body (summed in float, the centre
-    // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
-    double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
-    for (int face = 0; face < 6; face += 2) {
-      const int a = row[face], b = row[face + 1];
-      fx += f[kF1x][a], fy += f[kF1y][a], fz += f[kF1z][a], mx += f[kM1x][a], my += f[kM1y][a], mz += f[kM1z][a];
-      fx += f[kF2x][b], fy += f[kF2y][b], fz += f[kF2z][b], mx += f[kM2x][b], my += f[kM2y][b], mz += f[kM2z][b];
+  double* const out[8] = {st.voxel_work[kSumFx], st.voxel_work[kSumFy], st.voxel_work[kSumFz],
+                          st.voxel_work[kSumMx], st.voxel_work[kSumMy], st.voxel_work[kSumMz]};
+  const int n = m.n_voxels;
+  for (int i = 0; i < n; i += 4) {
+    lanes::Double4 sum[2][4];  // [fx fy fz mx], [my mz 0 0] of each of the four voxels
+    for (int j = 0; j < 4; ++j) {
+      const int32_t* row = rows + 6 * std::min(i + j, n - 1);
+      // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
+      // link's equal and opposite forces still cancel across the body (summed in float, the centre
+      // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
+      lanes::Double4 lo = {}, hi = {};
+      for (int face = 0; face < 6; ++face) {
+        const Real* r = rec[row[face]].v;
+        lo += lanes::load_double4(r), hi += lanes::load_double4(r + 4);
+      }
+      sum[0][j] = lo, sum[1][j] = hi;
     }
-    out[kSumFx][i] = fx, out[kSumFy][i] = fy, out[kSumFz][i] = fz;
-    out[kSumMx][i] = mx, out[kSumMy][i] = my, out[kSumMz][i] = mz;
+    lanes::transpose(sum[0]), lanes::transpose(sum[1]);
+    for (int c = 0; c < 6; ++c) lanes::store(out[c] + i, sum[c / 4][c % 4]);
   }
 }
 

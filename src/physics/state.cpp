@@ -34,11 +34,12 @@ State make_state(const Model& m) {
     std::fill_n(h[kSmallAngle], nl, Real(1));  // links start in small-angle mode
     // kDampingValid stays 0: there is no previous step to difference against yet.
   }
-  st.link_force.resize(nl + 1);
+  st.link_end_force.assign(2 * nl + 1, LinkEndForce{});
   st.link_gathered.resize();
   st.link_local.resize();
+  st.link_block_force.resize();
   st.link_strain.assign(nl, Real(0));
-  st.voxel_work.resize(n);
+  st.voxel_work.resize((n + 3) / 4 * 4);
   if (m.settings.fluid.enabled) st.fluid_work.resize();
 
   if (m.settings.collisions) {
@@ -59,17 +60,16 @@ State make_state(const Model& m) {
 bool link_small_angle(const State& st, int l) { return st.history[st.current][kSmallAngle][l] != 0.0; }
 
 namespace {
-Vec3 face_value(const Model& m, const State& st, int v, int face, LinkForce first_column) {
-  const int l = m.voxel_link[6 * v + face];
-  if (l == kNoLink) return {};
-  const LinkForce x = column_after(first_column, face % 2 == 0 ? 0 : kF2x - kF1x);  // + faces: v is the neg end
-  const LinkForceColumns& f = st.link_force;
-  return cast<double>(Vec3T<Real>{f[x][l], f[column_after(x, 1)][l], f[column_after(x, 2)][l]});
+Vec3 face_value(const Model& m, const State& st, int v, int face, LinkEndForce::Field x) {
+  const Real* r = st.link_end_force[m.face_row[6 * v + face]].v;  // the zero record for no link
+  return cast<double>(Vec3T<Real>{r[x], r[x + 1], r[x + 2]});
 }
 }  // namespace
 
-Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kF1x); }
-Vec3 face_moment(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, kM1x); }
+Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, LinkEndForce::kFx); }
+Vec3 face_moment(const Model& m, const State& st, int v, int face) {
+  return face_value(m, st, v, face, LinkEndForce::kMx);
+}
 
 int largest_strain_link(const State& st) {
   double worst = 0;

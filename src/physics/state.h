@@ -12,27 +12,39 @@
 namespace evovox::physics {
 
 // The State's column layouts (columns.h): each enum names its columns and ends with their count.
-// Per link, in Real: the history of the previous step, and this step's beam forces on each end
-// voxel, in that voxel's body frame (F1, M1 on the neg end, F2, M2 on the pos end).
+// Per link, in Real: the history of the previous step.
 enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
-enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z, kForceColumns };
 using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
-using LinkForceColumns = Columns<Real, kForceColumns>;
-static_assert(kF2x - kF1x == kM2x - kM1x, "the pos end's columns follow the neg end's by one offset (face_value)");
+
+// This step's beam force and moment on one end voxel of a link, in that voxel's body frame: a
+// record per link end (AoS), so that stage_voxels reads each face's six numbers with one vector
+// load. The neg end's record (F1, M1) is row 2l, the pos end's (F2, M2) row 2l + 1 (neg_end,
+// pos_end); the model's face_row points each face at its record.
+struct alignas(8 * sizeof(Real)) LinkEndForce {
+  enum Field : int { kFx, kFy, kFz, kMx, kMy, kMz, kPad0, kPad1, kFields };
+  Real v[kFields];  // the two pads stay 0: a float record is one 256-bit vector
+};
+static_assert(sizeof(LinkEndForce) == LinkEndForce::kFields * sizeof(Real), "records are packed vectors");
 
 // stage_links works on blocks of this many links, so its scratch stays in the L1 cache. Its
 // scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
-// mean rest size), and what the kinematics pass leaves to the forces pass in Real (u, q_rel,
-// 1/rest, and the flag for the scalar path). docs/engine.md, "The link stage, laid out for SIMD".
+// mean rest size), what the kinematics pass leaves to the forces pass in Real (u, q_rel, 1/rest,
+// and the flag for the scalar path), and the forces in columns (F1, M1 on the neg end, F2, M2 on
+// the pos end) before they go into the LinkEndForce records. docs/engine.md, "The link stage,
+// laid out for SIMD".
 inline constexpr int kLinkBlock = 128;
 enum LinkGathered : int { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kGatheredColumns };
 enum LinkLocal : int { kLocalUx, kLocalUy, kLocalUz, kRelW, kRelX, kRelY, kRelZ, kInvRest, kScalar, kLocalColumns };
+enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2x, kM2y, kM2z, kForceColumns };
 using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
 using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
+using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
+static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
 static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
 
 // stage_voxels' scratch, per voxel: the six faces' link forces summed in the body frame (pass 1),
-// and 1 where the voxel turned beyond the rotation series (pass 2, for pass 3).
+// and 1 where the voxel turned beyond the rotation series (pass 2, for pass 3). Its rows are
+// rounded up to a multiple of 4: pass 1 writes four voxels at a time.
 enum VoxelWork : int { kSumFx, kSumFy, kSumFz, kSumMx, kSumMy, kSumMz, kBigTurn, kVoxelWorkColumns };
 using VoxelWorkColumns = Columns<double, kVoxelWorkColumns>;
 
@@ -60,13 +72,14 @@ struct State {
   // pass and the scalar pass never see each other's writes.
   LinkHistoryColumns history[2];
   int current = 0;
-  LinkForceColumns link_force;      // this step's beam forces; one extra zero row that faces
-                                    // without a link point at
+  std::vector<LinkEndForce> link_end_force;  // this step's beam forces, two per link; then one
+                                              // zero record that faces without a link point at
   std::vector<Real> link_strain;    // |axial strain| of this step
 
   // The stages' scratch (the layouts above); the fluid's is sized only when the fluid is on.
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
+  LinkForceColumns link_block_force;
   VoxelWorkColumns voxel_work;
   FluidWorkColumns fluid_work;
 

@@ -237,7 +237,8 @@ LinkPaths links_against_the_double_frame(double shift, double turn) {
   physics::step(m, st);
   const bool in_float = std::is_same_v<physics::Real, float>;
   const double tol = in_float ? 1e-5 : 1e-10, strain_tol = in_float ? 1e-6 : 1e-14;
-  const physics::LinkForce column[4] = {physics::kF1x, physics::kM1x, physics::kF2x, physics::kM2x};
+  using Field = physics::LinkEndForce::Field;
+  const Field field[4] = {Field::kFx, Field::kMx, Field::kFx, Field::kMx};  // F1, M1, F2, M2
   LinkPaths paths;
   for (int l = 0; l < m.n_links(); ++l) {
     physics::Flag mode = was_small[l];
@@ -245,8 +246,9 @@ LinkPaths links_against_the_double_frame(double shift, double turn) {
     for (int e = 0; e < 4; ++e) {
       const physics::Vec3 w = want.force[e];
       const double scale = std::max({std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+      const physics::Real* record = st.link_end_force[e < 2 ? physics::neg_end(l) : physics::pos_end(l)].v;
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(st.link_force[physics::column_after(column[e], c)][l], (&w.x)[c], tol * scale)
+        EXPECT_NEAR(record[field[e] + c], (&w.x)[c], tol * scale)
             << "link " << l << " end/kind " << e << " component " << c << " mode " << mode;
     }
     EXPECT_EQ(physics::link_small_angle(st, l), mode != 0) << "link " << l;
@@ -266,6 +268,37 @@ TEST(Links, LargeAnglePathMatchesTheDoubleFrame) {
   const LinkPaths paths = links_against_the_double_frame(0.15, 0.2);
   EXPECT_GE(paths.large, 20);
   EXPECT_GE(paths.beyond, 1);
+}
+
+// stage_voxels sums each voxel's six face records four voxels at a time (the last group of the
+// 27 padded); its sums must be the six faces' forces and moments (face_force, face_moment) added
+// in face order in double, exactly: both add the same six numbers in the same order. The
+// records' pad fields, and the zero record that faces without a link read, must stay 0.
+TEST(Voxels, FaceSumsAreTheSixFacesRecords) {
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  std::vector<physics::Flag> was_small;
+  physics::State st = perturbed_state(m, 0.15, 0.2, was_small);  // both link paths
+  physics::step(m, st);
+  for (int i = 0; i < m.n_voxels; ++i) {
+    physics::Vec3 f{}, mo{};
+    for (int face = 0; face < 6; ++face)
+      f += physics::face_force(m, st, i, face), mo += physics::face_moment(m, st, i, face);
+    const physics::Vec3 sum_f{st.voxel_work[physics::kSumFx][i], st.voxel_work[physics::kSumFy][i],
+                              st.voxel_work[physics::kSumFz][i]};
+    const physics::Vec3 sum_m{st.voxel_work[physics::kSumMx][i], st.voxel_work[physics::kSumMy][i],
+                              st.voxel_work[physics::kSumMz][i]};
+    EXPECT_EQ(sum_f.x, f.x) << "voxel " << i;
+    EXPECT_EQ(sum_f.y, f.y) << "voxel " << i;
+    EXPECT_EQ(sum_f.z, f.z) << "voxel " << i;
+    EXPECT_EQ(sum_m.x, mo.x) << "voxel " << i;
+    EXPECT_EQ(sum_m.y, mo.y) << "voxel " << i;
+    EXPECT_EQ(sum_m.z, mo.z) << "voxel " << i;
+    EXPECT_NE(length(f) + length(mo), 0.0) << "voxel " << i << ": a perturbed voxel feels its links";
+  }
+  for (const physics::LinkEndForce& r : st.link_end_force)
+    EXPECT_TRUE(r.v[physics::LinkEndForce::kPad0] == 0 && r.v[physics::LinkEndForce::kPad1] == 0);
+  const physics::LinkEndForce& none = st.link_end_force.back();
+  EXPECT_TRUE(std::all_of(std::begin(none.v), std::end(none.v), [](physics::Real x) { return x == 0; }));
 }
 
 TEST(Divergence, IsReportedWithStepAndReason) {
