@@ -72,7 +72,7 @@ void sum_link_forces(const Model& m, State& st) {
 struct VoxelArrays {
   Vec3Pointers<double> pos, mom, ang;
   double* __restrict ori;  // w, x, y, z per voxel
-  Flag* __restrict stuck;
+  double* __restrict stuck;
   Vec3Pointers<const double> acc_f, acc_m, ext_f, ext_m;  // fluid and contact forces; loads
   const double *__restrict rest, *__restrict mass, *__restrict inv_mass, *__restrict inv_inertia;
   const double *__restrict damp_lin, *__restrict damp_ang, *__restrict k_floor, *__restrict c_floor;
@@ -131,7 +131,7 @@ VoxelFlags integrate(const Model& m, State& st) {
     const double contact = pen >= 0 ? floor_on : 0.0;
     const double normal = contact * (a.k_floor[i] * pen);  // the spring part carries friction
     fz += contact * (normal - a.c_floor[i] * a.inv_mass[i] * p0.z);
-    const double was_stuck = contact * static_cast<double>(a.stuck[i]);
+    const double was_stuck = contact * a.stuck[i];
     const double hold_limit = a.mu_s[i] * normal;  // >= 0: compared squared, no square root
     const double breaks = fx * fx + fy * fy > hold_limit * hold_limit ? 1.0 : 0.0;
     const double holds = was_stuck * (1.0 - breaks);
@@ -150,7 +150,7 @@ VoxelFlags integrate(const Model& m, State& st) {
     const double work = fric_x * dx + fric_y * dy;
     const double ke = 0.5 * a.inv_mass[i] * (px * px + py * py);
     const double now_stuck = contact * std::max(holds, ke + work <= 0 ? 1.0 : 0.0);
-    a.stuck[i] = static_cast<Flag>(now_stuck);
+    a.stuck[i] = now_stuck;
     const double keep = 1.0 - now_stuck;
     px *= keep, py *= keep, dx *= keep, dy *= keep;
     a.mom.x[i] = px, a.mom.y[i] = py, a.mom.z[i] = pz;

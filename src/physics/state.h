@@ -65,7 +65,8 @@ struct State {
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
   Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
-  std::vector<Flag> stuck;                // floor friction state (1: static friction holds)
+  std::vector<double> stuck;  // floor friction state, 0 or 1 (static friction holds): a double,
+                              // so that the voxel pass keeps one lane width (docs/engine.md)
 
   // Per link, SoA (the layouts above). The history of the previous step is double-buffered:
   // stage_links reads history[current] and writes the other, then flips `current`, so the vector
