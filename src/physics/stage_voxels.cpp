@@ -95,11 +95,15 @@ struct VoxelFlags {
   bool bad, turn;
 };
 
-// Pass 2, branch-free so that it vectorises: rotate to world, loads, floor and friction,
-// semi-implicit Euler, the orientation update by the small-rotation series. (ivdep: the arrays
-// never overlap, which GCC cannot always see through restrict pointers in a struct.) The flags
-// are ORs of flag_bits (stages.h).
-VoxelFlags integrate(const Model& m, State& st) {
+// Pass 2, branch-free so that it vectorises, in two loops that each fit the vector registers
+// (one loop spilled a quarter of its instructions): translate, then rotate; the first reads the
+// orientation before the second updates it. (ivdep: the arrays never overlap, which GCC cannot
+// always see through restrict pointers in a struct.) The flags are ORs of flag_bits (stages.h).
+//
+// Translate: the face sums' force rotated to world, loads, gravity, global damping, the floor
+// and friction, semi-implicit Euler with the friction fix-up. Returns whether some voxel is too
+// fast or has a non-finite position or momentum.
+bool translate(const Model& m, State& st) {
   const VoxelArrays a = voxel_arrays(m, st);  // built here: as a by-value parameter, the loop
                                              // no longer vectorised (GCC 12)
   const double dt = m.dt, max_speed2 = m.settings.max_speed * m.settings.max_speed;
@@ -107,22 +111,16 @@ VoxelFlags integrate(const Model& m, State& st) {
   const double floor_on = m.settings.floor ? 1.0 : 0.0;
   const int n = m.n_voxels;
   const double s = m.s;
-  uint64_t any_bad = 0;   // some voxel too fast, or a NaN or Inf anywhere
-  uint64_t any_turn = 0;  // some voxel turned beyond the series
+  uint64_t any_bad = 0;
 #pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
-    const double qw = a.ori[4 * i], qx = a.ori[4 * i + 1], qy = a.ori[4 * i + 2], qz = a.ori[4 * i + 3];
-    const Quat q{qw, qx, qy, qz};
-    const Vec3 p0 = a.mom[i], L0 = a.ang[i], x0 = a.pos[i];
+    const Quat q{a.ori[4 * i], a.ori[4 * i + 1], a.ori[4 * i + 2], a.ori[4 * i + 3]};
+    const Vec3 p0 = a.mom[i], x0 = a.pos[i];
     const Vec3 fw = rotate(q, Vec3{a.work[kSumFx][i], a.work[kSumFy][i], a.work[kSumFz][i]});
-    const Vec3 mw = rotate(q, Vec3{a.work[kSumMx][i], a.work[kSumMy][i], a.work[kSumMz][i]});
-    const double dl = a.damp_lin[i] * a.inv_mass[i], da = a.damp_ang[i] * a.inv_inertia[i];
+    const double dl = a.damp_lin[i] * a.inv_mass[i];
     double fx = fw.x + a.ext_f.x[i] + a.acc_f.x[i] - dl * p0.x;
     double fy = fw.y + a.ext_f.y[i] + a.acc_f.y[i] - dl * p0.y;
     double fz = fw.z + a.ext_f.z[i] + a.acc_f.z[i] - dl * p0.z;
-    const double mx = mw.x + a.ext_m.x[i] + a.acc_m.x[i] - da * L0.x;
-    const double my = mw.y + a.ext_m.y[i] + a.acc_m.y[i] - da * L0.y;
-    const double mz = mw.z + a.ext_m.z[i] + a.acc_m.z[i] - da * L0.z;
     fz += a.mass[i] * g;
 
     // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state. The
@@ -157,10 +155,35 @@ VoxelFlags integrate(const Model& m, State& st) {
     const double x = x0.x + dx, y = x0.y + dy, z = x0.z + k * pz;
     a.pos.x[i] = x, a.pos.y[i] = y, a.pos.z[i] = z;
 
+    const double v2 = (px * px + py * py + pz * pz) * a.inv_mass[i] * a.inv_mass[i];
+    const double sum = (x + y + z) + v2;
+    const double check = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
+    any_bad |= flag_bits(check <= max_speed2 ? 0.0 : 1.0);
+  }
+  return any_bad != 0;
+}
+
+// Rotate: the face sums' moment rotated to world, loads, global damping, the angular momentum,
+// and the orientation by the small-rotation series; a larger turn keeps q here and is flagged
+// for pass 3 (kBigTurn). Returns whether some voxel's angular momentum is not finite.
+VoxelFlags rotate_voxels(const Model& m, State& st) {
+  const VoxelArrays a = voxel_arrays(m, st);
+  const double dt = m.dt;
+  const int n = m.n_voxels;
+  uint64_t any_bad = 0, any_turn = 0;
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) {
+    const double qw = a.ori[4 * i], qx = a.ori[4 * i + 1], qy = a.ori[4 * i + 2], qz = a.ori[4 * i + 3];
+    const Quat q{qw, qx, qy, qz};
+    const Vec3 L0 = a.ang[i];
+    const Vec3 mw = rotate(q, Vec3{a.work[kSumMx][i], a.work[kSumMy][i], a.work[kSumMz][i]});
+    const double da = a.damp_ang[i] * a.inv_inertia[i];
+    const double mx = mw.x + a.ext_m.x[i] + a.acc_m.x[i] - da * L0.x;
+    const double my = mw.y + a.ext_m.y[i] + a.acc_m.y[i] - da * L0.y;
+    const double mz = mw.z + a.ext_m.z[i] + a.acc_m.z[i] - da * L0.z;
     const double Lx = L0.x + dt * mx, Ly = L0.y + dt * my, Lz = L0.z + dt * mz;
     a.ang.x[i] = Lx, a.ang.y[i] = Ly, a.ang.z[i] = Lz;
-    // q <- quat(L dt / I) q by from_rotation_vector's series; a larger turn keeps q here and is
-    // redone below with sin and cos.
+    // q <- quat(L dt / I) q by from_rotation_vector's series.
     const double r = dt * a.inv_inertia[i];
     const Vec3 turn{r * Lx, r * Ly, r * Lz};
     const double a2 = dot(turn, turn);
@@ -171,12 +194,8 @@ VoxelFlags integrate(const Model& m, State& st) {
     const double turned = series ? 0.0 : 1.0;
     a.work[kBigTurn][i] = turned;
     any_turn |= flag_bits(turned);
-
-    const double v2 = (px * px + py * py + pz * pz) * a.inv_mass[i] * a.inv_mass[i];
-    const double sum = (x + y + z) + (Lx + Ly + Lz) + v2;
-    const double check = v2 + (sum - sum);  // x - x is NaN for NaN and Inf
-    const double bad = check <= max_speed2 ? 0.0 : 1.0;
-    any_bad |= flag_bits(bad);
+    const double sum = Lx + Ly + Lz;
+    any_bad |= flag_bits(sum - sum == 0 ? 0.0 : 1.0);  // x - x is NaN for NaN and Inf
   }
   return {any_bad != 0, any_turn != 0};
 }
@@ -207,10 +226,11 @@ void hold_fixed_voxels(const Model& m, State& st) {  // at the initial pose
 
 void stage_voxels(const Model& m, State& st) {
   sum_link_forces(m, st);
-  const VoxelFlags flags = integrate(m, st);
+  const bool fast = translate(m, st);
+  const VoxelFlags flags = rotate_voxels(m, st);
   if (flags.turn) redo_big_turns(m, st);
   hold_fixed_voxels(m, st);
-  if (flags.bad) report_bad_voxel(m, st);
+  if (fast || flags.bad) report_bad_voxel(m, st);
 }
 
 }  // namespace evovox::physics
