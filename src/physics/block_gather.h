@@ -1,5 +1,5 @@
-// Gathering voxel data of one block into SoA scratch columns (columns.h), shared by the link stage
-// and the fluid stage (docs/engine.md, "The link stage, laid out for SIMD").
+// Gathering voxel data of one block of links into SoA scratch columns (columns.h; docs/engine.md,
+// "The link stage, laid out for SIMD").
 #pragma once
 #include <algorithm>
 #include <cstdint>

@@ -28,27 +28,18 @@ void add_viscous_drag(Model& m) {
 
 void compile_fluid(Model& m) {
   add_viscous_drag(m);
-  m.fluid_voxel.clear();
-  m.fluid_drag_cap.clear();
+  const std::size_t n = static_cast<std::size_t>(m.n_voxels);
   for (int a = 0; a < 3; ++a) {
-    m.fluid_faces_pos[a].clear();
-    m.fluid_faces_neg[a].clear();
+    m.fluid_faces_pos[a].assign(n, 0.0);
+    m.fluid_faces_neg[a].assign(n, 0.0);
   }
-  // exposed_face_voxel is ascending (faces of one voxel are contiguous), so one pass groups them.
-  const int n_faces = static_cast<int>(m.exposed_face_voxel.size());
-  for (int f = 0; f < n_faces; ++f) {
-    const int i = m.exposed_face_voxel[f];
-    if (m.fluid_voxel.empty() || m.fluid_voxel.back() != i) {
-      m.fluid_voxel.push_back(i);
-      // Drag and global damping together may at most stop a face in one step (stage_fluid.cpp).
-      m.fluid_drag_cap.push_back(std::max(m.mass[i] / m.dt - m.global_damp_lin[i], 0.0));
-      for (int a = 0; a < 3; ++a) {
-        m.fluid_faces_pos[a].push_back(0.0);
-        m.fluid_faces_neg[a].push_back(0.0);
-      }
-    }
+  m.fluid_drag_cap.resize(n);
+  for (std::size_t i = 0; i < n; ++i)  // drag and global damping together at most stop a face in one step
+    m.fluid_drag_cap[i] = std::max(m.mass[i] / m.dt - m.global_damp_lin[i], 0.0);
+  for (std::size_t f = 0; f < m.exposed_face_voxel.size(); ++f) {
+    const std::size_t i = static_cast<std::size_t>(m.exposed_face_voxel[f]);
     const int dir = m.exposed_face_dir[f];  // Face order: PosX NegX PosY NegY PosZ NegZ
-    (dir % 2 == 0 ? m.fluid_faces_pos : m.fluid_faces_neg)[dir / 2].back() += 1.0;
+    (dir % 2 == 0 ? m.fluid_faces_pos : m.fluid_faces_neg)[dir / 2][i] += 1.0;
   }
 }
 

@@ -68,11 +68,10 @@ struct Model {
   std::vector<int32_t> near_begin, near_voxels;
   double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
 
-  // Fluid (docs/model.md §2.7; filled by compile_fluid in fluid_model.cpp). The voxels with at least
-  // one exposed face, ascending; per such voxel, the number (0 or 1) of exposed faces on the + and
-  // the - side of each body axis ([axis][k], SoA), and the cap on its drag's damping coefficient
-  // per axis, max(m/dt - global_damp_lin, 0) in N s/m.
-  std::vector<int32_t> fluid_voxel;
+  // Fluid (docs/model.md §2.7; filled by compile_fluid in fluid_model.cpp). Per voxel, the number
+  // (0 or 1) of exposed faces on the + and the - side of each body axis ([axis][i], SoA; all 0 for
+  // an interior voxel), and the cap on its drag's damping coefficient per axis,
+  // max(m/dt - global_damp_lin, 0) in N s/m.
   std::array<std::vector<double>, 3> fluid_faces_pos, fluid_faces_neg;
   std::vector<double> fluid_drag_cap;
 };

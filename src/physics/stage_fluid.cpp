@@ -19,51 +19,34 @@
 #include <algorithm>
 #include <cmath>
 
-#include "block_gather.h"
 #include "stages.h"
 
 namespace evovox::physics {
 namespace {
 
-// Gathers the orientations and velocities of fluid voxels [first, first + count) into the block
-// scratch (FluidWork, state.h; kFluidBlock voxels per block, which stay in the L1 cache).
-// The view goes by value, as in stage_links' gather, so that the loop vectorises.
-void gather_fluid_block(const Model& m, const State& st, FluidWorkColumns::View block, int first, int count) {
-  const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
-  gather_orientations(st.orientation.data(), voxel, count, block, kFluidQw);
-  const Vec3Pointers<const double> p = st.lin_mom.pointers();
-  const double* __restrict inv_mass = m.inv_mass.data();
-  for (int b = 0; b < count; ++b) {
-    const int i = voxel[b];
-    const double im = inv_mass[i];
-    block[kFluidVx][b] = im * p.x[i], block[kFluidVy][b] = im * p.y[i], block[kFluidVz][b] = im * p.z[i];
-  }
-}
-
-// One block of fluid voxels [first, first + count): gather (q, v) into columns, compute the
-// body-frame drag in a loop the compiler vectorises, scatter the world-frame forces.
+// The drag of every voxel, in one loop across the voxels in order that GCC vectorises: no gather
+// or scatter by index (a voxel without exposed faces has zero face counts and gets a zero drag).
+// (ivdep: the arrays never overlap, which GCC cannot always see through restrict pointers.)
 template <bool kTwoSided>
-void drag_block(const Model& m, State& st, double k, int first, int count) {
-  const FluidWorkColumns::View block = st.fluid_work.view();
-  gather_fluid_block(m, st, block, first, count);
-  const double *__restrict qw = block[kFluidQw], *__restrict qx = block[kFluidQx];
-  const double *__restrict qy = block[kFluidQy], *__restrict qz = block[kFluidQz];
-  double *__restrict vx = block[kFluidVx], *__restrict vy = block[kFluidVy], *__restrict vz = block[kFluidVz];
-
-  const double* __restrict px = m.fluid_faces_pos[0].data() + first;
-  const double* __restrict py = m.fluid_faces_pos[1].data() + first;
-  const double* __restrict pz = m.fluid_faces_pos[2].data() + first;
-  const double* __restrict nx = m.fluid_faces_neg[0].data() + first;
-  const double* __restrict ny = m.fluid_faces_neg[1].data() + first;
-  const double* __restrict nz = m.fluid_faces_neg[2].data() + first;
-  const double* __restrict cap = m.fluid_drag_cap.data() + first;
+void face_drag(const Model& m, State& st, double k) {
+  const double* __restrict ori = &st.orientation.data()->w;  // w, x, y, z per voxel
+  const Vec3Pointers<const double> p = st.lin_mom.pointers();
+  const Vec3Pointers<double> out = st.force.pointers();
+  const double* __restrict inv_mass = m.inv_mass.data();
+  const double *__restrict px = m.fluid_faces_pos[0].data(), *__restrict nx = m.fluid_faces_neg[0].data();
+  const double *__restrict py = m.fluid_faces_pos[1].data(), *__restrict ny = m.fluid_faces_neg[1].data();
+  const double *__restrict pz = m.fluid_faces_pos[2].data(), *__restrict nz = m.fluid_faces_neg[2].data();
+  const double* __restrict cap = m.fluid_drag_cap.data();
   // f_a = -min(k c |u_a|, cap) u_a, c the resisting faces on axis a.
   const auto axis = [k](double u, double pos, double neg, double limit) {
     const double c = kTwoSided ? pos + neg : (u > 0 ? pos : neg);
     return -std::min(k * c * std::abs(u), limit) * u;
   };
-  for (int b = 0; b < count; ++b) {
-    const double w = qw[b], x = qx[b], y = qy[b], z = qz[b];
+#pragma GCC ivdep
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const double w = ori[4 * i], x = ori[4 * i + 1], y = ori[4 * i + 2], z = ori[4 * i + 3];
+    const double im = inv_mass[i];
+    const double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
     // Rotation matrix of q (body -> world); the body-frame velocity is R^T v.
     const double x2 = x + x, y2 = y + y, z2 = z + z;
     const double xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2;
@@ -71,30 +54,17 @@ void drag_block(const Model& m, State& st, double k, int first, int count) {
     const double r00 = 1 - yy - zz, r01 = xy - wz, r02 = xz + wy;
     const double r10 = xy + wz, r11 = 1 - xx - zz, r12 = yz - wx;
     const double r20 = xz - wy, r21 = yz + wx, r22 = 1 - xx - yy;
-    const double ux = r00 * vx[b] + r10 * vy[b] + r20 * vz[b];
-    const double uy = r01 * vx[b] + r11 * vy[b] + r21 * vz[b];
-    const double uz = r02 * vx[b] + r12 * vy[b] + r22 * vz[b];
-    const double fx = axis(ux, px[b], nx[b], cap[b]);
-    const double fy = axis(uy, py[b], ny[b], cap[b]);
-    const double fz = axis(uz, pz[b], nz[b], cap[b]);
-    vx[b] = r00 * fx + r01 * fy + r02 * fz;  // the columns now hold the world-frame force
-    vy[b] = r10 * fx + r11 * fy + r12 * fz;
-    vz[b] = r20 * fx + r21 * fy + r22 * fz;
+    const double ux = r00 * vx + r10 * vy + r20 * vz;
+    const double uy = r01 * vx + r11 * vy + r21 * vz;
+    const double uz = r02 * vx + r12 * vy + r22 * vz;
+    const double fx = axis(ux, px[i], nx[i], cap[i]);
+    const double fy = axis(uy, py[i], ny[i], cap[i]);
+    const double fz = axis(uz, pz[i], nz[i], cap[i]);
+    const double wfx = r00 * fx + r01 * fy + r02 * fz;  // the world-frame force
+    const double wfy = r10 * fx + r11 * fy + r12 * fz;
+    const double wfz = r20 * fx + r21 * fy + r22 * fz;
+    out.x[i] += wfx, out.y[i] += wfy, out.z[i] += wfz;
   }
-
-  const int32_t* __restrict voxel = m.fluid_voxel.data() + first;
-  double *__restrict fx = st.force.x(), *__restrict fy = st.force.y(), *__restrict fz = st.force.z();
-  for (int b = 0; b < count; ++b) {
-    const int i = voxel[b];
-    fx[i] += vx[b], fy[i] += vy[b], fz[i] += vz[b];
-  }
-}
-
-template <bool kTwoSided>
-void face_drag(const Model& m, State& st, double k) {
-  const int n = static_cast<int>(m.fluid_voxel.size());
-  for (int first = 0; first < n; first += kFluidBlock)
-    drag_block<kTwoSided>(m, st, k, first, std::min(kFluidBlock, n - first));
 }
 
 }  // namespace

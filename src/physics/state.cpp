@@ -40,7 +40,6 @@ State make_state(const Model& m) {
   st.link_block_force.resize();
   st.link_strain.assign(nl, Real(0));
   st.voxel_work.resize((n + 3) / 4 * 4);
-  if (m.settings.fluid.enabled) st.fluid_work.resize();
 
   if (m.settings.collisions) {
     // Bound on candidate pairs: voxels cannot pack more densely than a few per cutoff sphere;

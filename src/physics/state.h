@@ -48,13 +48,6 @@ static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w
 enum VoxelWork : int { kSumFx, kSumFy, kSumFz, kSumMx, kSumMy, kSumMz, kBigTurn, kVoxelWorkColumns };
 using VoxelWorkColumns = Columns<double, kVoxelWorkColumns>;
 
-// stage_fluid works on blocks of this many fluid voxels; its scratch: each one's orientation and
-// velocity, then (the same columns) the world-frame drag force.
-inline constexpr int kFluidBlock = 64;
-enum FluidWork : int { kFluidQw, kFluidQx, kFluidQy, kFluidQz, kFluidVx, kFluidVy, kFluidVz, kFluidColumns };
-using FluidWorkColumns = Columns<double, kFluidColumns, kFluidBlock>;
-static_assert(kFluidQz - kFluidQw == 3, "gather_orientations fills w, x, y, z in turn");
-
 struct State {
   double t = 0.0;  // accumulated in double (docs/model.md §1)
   long step = 0;
@@ -77,12 +70,11 @@ struct State {
                                               // zero record that faces without a link point at
   std::vector<Real> link_strain;    // |axial strain| of this step
 
-  // The stages' scratch (the layouts above); the fluid's is sized only when the fluid is on.
+  // The stages' scratch (the layouts above).
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
   LinkForceColumns link_block_force;
   VoxelWorkColumns voxel_work;
-  FluidWorkColumns fluid_work;
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
   std::vector<int32_t> pair_a, pair_b;

@@ -95,7 +95,7 @@ TEST(Allocation, TheReplacementCounts) {
 TEST(Allocation, StepAllocatesNothing) {
   const physics::Model m = physics::compile_model(robot_and_box_in_water());
   ASSERT_EQ(m.n_bodies, 2);
-  ASSERT_FALSE(m.fluid_voxel.empty());
+  ASSERT_TRUE(m.settings.fluid.enabled);
   physics::State st = physics::make_state(m);
   long allocations = 0, steps = 0, pairs = 0;
   {

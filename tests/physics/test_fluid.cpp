@@ -258,7 +258,7 @@ TEST(Fluid, InteriorFacesHaveNoDrag) {
   physics::SceneDef scene = physics::block_scene(3, 3, 3, material(1e6, 1100), water(false));
   scene.voxels[13].velocity = {1.0, 2.0, 3.0};
   const physics::Model m = physics::compile_model(scene);
-  EXPECT_EQ(m.fluid_voxel.size(), 26u);
+  for (int a = 0; a < 3; ++a) EXPECT_EQ(m.fluid_faces_pos[a][13] + m.fluid_faces_neg[a][13], 0.0) << "axis " << a;
   physics::State st = physics::make_state(m);
   physics::stage_fluid(m, st);
   EXPECT_EQ(length(st.force[13]), 0.0);
