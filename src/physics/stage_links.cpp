@@ -75,22 +75,38 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, int r
   return st.link_strain[l] = std::abs(u.x * inv_rest);
 }
 
+// Every voxel's position and rest size into its VoxelPose record (state.h), four voxels at a
+// time by a 4x4 transpose; the last few one by one (the columns end at n).
+void pack_poses(const Model& m, State& st) {
+  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
+  const double* __restrict rest = st.rest_size.data();
+  VoxelPose* __restrict out = st.link_pose.data();
+  const int n = m.n_voxels;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    lanes::Double4 r[4] = {lanes::load_double4(x + i), lanes::load_double4(y + i), lanes::load_double4(z + i),
+                           lanes::load_double4(rest + i)};
+    lanes::transpose(r);
+    for (int j = 0; j < 4; ++j) lanes::store(&out[i + j].x, r[j]);
+  }
+  for (; i < n; ++i) out[i] = {x[i], y[i], z[i], rest[i]};
+}
+
 // The block's end-voxel data (LinkGathered, state.h): both orientations, the offset pos - neg and
-// the mean rest size. (ivdep: the scratch never overlaps the State's arrays, which GCC cannot
-// always see through restrict members, and without it does not vectorise these index loads.)
+// the mean rest size, four links at a time from whole records (quaternions, poses).
 void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int first, int count) {
   const int32_t* __restrict neg = m.link_neg.data() + first;
   const int32_t* __restrict pos = m.link_pos.data() + first;
   gather_orientations(st.orientation.data(), neg, count, g, kQnW);
   gather_orientations(st.orientation.data(), pos, count, g, kQpW);
-  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
-  const double* __restrict rest = st.rest_size.data();
-#pragma GCC ivdep
-  for (int k = 0; k < count; ++k) {
-    const int n = neg[k], p = pos[k];
-    g[kDx][k] = x[p] - x[n], g[kDy][k] = y[p] - y[n], g[kDz][k] = z[p] - z[n];
-    g[kRest][k] = 0.5 * (rest[n] + rest[p]);
-  }
+  const VoxelPose* __restrict pose = st.link_pose.data();
+  for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
+    lanes::Double4 pn[4], pp[4];  // x, y, z, rest of the four neg ends, then of the pos ends
+    gather_detail::load4(pose, neg[a], neg[b], neg[e], neg[d], pn);
+    gather_detail::load4(pose, pos[a], pos[b], pos[e], pos[d], pp);
+    lanes::store(g[kDx] + k, pp[0] - pn[0]), lanes::store(g[kDy] + k, pp[1] - pn[1]);
+    lanes::store(g[kDz] + k, pp[2] - pn[2]), lanes::store(g[kRest] + k, 0.5 * (pn[3] + pp[3]));
+  });
 }
 
 // Output and history columns of one block, as restrict pointers for the vectorised loops.
@@ -232,6 +248,7 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
 }  // namespace
 
 void stage_links(const Model& m, State& st) {
+  pack_poses(m, st);
   const BeamConstants k(m.s);
   const bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
   st.current = 1 - st.current;

@@ -42,6 +42,13 @@ using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
 static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
 
+// A voxel's position and rest size as one record: stage_links packs them from the State's
+// columns at its start, so that its gather loads each link end with one vector load, as it loads
+// orientations (block_gather.h).
+struct alignas(4 * sizeof(double)) VoxelPose {
+  double x, y, z, rest;
+};
+
 // stage_voxels' scratch, per voxel: the six faces' link forces summed in the body frame (pass 1),
 // and 1 where the voxel turned beyond the rotation series (pass 2, for pass 3). Its rows are
 // rounded up to a multiple of 4: pass 1 writes four voxels at a time.
@@ -74,6 +81,7 @@ struct State {
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
   LinkForceColumns link_block_force;
+  std::vector<VoxelPose> link_pose;  // per voxel
   VoxelWorkColumns voxel_work;
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.
