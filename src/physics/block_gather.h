@@ -1,7 +1,6 @@
 // Gathering voxel data of one block of links into SoA scratch columns (columns.h; docs/engine.md,
 // "The link stage, laid out for SIMD").
 #pragma once
-#include <algorithm>
 #include <cstdint>
 
 #include "columns.h"
@@ -32,19 +31,6 @@ template <class Record>
 
 }  // namespace gather_detail
 
-// Groups of four rows of [0, count), the last one made up by repeating the last row (into rows
-// the block has, kRows being a multiple of 4, that the stage never reads: cheaper than a scalar
-// remainder loop). f(k, a, b, e, d) gets the first row k and the four rows.
-template <class F>
-[[gnu::always_inline]] inline void for_groups_of_four(int count, F f) {
-  int k = 0;
-  for (; k + 4 <= count; k += 4) f(k, k, k + 1, k + 2, k + 3);
-  if (k < count) {
-    const int last = count - 1;
-    f(k, k, std::min(k + 1, last), std::min(k + 2, last), last);
-  }
-}
-
 // The orientations of the voxels voxel[0..count) into the columns w, x, y, z (w's column and the
 // three after it) of `out`, a view of block scratch. Four at a time: four whole quaternion loads
 // and a 4x4 transpose, where index loads would take one instruction or two per number.
@@ -53,7 +39,7 @@ template <class View>
                                                        int count, View out, typename View::Column w) {
   static_assert(View::kRows % 4 == 0, "the last group of four must fit the block");
   double* const c[4] = {out[w], out[column_after(w, 1)], out[column_after(w, 2)], out[column_after(w, 3)]};
-  for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
+  lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     gather_detail::gather4(q, voxel[a], voxel[b], voxel[e], voxel[d], c, k);
   });
 }

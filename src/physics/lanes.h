@@ -4,6 +4,8 @@
 // (block_gather.h), link forces from columns into per-end records and face sums from records into
 // columns (docs/engine.md, "The link stage, laid out for SIMD").
 #pragma once
+#include <algorithm>
+#include <array>
 #include <cstring>
 
 namespace evovox::physics::lanes {
@@ -24,6 +26,20 @@ template <class V, class T>
   std::memcpy(p, &v, sizeof v);
 }
 
+// Groups of four rows of [0, count), the last one made up by repeating the last row: the caller
+// writes four rows per group, so its output has room for count rounded up to 4 (the link
+// stage's block scratch, the voxel stage's face sums), and the repeated rows are never read:
+// cheaper than a scalar remainder loop. f(k, a, b, e, d) gets the first row k and the four rows.
+template <class F>
+[[gnu::always_inline]] inline void for_groups_of_four(int count, F f) {
+  int k = 0;
+  for (; k + 4 <= count; k += 4) f(k, k, k + 1, k + 2, k + 3);
+  if (k < count) {
+    const int last = count - 1;
+    f(k, k, std::min(k + 1, last), std::min(k + 2, last), last);
+  }
+}
+
 // Four doubles at p, or four floats widened (exact).
 [[gnu::always_inline]] inline Double4 load_double4(const double* p) { return load<Double4>(p); }
 [[gnu::always_inline]] inline Double4 load_double4(const float* p) {
@@ -42,7 +58,7 @@ template <class V, class T>
 // stride gets row k + j); the records' other fields are left alone. Cheaper than a whole 8x8
 // transpose: fields 0..3 are a 4x4 transpose in each 128-bit half, 4..5 one interleave, stored as
 // 128- and 64-bit pieces. Only the first n records are written.
-[[gnu::always_inline]] inline void columns_to_records(const float* const (&col)[6], int k, float* rec, int stride, int n) {
+[[gnu::always_inline]] inline void columns_to_records(const std::array<const float*, 6>& col, int k, float* rec, int stride, int n) {
   Float8 c[6];
   for (int j = 0; j < 6; ++j) c[j] = load<Float8>(col[j] + k);
   const Float8 ab_lo = __builtin_shufflevector(c[0], c[1], 0, 8, 1, 9, 4, 12, 5, 13);
@@ -74,7 +90,7 @@ template <class V, class T>
 
 // The same for double columns: per four rows, a 4x4 transpose of fields 0..3 and one of 4..5
 // (the double build is for checking, not speed).
-[[gnu::always_inline]] inline void columns_to_records(const double* const (&col)[6], int k, double* rec, int stride,
+[[gnu::always_inline]] inline void columns_to_records(const std::array<const double*, 6>& col, int k, double* rec, int stride,
                                                       int n) {
   using Double2 = double __attribute__((vector_size(16)));
   for (int g = 0; g < n; g += 4) {

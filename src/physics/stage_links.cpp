@@ -9,6 +9,7 @@
 // the records by transposes. Both paths evaluate the same formulas
 // (link_frame.h, beam.h); neither divides more than it must (a SIMD division costs ~8 cycles).
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -100,7 +101,7 @@ void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int fi
   gather_orientations(st.orientation.data(), neg, count, g, kQnW);
   gather_orientations(st.orientation.data(), pos, count, g, kQpW);
   const VoxelPose* __restrict pose = st.link_pose.data();
-  for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
+  lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     lanes::Double4 pn[4], pp[4];  // x, y, z, rest of the four neg ends, then of the pos ends
     gather_detail::load4(pose, neg[a], neg[b], neg[e], neg[d], pn);
     gather_detail::load4(pose, pos[a], pos[b], pos[e], pos[d], pp);
@@ -208,15 +209,14 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
 // group past `count` reads rows the block has but does not use, and stores only the links it
 // has; the records' pads are never written (0 from make_state).
 void store_end_forces(LinkForceColumns::ConstView f, LinkEndForce* __restrict out, int count) {
-  for (int k = 0; k < count; k += 8) {
-    const int n = std::min(8, count - k);
-    for (int end = 0; end < 2; ++end) {
-      const LinkForce first = end == 0 ? kF1x : kF2x;
-      const Real* const col[6] = {f[first], f[column_after(first, 1)], f[column_after(first, 2)],
-                                  f[column_after(first, 3)], f[column_after(first, 4)], f[column_after(first, 5)]};
-      lanes::columns_to_records(col, k, out[2 * k + end].v, 2 * LinkEndForce::kFields, n);
-    }
-  }
+  const auto six_from = [f](LinkForce first) {
+    return std::array<const Real*, 6>{f[first], f[column_after(first, 1)], f[column_after(first, 2)],
+                                      f[column_after(first, 3)], f[column_after(first, 4)], f[column_after(first, 5)]};
+  };
+  const std::array<const Real*, 6> ends[2] = {six_from(kF1x), six_from(kF2x)};  // neg, pos
+  for (int k = 0; k < count; k += 8)
+    for (int end = 0; end < 2; ++end)
+      lanes::columns_to_records(ends[end], k, out[2 * k + end].v, 2 * LinkEndForce::kFields, std::min(8, count - k));
 }
 
 // Returns whether a link of the axis broke the strain limit.

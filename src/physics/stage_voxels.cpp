@@ -40,31 +40,30 @@ namespace {
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
 // columns. Each face's force and moment are one record (LinkEndForce, state.h), read as two
 // vectors of four; four voxels at a time, so that a 4x4 transpose turns their sums into rows of
-// the columns. The last group repeats the last voxel into the padding rows (voxel_work has a
-// multiple of 4).
+// the columns (voxel_work has rows for n rounded up to 4: lanes::for_groups_of_four).
 void sum_link_forces(const Model& m, State& st) {
   const LinkEndForce* __restrict rec = st.link_end_force.data();
   const int32_t* __restrict rows = m.face_row.data();
-  double* const out[8] = {st.voxel_work[kSumFx], st.voxel_work[kSumFy], st.voxel_work[kSumFz],
+  double* const out[6] = {st.voxel_work[kSumFx], st.voxel_work[kSumFy], st.voxel_work[kSumFz],
                           st.voxel_work[kSumMx], st.voxel_work[kSumMy], st.voxel_work[kSumMz]};
-  const int n = m.n_voxels;
-  for (int i = 0; i < n; i += 4) {
-    lanes::Double4 sum[2][4];  // [fx fy fz mx], [my mz 0 0] of each of the four voxels
-    for (int j = 0; j < 4; ++j) {
-      const int32_t* row = rows + 6 * std::min(i + j, n - 1);
-      // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
-      // link's equal and opposite forces still cancel across the body (summed in float, the centre
-      // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
-      lanes::Double4 lo = {}, hi = {};
-      for (int face = 0; face < 6; ++face) {
-        const Real* r = rec[row[face]].v;
-        lo += lanes::load_double4(r), hi += lanes::load_double4(r + 4);
-      }
-      sum[0][j] = lo, sum[1][j] = hi;
+  // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
+  // link's equal and opposite forces still cancel across the body (summed in float, the centre
+  // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
+  const auto face_sum = [&](int voxel, lanes::Double4& lo, lanes::Double4& hi) {
+    const int32_t* row = rows + 6 * voxel;
+    lo = lanes::Double4{}, hi = lanes::Double4{};
+    for (int face = 0; face < 6; ++face) {
+      const Real* r = rec[row[face]].v;
+      lo += lanes::load_double4(r), hi += lanes::load_double4(r + 4);
     }
+  };
+  lanes::for_groups_of_four(m.n_voxels, [&](int i, int a, int b, int e, int d) {
+    lanes::Double4 sum[2][4];  // [fx fy fz mx], [my mz 0 0] of each of the four voxels
+    face_sum(a, sum[0][0], sum[1][0]), face_sum(b, sum[0][1], sum[1][1]);
+    face_sum(e, sum[0][2], sum[1][2]), face_sum(d, sum[0][3], sum[1][3]);
     lanes::transpose(sum[0]), lanes::transpose(sum[1]);
     for (int c = 0; c < 6; ++c) lanes::store(out[c] + i, sum[c / 4][c % 4]);
-  }
+  });
 }
 
 // The arrays of pass 2, as restrict pointers: no aliasing reloads; the vectors are SoA
@@ -226,11 +225,11 @@ void hold_fixed_voxels(const Model& m, State& st) {  // at the initial pose
 
 void stage_voxels(const Model& m, State& st) {
   sum_link_forces(m, st);
-  const bool fast = translate(m, st);
+  const bool bad_translation = translate(m, st);
   const VoxelFlags flags = rotate_voxels(m, st);
   if (flags.turn) redo_big_turns(m, st);
   hold_fixed_voxels(m, st);
-  if (fast || flags.bad) report_bad_voxel(m, st);
+  if (bad_translation || flags.bad) report_bad_voxel(m, st);
 }
 
 }  // namespace evovox::physics
