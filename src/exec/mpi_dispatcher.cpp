@@ -33,6 +33,7 @@ struct Batch {
   const std::vector<std::size_t>* order = nullptr;
   std::vector<Evaluation>* results = nullptr;
   int problem = 0;
+  std::uint64_t number = 0;  // from 1, in the order batches are queued (wire::JobMessage::batch)
   std::size_t remaining = 0;
   std::size_t error_pos = SIZE_MAX;
   std::exception_ptr error;
@@ -90,6 +91,7 @@ struct MpiDispatcher::State {
   std::condition_variable queued;  // the dispatcher: items queued
   std::priority_queue<Item, std::vector<Item>, LaterFirst> queue;
   std::uint64_t next_seq = 0;
+  std::uint64_t batches = 0;
 
   // Touched by the MPI (main) thread only.
   std::vector<Worker> workers;  // by rank; [0] unused
@@ -144,6 +146,7 @@ struct MpiDispatcher::State {
     b.problem = problem;
     b.remaining = order.size();
     std::unique_lock lock(mutex);
+    b.number = ++batches;
     for (std::size_t pos = 0; pos < order.size(); ++pos) queue.push({&b, pos, jobs[order[pos]].cost, next_seq++});
     queued.notify_one();
     lock.unlock();
@@ -247,6 +250,7 @@ struct MpiDispatcher::State {
     const Job& job = item.batch->job(item.pos);
     wire::JobMessage m;
     m.id = next_id++;
+    m.batch = item.batch->number;
     m.job = {item.batch->problem, job.objective, job.key, job.genes};
     in_flight[m.id] = {item, rank, Clock::now()};
     isend(rank, wire::kJob, wire::encode_job(m));

@@ -22,11 +22,13 @@ namespace evovox::exec {
 
 namespace {
 
-// Test-only fault injection (tests/exec/test_mpi.cpp): EVOVOX_MPI_TEST_FAULT=kill:R:K makes rank R
-// kill itself (SIGKILL) when its K-th job arrives; hang:R:K makes it never answer its K-th job.
+// Test-only fault injection (tests/experiment/test_mpi.cpp): EVOVOX_MPI_TEST_FAULT=kill:R:B makes
+// rank R kill itself (SIGKILL) when the first job of rank 0's batch B or later arrives; hang:R:B
+// makes it never answer that job. A batch number, not a job count, so that a test can choose a
+// fault that comes after the first checkpoints, however rank 0 happens to share out the jobs.
 struct Fault {
   enum Kind { None, Kill, Hang } kind = None;
-  std::uint64_t job = 0;
+  std::uint64_t batch = 0;
 };
 Fault fault_for(int rank) {
   Fault f;
@@ -37,7 +39,7 @@ Fault fault_for(int rank) {
   unsigned long long k = 0;
   if (std::sscanf(v, "%7[a-z]:%d:%llu", kind, &r, &k) != 3 || r != rank) return f;
   f.kind = std::strcmp(kind, "kill") == 0 ? Fault::Kill : std::strcmp(kind, "hang") == 0 ? Fault::Hang : Fault::None;
-  f.job = k;
+  f.batch = k;
   return f;
 }
 
@@ -120,15 +122,18 @@ class WorkerRank {
   }
 
   void take_job(const wire::Bytes& bytes) {
-    ++received_;
-    if (fault_.kind == Fault::Kill && received_ == fault_.job) ::raise(SIGKILL);
-    if (fault_.kind == Fault::Hang && received_ == fault_.job) return;
-    pool_.post([this, m = wire::decode_job(bytes)] { outbox_.put(evaluate_job(evaluate_, m)); });
+    wire::JobMessage m = wire::decode_job(bytes);
+    if (fault_.kind != Fault::None && !faulted_ && m.batch >= fault_.batch) {
+      faulted_ = true;
+      if (fault_.kind == Fault::Kill) ::raise(SIGKILL);
+      return;  // Hang: never answered
+    }
+    pool_.post([this, m = std::move(m)] { outbox_.put(evaluate_job(evaluate_, m)); });
   }
 
   const RemoteEvaluator evaluate_;
   const Fault fault_;
-  std::uint64_t received_ = 0;
+  bool faulted_ = false;
   Outbox outbox_;
   ThreadPool pool_;  // last: destroyed first, it finishes what is posted while the rest is there
 };

@@ -121,7 +121,8 @@ std::string decode_failed(const Bytes& bytes) {
 
 Bytes encode_job(const JobMessage& m) {
   Writer w;
-  w.put(m.id).put(static_cast<std::int32_t>(m.job.problem)).put(static_cast<std::int32_t>(m.job.objective));
+  w.put(m.id).put(m.batch);
+  w.put(static_cast<std::int32_t>(m.job.problem)).put(static_cast<std::int32_t>(m.job.objective));
   w.put(m.job.key).put_doubles(m.job.genes);
   return w.take();
 }
@@ -130,6 +131,7 @@ JobMessage decode_job(const Bytes& bytes) {
   Reader r(bytes, "a job message");
   JobMessage m;
   m.id = r.get<std::uint64_t>();
+  m.batch = r.get<std::uint64_t>();
   m.job.problem = r.get<std::int32_t>();
   m.job.objective = r.get<std::int32_t>();
   m.job.key = r.get<std::uint64_t>();

@@ -29,9 +29,12 @@ struct WireError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A job sent to a worker; `id` is rank 0's, and comes back with its result.
+// A job sent to a worker; `id` is rank 0's, and comes back with its result. `batch` numbers rank
+// 0's batches from 1 in the order they were queued (one batch is one generation of one run), so a
+// job of batch k > number of runs means some run has finished a generation (the test faults use it).
 struct JobMessage {
   std::uint64_t id = 0;
+  std::uint64_t batch = 0;
   RemoteJob job;
 };
 

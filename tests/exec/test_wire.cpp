@@ -25,6 +25,7 @@ const std::vector<double> kAwkward = {0.1, -0.0, std::numeric_limits<double>::qu
 JobMessage a_job() {
   JobMessage m;
   m.id = 0x0123456789abcdefULL;
+  m.batch = 7;
   m.job.problem = 2;
   m.job.objective = 1;
   m.job.key = 0xfedcba9876543210ULL;
@@ -57,6 +58,7 @@ TEST(Wire, AJobReadsBackAsItWasWritten) {
   const JobMessage m = a_job();
   const JobMessage back = decode_job(encode_job(m));
   EXPECT_EQ(back.id, m.id);
+  EXPECT_EQ(back.batch, 7u);
   EXPECT_EQ(back.job.problem, 2);
   EXPECT_EQ(back.job.objective, 1);
   EXPECT_EQ(back.job.key, m.job.key);

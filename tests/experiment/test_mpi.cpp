@@ -129,9 +129,12 @@ TEST(MpiEvolve, AKilledWorkerEndsTheJobAndResumeCompletesTheRuns) {
   const Result ref = threaded(dir, tiny(3, 1, 2) + " --out " + dir.file("whole"));  // both cores: quicker
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
 
-  // Rank 1 kills itself (SIGKILL) when its 2nd job arrives (early: under load rank 0 may take most jobs itself); mpirun then ends the job and names the
-  // rank. (Rank 0's own note on SIGTERM may or may not make it out before mpirun's SIGKILL.)
-  const Result killed = mpirun(dir, 3, args + " --out " + dir.file("killed"), "EVOVOX_MPI_TEST_FAULT=kill:1:2");
+  // Rank 1 kills itself (SIGKILL) when a job of rank 0's 3rd batch or later arrives. The two runs
+  // each queue one batch for generation 0 and write their checkpoint before queueing the next, so
+  // a checkpoint is there by then however the jobs were shared out. mpirun then ends the job and
+  // names the rank. (Rank 0's own note on SIGTERM may or may not make it out before mpirun's
+  // SIGKILL.)
+  const Result killed = mpirun(dir, 3, args + " --out " + dir.file("killed"), "EVOVOX_MPI_TEST_FAULT=kill:1:3");
   EXPECT_NE(killed.exit_code, 0) << killed.out << killed.err;
   EXPECT_TRUE(contains(killed.err, "rank 1")) << killed.err;
   // The run whose job died with rank 1 cannot finish; the other may have (they run side by side,
@@ -151,10 +154,11 @@ TEST(MpiEvolve, AResultThatNeverComesBackTimesOutAndResumeCompletesTheRuns) {
   const Result ref = threaded(dir, tiny(3, 1, 2) + " --out " + dir.file("whole"));
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
 
-  // Rank 2 never answers its 8th job: rank 0 names it after --mpi-timeout and aborts the job. (The
-  // timeout is well above the time of one job, even under the sanitizers on a busy machine.)
+  // Rank 2 never answers the first job of batch 3 or later it gets (after a checkpoint, as above):
+  // rank 0 names it after --mpi-timeout and aborts the job. (The timeout is well above the time of
+  // one job, even under the sanitizers on a busy machine.)
   const Result hung = mpirun(dir, 3, args + " --mpi-timeout 4 --out " + dir.file("hung"),
-                             "EVOVOX_MPI_TEST_FAULT=hang:2:8");
+                             "EVOVOX_MPI_TEST_FAULT=hang:2:3");
   EXPECT_NE(hung.exit_code, 0) << hung.out << hung.err;
   EXPECT_TRUE(contains(hung.err, "evovox: error: MPI rank 2 did not return its job (condition ")) << hung.err;
   EXPECT_TRUE(contains(hung.err, "within 4 s (--mpi-timeout)")) << hung.err;
