@@ -3,16 +3,19 @@
 //
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
 // branch-free loops, which the compiler vectorises, compute the small-angle case for the whole
-// block (kinematics, then forces) straight into the output and history columns; then the few
-// links that are (or switch to) large-angle, or rotate more than the series allows, are redone
-// on the scalar path, only in blocks that have one; last, the block's forces go from columns into
-// the records by transposes. Both paths evaluate the same formulas
-// (link_frame.h, beam.h); neither divides more than it must (a SIMD division costs ~8 cycles).
+// block (kinematics, then forces) straight into the output and history columns; then, only in
+// blocks that have some, the few links that are not small-angle before and after are redone: those
+// that stay large-angle by the same two loops for that mode, packed to the front of their own
+// scratch, and those that switch mode, or rotate more than the series allows, on the scalar path;
+// last, the block's forces go from columns into the records by transposes. All paths evaluate
+// the same formulas (link_frame.h, beam.h); none divides more than it must (a SIMD division costs
+// ~8 cycles).
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "beam.h"
 #include "block_gather.h"
@@ -22,9 +25,6 @@
 
 namespace evovox::physics {
 namespace {
-
-// The largest squared tan(angle/2) that rotation_vector's series covers.
-constexpr Real kSeriesLimit = 0.01;
 
 // Row l of the columns x and the two after it, of the per-link history or the block's forces.
 template <auto kCount, int kRows>
@@ -44,6 +44,27 @@ void store_forces(LinkForceColumns& out, int l, const BeamForces& b, QuatR to_ne
   store3(out, kM1x, l, from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.m1) : b.m1));
   store3(out, kF2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.f2)));
   store3(out, kM2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.m2)));
+}
+
+// Row k of the block's gathered columns (LinkGathered).
+struct GatheredLink {
+  Vec3 offset;
+  Quat qn, qp;
+  double rest;
+};
+[[gnu::always_inline]] inline GatheredLink gathered_row(LinkGatheredColumns::ConstView g, int k) {
+  return {{g[kDx][k], g[kDy][k], g[kDz][k]},
+          {g[kQnW][k], g[kQnX][k], g[kQnY][k], g[kQnZ][k]},
+          {g[kQpW][k], g[kQpX][k], g[kQpY][k], g[kQpZ][k]},
+          g[kRest][k]};
+}
+
+// Row k of a block's force columns, from the vectorised passes.
+[[gnu::always_inline]] inline void store_row(LinkForceColumns::View f, int k, Vec3R f1, Vec3R m1, Vec3R f2, Vec3R m2) {
+  f[kF1x][k] = f1.x, f[kF1y][k] = f1.y, f[kF1z][k] = f1.z;
+  f[kM1x][k] = m1.x, f[kM1y][k] = m1.y, f[kM1z][k] = m1.z;
+  f[kF2x][k] = f2.x, f[kF2y][k] = f2.y, f[kF2z][k] = f2.z;
+  f[kM2x][k] = m2.x, f[kM2y][k] = m2.y, f[kM2z][k] = m2.z;
 }
 
 // The full scalar path: either mode, with the switch and its damping skip; its forces go into
@@ -127,11 +148,9 @@ template <int Axis>
 void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::View c, const BlockOut& o, int count) {
 #pragma GCC ivdep
   for (int k = 0; k < count; ++k) {
-    const Vec3 offset{g[kDx][k], g[kDy][k], g[kDz][k]};
-    const Quat qn{g[kQnW][k], g[kQnX][k], g[kQnY][k], g[kQnZ][k]};
-    const Quat qp{g[kQpW][k], g[kQpX][k], g[kQpY][k], g[kQpZ][k]};
-    const double rest = g[kRest][k];
-    const auto [d, q_rel] = link_relative(Axis, offset, qn, qp);
+    const GatheredLink e = gathered_row(g, k);
+    const double rest = e.rest;
+    const auto [d, q_rel] = link_relative(Axis, e.offset, e.qn, e.qp);
     const bool was_small = o.prev[kSmallAngle][k] != 0;
     const bool small = next_link_mode(was_small, d, rest);
     const Vec3R u = cast<Real>(Vec3{d.x - rest, d.y, d.z});
@@ -176,12 +195,7 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     const Vec3R u{c[kLocalUx][k], c[kLocalUy][k], c[kLocalUz][k]};
     const QuatR q_rel{c[kRelW][k], c[kRelX][k], c[kRelY][k], c[kRelZ][k]};
     const Real inv_rest = c[kInvRest][k];
-    // rotation_vector's series branch, written without branches.
-    const Real sign = std::copysign(Real(1), q_rel.w);
-    const Real inv_w = Real(1) / (sign * q_rel.w);
-    const Real r2 = (q_rel.x * q_rel.x + q_rel.y * q_rel.y + q_rel.z * q_rel.z) * (inv_w * inv_w);
-    const Real kk = sign * (Real(2) * inv_w) * atan_series(r2);
-    const Vec3R t2{kk * q_rel.x, kk * q_rel.y, kk * q_rel.z};
+    const auto [t2, r2] = rotation_vector_series(q_rel);
     const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
     const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
     const Real valid = o.prev[kDampingValid][k];  // 0 on the first step: nothing to difference
@@ -190,18 +204,134 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
                     Real(0.5) * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
     const Vec3R f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
     const Vec3R f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
-    o.f[kF1x][k] = f1.x, o.f[kF1y][k] = f1.y, o.f[kF1z][k] = f1.z;
-    o.f[kM1x][k] = m1.x, o.f[kM1y][k] = m1.y, o.f[kM1z][k] = m1.z;
-    o.f[kF2x][k] = f2.x, o.f[kF2y][k] = f2.y, o.f[kF2z][k] = f2.z;
-    o.f[kM2x][k] = m2.x, o.f[kM2y][k] = m2.y, o.f[kM2z][k] = m2.z;
+    store_row(o.f, k, f1, m1, f2, m2);
     o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
     // Not small-angle before and after, or beyond the series: the scalar path redoes it.
-    const Real scalar = r2 < kSeriesLimit ? c[kScalar][k] : Real(1);
+    const Real scalar = r2 < Real(kAtanSeriesLimit) ? c[kScalar][k] : Real(1);
     c[kScalar][k] = scalar;
     any_scalar |= flag_bits(scalar);
     any_over |= static_cast<RealBits>(max_bits - std::bit_cast<RealSignedBits>(o.strain[k]));
   }
   return {any_scalar != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
+}
+
+// The large-angle pass runs its loops over a multiple of this many links (padded by repeating the
+// last), so that every one runs in whole vectors (8 floats, twice 4 doubles): a block has only a
+// few such links, which would otherwise all fall to the loops' scalar remainders.
+constexpr int kLargeAngleLanes = 8;
+
+// The block rows of the links left to the scalar path that were large-angle, into `rows`, and
+// their gathered data packed into `packed` (the kinematics loop reads it in order), padded to a
+// multiple of kLargeAngleLanes. Returns how many links there are, without the padding. The test
+// is a vectorised loop into one byte per row, read back eight rows at a time: most words are 0.
+int large_angle_rows(LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g, const BlockOut& o, int count,
+                     int32_t* __restrict rows, LinkGatheredColumns::View packed) {
+  alignas(8) uint8_t take[kLinkBlock];
+  for (int k = 0; k < count; ++k) take[k] = (c[kScalar][k] != 0) & (o.prev[kSmallAngle][k] == 0);
+  std::fill(take + count, take + (count + 7) / 8 * 8, uint8_t{0});
+  const auto pack = [&](int j, int k) {
+    for (int x = 0; x < kGatheredColumns; ++x) packed[static_cast<LinkGathered>(x)][j] = g[static_cast<LinkGathered>(x)][k];
+    rows[j] = k;
+  };
+  int n = 0;
+  for (int w = 0; w < count; w += 8) {
+    uint64_t bits;
+    std::memcpy(&bits, take + w, sizeof bits);
+    for (; bits != 0; bits &= bits - 1) pack(n++, w + std::countr_zero(bits) / 8);
+  }
+  if (n > 0)
+    for (int j = n; j % kLargeAngleLanes != 0; ++j) pack(j, rows[n - 1]);
+  return n;
+}
+
+// Pass 3a, for the links that were large-angle (their gathered data packed): link_frame's
+// large-angle kinematics in double (the same formulas, without branches), into the scratch in
+// Real. A link that enters small-angle mode, or turns beyond the series, is marked for the
+// scalar path.
+template <int Axis>
+void large_angle_kinematics(LinkGatheredColumns::ConstView g, int n, LinkLargeColumns::View c) {
+#pragma GCC ivdep
+  for (int j = 0; j < n; ++j) {
+    const GatheredLink e = gathered_row(g, j);
+    const double rest = e.rest;
+    const auto [d, q_rel] = link_relative(Axis, e.offset, e.qn, e.qp);
+    const Quat q_a = rotation_onto_x(d);
+    const Quat q2 = q_a * q_rel;
+    const SeriesRotation<double> t1 = rotation_vector_series(q_a), t2 = rotation_vector_series(q2);
+    const QuatR to_neg = cast<Real>(q_a), to_pos = cast<Real>(q2);
+    c[kLargeUx][j] = static_cast<Real>(length(d) - rest);
+    c[kLargeT1x][j] = static_cast<Real>(t1.v.x), c[kLargeT1y][j] = static_cast<Real>(t1.v.y);
+    c[kLargeT1z][j] = static_cast<Real>(t1.v.z);
+    c[kLargeT2x][j] = static_cast<Real>(t2.v.x), c[kLargeT2y][j] = static_cast<Real>(t2.v.y);
+    c[kLargeT2z][j] = static_cast<Real>(t2.v.z);
+    c[kLargeNegW][j] = to_neg.w, c[kLargeNegX][j] = to_neg.x, c[kLargeNegY][j] = to_neg.y, c[kLargeNegZ][j] = to_neg.z;
+    c[kLargePosW][j] = to_pos.w, c[kLargePosX][j] = to_pos.x, c[kLargePosY][j] = to_pos.y, c[kLargePosZ][j] = to_pos.z;
+    c[kLargeInvRest][j] = static_cast<Real>(1.0 / rest);
+    // 1: left to the scalar path, as the link enters small-angle mode or turns beyond the series
+    // (a NaN r^2 compares false: left to it too). Selects of doubles: bool logic here stops GCC
+    // vectorising the loop.
+    const double beyond = std::max(t1.r2 < kAtanSeriesLimit ? 0.0 : 1.0, t2.r2 < kAtanSeriesLimit ? 0.0 : 1.0);
+    c[kLargeScalar][j] = static_cast<Real>(next_link_mode(false, d, rest) ? 1.0 : beyond);
+  }
+}
+
+// Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
+template <int Axis>
+void large_angle_forces(const BlockConstants& link, const BeamConstants& kc, LinkLargeColumns::ConstView c,
+                        const BlockOut& o, const int32_t* __restrict rows, int n, LinkForceColumns::View f) {
+#pragma GCC ivdep
+  for (int j = 0; j < n; ++j) {
+    const int k = rows[j];
+    const Vec3R u{c[kLargeUx][j], 0, 0};
+    const Vec3R t1{c[kLargeT1x][j], c[kLargeT1y][j], c[kLargeT1z][j]};
+    const Vec3R t2{c[kLargeT2x][j], c[kLargeT2y][j], c[kLargeT2z][j]};
+    const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
+    const Vec3R pt1{o.prev[kT1x][k], o.prev[kT1y][k], o.prev[kT1z][k]};
+    const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
+    const Real valid = o.prev[kDampingValid][k];  // the mode stays: damping is skipped only on step 1
+    const BeamForces b = beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], c[kLargeInvRest][j], u, t1, t2,
+                                     Real(0.5) * (u - pu), Real(0.5) * (t1 - pt1), Real(0.5) * (t2 - pt2),
+                                     valid * link.damp_neg[k], valid * link.damp_pos[k]);
+    const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
+    const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
+    const Vec3R f1 = from_link_axis(Axis, rotate_inv(to_neg, b.f1)), m1 = from_link_axis(Axis, rotate_inv(to_neg, b.m1));
+    const Vec3R f2 = from_link_axis(Axis, rotate_inv(to_pos, b.f2)), m2 = from_link_axis(Axis, rotate_inv(to_pos, b.m2));
+    store_row(f, j, f1, m1, f2, m2);
+  }
+}
+
+// Pass 3c: the results into the links' block rows (forces, history, strain), and the links it
+// computed unmarked for the scalar path. Returns whether one broke the strain limit.
+bool store_large_angle(LinkLargeColumns::ConstView c, LinkForceColumns::ConstView f, const int32_t* __restrict rows,
+                       int n, const BlockOut& o, LinkLocalColumns::View local, Real max_strain) {
+  bool over = false;
+  for (int j = 0; j < n; ++j) {
+    if (c[kLargeScalar][j] != 0) continue;
+    const int k = rows[j];
+    for (int x = 0; x < kForceColumns; ++x) o.f[static_cast<LinkForce>(x)][k] = f[static_cast<LinkForce>(x)][j];
+    o.next[kUx][k] = c[kLargeUx][j], o.next[kUy][k] = 0, o.next[kUz][k] = 0;
+    o.next[kT1x][k] = c[kLargeT1x][j], o.next[kT1y][k] = c[kLargeT1y][j], o.next[kT1z][k] = c[kLargeT1z][j];
+    o.next[kT2x][k] = c[kLargeT2x][j], o.next[kT2y][k] = c[kLargeT2y][j], o.next[kT2z][k] = c[kLargeT2z][j];
+    o.next[kSmallAngle][k] = 0;
+    const Real strain = std::abs(c[kLargeUx][j] * c[kLargeInvRest][j]);
+    o.strain[k] = strain;
+    over |= !(strain <= max_strain);
+    local[kScalar][k] = 0;
+  }
+  return over;
+}
+
+// Pass 3, in a block with links for the scalar path: the large-angle ones that stay so, packed
+// and vectorised. Returns whether one broke the strain limit.
+template <int Axis>
+bool large_angle_links(State& st, const BlockConstants& link, const BeamConstants& kc, Real max_strain,
+                       const BlockOut& o, int count) {
+  int32_t* rows = st.large_row.data();
+  const int n = large_angle_rows(st.link_local.view(), st.link_gathered.view(), o, count, rows, st.large_gathered.view());
+  const int padded = (n + kLargeAngleLanes - 1) / kLargeAngleLanes * kLargeAngleLanes;
+  large_angle_kinematics<Axis>(st.large_gathered.view(), padded, st.link_large.view());
+  large_angle_forces<Axis>(link, kc, st.link_large.view(), o, rows, padded, st.large_force.view());
+  return store_large_angle(st.link_large.view(), st.large_force.view(), rows, n, o, st.link_local.view(), max_strain);
 }
 
 // The block's force columns into the links' end records (LinkEndForce, state.h): F1, M1 into
@@ -237,9 +367,11 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
     const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
-    if (flags.scalar)
+    if (flags.scalar) {
+      over |= large_angle_links<Axis>(st, link, k, max_strain, o, count);
       for (int j = 0; j < count; ++j)
         if (c[kScalar][j] != 0) over |= !(link_scalar<Axis>(m, st, k, first + j, j) <= max_strain);
+    }
     store_end_forces(st.link_block_force.view(), st.link_end_force.data() + neg_end(first), count);
   }
   return over;

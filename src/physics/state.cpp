@@ -38,6 +38,10 @@ State make_state(const Model& m) {
   st.link_gathered.resize();
   st.link_local.resize();
   st.link_block_force.resize();
+  st.large_row.assign(kLinkBlock, 0);
+  st.large_gathered.resize();
+  st.link_large.resize();
+  st.large_force.resize();
   st.link_pose.assign(n, VoxelPose{});
   st.link_strain.assign(nl, Real(0));
   st.voxel_work.resize((n + 3) / 4 * 4);

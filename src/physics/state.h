@@ -39,6 +39,17 @@ enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2
 using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
 using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
 using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
+// The large-angle pass's scratch: the block's links that were large-angle, packed to the front
+// (State::large_row holds their rows in the block, large_gathered their gathered data). What its kinematics loop leaves to its forces
+// loop, in Real: the axial displacement, both end rotations, the link frame as each end voxel sees
+// it, 1/rest, and 1 where the link is left to the scalar path. The forces go into a
+// LinkForceColumns of their own.
+enum LinkLarge : int {
+  kLargeUx, kLargeT1x, kLargeT1y, kLargeT1z, kLargeT2x, kLargeT2y, kLargeT2z,
+  kLargeNegW, kLargeNegX, kLargeNegY, kLargeNegZ, kLargePosW, kLargePosX, kLargePosY, kLargePosZ,
+  kLargeInvRest, kLargeScalar, kLargeColumns
+};
+using LinkLargeColumns = Columns<Real, kLargeColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
 static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
 
@@ -81,6 +92,10 @@ struct State {
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
   LinkForceColumns link_block_force;
+  std::vector<int32_t> large_row;  // kLinkBlock rows
+  LinkGatheredColumns large_gathered;
+  LinkLargeColumns link_large;
+  LinkForceColumns large_force;
   std::vector<VoxelPose> link_pose;  // per voxel
   VoxelWorkColumns voxel_work;
 

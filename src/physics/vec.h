@@ -80,21 +80,34 @@ template <class T> inline T atan_series(T r2) {
   return T(1) + r2 * (T(-1.0 / 3) + r2 * (T(1.0 / 5) + r2 * (T(-1.0 / 7) + r2 * T(1.0 / 9))));
 }
 
-// Rotation vector (axis * angle) of q, taking the shorter of q and -q.
+// The largest r^2 = tan^2(angle / 2) that atan_series covers (angles below ~0.2 rad).
+inline constexpr double kAtanSeriesLimit = 0.01;
+
+// rotation_vector by the series alone, without branches, so that vectorised loops use it: the
+// vector, and r^2, which says whether the series holds (r2 < kAtanSeriesLimit). Taking the shorter
+// of q and -q is a multiplication by the sign of w, exact.
+template <class T>
+struct SeriesRotation {
+  Vec3T<T> v;
+  T r2;
+};
+template <class T> [[gnu::always_inline]] inline SeriesRotation<T> rotation_vector_series(QuatT<T> q) {
+  const T sign = std::copysign(T(1), q.w);
+  const T inv_w = T(1) / (sign * q.w);  // one division, not two: they are slow in SIMD
+  const T r2 = (q.x * q.x + q.y * q.y + q.z * q.z) * (inv_w * inv_w);
+  const T k = sign * (T(2) * inv_w) * atan_series(r2);
+  return {{k * q.x, k * q.y, k * q.z}, r2};
+}
+
+// Rotation vector (axis * angle) of q, taking the shorter of q and -q. angle = 2 atan2(s, w) with
+// s = |q.xyz|, and we need angle / s. Link rotations are nearly always small, where the series
+// of atan(r)/r in r = s/w replaces a costly atan2.
 template <class T> inline Vec3T<T> rotation_vector(QuatT<T> q) {
+  const SeriesRotation<T> series = rotation_vector_series(q);
+  if (series.r2 < T(kAtanSeriesLimit)) return series.v;
   if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
-  const T s2 = q.x * q.x + q.y * q.y + q.z * q.z;
-  // angle = 2 atan2(s, w) and we need angle / s. Link rotations are nearly always small, where
-  // the series of atan(r)/r in r = s/w replaces a costly atan2.
-  T k;
-  const T inv_w = T(1) / q.w;  // one division, not two: they are slow in SIMD
-  const T r2 = s2 * (inv_w * inv_w);
-  if (r2 < T(0.01)) {
-    k = (T(2) * inv_w) * atan_series(r2);
-  } else {
-    const T s = std::sqrt(s2);
-    k = T(2) * std::atan2(s, q.w) / s;
-  }
+  const T s = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z);
+  const T k = T(2) * std::atan2(s, q.w) / s;
   return {k * q.x, k * q.y, k * q.z};
 }
 
@@ -117,19 +130,20 @@ template <class T> inline QuatT<T> from_rotation_vector(Vec3T<T> r) {
   return {std::cos(T(0.5) * a), s * r.x, s * r.y, s * r.z};
 }
 
-// The shortest rotation taking direction d onto +x.
-template <class T> inline QuatT<T> rotation_onto_x(Vec3T<T> d) {
+// The shortest rotation taking direction d onto +x. Selects, not early returns, for the
+// vectorised large-angle pass (the lanes of the two special cases compute NaNs they discard).
+template <class T> [[gnu::always_inline]] inline QuatT<T> rotation_onto_x(Vec3T<T> d) {
   const T n = length(d);
   const Vec3T<T> u = (T(1) / n) * d;
   // axis = u x (1,0,0) = (0, u.z, -u.y); cos(angle) = u.x
   const T c = u.x;
   // 1 - 1e-15 in double; in float, where that is 1, the number just below 1.
   const T near_one = std::min(T(1) - T(1e-15), T(1) - std::numeric_limits<T>::epsilon() / 2);
-  if (c > near_one) return QuatT<T>{};
-  if (c < -near_one) return QuatT<T>{0, 0, 0, 1};  // 180 degrees about z
+  const bool along = c > near_one, against = c < -near_one;  // identity; 180 degrees about z
   const T half = std::sqrt(T(0.5) * (T(1) + c));  // cos(angle/2)
   const T k = T(1) / (T(2) * half);                 // sin(angle/2) / sin(angle)
-  return {half, T(0), k * u.z, -k * u.y};
+  return {along ? T(1) : against ? T(0) : half, T(0), along | against ? T(0) : k * u.z,
+          along ? T(0) : against ? T(1) : -k * u.y};
 }
 
 // Plain double overloads beside the templates: they accept what converts to a Vec3 or a Quat (a

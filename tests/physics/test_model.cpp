@@ -171,15 +171,19 @@ TEST(Links, LargeStretchSwitchesModeWithHysteresis) {
   (void)st;
 }
 
-// Links on each path of the link stage after one step (links_against_the_double_frame).
+// Links on each path of the link stage after one step (links_against_the_double_frame): the
+// vectorised small-angle passes (stays small), the vectorised large-angle pass (stays large,
+// turned less than the rotation series covers, ~0.2 rad), and the scalar path (switches mode, or
+// stays large turned beyond that: past 0.25 rad; those in between are not counted).
 struct LinkPaths {
-  int stays_small = 0, large = 0, beyond = 0;  // beyond: large-angle and turned past 0.4 rad
+  int stays_small = 0, stays_large = 0, switches = 0, beyond = 0;
 };
 
 // m's initial state with each voxel displaced by up to `shift` of the pitch and turned by up to
-// `turn` rad about each axis, and each link's previous mode random (80 % small-angle), returned in
-// was_small.
-physics::State perturbed_state(const physics::Model& m, double shift, double turn, std::vector<physics::Flag>& was_small) {
+// `turn` rad about each axis, and each link's previous mode random (small-angle with probability
+// `small_share`), returned in was_small.
+physics::State perturbed_state(const physics::Model& m, double shift, double turn, std::vector<physics::Flag>& was_small,
+                               double small_share = 0.8) {
   physics::State st = physics::make_state(m);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset_of(-shift * m.s, shift * m.s), turn_of(-turn, turn), coin(0, 1);
@@ -189,7 +193,7 @@ physics::State perturbed_state(const physics::Model& m, double shift, double tur
   }
   was_small.assign(m.n_links(), 0);
   for (int l = 0; l < m.n_links(); ++l) {
-    was_small[l] = coin(rng) < 0.8;
+    was_small[l] = coin(rng) < small_share;
     st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(was_small[l]);
   }
   return st;
@@ -221,18 +225,17 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
   return r;
 }
 
-// Both paths of the link stage (the vectorised small-angle passes; the scalar path for links in or
-// switching to or from large-angle mode) against reference_link, link by link, on a perturbed
+// Every path of the link stage (LinkPaths) against reference_link, link by link, on a perturbed
 // 3x3x3 block. One step from there with the bond dashpots off, so the forces depend on this
 // step's frame alone. Tolerances, about 10x the largest differences measured: in float 1e-5 of
 // each force's (moment's) largest component (measured 1.0e-6 on the small-angle path, whose u and
 // q_rel are rounded to float and whose lateral forces are differences of larger terms,
-// b1 u_y - b2 theta_z; 7.1e-8 on the scalar path) and 1e-6 of the strain (8.8e-8); in double
+// b1 u_y - b2 theta_z; 7.1e-8 on the large-angle ones) and 1e-6 of the strain (8.8e-8); in double
 // 1e-10 (the rotation series' bound, ~1e-11 of the angle; measured 0) and 1e-14 (1.9e-16).
-LinkPaths links_against_the_double_frame(double shift, double turn) {
+LinkPaths links_against_the_double_frame(double shift, double turn, double small_share) {
   const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
   std::vector<physics::Flag> was_small;
-  const physics::State before = perturbed_state(m, shift, turn, was_small);
+  const physics::State before = perturbed_state(m, shift, turn, was_small, small_share);
   physics::State st = before;
   physics::step(m, st);
   const bool in_float = std::is_same_v<physics::Real, float>;
@@ -253,20 +256,28 @@ LinkPaths links_against_the_double_frame(double shift, double turn) {
     }
     EXPECT_EQ(physics::link_small_angle(st, l), mode != 0) << "link " << l;
     EXPECT_NEAR(st.link_strain[l], want.strain, strain_tol * want.strain) << "link " << l;
-    const bool past = std::max(length(want.frame.theta1), length(want.frame.theta2)) > 0.4;
-    (was_small[l] && mode ? paths.stays_small : past ? paths.beyond : paths.large) += 1;
+    const double turn = std::max(length(want.frame.theta1), length(want.frame.theta2));
+    if (was_small[l] && mode) ++paths.stays_small;
+    else if ((was_small[l] != 0) != (mode != 0)) ++paths.switches;
+    else if (turn > 0.25) ++paths.beyond;
+    else if (turn < 0.19) ++paths.stays_large;
   }
   return paths;
 }
 
-// Each scene covers the path it is for: small displacements and turns keep most links small-angle;
-// large ones put most in large-angle mode, some turned past 0.4 rad.
+// Each scene covers the paths it is for: small displacements and turns keep most links
+// small-angle; larger ones, with most links large-angle before, keep many so within the rotation
+// series (the large-angle pass); the largest switch most links' modes and turn a few beyond it.
 TEST(Links, SmallAnglePathMatchesTheDoubleFrame) {
-  EXPECT_GE(links_against_the_double_frame(0.01, 0.02).stays_small, 30);
+  EXPECT_GE(links_against_the_double_frame(0.01, 0.02, 0.8).stays_small, 30);
 }
-TEST(Links, LargeAnglePathMatchesTheDoubleFrame) {
-  const LinkPaths paths = links_against_the_double_frame(0.15, 0.2);
-  EXPECT_GE(paths.large, 20);
+TEST(Links, LargeAnglePassMatchesTheDoubleFrame) {
+  const LinkPaths paths = links_against_the_double_frame(0.08, 0.08, 0.3);
+  EXPECT_GE(paths.stays_large, 20);
+}
+TEST(Links, ScalarPathMatchesTheDoubleFrame) {
+  const LinkPaths paths = links_against_the_double_frame(0.15, 0.2, 0.8);
+  EXPECT_GE(paths.switches, 20);
   EXPECT_GE(paths.beyond, 1);
 }
 
