@@ -215,15 +215,10 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
   return {any_scalar != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
 }
 
-// The large-angle pass runs its loops over a multiple of this many links (padded by repeating the
-// last), so that every one runs in whole vectors (8 floats, twice 4 doubles): a block has only a
-// few such links, which would otherwise all fall to the loops' scalar remainders.
-constexpr int kLargeAngleLanes = 8;
-
 // The block rows of the links left to the scalar path that were large-angle, into `rows`, and
-// their gathered data packed into `packed` (the kinematics loop reads it in order), padded to a
-// multiple of kLargeAngleLanes. Returns how many links there are, without the padding. The test
-// is a vectorised loop into one byte per row, read back eight rows at a time: most words are 0.
+// their gathered data packed into `packed` (the kinematics loop reads it in order; GCC does not
+// vectorise loads of doubles by index here). Returns how many. The test is a vectorised loop into
+// one byte per row, read back eight rows at a time: most words are 0.
 int large_angle_rows(LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g, const BlockOut& o, int count,
                      int32_t* __restrict rows, LinkGatheredColumns::View packed) {
   alignas(8) uint8_t take[kLinkBlock];
@@ -239,8 +234,6 @@ int large_angle_rows(LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstVi
     std::memcpy(&bits, take + w, sizeof bits);
     for (; bits != 0; bits &= bits - 1) pack(n++, w + std::countr_zero(bits) / 8);
   }
-  if (n > 0)
-    for (int j = n; j % kLargeAngleLanes != 0; ++j) pack(j, rows[n - 1]);
   return n;
 }
 
@@ -328,9 +321,8 @@ bool large_angle_links(State& st, const BlockConstants& link, const BeamConstant
                        const BlockOut& o, int count) {
   int32_t* rows = st.large_row.data();
   const int n = large_angle_rows(st.link_local.view(), st.link_gathered.view(), o, count, rows, st.large_gathered.view());
-  const int padded = (n + kLargeAngleLanes - 1) / kLargeAngleLanes * kLargeAngleLanes;
-  large_angle_kinematics<Axis>(st.large_gathered.view(), padded, st.link_large.view());
-  large_angle_forces<Axis>(link, kc, st.link_large.view(), o, rows, padded, st.large_force.view());
+  large_angle_kinematics<Axis>(st.large_gathered.view(), n, st.link_large.view());
+  large_angle_forces<Axis>(link, kc, st.link_large.view(), o, rows, n, st.large_force.view());
   return store_large_angle(st.link_large.view(), st.large_force.view(), rows, n, o, st.link_local.view(), max_strain);
 }
 
