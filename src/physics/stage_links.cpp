@@ -224,15 +224,15 @@ int large_angle_rows(LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstVi
   alignas(8) uint8_t take[kLinkBlock];
   for (int k = 0; k < count; ++k) take[k] = (c[kScalar][k] != 0) & (o.prev[kSmallAngle][k] == 0);
   std::fill(take + count, take + (count + 7) / 8 * 8, uint8_t{0});
-  const auto pack = [&](int j, int k) {
-    for (int x = 0; x < kGatheredColumns; ++x) packed[static_cast<LinkGathered>(x)][j] = g[static_cast<LinkGathered>(x)][k];
-    rows[j] = k;
-  };
   int n = 0;
   for (int w = 0; w < count; w += 8) {
     uint64_t bits;
     std::memcpy(&bits, take + w, sizeof bits);
-    for (; bits != 0; bits &= bits - 1) pack(n++, w + std::countr_zero(bits) / 8);
+    for (; bits != 0; bits &= bits - 1, ++n) {
+      const int k = w + std::countr_zero(bits) / 8;
+      for (int x = 0; x < kGatheredColumns; ++x) packed[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
+      rows[n] = k;
+    }
   }
   return n;
 }

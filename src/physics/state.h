@@ -40,10 +40,10 @@ using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
 using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
 using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
 // The large-angle pass's scratch: the block's links that were large-angle, packed to the front
-// (State::large_row holds their rows in the block, large_gathered their gathered data). What its kinematics loop leaves to its forces
-// loop, in Real: the axial displacement, both end rotations, the link frame as each end voxel sees
-// it, 1/rest, and 1 where the link is left to the scalar path. The forces go into a
-// LinkForceColumns of their own.
+// (State::large_row holds their rows in the block, large_gathered their gathered data). What its
+// kinematics loop leaves to its forces loop, in Real: the axial displacement, both end rotations,
+// the link frame as each end voxel sees it, 1/rest, and 1 where the link is left to the scalar
+// path. The forces go into a LinkForceColumns of their own (large_force).
 enum LinkLarge : int {
   kLargeUx, kLargeT1x, kLargeT1y, kLargeT1z, kLargeT2x, kLargeT2y, kLargeT2z,
   kLargeNegW, kLargeNegX, kLargeNegY, kLargeNegZ, kLargePosW, kLargePosX, kLargePosY, kLargePosZ,
