@@ -16,6 +16,10 @@ void stage_fluid(const Model& m, State& st);         // buoyancy and drag (docs/
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
 void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
 
+// The contact search's reach: surface voxels nearer than this are candidate pairs (but those of one
+// body fewer than 6 hops apart); pairs beyond it cannot touch before some voxel moves by the margin.
+double contact_candidate_cutoff(const Model& m);
+
 // The bits of a 0/1 double or float, for flags ORed across a vectorised loop ("did any voxel
 // ..."): GCC vectorises an integer OR reduction, not a floating max, and not an OR it has turned
 // into a conditional (which it does to `flag |= cond`). The integer has the float's width, so

@@ -56,7 +56,12 @@ State make_state(const Model& m) {
     st.pair_c.resize(capacity);
     const double nan = std::numeric_limits<double>::quiet_NaN();  // never "moved": see needs_rebuild
     st.position_at_rebuild.assign(n, Vec3{nan, nan, nan});
-    st.grid.resize(m.surface_voxels.size());
+    const int ns = static_cast<int>(m.surface_voxels.size());
+    st.grid.resize(ns);
+    st.grid_cell.resize(ns);
+    st.grid_voxel.resize(ns);
+    st.grid_hits.resize(ns);
+    st.grid_position.assign(ns, Vec3{});
   }
   return st;
 }

@@ -109,6 +109,11 @@ struct State {
     int32_t voxel;
   };
   std::vector<GridEntry> grid;  // surface voxels sorted by grid cell
+  // The sorted grid as columns, which the search scans in order: cell key, voxel, position; and
+  // one scan's entries that pass its distance test.
+  std::vector<uint64_t> grid_cell;
+  std::vector<int32_t> grid_voxel, grid_hits;
+  Vec3Columns grid_position;
   bool contacts_valid = false;
   long contact_rebuilds = 0;
 

@@ -1,10 +1,15 @@
 // Voxel-voxel contacts (docs/model.md §2.5): stacking, pushing, and self-contact beyond the hop limit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <set>
+#include <utility>
 
 #include "helpers.h"
 #include "physics/measure.h"
+#include "physics/stages.h"
 
 namespace evovox::test {
 namespace {
@@ -139,6 +144,55 @@ double min_tip_gap(bool collisions) {
 TEST(Collisions, SelfContactBeyondTheHopLimitRepels) {
   EXPECT_LT(min_tip_gap(false), 0.5 * 0.01);  // without contacts the arms pass through
   EXPECT_GT(min_tip_gap(true), 0.8 * 0.01);   // with contacts the tips bounce apart
+}
+
+// Every pair of surface voxels nearer than the cutoff, but those of one body fewer than 6 hops
+// apart, by brute force.
+std::set<std::pair<int, int>> candidates_by_brute_force(const physics::Model& m, const physics::State& st) {
+  const double cutoff = physics::contact_candidate_cutoff(m);
+  std::set<std::pair<int, int>> pairs;
+  for (int a : m.surface_voxels)
+    for (int b : m.surface_voxels) {
+      const auto near = m.near_voxels.begin();
+      const bool near_in_body = m.body[a] == m.body[b] &&
+                                std::find(near + m.near_begin[a], near + m.near_begin[a + 1], b) != near + m.near_begin[a + 1];
+      if (a < b && length(st.position[b] - st.position[a]) < cutoff && !near_in_body) pairs.insert({a, b});
+    }
+  return pairs;
+}
+
+// The search (a sorted grid with a cursor per row of cells) finds exactly the brute-force pairs,
+// each once, in shaken heaps of three bodies: two blocks and a long bar that can touch itself.
+TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
+  physics::SceneDef scene;
+  scene.settings = contact_settings();
+  scene.materials = {rubber()};
+  scene.lattice = {12, 6, 6};
+  add_block(scene, 0, 0, 0, 3, 3, 3, 0);
+  add_block(scene, 3, 0, 1, 3, 2, 2, 1);
+  add_block(scene, 0, 4, 0, 12, 1, 1, 2);
+  const physics::Model m = physics::compile_model(scene);
+  std::mt19937 rng(11);
+  int found = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Squeezed towards the middle, so that the bar's ends and the bodies come within reach.
+    physics::State st = physics::make_state(m);
+    const double squeeze = 0.3 + 0.02 * trial;
+    std::uniform_real_distribution<double> jitter(-0.8 * m.s, 0.8 * m.s);
+    for (int i = 0; i < m.n_voxels; ++i) {
+      const physics::Vec3 x = st.position[i];
+      st.position[i] = physics::Vec3{squeeze * x.x + jitter(rng), squeeze * x.y + jitter(rng), x.z + jitter(rng)};
+    }
+    physics::stage_collisions(m, st);
+    std::set<std::pair<int, int>> searched;
+    for (int k = 0; k < st.n_pairs; ++k) {
+      const auto [a, b] = std::minmax(st.pair_a[k], st.pair_b[k]);
+      EXPECT_TRUE(searched.insert({a, b}).second) << "pair " << a << "-" << b << " found twice";
+    }
+    EXPECT_EQ(searched, candidates_by_brute_force(m, st)) << "trial " << trial;
+    found += st.n_pairs;
+  }
+  EXPECT_GT(found, 40 * 20);  // the heaps are close: many pairs per trial
 }
 
 TEST(Collisions, NeighboursWithinFiveHopsAreExcluded) {
