@@ -21,7 +21,7 @@ namespace {
 
 std::atomic<unsigned> temp_counter{0};
 
-[[noreturn]] void refuse(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
+[[noreturn]] void refuse_output(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
 
 // The file a write to `path` lands in: symbolic links followed to their final target.
 std::string link_target(const std::string& path) {
@@ -30,10 +30,10 @@ std::string link_target(const std::string& path) {
     std::error_code ec;
     if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
     const fs::path next = fs::read_symlink(p, ec);
-    if (ec) refuse(path, "cannot read the symbolic link: " + ec.message());
+    if (ec) refuse_output(path, "cannot read the symbolic link: " + ec.message());
     p = next.is_absolute() ? next : p.parent_path() / next;
   }
-  refuse(path, "too many levels of symbolic links");
+  refuse_output(path, "too many levels of symbolic links");
 }
 
 enum class Kind { Replace, InPlace };
@@ -45,17 +45,17 @@ Kind kind_of(const std::string& path) {
   if (::stat(path.c_str(), &info) != 0) return Kind::Replace;  // a new file (or a link to one)
   if (S_ISREG(info.st_mode)) return Kind::Replace;
   if (S_ISCHR(info.st_mode) || S_ISFIFO(info.st_mode)) return Kind::InPlace;
-  if (S_ISDIR(info.st_mode)) refuse(path, "is a directory; expected a file name");
-  refuse(path, "is a block device or socket; evovox writes regular files, character devices and FIFOs");
+  if (S_ISDIR(info.st_mode)) refuse_output(path, "is a directory; expected a file name");
+  refuse_output(path, "is a block device or socket; evovox writes regular files, character devices and FIFOs");
 }
 
 void check_folder(const std::string& path, const std::string& target) {
   const fs::path parent = fs::path(target).parent_path();
   const std::string folder = parent.empty() ? "." : parent.string();
   struct stat info {};
-  if (::stat(folder.c_str(), &info) != 0) refuse(path, "the folder " + folder + " does not exist");
-  if (!S_ISDIR(info.st_mode)) refuse(path, folder + " is not a folder");
-  if (::access(folder.c_str(), W_OK) != 0) refuse(path, "cannot write in the folder " + folder + ": " + std::strerror(errno));
+  if (::stat(folder.c_str(), &info) != 0) refuse_output(path, "the folder " + folder + " does not exist");
+  if (!S_ISDIR(info.st_mode)) refuse_output(path, folder + " is not a folder");
+  if (::access(folder.c_str(), W_OK) != 0) refuse_output(path, "cannot write in the folder " + folder + ": " + std::strerror(errno));
 }
 
 // Flushes, optionally syncs, and closes: 0, or the errno of the first failure.
@@ -88,13 +88,13 @@ void AtomicFile::open_temporary() {
   check_folder(path_, target_);
   temp_path_ = target_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
   const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) refuse(path_, std::string("cannot create file: ") + std::strerror(errno));
+  if (fd < 0) refuse_output(path_, std::string("cannot create file: ") + std::strerror(errno));
   temp_slot_ = remember_temp_file(temp_path_);
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     ::close(fd);
     std::remove(temp_path_.c_str());
-    refuse(path_, std::string("cannot create file: ") + std::strerror(errno));
+    refuse_output(path_, std::string("cannot create file: ") + std::strerror(errno));
   }
 }
 
@@ -109,14 +109,14 @@ void AtomicFile::open_in_place() {
        waited += 50)
     ::usleep(50 * 1000);
   if (fd < 0) {
-    refuse(path_, errno == ENXIO ? std::string("is a FIFO that no process reads (none came in 5 s)")
+    refuse_output(path_, errno == ENXIO ? std::string("is a FIFO that no process reads (none came in 5 s)")
                                  : std::string("cannot open for writing: ") + std::strerror(errno));
   }
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     ::close(fd);
-    refuse(path_, std::string("cannot open for writing: ") + std::strerror(errno));
+    refuse_output(path_, std::string("cannot open for writing: ") + std::strerror(errno));
   }
 }
 
@@ -136,7 +136,7 @@ void AtomicFile::commit() {
   if (err == 0 && !in_place && std::rename(temp_path_.c_str(), target_.c_str()) != 0) err = errno;
   if (err != 0 && !in_place) std::remove(temp_path_.c_str());
   forget_temp_file(temp_slot_);
-  if (err != 0) refuse(path_, std::string("cannot write file: ") + std::strerror(err));
+  if (err != 0) refuse_output(path_, std::string("cannot write file: ") + std::strerror(err));
 }
 
 void write_file_atomic(const std::string& path, const std::string& text) {

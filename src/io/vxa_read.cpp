@@ -27,9 +27,6 @@ using physics::Material;
 using physics::SceneDef;
 using physics::Settings;
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// VoxCAD's default base temperature, used to convert the legacy TempAmp element.
-constexpr double kVoxcadTempBase = 25.0;
 // Fluid density assumed for evosoro's FluidEnvironment flag, which has no density of its own.
 constexpr double kEvosoroFluidDensity = 1000.0;
 

@@ -1,6 +1,7 @@
 // Reading scenes from VXA files (the VoxCAD / voxcraft format) with optional VXD overlays.
 // What each element means is documented in docs/vxa.md.
 #pragma once
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -8,6 +9,11 @@
 #include "physics/scene.h"
 
 namespace evovox::io {
+
+// VXA conventions the reader and the writer share: phases are in cycles (the engine's in radians),
+// and temperatures are relative to VoxCAD's default base temperature (the legacy TempAmp element).
+inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
+inline constexpr double kVoxcadTempBase = 25.0;
 
 // Larger VXA lattices (X_Voxels*Y_Voxels*Z_Voxels) are refused, by reading and by writing:
 // a few bytes of ZLIB data could otherwise ask for gigabytes.

@@ -18,8 +18,6 @@ namespace {
 
 using physics::SceneDef;
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kTempBase = 25.0;             // VoxCAD's default; temperatures are relative to it
 constexpr std::size_t kMaxAsciiMaterials = 9;  // one digit per voxel; BASE64 beyond
 constexpr std::size_t kMaxMaterials = 255;     // one byte per voxel
 
@@ -178,7 +176,7 @@ void add_environment(pugi::xml_node vxa, const physics::Settings& s, const Therm
   pugi::xml_node thermal = add(env, "Thermal");
   add_flag(thermal, "TempEnabled", t.enabled);
   add_flag(thermal, "VaryTempEnabled", t.varying);
-  add_number(thermal, "TempBase", kTempBase);
+  add_number(thermal, "TempBase", kVoxcadTempBase);
   add_number(thermal, "TempAmplitude", t.amplitude);
   add_number(thermal, "TempPeriod", s.temp_period);
   if (t.extra_offset != 0) add_number(thermal, "TempOffset", t.extra_offset);

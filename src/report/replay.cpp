@@ -10,6 +10,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/text_file.h"
+#include "report/html.h"
 #include "report/trajectory_file.h"
 
 namespace evovox::report {
@@ -22,18 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kThreeInViewer = "viewer/node_modules/three/build/three.module.min.js";
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 // JSON inside <script type="application/json">: "</" only occurs inside strings, where "<\/" means the same.
 std::string script_safe_json(const std::string& json) {
@@ -81,7 +70,7 @@ std::string replay_section(const std::vector<Replay>& replays, const std::string
   std::ostringstream h;
   h << "<h2>Replay</h2>\n<div id=\"replay\">\n<select id=\"replay-pick\">";
   for (std::size_t i = 0; i < replays.size(); ++i)
-    h << "<option value=\"" << i << "\">" << escape(replays[i].name) << " (" << escape(replays[i].env) << ", "
+    h << "<option value=\"" << i << "\">" << html_escape(replays[i].name) << " (" << html_escape(replays[i].env) << ", "
       << replays[i].frames << " frames)</option>";
   h << "</select> <button id=\"replay-play\">pause</button> speed <select id=\"replay-speed\">"
        "<option>0.05</option><option selected>0.25</option><option>1</option></select>\n"

@@ -14,6 +14,7 @@
 #include "io/temp_files.h"
 #include "report/comparison.h"
 #include "report/frame_render.h"
+#include "report/html.h"
 #include "report/missing.h"
 #include "report/paths.h"
 #include "report/recordings.h"
@@ -26,20 +27,6 @@ namespace evovox::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "";
@@ -102,22 +89,22 @@ std::string report_html(const Results& results, const PageSections& sections) {
   const std::vector<std::string> envs = results.environments();
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>evovox report: " << escape(results.dir) << "</title>\n"
+    << "<title>evovox report: " << html_escape(results.dir) << "</title>\n"
     << "<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
        "th{background:#eee}td.l{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}"
        "figcaption{color:#444}</style>\n</head>\n<body>\n";
-  h << "<h1>evovox report</h1>\n<p>Results folder: <code>" << escape(results.dir) << "</code>; "
+  h << "<h1>evovox report</h1>\n<p>Results folder: <code>" << html_escape(results.dir) << "</code>; "
     << results.conditions.size() << " condition(s), " << results.runs.size() << " run(s).</p>\n";
 
   h << "<h2>Runs</h2>\n<table id=\"runs\">\n<tr><th>condition</th><th>run</th><th>generations</th>";
-  for (const std::string& e : envs) h << "<th>final best fitness, " << escape(e) << "</th>";
-  for (const std::string& e : envs) h << "<th>voxels (muscle / passive), " << escape(e) << "</th>";
+  for (const std::string& e : envs) h << "<th>final best fitness, " << html_escape(e) << "</th>";
+  for (const std::string& e : envs) h << "<th>voxels (muscle / passive), " << html_escape(e) << "</th>";
   h << "</tr>\n";
   for (const RunData& run : results.runs) {
     char index[16];
     std::snprintf(index, sizeof index, "%03d", run.index);
-    h << "<tr><td class=\"l\">" << escape(run.condition) << "</td><td>" << index << "</td><td>"
+    h << "<tr><td class=\"l\">" << html_escape(run.condition) << "</td><td>" << index << "</td><td>"
       << (run.rows.empty() ? std::string("") : std::to_string(run.rows.back().generation)) << "</td>";
     for (int pass = 0; pass < 2; ++pass)
       for (const std::string& e : envs) {
@@ -137,7 +124,7 @@ std::string report_html(const Results& results, const PageSections& sections) {
   h << "</table>\n";
   if (!sections.missing.empty()) {
     h << "<h2>What is missing</h2>\n<ul id=\"missing\">\n";
-    for (const std::string& m : sections.missing) h << "<li>" << escape(m) << "</li>\n";
+    for (const std::string& m : sections.missing) h << "<li>" << html_escape(m) << "</li>\n";
     h << "</ul>\n";
   }
   h << sections.comparison;
@@ -146,11 +133,11 @@ std::string report_html(const Results& results, const PageSections& sections) {
     if (images.empty()) return;
     h << "<h2>" << title << "</h2>\n";
     for (const EmbeddedImage& im : images) {
-      h << "<figure id=\"" << escape(im.name) << "\"><img alt=\"" << escape(im.caption) << "\" src=\""
-        << data_uri(im.png) << "\">\n<figcaption>" << escape(im.caption);
+      h << "<figure id=\"" << html_escape(im.name) << "\"><img alt=\"" << html_escape(im.caption) << "\" src=\""
+        << data_uri(im.png) << "\">\n<figcaption>" << html_escape(im.caption);
       if (svg) {
         const std::string stem = im.name.substr(0, im.name.rfind('.'));
-        h << " (files: <code>" << escape(stem) << ".svg</code>, <code>" << escape(stem) << ".dat</code>)";
+        h << " (files: <code>" << html_escape(stem) << ".svg</code>, <code>" << html_escape(stem) << ".dat</code>)";
       }
       h << "</figcaption></figure>\n";
     }
@@ -184,13 +171,13 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     const task::EvaluationResult& e = results[i];
     char run[16];
     std::snprintf(run, sizeof run, "%03d", r.best.run);
-    h << "<tr><td class=\"l\">" << escape(r.name) << "</td><td class=\"l\">" << escape(r.best.condition)
-      << "</td><td class=\"l\">" << escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
-      << (r.same_robot ? " (the best " + escape(r.best.env) + " robot)" : "") << "</td><td>"
-      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << escape(r.best.robot_path)
+    h << "<tr><td class=\"l\">" << html_escape(r.name) << "</td><td class=\"l\">" << html_escape(r.best.condition)
+      << "</td><td class=\"l\">" << html_escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
+      << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>"
+      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(r.best.robot_path)
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
-      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << escape(r.config_source)
+      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(r.config_source)
       << "</code></td></tr>\n";
   }
   h << "</table>\n";
@@ -286,7 +273,7 @@ void add_comparison(Report& r) {
   const RunScale scale = run_scale(r.results), paper = paper_scale();
   std::ostringstream h;
   h << "<h2>Comparison with the paper</h2>\n<p>These runs: "
-    << (scale.known ? scale_text(scale) + " (<code>" + escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
+    << (scale.known ? scale_text(scale) + " (<code>" + html_escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
     << ". The paper: " << scale_text(paper) << ". Numbers: the mean over a condition's runs of the best robot of "
     << "their last generation.";
   if (!scale.known || smaller_than_paper(scale))
@@ -295,9 +282,9 @@ void add_comparison(Report& r) {
   h << "</p>\n<table id=\"comparison\">\n<tr><th>quantity</th><th>paper</th><th>this report</th>"
        "<th>matches when</th><th>matches / does not</th></tr>\n";
   for (const ComparisonRow& row : compare_with_paper(r.results))
-    h << "<tr><td class=\"l\">" << escape(row.quantity) << "</td><td>" << escape(row.paper) << "</td><td>"
-      << escape(row.report) << "</td><td class=\"l\">" << escape(row.rule) << "</td><td class=\"l\">"
-      << escape(row.verdict) << "</td></tr>\n";
+    h << "<tr><td class=\"l\">" << html_escape(row.quantity) << "</td><td>" << html_escape(row.paper) << "</td><td>"
+      << html_escape(row.report) << "</td><td class=\"l\">" << html_escape(row.rule) << "</td><td class=\"l\">"
+      << html_escape(row.verdict) << "</td></tr>\n";
   r.page.comparison = h.str() + "</table>\n";
 }
 
@@ -409,7 +396,7 @@ void add_replay(Report& r) {
   if (r.no_three.empty())
     r.page.replay = replay_section(r.replays, r.three);
   else
-    r.page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + escape(r.no_three) +
+    r.page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + html_escape(r.no_three) +
                     ". The trajectory files are in <code>trajectories/</code>.</p>\n";
 }
 

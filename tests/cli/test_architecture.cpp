@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include "support/results_files.h"
 
 namespace evovox::test {
 namespace {
@@ -16,12 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Graph = std::map<std::string, std::set<std::string>>;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::set<std::string> words(const std::string& text, const std::string& separators) {
   std::set<std::string> out;
@@ -39,7 +34,7 @@ std::set<std::string> words(const std::string& text, const std::string& separato
 
 // The lines "name  what it is  (dep, dep)" of the doc's first code block.
 Graph doc_graph() {
-  std::istringstream in(read_all(fs::path(EVOVOX_SOURCE_DIR) / "docs/architecture.md"));
+  std::istringstream in(read_file(fs::path(EVOVOX_SOURCE_DIR) / "docs/architecture.md"));
   Graph g;
   std::string line;
   bool inside = false;
@@ -57,7 +52,7 @@ Graph doc_graph() {
 
 // evovox_module(NAME DEP...) of CMakeLists.txt, with only the evovox_ dependencies, unprefixed.
 Graph cmake_graph() {
-  const std::string text = read_all(fs::path(EVOVOX_SOURCE_DIR) / "CMakeLists.txt");
+  const std::string text = read_file(fs::path(EVOVOX_SOURCE_DIR) / "CMakeLists.txt");
   const std::string call = "\nevovox_module(";
   Graph g;
   for (std::size_t at = text.find(call); at != std::string::npos; at = text.find(call, at + 1)) {

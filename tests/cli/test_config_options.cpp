@@ -15,11 +15,11 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "task/evaluate.h"
+#include "support/text.h"
 
 namespace evovox::test {
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 nlohmann::json first_json(const std::string& output) {
   std::istringstream in(output);
@@ -28,7 +28,6 @@ nlohmann::json first_json(const std::string& output) {
   return {};
 }
 
-void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 const std::string kGenome = std::string(EVOVOX_SOURCE_DIR) + "/tests/data/develop/genome_plus_x.json";
 
@@ -48,7 +47,7 @@ TEST(ConfigOptions, DevelopGrowsUnderTheReadingItIsGiven) {
 TEST(ConfigOptions, DevelopReadsAConfigFileAsSetDoes) {
   const TempDir dir;
   const std::string file = dir.file("readings.toml"), a = dir.file("a.json"), b = dir.file("b.json");
-  write(file, "[develop]\nmaterials = \"when-added\"\n[materials]\nvoxel_size = 0.02\n");
+  write_file(file, "[develop]\nmaterials = \"when-added\"\n[materials]\nvoxel_size = 0.02\n");
   ASSERT_EQ(run_evovox("develop --seed 3 -o " + a + " --config " + file).exit_code, 0);
   ASSERT_EQ(run_evovox("develop --seed 3 -o " + b +
                        " --set develop.materials=when-added --set materials.voxel_size=0.02").exit_code, 0);
@@ -105,7 +104,7 @@ TEST(ConfigOptions, EvaluateInMetresScalesTheDistancesByTheVoxelSize) {
   const Robot robot;
   const TempDir dir;
   const std::string file = dir.file("metres.toml");
-  write(file, "[task]\nfitness_unit = \"metres\"\n");
+  write_file(file, "[task]\nfitness_unit = \"metres\"\n");
   const std::string base = "evaluate " + robot.path + " --env ground --duration 0.2 --json";
   const nlohmann::json voxels = first_json(run_evovox(base).output);
   const nlohmann::json metres = first_json(run_evovox(base + " --config " + file).output);

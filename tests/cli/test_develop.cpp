@@ -13,6 +13,7 @@
 #include "support/temp_dir.h"
 
 #include "support/run_command.h"
+#include "support/text.h"
 
 namespace evovox::develop {
 namespace {
@@ -20,9 +21,7 @@ namespace {
 using evovox::test::CommandResult;
 CommandResult run(const std::string& args) { return evovox::test::run_evovox(args); }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 const std::string kData = std::string(EVOVOX_TEST_DATA) + "/develop/";
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "support/results_files.h"
 
 namespace evovox::test {
 namespace {
@@ -17,12 +18,6 @@ namespace fs = std::filesystem;
 
 const fs::path kRoot = EVOVOX_SOURCE_DIR;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The project's text files: sources, scripts and documents, outside build trees and node_modules.
 std::vector<fs::path> text_files() {
@@ -86,11 +81,11 @@ std::vector<Citation> citations(const std::string& text) {
 TEST(DocReferences, EverySectionCitedExists) {
   int checked = 0;
   for (const fs::path& file : text_files()) {
-    for (const Citation& c : citations(read_all(file))) {
+    for (const Citation& c : citations(read_file(file))) {
       const fs::path doc = kRoot / "docs" / (c.doc + ".md");
       ASSERT_TRUE(fs::exists(doc)) << file << " cites " << c.text << ", which does not exist";
       if (!c.section.empty()) {
-        EXPECT_TRUE(has_section(read_all(doc), c.section)) << file << " cites " << c.text << ": no such section";
+        EXPECT_TRUE(has_section(read_file(doc), c.section)) << file << " cites " << c.text << ": no such section";
       }
       ++checked;
     }
@@ -101,7 +96,7 @@ TEST(DocReferences, EverySectionCitedExists) {
 TEST(DocReferences, NothingCitesSpecificationsOutsideTheRepository) {
   const std::string model = std::string("MODEL") + ".md", design = std::string("DESIGN") + ".md";
   for (const fs::path& file : text_files()) {
-    const std::string text = read_all(file);
+    const std::string text = read_file(file);
     EXPECT_EQ(text.find(model), std::string::npos) << file << " cites " << model << " (use docs/model.md)";
     EXPECT_EQ(text.find(design), std::string::npos) << file << " cites " << design;
   }

@@ -14,15 +14,14 @@
 #include "base/error.h"
 #include "report/trajectory_file.h"
 #include "support/run_command.h"
+#include "support/text.h"
 
 namespace evovox::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 bool is_fifo(const std::string& path) {
   struct stat info {};
@@ -77,7 +76,7 @@ TEST(ReliableOutputs, StdoutIntoAPipeIsWrittenThrough) {
 TEST(ReliableOutputs, ASymlinkIsFollowedAndKept) {
   ScratchDir dir("rel-link");
   fs::create_directories(dir.path / "real");
-  write(dir.file("real/robot.json"), "old");
+  write_file(dir.file("real/robot.json"), "old");
   fs::create_symlink("real/robot.json", dir.path / "link.json");
   const CommandResult r = run_evovox("develop --seed 1 -o " + dir.file("link.json") + " --vxa " + dir.file("link.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -125,17 +124,17 @@ TEST(ReliableInputs, DeeplyNestedJsonIsRefusedNotACrash) {
   ScratchDir dir("rel-deep");
   // Values the old messages quoted whole with dump(), which recursed once per level: SIGSEGV.
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  write(dir.file("robot.json"), "{\"format\": " + deep + "}");
-  write(dir.file("genome.json"), "{\"weights\": [" + deep + "]}");
+  write_file(dir.file("robot.json"), "{\"format\": " + deep + "}");
+  write_file(dir.file("genome.json"), "{\"weights\": [" + deep + "]}");
   for (const std::string& args : {"evaluate " + dir.file("robot.json") + " --env ground",
                                   "develop --genome " + dir.file("genome.json")}) {
     const CommandResult r = run_evovox(args);
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output.substr(0, 400);
     EXPECT_TRUE(contains(r.output, "json: nested deeper than 64 levels (at byte ")) << r.output.substr(0, 400);
   }
-  write(dir.file("traj.json"), "{\"format\": \"evovox-trajectory\", \"frames\": " + deep + "}");
+  write_file(dir.file("traj.json"), "{\"format\": \"evovox-trajectory\", \"frames\": " + deep + "}");
   fs::create_directories(dir.path / "res/ground/run-000");
-  write(dir.file("res/ground/run-000/generations.csv"), read_text(source_file("tests/data/report/experiment/ground/run-000/generations.csv")));
+  write_file(dir.file("res/ground/run-000/generations.csv"), read_text(source_file("tests/data/report/experiment/ground/run-000/generations.csv")));
   const CommandResult replay = run_evovox("report " + dir.file("res") + " --no-replays --replay " + dir.file("traj.json"));
   EXPECT_EQ(replay.exit_code, 1) << replay.output.substr(0, 400);
   EXPECT_TRUE(contains(replay.output, dir.file("traj.json") + ": nested deeper")) << replay.output.substr(0, 400);
@@ -160,15 +159,15 @@ TEST(ReliableInputs, ATrajectoryWithMissingFieldsIsReadOrRefusedNeverUndefined) 
 
 TEST(ReliableInputs, IntegersAreNotWrappedAndNumbersNameTheFile) {
   ScratchDir dir("rel-int");
-  write(dir.file("wide.json"), robot_with("\"cells\": [\n    [", "\"cells\": [\n    [4294967299, 0, 0, 0],\n    ["));
+  write_file(dir.file("wide.json"), robot_with("\"cells\": [\n    [", "\"cells\": [\n    [4294967299, 0, 0, 0],\n    ["));
   CommandResult r = run_evovox("evaluate " + dir.file("wide.json") + " --env ground");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "expected an integer of at most 32 bits, got 4294967299")) << r.output;
-  write(dir.file("huge.json"), robot_with("\"voxel_size\": 0.01", "\"voxel_size\": 1e400"));
+  write_file(dir.file("huge.json"), robot_with("\"voxel_size\": 0.01", "\"voxel_size\": 1e400"));
   r = run_evovox("evaluate " + dir.file("huge.json") + " --env ground");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, dir.file("huge.json") + ": not valid JSON")) << r.output;
-  write(dir.file("empty.json"), robot_with("\"cells\": [", "\"cells\": [], \"old_cells\": ["));
+  write_file(dir.file("empty.json"), robot_with("\"cells\": [", "\"cells\": [], \"old_cells\": ["));
   r = run_evovox("evaluate " + dir.file("empty.json") + " --env ground");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, dir.file("empty.json") + ": it has no voxels")) << r.output;
@@ -193,7 +192,7 @@ TEST(ReliableInputs, AWeightJustOutsideTheRangeIsPrintedExactly) {
   ScratchDir dir("rel-weight");
   std::string genome = read_text(source_file("tests/data/develop/genome_plus_x.json"));
   genome.replace(genome.find("1.0"), 3, "1.0000001");
-  write(dir.file("g.json"), genome);
+  write_file(dir.file("g.json"), genome);
   const CommandResult r = run_evovox("develop --genome " + dir.file("g.json"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "is 1.0000001, expected a number in [-1, 1]")) << r.output;
@@ -208,7 +207,7 @@ TEST(ReliableInputs, ABoxInTheDesignSpaceIsRefusedWhenTheConfigIsRead) {
   EXPECT_TRUE(contains(evolve.output, "--set task.boxes=[{centre=[6,0]}]: task.boxes[0].centre = [6, 0]: the box")) << evolve.output;
   EXPECT_TRUE(contains(evolve.output, "develop.design_size = ")) << evolve.output;
   EXPECT_FALSE(fs::exists(dir.path / "out"));
-  write(dir.file("near.toml"), "[[boxes]]\ncentre = [0, 3]\n");
+  write_file(dir.file("near.toml"), "[[boxes]]\ncentre = [0, 3]\n");
   const CommandResult evaluate = run_evovox("evaluate " + kRobot + " --env ground --scenario " + dir.file("near.toml"));
   EXPECT_EQ(evaluate.exit_code, 1) << evaluate.output;
   EXPECT_TRUE(contains(evaluate.output, dir.file("near.toml") + ": boxes[0].centre = [0, 3]: the box")) << evaluate.output;
@@ -245,7 +244,7 @@ TEST(WorkLimits, TheDefaultsRefuseNoPaperEvaluation) {
   // The paper's experiment passes the limits (and stops at its output, a folder under a file):
   // the bound of one evaluation is 7.4e5 steps (the paper's ~7e5), refused only below that.
   ScratchDir dir("rel-paper");
-  write(dir.file("file"), "");
+  write_file(dir.file("file"), "");
   const std::string paper = "evolve --config " + source_file("configs/paper-both.toml") + " --out " + dir.file("file/x");
   const CommandResult passes = run_evovox(paper);
   EXPECT_EQ(passes.exit_code, 3) << passes.output;
@@ -261,7 +260,7 @@ TEST(ReportOfUnfinishedRuns, SaysWhatIsMissingAndExitsZero) {
   const std::string csv = source_file("tests/data/report/experiment/ground/run-000/generations.csv");
   const std::string header = read_text(csv).substr(0, read_text(csv).find('\n') + 1);
   fs::create_directories(dir.path / "ground/run-000");
-  write(dir.file("ground/run-000/generations.csv"), header);  // killed in generation 0
+  write_file(dir.file("ground/run-000/generations.csv"), header);  // killed in generation 0
   const CommandResult r = run_evovox("report " + dir.path.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "missing: ground/run-000: no completed generation")) << r.output;
@@ -273,14 +272,14 @@ TEST(ReportOfUnfinishedRuns, NanAndRepeatedRowsAreRefused) {
   const std::string csv = read_text(source_file("tests/data/report/experiment/ground/run-000/generations.csv"));
   fs::create_directories(dir.path / "ground/run-000");
   const std::string first_row = csv.substr(csv.find('\n') + 1, csv.find('\n', csv.find('\n') + 1) - csv.find('\n'));
-  write(dir.file("ground/run-000/generations.csv"), csv + first_row);
+  write_file(dir.file("ground/run-000/generations.csv"), csv + first_row);
   CommandResult r = run_evovox("report " + dir.path.string() + " --no-replays");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "(expected one row per generation, in order)")) << r.output;
   std::string with_nan = csv;
   const std::size_t field = with_nan.rfind(",0.") + 1;
   with_nan.replace(field, with_nan.find(',', field) - field, "nan");
-  write(dir.file("ground/run-000/generations.csv"), with_nan);
+  write_file(dir.file("ground/run-000/generations.csv"), with_nan);
   r = run_evovox("report " + dir.path.string() + " --no-replays");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "expected a finite number or nothing, got 'nan'")) << r.output;
@@ -290,7 +289,7 @@ TEST(ReportOfUnfinishedRuns, AFileNamedReportIsNotReplacedAndStaleFoldersGo) {
   ScratchDir dir("rel-report");
   fs::copy(source_file("tests/data/report/experiment"), dir.path, fs::copy_options::recursive);
   fs::create_directories(dir.path / ".report.tmp-999999999");
-  write(dir.file("report"), "my notes");
+  write_file(dir.file("report"), "my notes");
   const CommandResult r = run_evovox("report " + dir.path.string() + " --no-replays");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_EQ(read_text(dir.file("report")), "my notes");
@@ -308,7 +307,7 @@ TEST(ExitCodes, OneTableForEveryCommand) {
   EXPECT_EQ(run_evovox("evaluate /nonexistent.json --env ground").exit_code, 1);
   EXPECT_EQ(run_evovox("develop --seed 1 -o /nonexistent/r.json").exit_code, 3);
   ScratchDir dir("rel-exit");
-  write(dir.file("fast.toml"), "[physics]\nmax_speed = 1e-9\n");  // diverges at the first step
+  write_file(dir.file("fast.toml"), "[physics]\nmax_speed = 1e-9\n");  // diverges at the first step
   const CommandResult diverged = run_evovox("evaluate " + kRobot + " --env ground --duration 0.01 --scenario " +
                                             dir.file("fast.toml"));
   EXPECT_EQ(diverged.exit_code, 2) << diverged.output;  // as simulate: the result is printed, then 2

@@ -11,16 +11,11 @@
 #include "base/text.h"
 #include "base/error.h"
 #include "support/temp_dir.h"
+#include "support/results_files.h"
 
 namespace evovox::experiment {
 namespace {
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -138,7 +133,7 @@ TEST(ResultsFile, ResumeChecksAndCutsBackToTheMark) {
     f.resume(path, mark);
     f.append("5,6\n");
   }
-  EXPECT_EQ(read(path), "a,b\n1,2\n5,6\n");
+  EXPECT_EQ(test::read_file(path), "a,b\n1,2\n5,6\n");
 
   write(path, "a,b\n9,2\n");  // changed after the checkpoint
   ResultsFile f;

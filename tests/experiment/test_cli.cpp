@@ -22,6 +22,7 @@
 
 #include "support/run_command.h"
 #include "support/results_files.h"
+#include "support/text.h"
 
 namespace evovox::experiment {
 namespace {
@@ -31,13 +32,11 @@ namespace fs = std::filesystem;
 using evovox::test::CommandResult;
 CommandResult run(const std::string& args) { return evovox::test::run_evovox(args); }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
 
-std::string read(const fs::path& path) { return test::read_file(path); }
-std::map<std::string, std::string> files_of(const fs::path& dir) { return test::results_files(dir); }
 
 void expect_same_files(const fs::path& a, const fs::path& b) {
-  const auto fa = files_of(a), fb = files_of(b);
+  const auto fa = test::results_files(a), fb = test::results_files(b);
   EXPECT_EQ(fa.size(), fb.size());
   for (const auto& [name, text] : fa) {
     ASSERT_TRUE(fb.count(name)) << name;
@@ -71,20 +70,20 @@ TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
   EXPECT_FALSE(fs::exists(fs::path(dir.file("a")) / "water"));
   EXPECT_TRUE(fs::exists(fs::path(dir.file("a")) / "config.toml"));
   // The override is recorded in the resolved config; the best robot is a robot file with its genome.
-  const std::string config = read(run0 / "config.toml");
+  const std::string config = test::read_file(run0 / "config.toml");
   EXPECT_TRUE(contains(config, "# --set task.duration=0.05\n")) << config;
   EXPECT_TRUE(contains(config, "\nduration = 0.05")) << config;
   EXPECT_TRUE(contains(config, "# this run: condition both, run 0")) << config;
   const develop::Robot best = io::read_robot((run0 / "best/water/gen-0003.json").string());
   EXPECT_EQ(best.genome.size(), 245u);
-  const std::string gens = read(run0 / "generations.csv");
+  const std::string gens = test::read_file(run0 / "generations.csv");
   EXPECT_TRUE(contains(gens, "best_ground,best_ground_id,best_ground_voxels,best_ground_hard_muscle")) << gens;
   EXPECT_TRUE(contains(gens, "best_water_fat,mean_water,voxel_steps\n0,4,4,8,0,")) << gens;
 
   const CommandResult b = run(tiny(3) + " --threads 2 --out " + dir.file("b"));
   ASSERT_EQ(b.exit_code, 0) << b.output;
   expect_same_files(dir.file("a"), dir.file("b"));
-  const std::string timing = read(fs::path(dir.file("b")) / "both" / "run-000" / "timing.csv");
+  const std::string timing = test::read_file(fs::path(dir.file("b")) / "both" / "run-000" / "timing.csv");
   EXPECT_TRUE(contains(timing, "generation,wall_s,simulations,simulations_per_s,voxel_steps_per_s,threads,host\n"));
   EXPECT_TRUE(contains(timing, ",2,")) << timing;  // the thread count is there, and only there
 
@@ -131,8 +130,8 @@ TEST(EvolveCommand, ARunOfAJobArrayEqualsTheSameRunOfTheWholeExperiment) {
   EXPECT_FALSE(fs::exists(fs::path(dir.file("one")) / "ground" / "run-000"));
   expect_same_files(fs::path(dir.file("whole")) / "ground" / "run-001", fs::path(dir.file("one")) / "ground" / "run-001");
   // Runs differ from each other.
-  EXPECT_NE(read(fs::path(dir.file("whole")) / "ground" / "run-000" / "individuals.csv"),
-            read(fs::path(dir.file("whole")) / "ground" / "run-001" / "individuals.csv"));
+  EXPECT_NE(test::read_file(fs::path(dir.file("whole")) / "ground" / "run-000" / "individuals.csv"),
+            test::read_file(fs::path(dir.file("whole")) / "ground" / "run-001" / "individuals.csv"));
 }
 
 TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
@@ -167,7 +166,7 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
   }
   expect_same_files(dir.file("whole"), dir.file("killed"));
   // timing.csv holds one row per generation, in order, whatever was cut.
-  const std::string timing = read(fs::path(dir.file("killed")) / "ground" / "run-000" / "timing.csv");
+  const std::string timing = test::read_file(fs::path(dir.file("killed")) / "ground" / "run-000" / "timing.csv");
   std::istringstream lines(timing);
   std::string line;
   std::getline(lines, line);

@@ -10,18 +10,14 @@
 #include "base/error.h"
 #include "task/evaluate.h"
 #include "support/temp_dir.h"
+#include "support/text.h"
+#include "support/results_files.h"
 
 namespace evovox::experiment {
 namespace {
 
 const std::string kConfigs = std::string(EVOVOX_SOURCE_DIR) + "/configs/";
 
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The message of the InputError that parsing `text` (with `sets`) throws, or "" if none.
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
@@ -33,7 +29,7 @@ std::string error_of(const std::string& text, const std::vector<std::string>& se
   return "";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
 
 TEST(Config, DefaultsAreThePapers) {
   const ExperimentConfig c;
@@ -83,7 +79,7 @@ TEST(Config, PaperConfigsAreThePaperExactly) {
 }
 
 TEST(Config, QuickConfigIsBuiltInVerbatim) {
-  EXPECT_EQ(read(kConfigs + "quick.toml"), std::string(kQuickConfig));
+  EXPECT_EQ(test::read_file(kConfigs + "quick.toml"), std::string(kQuickConfig));
   const ExperimentConfig c = parse_experiment(kQuickConfig, "quick");
   EXPECT_EQ(c.conditions.size(), 3u);
   EXPECT_LE(c.runs, 5);
@@ -213,7 +209,7 @@ TEST(Config, CompatibilityForResume) {
 }
 
 TEST(Config, DocsListEveryKeyAsTheKeyTableDeclaresIt) {
-  const std::string docs = read(std::string(EVOVOX_SOURCE_DIR) + "/docs/evolve.md");
+  const std::string docs = test::read_file(std::string(EVOVOX_SOURCE_DIR) + "/docs/evolve.md");
   ASSERT_FALSE(docs.empty());
   for (const KeyInfo& k : config_keys()) {
     // One row per key in the docs' tables, with the table's default, type, range and meaning.

@@ -15,6 +15,7 @@
 #include "support/temp_dir.h"
 
 #include "support/run_command.h"
+#include "support/text.h"
 
 namespace evovox::evolve {
 namespace {
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using evovox::test::CommandResult;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
 
 // One ground run of population 4, 0.05 s simulations.
 std::string tiny(int generations, const std::string& out) {

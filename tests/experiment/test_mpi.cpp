@@ -17,6 +17,7 @@
 #include "support/results_files.h"
 #include "support/temp_dir.h"
 #include "experiment/checkpoint.h"
+#include "support/text.h"
 
 namespace evovox::exec {
 namespace {
@@ -28,7 +29,7 @@ struct Result {
   std::string out, err;
 };
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
 
 int count(const std::string& text, const std::string& part) {
   int n = 0;

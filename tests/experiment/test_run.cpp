@@ -24,8 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using evolve::testing::SmoothProblem;
 
-std::string read(const fs::path& path) { return test::read_file(path); }
-std::map<std::string, std::string> files_of(const fs::path& dir) { return test::results_files(dir); }
 
 RunSpec spec_for(const std::string& dir, int generations, const std::string& config = "") {
   RunSpec s;
@@ -65,12 +63,12 @@ TEST(Run, WritesTheResultsFolder) {
                         "checkpoint.json", "best/f0/gen-0000.json", "best/f1/gen-0003.json"}) {
     EXPECT_TRUE(fs::exists(fs::path(dir.file("r")) / f)) << f;
   }
-  const std::string gens = read(fs::path(dir.file("r")) / "generations.csv");
+  const std::string gens = test::read_file(fs::path(dir.file("r")) / "generations.csv");
   EXPECT_EQ(gens.substr(0, gens.find('\n')),
             "generation,population,evaluated,simulations,cache_hits,invalid,diverged,front,best_f0,best_f0_id,"
             "best_f0_positive,mean_f0,best_f1,best_f1_id,best_f1_positive,mean_f1,voxel_steps");
   EXPECT_EQ(std::count(gens.begin(), gens.end(), '\n'), 5);  // header + generations 0..3
-  const std::string inds = read(fs::path(dir.file("r")) / "individuals.csv");
+  const std::string inds = test::read_file(fs::path(dir.file("r")) / "individuals.csv");
   EXPECT_EQ(std::count(inds.begin(), inds.end(), '\n'), 1 + 8 + 3 * 9);
   const Checkpoint cp = read_checkpoint((fs::path(dir.file("r")) / "checkpoint.json").string());
   EXPECT_EQ(cp.generation, 3);
@@ -81,7 +79,7 @@ TEST(Run, FilesAreIdenticalForAnyThreadCount) {
   const test::TempDir dir;
   run(spec_for(dir.file("t1"), 6), 1);
   run(spec_for(dir.file("t3"), 6), 3);
-  const auto a = files_of(dir.file("t1")), b = files_of(dir.file("t3"));
+  const auto a = test::results_files(dir.file("t1")), b = test::results_files(dir.file("t3"));
   EXPECT_EQ(a.size(), b.size());
   for (const auto& [name, text] : a) EXPECT_EQ(text, b.at(name)) << name;
 }
@@ -104,7 +102,7 @@ TEST(Run, ResumingGivesTheFilesOfAnUninterruptedRun) {
   EXPECT_EQ(second.start, RunStart::Resumed);
   EXPECT_EQ(second.first_generation, 3);
   EXPECT_EQ(second.generations_computed, 4);
-  const auto a = files_of(dir.file("full")), b = files_of(dir.file("split"));
+  const auto a = test::results_files(dir.file("full")), b = test::results_files(dir.file("split"));
   EXPECT_EQ(a.size(), b.size());
   for (const auto& [name, text] : a) EXPECT_EQ(text, b.at(name)) << name;
 
@@ -112,7 +110,7 @@ TEST(Run, ResumingGivesTheFilesOfAnUninterruptedRun) {
   const RunOutcome third = run(spec_for(dir.file("split"), 6), 2, true);
   EXPECT_EQ(third.start, RunStart::Complete);
   EXPECT_EQ(third.generations_computed, 0);
-  EXPECT_EQ(files_of(dir.file("split")), b);
+  EXPECT_EQ(test::results_files(dir.file("split")), b);
 }
 
 std::string refusal(const RunSpec& spec, bool resume = true) {
@@ -175,7 +173,7 @@ TEST(Run, ResumeWithoutACheckpointStartsAfresh) {
   EXPECT_EQ(out.start, RunStart::Fresh);
   const test::TempDir other;
   run(spec_for(other.file("r"), 1), 1);
-  EXPECT_EQ(files_of(r), files_of(other.file("r")));
+  EXPECT_EQ(test::results_files(r), test::results_files(other.file("r")));
 }
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
@@ -198,7 +196,7 @@ TEST(Run, TheFrontNeverHoldsADominatedIndividual) {
   // and the flagged set is never empty.
   const test::TempDir dir;
   run(spec_for(dir.file("r"), 12), 2);
-  const auto rows = csv_rows(read(fs::path(dir.file("r")) / "population.csv"));
+  const auto rows = csv_rows(test::read_file(fs::path(dir.file("r")) / "population.csv"));
   std::map<int, std::vector<std::pair<evolve::Individual, bool>>> by_generation;
   for (const auto& f : rows) {
     ASSERT_EQ(f.size(), 7u);  // generation, id, age, fitness_f0, fitness_f1, diverged, nondominated
@@ -232,7 +230,7 @@ TEST(Run, EveryBodyIsEvaluatedOnce) {
   RunSpec s = spec_for(dir.file("r"), 10);
   s.afp.crossover_rate = 0.5;  // many copies
   run_evolution(s, p, service, false);
-  const std::string gens = read(fs::path(dir.file("r")) / "generations.csv");
+  const std::string gens = test::read_file(fs::path(dir.file("r")) / "generations.csv");
   std::size_t simulations = 0, hits = 0;
   for (const auto& f : csv_rows(gens)) {
     simulations += std::stoul(f[3]);

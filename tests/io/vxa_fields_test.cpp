@@ -238,7 +238,7 @@ double diverges(SceneDef scene) { return simulate(scene).ok ? 0.0 : 1.0; }
 
 enum Expect { kLess = -1, kSame = 0, kMore = 1 };  // the changed scene's number against the base's
 
-struct Case {
+struct FieldCase {
   const char* element;  // the test's name: the element (docs/vxa.md) and what is shown
   Edit change;          // applied to the base scene
   double (*measure)(SceneDef);
@@ -246,7 +246,7 @@ struct Case {
   std::vector<Edit> setup = {};  // applied to both scenes first
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.element; }
+void PrintTo(const FieldCase& c, std::ostream* os) { *os << c.element; }
 
 // Per-voxel number layers (PhaseOffset, PhaseRadians, Amplitude): the same layer twice.
 std::string number_layers(const std::string& name, const std::string& layer) {
@@ -267,7 +267,7 @@ const Edit kSecondMaterial = {
     "</Palette>", R"(<Material><Name>Passive</Name><Mechanical><CTE>0</CTE></Mechanical></Material></Palette>)"};
 const std::string kPi = "3.141592653589793";
 
-const Case kCases[] = {
+const FieldCase kCases[] = {
     // Simulator
     {"DtFrac", {"<DtFrac>0.9<", "<DtFrac>0.5<"}, steps_to_duration, kMore},
     {"BondDampingZ", {"<BondDampingZ>0.1<", "<BondDampingZ>1<"}, internal_motion, kLess},
@@ -340,10 +340,10 @@ const Case kCases[] = {
     {"Amplitude", add_to_structure(number_layers("Amplitude", "20,20,20,20,20,20,20,20")), swing, kMore},
 };
 
-class VxaFieldsElement : public ::testing::TestWithParam<Case> {};
+class VxaFieldsElement : public ::testing::TestWithParam<FieldCase> {};
 
 TEST_P(VxaFieldsElement, ChangesTheSimulation) {
-  const Case& c = GetParam();
+  const FieldCase& c = GetParam();
   const std::string base = edited(kBase, c.setup);
   std::vector<std::string> warnings;
   const double before = c.measure(read_vxa_string(base, "base.vxa", {}, &warnings));

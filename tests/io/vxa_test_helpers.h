@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "physics/scene.h"
+#include "support/text.h"
 
 namespace evovox::io::testing {
 
@@ -14,9 +15,7 @@ inline std::string vxa_data(const std::string& name) {
   return std::string(EVOVOX_TEST_DATA) + "/vxa/" + name;
 }
 
-inline bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // The message of the InputError that `action` throws; a test failure if it throws none.
 inline std::string input_error(const std::function<void()>& action) {

@@ -13,6 +13,10 @@
 
 namespace evovox::test {
 
+// Standard gravity (m/s^2) and the voxel size (m) of the tests' scenes.
+inline constexpr double kG = 9.80665;
+inline constexpr double kS = 0.01;
+
 // A Voxelyze reference table (tests/data/voxelyze/NAME): columns of numbers after a header.
 struct Table {
   std::vector<std::string> header;

@@ -8,7 +8,7 @@
 namespace evovox::test {
 namespace {
 
-constexpr double kS = 0.01, kE = 1e7, kRho = 1000, kG = 9.80665;
+constexpr double kE = 1e7, kRho = 1000;
 
 physics::Model cantilever(bool gravity, double tip_load) {
   physics::Settings s = reference_settings();

@@ -10,7 +10,6 @@
 namespace evovox::test {
 namespace {
 
-constexpr double kG = 9.80665;
 
 physics::Model drop_model(double zeta_col) {
   physics::Settings s = reference_settings();

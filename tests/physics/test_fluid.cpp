@@ -25,8 +25,6 @@ namespace {
 using physics::DragMode;
 using physics::Vec3;
 
-constexpr double kG = 9.80665;
-constexpr double kS = 0.01;
 constexpr double kWater = 995.0;
 
 // The water preset with everything else of the reference scenes off (no damping, no floor).

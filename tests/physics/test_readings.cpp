@@ -12,8 +12,6 @@
 namespace evovox::test {
 namespace {
 
-constexpr double kG = 9.80665;
-constexpr double kS = 0.01;
 constexpr double kWaterViscosity = 8.9e-4;  // Pa s
 
 // Only the medium: no gravity, floor or damping; `viscosity` and `density` as given.

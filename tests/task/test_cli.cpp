@@ -9,13 +9,14 @@
 #include "support/run_command.h"
 #include "support/temp_dir.h"
 #include "helpers.h"
+#include "support/text.h"
 
 namespace evovox::task {
 namespace {
 
 using test::run_evovox;
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+using test::contains;
 
 std::vector<nlohmann::json> json_lines(const std::string& output) {
   std::vector<nlohmann::json> out;
