@@ -104,6 +104,9 @@ if(EVOVOX_MPI)
   endif()
   target_link_libraries(evovox_exec PUBLIC MPI::MPI_CXX)
   target_compile_definitions(evovox_exec PRIVATE EVOVOX_HAVE_MPI=1)
+  # Its queue's types live in an anonymous namespace and are members of the dispatcher's state,
+  # which GCC rejects (-Wsubobject-linkage) once the file is merged into a unity source.
+  set_source_files_properties(src/exec/mpi_dispatcher.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 evovox_module(evolve evovox_base evovox_exec)
 evovox_module(experiment evovox_evolve evovox_exec evovox_task evovox_develop evovox_io nlohmann_json::nlohmann_json)

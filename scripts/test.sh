@@ -5,8 +5,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 build=${BUILD_DIR:-build}
+# A unity build: each target's sources compiled in batches of 8, so that the heavy headers
+# (CLI11, nlohmann/json, GoogleTest) are parsed and instantiated once per batch, not per file.
 # shellcheck disable=SC2086
-cmake -S . -B "$build" -G Ninja ${CMAKE_ARGS:-}
+cmake -S . -B "$build" -G Ninja -DCMAKE_UNITY_BUILD=ON ${CMAKE_ARGS:-}
 cmake --build "$build"
 # The Python module (docs/python.md) into this user's site-packages, where python3 finds it.
 if compgen -G "$build/python/evovox*.so" > /dev/null; then
