@@ -161,6 +161,21 @@ std::set<std::pair<int, int>> candidates_by_brute_force(const physics::Model& m,
   return pairs;
 }
 
+// One surface voxel F 47 km away, whose cell index overflows into the next field of its key (a
+// diverging state), and two of different bodies, A and B, one cell apart in y, that sort after
+// it: F's rows come after A's in key order, so the cursors F left behind must step back for A to
+// find B.
+void place_overflowing_voxel(const physics::Model& m, physics::State& st) {
+  const double cell = physics::contact_candidate_cutoff(m);
+  const int a = m.surface_voxels.front();
+  const auto other = [&](auto differs) { return *std::find_if(m.surface_voxels.begin(), m.surface_voxels.end(), differs); };
+  const int b = other([&](int v) { return m.body[v] != m.body[a]; });
+  const int f = other([&](int v) { return v != a && v != b; });
+  st.position[f] = physics::Vec3{(std::ldexp(1.0, 21) + 5.5) * cell, 1.5 * cell, 0.5 * cell};
+  st.position[a] = physics::Vec3{1.5 * cell, 2.5 * cell, 0.5 * cell};
+  st.position[b] = physics::Vec3{1.5 * cell, 3.5 * cell, 0.5 * cell};
+}
+
 // The search (a sorted grid with a cursor per row of cells) finds exactly the brute-force pairs,
 // each once, in shaken heaps of three bodies: two blocks and a long bar that can touch itself.
 TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
@@ -183,6 +198,7 @@ TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
       const physics::Vec3 x = st.position[i];
       st.position[i] = physics::Vec3{squeeze * x.x + jitter(rng), squeeze * x.y + jitter(rng), x.z + jitter(rng)};
     }
+    if (trial % 4 == 3) place_overflowing_voxel(m, st);
     physics::stage_collisions(m, st);
     std::set<std::pair<int, int>> searched;
     for (int k = 0; k < st.n_pairs; ++k) {
