@@ -136,7 +136,7 @@ void find_candidates(const Model& m, State& st) {
   int cursor[9] = {};
   for (int k = 0; k < static_cast<int>(st.grid_voxel.size()); ++k) {
     const int a = st.grid_voxel[k];
-    const Vec3 xa = st.position[a];
+    const Vec3 xa = st.grid_position[k];  // its position, copied by sort_grid
     const int64_t cx = cell_of(xa.x, inv_cell), cy = cell_of(xa.y, inv_cell), cz = cell_of(xa.z, inv_cell);
     for (int r = 0; r < 9; ++r) {
       // Cells cx-1, cx, cx+1 of row (dy, dz) have consecutive keys: one run through all three.

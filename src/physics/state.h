@@ -108,7 +108,7 @@ struct State {
     uint64_t cell;
     int32_t voxel;
   };
-  std::vector<GridEntry> grid;  // surface voxels sorted by grid cell
+  std::vector<GridEntry> grid;  // the sort's scratch: surface voxels by grid cell
   // The sorted grid as columns, which the search scans in order: cell key, voxel, position; and
   // one scan's entries that pass its distance test.
   std::vector<uint64_t> grid_cell;
