@@ -24,6 +24,18 @@ template <class T> inline QuatT<T> to_link_axis(int axis, QuatT<T> q) {
   const Vec3T<T> v = to_link_axis(axis, Vec3T<T>{q.x, q.y, q.z});
   return {q.w, v.x, v.y, v.z};
 }
+// The same permutations for an axis given per lane, as 0/1 masks (is_y, is_z), by selects: the
+// large-angle batch holds links of every axis in one vectorised loop.
+template <class T> [[gnu::always_inline]] inline Vec3T<T> to_link_axis(T is_y, T is_z, Vec3T<T> v) {
+  return {is_y != 0 ? v.y : is_z != 0 ? v.z : v.x, is_y != 0 ? -v.x : v.y, is_z != 0 ? -v.x : v.z};
+}
+template <class T> [[gnu::always_inline]] inline Vec3T<T> from_link_axis(T is_y, T is_z, Vec3T<T> v) {
+  return {is_y != 0 ? -v.y : is_z != 0 ? -v.z : v.x, is_y != 0 ? v.x : v.y, is_z != 0 ? v.x : v.z};
+}
+template <class T> [[gnu::always_inline]] inline QuatT<T> to_link_axis(T is_y, T is_z, QuatT<T> q) {
+  const Vec3T<T> v = to_link_axis(is_y, is_z, Vec3T<T>{q.x, q.y, q.z});
+  return {q.w, v.x, v.y, v.z};
+}
 
 // Small-angle mode thresholds with hysteresis.
 inline constexpr double kSmallTurnEnter = 0.05, kSmallTurnLeave = 0.06;
@@ -36,18 +48,19 @@ struct LinkFrame {
   QuatT<T> to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
 };
 
-// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame.
+// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame (the
+// axis as an int, or as the two masks).
 template <class T>
 struct LinkRelative {
   Vec3T<T> d;
   QuatT<T> q_rel;
 };
 
-template <class T>
-[[gnu::always_inline]] inline LinkRelative<T> link_relative(int axis, Vec3T<T> offset_world, QuatT<T> q_neg,
-                                                            QuatT<T> q_pos) {
+template <class T, class... Axis>
+[[gnu::always_inline]] inline LinkRelative<T> link_relative(Vec3T<T> offset_world, QuatT<T> q_neg, QuatT<T> q_pos,
+                                                            Axis... axis) {
   const QuatT<T> q_neg_inv = conjugate(q_neg);
-  return {to_link_axis(axis, rotate(q_neg_inv, offset_world)), to_link_axis(axis, q_neg_inv * q_pos)};
+  return {to_link_axis(axis..., rotate(q_neg_inv, offset_world)), to_link_axis(axis..., q_neg_inv * q_pos)};
 }
 
 // The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with
@@ -68,7 +81,7 @@ template <class T>
 template <class T>
 [[gnu::always_inline]] inline LinkFrame<T> link_frame(int axis, Vec3T<T> offset, QuatT<T> q_neg, QuatT<T> q_pos,
                                                       T rest_length, Flag& small_angle) {
-  const auto [d, q_rel] = link_relative(axis, offset, q_neg, q_pos);
+  const auto [d, q_rel] = link_relative(offset, q_neg, q_pos, axis);
   small_angle = next_link_mode(small_angle, d, rest_length);
   LinkFrame<T> f;
   if (small_angle) {

@@ -68,10 +68,10 @@ struct GatheredLink {
 }
 
 // The full scalar path: either mode, with the switch and its damping skip; its forces go into
-// row `row` of the block's force columns. Returns the link's |axial strain|, also kept in
-// link_strain.
+// row `row` of `out` (a block's or the large-angle batch's force columns). Returns the link's
+// |axial strain|, also kept in link_strain.
 template <int Axis>
-Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, int row) {
+Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkForceColumns& out, int row) {
   const LinkHistoryColumns& prev = st.history[st.current];
   LinkHistoryColumns& next = st.history[1 - st.current];
   const int n = m.link_neg[l], p = m.link_pos[l];
@@ -88,7 +88,7 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, int r
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
-  store_forces<Axis>(st.link_block_force, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
+  store_forces<Axis>(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
   store3(next, kUx, l, u);
   store3(next, kT1x, l, t1);
   store3(next, kT2x, l, t2);
@@ -150,7 +150,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
   for (int k = 0; k < count; ++k) {
     const GatheredLink e = gathered_row(g, k);
     const double rest = e.rest;
-    const auto [d, q_rel] = link_relative(Axis, e.offset, e.qn, e.qp);
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, Axis);
     const bool was_small = o.prev[kSmallAngle][k] != 0;
     const bool small = next_link_mode(was_small, d, rest);
     const Vec3R u = cast<Real>(Vec3{d.x - rest, d.y, d.z});
@@ -215,39 +215,70 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
   return {any_scalar != 0, (any_over >> (8 * sizeof(Real) - 1)) != 0};
 }
 
-// The block rows of the links left to the scalar path that were large-angle, into `rows`, and
-// their gathered data packed into `packed` (the kinematics loop reads it in order; GCC does not
-// vectorise loads of doubles by index here). Returns how many. The test is a vectorised loop into
-// one byte per row, read back eight rows at a time: most words are 0.
-int large_angle_rows(LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g, const BlockOut& o, int count,
-                     int32_t* __restrict rows, LinkGatheredColumns::View packed) {
+// Row k of a block (link first + k) into the next row of the large-angle batch.
+void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstView g, LinkHistoryColumns::ConstView prev,
+                        int axis, int first, int k) {
+  const int n = st.n_large++, l = first + k;
+  st.large_link[n] = l;
+  for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
+  st.large_axis[kIsY][n] = axis == 1, st.large_axis[kIsZ][n] = axis == 2;
+  for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = prev[column_after(kUx, x)][k];
+  st.large_in[kInDampingValid][n] = prev[kDampingValid][k];
+  st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
+  st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
+}
+
+// Appends the block's links left to the scalar path that were large-angle to the large-angle
+// batch (state.h): their gathered data, axis, history and constants, packed in order. Returns how
+// many others the block leaves to the scalar path (small-angle before: they switch mode or turn
+// beyond the series). The test is a vectorised loop into one byte per row (1: to the batch, 2:
+// scalar), read back eight rows at a time: most words are 0.
+template <int Axis>
+int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g,
+                        const BlockOut& o, int first, int count) {
   alignas(8) uint8_t take[kLinkBlock];
-  for (int k = 0; k < count; ++k) take[k] = (c[kScalar][k] != 0) & (o.prev[kSmallAngle][k] == 0);
+  for (int k = 0; k < count; ++k) take[k] = c[kScalar][k] != 0 ? (o.prev[kSmallAngle][k] != 0 ? 2 : 1) : 0;
   std::fill(take + count, take + (count + 7) / 8 * 8, uint8_t{0});
-  int n = 0;
+  int scalar = 0;
   for (int w = 0; w < count; w += 8) {
     uint64_t bits;
     std::memcpy(&bits, take + w, sizeof bits);
-    for (; bits != 0; bits &= bits - 1, ++n) {
-      const int k = w + std::countr_zero(bits) / 8;
-      for (int x = 0; x < kGatheredColumns; ++x) packed[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
-      rows[n] = k;
+    for (; bits != 0; bits &= bits - 1) {
+      const int at = std::countr_zero(bits);
+      if (at % 8 == 0) add_to_large_batch(m, st, g, o.prev, Axis, first, w + at / 8);
+      else ++scalar;
     }
   }
-  return n;
+  return scalar;
 }
 
-// Pass 3a, for the links that were large-angle (their gathered data packed): link_frame's
-// large-angle kinematics in double (the same formulas, without branches), into the scratch in
-// Real. A link that enters small-angle mode, or turns beyond the series, is marked for the
-// scalar path.
-template <int Axis>
-void large_angle_kinematics(LinkGatheredColumns::ConstView g, int n, LinkLargeColumns::View c) {
+// The batch's rows from n up to a multiple of 8, copies of its last, so that the loops below run
+// on whole vectors (their results are not stored). Returns the padded count.
+template <class Layout>
+void repeat_last_row(Layout& c, int n, int padded) {
+  for (int x = 0; x < Layout::kColumns; ++x) {
+    auto* column = c[static_cast<typename Layout::Column>(x)];
+    std::fill(column + n, column + padded, column[n - 1]);
+  }
+}
+int pad_large_batch(State& st, int n) {
+  const int padded = (n + 7) / 8 * 8;
+  repeat_last_row(st.large_gathered, n, padded);
+  repeat_last_row(st.large_axis, n, padded);
+  repeat_last_row(st.large_in, n, padded);
+  return padded;
+}
+
+// Pass 3a, for the batch: link_frame's large-angle kinematics in double (the same formulas,
+// without branches; the axis by its masks), into the scratch in Real. A link that enters
+// small-angle mode, or turns beyond the series, is marked for the scalar path.
+void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::ConstView axis, int n,
+                            LinkLargeColumns::View c) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
     const GatheredLink e = gathered_row(g, j);
-    const double rest = e.rest;
-    const auto [d, q_rel] = link_relative(Axis, e.offset, e.qn, e.qp);
+    const double rest = e.rest, is_y = axis[kIsY][j], is_z = axis[kIsZ][j];
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, is_y, is_z);
     const Quat q_a = rotation_onto_x(d);
     const Quat q2 = q_a * q_rel;
     const SeriesRotation<double> t1 = rotation_vector_series(q_a), t2 = rotation_vector_series(q2);
@@ -265,65 +296,83 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, int n, LinkLargeCo
     // vectorising the loop.
     const double beyond = std::max(t1.r2 < kAtanSeriesLimit ? 0.0 : 1.0, t2.r2 < kAtanSeriesLimit ? 0.0 : 1.0);
     c[kLargeScalar][j] = static_cast<Real>(next_link_mode(false, d, rest) ? 1.0 : beyond);
+    c[kLargeIsY][j] = static_cast<Real>(is_y), c[kLargeIsZ][j] = static_cast<Real>(is_z);
   }
 }
 
 // Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
-template <int Axis>
-void large_angle_forces(const BlockConstants& link, const BeamConstants& kc, LinkLargeColumns::ConstView c,
-                        const BlockOut& o, const int32_t* __restrict rows, int n, LinkForceColumns::View f) {
+void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, int n,
+                        LinkForceColumns::View f) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
-    const int k = rows[j];
     const Vec3R u{c[kLargeUx][j], 0, 0};
     const Vec3R t1{c[kLargeT1x][j], c[kLargeT1y][j], c[kLargeT1z][j]};
     const Vec3R t2{c[kLargeT2x][j], c[kLargeT2y][j], c[kLargeT2z][j]};
-    const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
-    const Vec3R pt1{o.prev[kT1x][k], o.prev[kT1y][k], o.prev[kT1z][k]};
-    const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
-    const Real valid = o.prev[kDampingValid][k];  // the mode stays: damping is skipped only on step 1
-    const BeamForces b = beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], c[kLargeInvRest][j], u, t1, t2,
+    const Vec3R pu{in[kInUx][j], in[kInUy][j], in[kInUz][j]};
+    const Vec3R pt1{in[kInT1x][j], in[kInT1y][j], in[kInT1z][j]};
+    const Vec3R pt2{in[kInT2x][j], in[kInT2y][j], in[kInT2z][j]};
+    const Real valid = in[kInDampingValid][j];  // the mode stays: damping is skipped only on step 1
+    const BeamForces b = beam_forces(kc, in[kInModulus][j], in[kInModulusSqrt][j], c[kLargeInvRest][j], u, t1, t2,
                                      Real(0.5) * (u - pu), Real(0.5) * (t1 - pt1), Real(0.5) * (t2 - pt2),
-                                     valid * link.damp_neg[k], valid * link.damp_pos[k]);
+                                     valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
     const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
     const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
-    const Vec3R f1 = from_link_axis(Axis, rotate_inv(to_neg, b.f1)), m1 = from_link_axis(Axis, rotate_inv(to_neg, b.m1));
-    const Vec3R f2 = from_link_axis(Axis, rotate_inv(to_pos, b.f2)), m2 = from_link_axis(Axis, rotate_inv(to_pos, b.m2));
+    const Real is_y = c[kLargeIsY][j], is_z = c[kLargeIsZ][j];
+    const Vec3R f1 = from_link_axis(is_y, is_z, rotate_inv(to_neg, b.f1));
+    const Vec3R m1 = from_link_axis(is_y, is_z, rotate_inv(to_neg, b.m1));
+    const Vec3R f2 = from_link_axis(is_y, is_z, rotate_inv(to_pos, b.f2));
+    const Vec3R m2 = from_link_axis(is_y, is_z, rotate_inv(to_pos, b.m2));
     store_row(f, j, f1, m1, f2, m2);
   }
 }
 
-// Pass 3c: the results into the links' block rows (forces, history, strain), and the links it
-// computed unmarked for the scalar path. Returns whether one broke the strain limit.
-bool store_large_angle(LinkLargeColumns::ConstView c, LinkForceColumns::ConstView f, const int32_t* __restrict rows,
-                       int n, const BlockOut& o, LinkLocalColumns::View local, Real max_strain) {
+// Link l on the scalar path, whatever its axis, into row `row` of `out`.
+Real link_scalar_any_axis(const Model& m, State& st, const BeamConstants& k, int axis, int l, LinkForceColumns& out,
+                          int row) {
+  if (axis == 1) return link_scalar<1>(m, st, k, l, out, row);
+  if (axis == 2) return link_scalar<2>(m, st, k, l, out, row);
+  return link_scalar<0>(m, st, k, l, out, row);
+}
+
+// Pass 3c: the batch's results into its links' history, strain and end records; the links it
+// marked go through the scalar path first (into the batch's force rows). Returns whether one
+// broke the strain limit.
+bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n, Real max_strain) {
+  const LinkLargeColumns& c = st.link_large;
+  LinkHistoryColumns& next = st.history[1 - st.current];
   bool over = false;
   for (int j = 0; j < n; ++j) {
-    if (c[kLargeScalar][j] != 0) continue;
-    const int k = rows[j];
-    for (int x = 0; x < kForceColumns; ++x) o.f[static_cast<LinkForce>(x)][k] = f[static_cast<LinkForce>(x)][j];
-    o.next[kUx][k] = c[kLargeUx][j], o.next[kUy][k] = 0, o.next[kUz][k] = 0;
-    o.next[kT1x][k] = c[kLargeT1x][j], o.next[kT1y][k] = c[kLargeT1y][j], o.next[kT1z][k] = c[kLargeT1z][j];
-    o.next[kT2x][k] = c[kLargeT2x][j], o.next[kT2y][k] = c[kLargeT2y][j], o.next[kT2z][k] = c[kLargeT2z][j];
-    o.next[kSmallAngle][k] = 0;
-    const Real strain = std::abs(c[kLargeUx][j] * c[kLargeInvRest][j]);
-    o.strain[k] = strain;
-    over |= !(strain <= max_strain);
-    local[kScalar][k] = 0;
+    const int l = st.large_link[j];
+    if (c[kLargeScalar][j] != 0) {
+      const int axis = st.large_axis[kIsY][j] != 0 ? 1 : st.large_axis[kIsZ][j] != 0 ? 2 : 0;
+      over |= !(link_scalar_any_axis(m, st, kc, axis, l, st.large_force, j) <= max_strain);
+    } else {
+      next[kUx][l] = c[kLargeUx][j], next[kUy][l] = 0, next[kUz][l] = 0;
+      next[kT1x][l] = c[kLargeT1x][j], next[kT1y][l] = c[kLargeT1y][j], next[kT1z][l] = c[kLargeT1z][j];
+      next[kT2x][l] = c[kLargeT2x][j], next[kT2y][l] = c[kLargeT2y][j], next[kT2z][l] = c[kLargeT2z][j];
+      next[kSmallAngle][l] = 0;
+      const Real strain = std::abs(c[kLargeUx][j] * c[kLargeInvRest][j]);
+      st.link_strain[l] = strain;
+      over |= !(strain <= max_strain);
+    }
+    for (int x = 0; x < 6; ++x) {
+      st.link_end_force[neg_end(l)].v[x] = st.large_force[column_after(kF1x, x)][j];
+      st.link_end_force[pos_end(l)].v[x] = st.large_force[column_after(kF2x, x)][j];
+    }
   }
   return over;
 }
 
-// Pass 3, in a block with links for the scalar path: the large-angle ones that stay so, packed
-// and vectorised. Returns whether one broke the strain limit.
-template <int Axis>
-bool large_angle_links(State& st, const BlockConstants& link, const BeamConstants& kc, Real max_strain,
-                       const BlockOut& o, int count) {
-  int32_t* rows = st.large_row.data();
-  const int n = large_angle_rows(st.link_local.view(), st.link_gathered.view(), o, count, rows, st.large_gathered.view());
-  large_angle_kinematics<Axis>(st.large_gathered.view(), n, st.link_large.view());
-  large_angle_forces<Axis>(link, kc, st.link_large.view(), o, rows, n, st.large_force.view());
-  return store_large_angle(st.link_large.view(), st.large_force.view(), rows, n, o, st.link_local.view(), max_strain);
+// Pass 3: the large-angle batch, computed and emptied. Returns whether a link broke the strain
+// limit.
+bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real max_strain) {
+  const int n = st.n_large;
+  if (n == 0) return false;
+  const int padded = pad_large_batch(st, n);
+  large_angle_kinematics(st.large_gathered.view(), st.large_axis.view(), padded, st.link_large.view());
+  large_angle_forces(kc, st.link_large.view(), st.large_in.view(), padded, st.large_force.view());
+  st.n_large = 0;
+  return store_large_angle(m, st, kc, n, max_strain);
 }
 
 // The block's force columns into the links' end records (LinkEndForce, state.h): F1, M1 into
@@ -360,9 +409,11 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
     const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
     if (flags.scalar) {
-      over |= large_angle_links<Axis>(st, link, k, max_strain, o, count);
-      for (int j = 0; j < count; ++j)
-        if (c[kScalar][j] != 0) over |= !(link_scalar<Axis>(m, st, k, first + j, j) <= max_strain);
+      if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, k, max_strain);
+      if (collect_large_angle<Axis>(m, st, c, g, o, first, count) > 0)
+        for (int j = 0; j < count; ++j)
+          if (c[kScalar][j] != 0 && o.prev[kSmallAngle][j] != 0)
+            over |= !(link_scalar<Axis>(m, st, k, first + j, st.link_block_force, j) <= max_strain);
     }
     store_end_forces(st.link_block_force.view(), st.link_end_force.data() + neg_end(first), count);
   }
@@ -374,7 +425,8 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
 void stage_links(const Model& m, State& st) {
   pack_poses(m, st);
   const BeamConstants k(m.s);
-  const bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
+  bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
+  over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links
   st.current = 1 - st.current;
   if (over) {
     const int worst = largest_strain_link(st);

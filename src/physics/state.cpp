@@ -38,8 +38,10 @@ State make_state(const Model& m) {
   st.link_gathered.resize();
   st.link_local.resize();
   st.link_block_force.resize();
-  st.large_row.assign(kLinkBlock, 0);
+  st.large_link.assign(kLinkBlock, 0);
   st.large_gathered.resize();
+  st.large_axis.resize();
+  st.large_in.resize();
   st.link_large.resize();
   st.large_force.resize();
   st.link_pose.assign(n, VoxelPose{});

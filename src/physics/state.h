@@ -39,15 +39,27 @@ enum LinkForce : int { kF1x, kF1y, kF1z, kM1x, kM1y, kM1z, kF2x, kF2y, kF2z, kM2
 using LinkGatheredColumns = Columns<double, kGatheredColumns, kLinkBlock>;
 using LinkLocalColumns = Columns<Real, kLocalColumns, kLinkBlock>;
 using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
-// The large-angle pass's scratch: the block's links that were large-angle, packed to the front
-// (State::large_row holds their rows in the block, large_gathered their gathered data). What its
-// kinematics loop leaves to its forces loop, in Real: the axial displacement, both end rotations,
-// the link frame as each end voxel sees it, 1/rest, and 1 where the link is left to the scalar
-// path. The forces go into a LinkForceColumns of their own (large_force).
+// The large-angle pass works on a batch of up to kLinkBlock links of every axis, gathered from
+// the blocks as they go and computed once the batch is full or the last block is done, so that its
+// loops run on whole vectors (~5 such links a block in the paper's evaluation). Per batch row:
+// the link (State::large_link), its gathered data (large_gathered), its axis as 0/1 masks in
+// double (large_axis, for the kinematics loop), and, in Real, its history and constants
+// (large_in), so that both loops read in order. What the kinematics loop leaves to the forces
+// loop, in Real (link_large): the axial displacement, both end rotations, the link frame as each
+// end voxel sees it, 1/rest, 1 where the link is left to the scalar path, and the axis masks. The
+// forces go into a LinkForceColumns of their own (large_force).
+enum LinkAxisMask : int { kIsY, kIsZ, kAxisMasks };
+using LinkAxisColumns = Columns<double, kAxisMasks, kLinkBlock>;
+enum LinkLargeIn : int {
+  kInUx, kInUy, kInUz, kInT1x, kInT1y, kInT1z, kInT2x, kInT2y, kInT2z,
+  kInDampingValid, kInModulus, kInModulusSqrt, kInDampNeg, kInDampPos, kLargeInColumns
+};
+using LinkLargeInColumns = Columns<Real, kLargeInColumns, kLinkBlock>;
+static_assert(kInT2z - kInUx == kT2z - kUx, "large_in starts with the history's u, theta1, theta2, in its order");
 enum LinkLarge : int {
   kLargeUx, kLargeT1x, kLargeT1y, kLargeT1z, kLargeT2x, kLargeT2y, kLargeT2z,
   kLargeNegW, kLargeNegX, kLargeNegY, kLargeNegZ, kLargePosW, kLargePosX, kLargePosY, kLargePosZ,
-  kLargeInvRest, kLargeScalar, kLargeColumns
+  kLargeInvRest, kLargeScalar, kLargeIsY, kLargeIsZ, kLargeColumns
 };
 using LinkLargeColumns = Columns<Real, kLargeColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
@@ -92,8 +104,11 @@ struct State {
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
   LinkForceColumns link_block_force;
-  std::vector<int32_t> large_row;  // kLinkBlock rows
+  std::vector<int32_t> large_link;  // the large-angle batch (kLinkBlock rows): its links
+  int n_large = 0;                   // and how many it holds
   LinkGatheredColumns large_gathered;
+  LinkAxisColumns large_axis;
+  LinkLargeInColumns large_in;
   LinkLargeColumns link_large;
   LinkForceColumns large_force;
   std::vector<VoxelPose> link_pose;  // per voxel

@@ -232,8 +232,9 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
 // q_rel are rounded to float and whose lateral forces are differences of larger terms,
 // b1 u_y - b2 theta_z; 7.1e-8 on the large-angle ones) and 1e-6 of the strain (8.8e-8); in double
 // 1e-10 (the rotation series' bound, ~1e-11 of the angle; measured 0) and 1e-14 (1.9e-16).
-LinkPaths links_against_the_double_frame(double shift, double turn, double small_share) {
-  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+LinkPaths links_against_the_double_frame(double shift, double turn, double small_share, int side = 3) {
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(side, side, side, material(1e6, 1000), reference_settings()));
   std::vector<physics::Flag> was_small;
   const physics::State before = perturbed_state(m, shift, turn, was_small, small_share);
   physics::State st = before;
@@ -274,6 +275,13 @@ TEST(Links, SmallAnglePathMatchesTheDoubleFrame) {
 TEST(Links, LargeAnglePassMatchesTheDoubleFrame) {
   const LinkPaths paths = links_against_the_double_frame(0.08, 0.08, 0.3);
   EXPECT_GE(paths.stays_large, 20);
+}
+// The large-angle pass holds up to kLinkBlock links in its batch and computes them when the
+// next block might not fit: a 9x9x9 block (648 links per axis, five blocks each) with most links
+// large-angle before fills it several times within a step.
+TEST(Links, LargeAnglePassMatchesTheDoubleFrameWhenItsBatchFills) {
+  const LinkPaths paths = links_against_the_double_frame(0.08, 0.08, 0.3, 9);
+  EXPECT_GT(paths.stays_large, 3 * physics::kLinkBlock);
 }
 TEST(Links, ScalarPathMatchesTheDoubleFrame) {
   const LinkPaths paths = links_against_the_double_frame(0.15, 0.2, 0.8);
