@@ -4,7 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build -G Ninja
+# The same unity build as scripts/test.sh's (sources compiled in batches of 8: about half the
+# time of a file-by-file build), in the same folder, so that either script reuses the other's.
+cmake -S . -B build -G Ninja -DCMAKE_UNITY_BUILD=ON
 cmake --build build
 # The Python module (docs/python.md) into this user's site-packages, where python3 finds it.
 if compgen -G "build/python/evovox*.so" > /dev/null; then
