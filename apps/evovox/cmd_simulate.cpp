@@ -15,6 +15,7 @@
 #include "physics/measure.h"
 #include "physics/model.h"
 #include "physics/step.h"
+#include "stage_profile.h"
 
 namespace evovox::app {
 namespace {
@@ -26,6 +27,7 @@ struct SimulateOptions {
   double dt_frac = -1;   // < 0: the scene's DtFrac
   std::string record, record_voxels;
   double record_every = 0.01;
+  bool stages = false;  // time each stage (stage_profile.h)
   task::WorkLimits limits;
 };
 
@@ -90,10 +92,13 @@ int run_simulate(const SimulateOptions& opt) {
   if (recording) rec.sample(model, st);
   long next_sample = 1;  // rows at the first step at or after each multiple of the interval
 
+  StageProfile profile;
+  physics::StageTimes stage_ns{};
   const auto start = std::chrono::steady_clock::now();
   bool ok = true;
   while (st.t < duration) {
-    if (!(ok = physics::step(model, st))) break;
+    if (!(ok = opt.stages ? physics::step_timed(model, st, stage_ns) : physics::step(model, st))) break;
+    if (opt.stages) profile.add(stage_ns);
     if (recording && st.t >= next_sample * opt.record_every) {
       rec.sample(model, st);
       while (next_sample * opt.record_every <= st.t) ++next_sample;
@@ -111,6 +116,7 @@ int run_simulate(const SimulateOptions& opt) {
   std::printf("simulated    %.6f s\n", st.t);
   std::printf("wall         %.3f s\n", wall);
   std::printf("throughput   %.3f M voxel-steps/s\n", voxel_steps / wall / 1e6);
+  if (opt.stages) profile.print(stdout);
   if (!ok) {
     std::fprintf(stderr, "evovox: %s\n", physics::divergence_message(st.divergence).c_str());
     return kExitDiverged;
@@ -133,6 +139,7 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--record-every", opt->record_every, "Sampling interval of the records in seconds")
       ->check(finite_positive());
   cmd->add_option("--record-voxels", opt->record_voxels, "Write voxel positions: t,voxel,x,y,z");
+  cmd->add_flag("--stages", opt->stages, "Time each stage of every step and print where the time goes");
   run_simulating_command(cmd, opt, run_simulate);
 }
 

@@ -1,6 +1,8 @@
 // step(): the named stages in order (docs/model.md §2.8).
 #include "step.h"
 
+#include <chrono>
+
 #include "stages.h"
 
 namespace evovox::physics {
@@ -10,17 +12,46 @@ void report_divergence(State& st, DivergenceCause cause, int index, double value
   st.divergence = {cause, st.step, st.t, index, value, limit};
 }
 
-bool step(const Model& m, State& st) {
-  if (st.divergence.diverged()) return false;
-  stage_actuation(m, st);
-  stage_links(m, st);
-  stage_clear_forces(m, st);
-  stage_fluid(m, st);
-  stage_collisions(m, st);
-  stage_voxels(m, st);
+const char* stage_name(int stage) {
+#define EVOVOX_STAGE_NAME(name) #name,
+  static const char* const names[kStageCount] = {EVOVOX_STAGES(EVOVOX_STAGE_NAME)};
+#undef EVOVOX_STAGE_NAME
+  return stage >= 0 && stage < kStageCount ? names[stage] : "?";
+}
+
+namespace {
+
+bool end_step(const Model& m, State& st) {
   st.t += m.dt;
   ++st.step;
   return !st.divergence.diverged();
+}
+
+}  // namespace
+
+bool step(const Model& m, State& st) {
+  if (st.divergence.diverged()) return false;
+#define EVOVOX_RUN_STAGE(name) stage_##name(m, st);
+  EVOVOX_STAGES(EVOVOX_RUN_STAGE)
+#undef EVOVOX_RUN_STAGE
+  return end_step(m, st);
+}
+
+bool step_timed(const Model& m, State& st, StageTimes& stage_ns) {
+  if (st.divergence.diverged()) return false;
+  using Clock = std::chrono::steady_clock;
+  int stage = 0;
+  Clock::time_point start = Clock::now();
+#define EVOVOX_TIME_STAGE(name)                                                    \
+  {                                                                                \
+    stage_##name(m, st);                                                           \
+    const Clock::time_point end = Clock::now();                                    \
+    stage_ns[stage++] = std::chrono::duration<double, std::nano>(end - start).count(); \
+    start = end;                                                                   \
+  }
+  EVOVOX_STAGES(EVOVOX_TIME_STAGE)
+#undef EVOVOX_TIME_STAGE
+  return end_step(m, st);
 }
 
 bool run_until(const Model& m, State& st, double t_end) {

@@ -1,6 +1,7 @@
 // evovox simulate: the summary, the exact CSV formats of --record and --record-voxels, errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -52,6 +53,38 @@ TEST(Simulate, PrintsTheSummaryAndRecordsBodiesAndVoxels) {
   EXPECT_EQ(vox[0], (std::vector<std::string>{"t", "voxel", "x", "y", "z"}));
   EXPECT_EQ(vox.size(), 1u + 6u * 110u);
   EXPECT_EQ(vox[1][1], "17");
+}
+
+// --stages: one row per stage of the step, in its order, each with a median and a mean wall time
+// (us) and the median's share, the shares adding up to 100 %; then the sum of the medians.
+TEST(Simulate, StagesSaysWhereTheTimeGoes) {
+  const CommandResult r = run_evovox("simulate " + source_file("bench/blob110.vxa") + " --duration 0.02 --stages");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::stringstream out(r.output.substr(r.output.find("stages ")));
+  std::string line;
+  std::getline(out, line);
+  double share_sum = 0, largest = 0;
+  for (const char* stage : {"actuation", "links", "clear_forces", "fluid", "collisions", "voxels"}) {
+    ASSERT_TRUE(std::getline(out, line)) << r.output;
+    std::stringstream row(line);
+    std::string name, percent;
+    double median = -1, mean = -1, share = -1;
+    row >> name >> median >> mean >> share >> percent;
+    EXPECT_EQ(name, stage) << line;
+    EXPECT_GT(median, 0) << line;
+    EXPECT_GT(mean, 0) << line;
+    EXPECT_EQ(percent, "%") << line;
+    share_sum += share;
+    largest = std::max(largest, median);
+  }
+  EXPECT_NEAR(share_sum, 100, 0.5);  // six shares rounded to 0.1 %
+  ASSERT_TRUE(std::getline(out, line)) << r.output;
+  std::stringstream all(line);
+  std::string name;
+  double median_sum = 0;
+  all >> name >> median_sum;
+  EXPECT_EQ(name, "all");
+  EXPECT_GT(median_sum, largest);
 }
 
 // The issue-15 scene: a block whose halves pulse in antiphase. `simulate` must apply the

@@ -371,7 +371,8 @@ TEST(Divergence, ReasonTextsAreTheResultFilesOnes) {
   EXPECT_EQ(reason(DivergenceCause::ContactCandidates, 5, 0, 640), "more than 640 voxel contact candidates");
 }
 
-// An actuated block with floor, friction and self-collisions, run twice: bit-identical states.
+// An actuated block with floor, friction and self-collisions, run twice, and a third time with
+// the stages timed (step_timed, for `simulate --stages`): bit-identical states.
 TEST(Determinism, SameSceneTwiceIsBitIdentical) {
   physics::Settings s = reference_settings();
   s.gravity = s.floor = s.collisions = true;
@@ -388,20 +389,28 @@ TEST(Determinism, SameSceneTwiceIsBitIdentical) {
     scene.voxels[i].phase = 0.3 * static_cast<double>(i);
   }
   const physics::Model m = physics::compile_model(scene);
-  auto run = [&] {
+  auto run = [&](bool timed) {
     physics::State st = physics::make_state(m);
     for (int i = 0; i < m.n_voxels; ++i) physics::set_phase(st, i, scene.voxels[i].phase);
-    EXPECT_TRUE(physics::run_until(m, st, 0.3));
+    physics::StageTimes stage_ns{};
+    while (st.t < 0.3) EXPECT_TRUE(timed ? physics::step_timed(m, st, stage_ns) : physics::step(m, st));
+    if (timed) {
+      EXPECT_GT(stage_ns[1], 0.0) << physics::stage_name(1);
+    }
     return st;
   };
-  const physics::State a = run(), b = run();
+  const physics::State a = run(false), b = run(false), c = run(true);
   ASSERT_EQ(a.step, b.step);
+  ASSERT_EQ(a.step, c.step);
   const auto same_bits = [](const physics::Vec3Columns& x, const physics::Vec3Columns& y) {
     return std::memcmp(x.values().data(), y.values().data(), x.values().size() * sizeof(double)) == 0;
   };
-  EXPECT_TRUE(same_bits(a.position, b.position));
-  EXPECT_EQ(std::memcmp(a.orientation.data(), b.orientation.data(), a.orientation.size() * sizeof(physics::Quat)), 0);
-  EXPECT_TRUE(same_bits(a.lin_mom, b.lin_mom));
+  for (const physics::State* other : {&b, &c}) {
+    EXPECT_TRUE(same_bits(a.position, other->position));
+    EXPECT_EQ(std::memcmp(a.orientation.data(), other->orientation.data(), a.orientation.size() * sizeof(physics::Quat)),
+              0);
+    EXPECT_TRUE(same_bits(a.lin_mom, other->lin_mom));
+  }
   // and the actuation did something
   EXPECT_GT(physics::kinetic_energy(m, a), 0.0);
 }
