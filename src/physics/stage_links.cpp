@@ -252,23 +252,6 @@ int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c
   return scalar;
 }
 
-// The batch's rows from n up to a multiple of 8, copies of its last, so that the loops below run
-// on whole vectors (their results are not stored). Returns the padded count.
-template <class Layout>
-void repeat_last_row(Layout& c, int n, int padded) {
-  for (int x = 0; x < Layout::kColumns; ++x) {
-    auto* column = c[static_cast<typename Layout::Column>(x)];
-    std::fill(column + n, column + padded, column[n - 1]);
-  }
-}
-int pad_large_batch(State& st, int n) {
-  const int padded = (n + 7) / 8 * 8;
-  repeat_last_row(st.large_gathered, n, padded);
-  repeat_last_row(st.large_axis, n, padded);
-  repeat_last_row(st.large_in, n, padded);
-  return padded;
-}
-
 // Pass 3a, for the batch: link_frame's large-angle kinematics in double (the same formulas,
 // without branches; the axis by its masks), into the scratch in Real. A link that enters
 // small-angle mode, or turns beyond the series, is marked for the scalar path.
@@ -368,7 +351,10 @@ bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n
 bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real max_strain) {
   const int n = st.n_large;
   if (n == 0) return false;
-  const int padded = pad_large_batch(st, n);
+  // The loops run on whole vectors: up to a multiple of 8 rows. Those past n hold what an earlier
+  // batch left there, or the zeros of make_state (NaNs from them cost nothing and go nowhere):
+  // only the first n rows are stored.
+  const int padded = (n + 7) / 8 * 8;
   large_angle_kinematics(st.large_gathered.view(), st.large_axis.view(), padded, st.link_large.view());
   large_angle_forces(kc, st.link_large.view(), st.large_in.view(), padded, st.large_force.view());
   st.n_large = 0;
