@@ -4,10 +4,11 @@
 // For speed, links go in blocks: the voxel data of a block is gathered into SoA columns; two
 // branch-free loops, which the compiler vectorises, compute the small-angle case for the whole
 // block (kinematics, then forces) straight into the output and history columns; then, only in
-// blocks that have some, the few links that are not small-angle before and after are redone: those
-// that stay large-angle by the same two loops for that mode, packed to the front of their own
-// scratch, and those that switch mode, or rotate more than the series allows, on the scalar path;
-// last, the block's forces go from columns into the records by transposes. All paths evaluate
+// blocks that have some, the few links that are not small-angle before and after are redone:
+// those that switch mode, or rotate more than the series allows, at once on the scalar path, and
+// those that stay large-angle later, by two loops for that mode, on a batch that collects them
+// from every block of every axis (so that the loops run on whole vectors); the block's forces go
+// from columns into the records by transposes, the batch's straight into its links'. All paths evaluate
 // the same formulas (link_frame.h, beam.h); none divides more than it must (a SIMD division costs
 // ~8 cycles).
 #include <algorithm>
