@@ -4,12 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "io/atomic_file.h"
 #include "base/error.h"
 #include "io/json_text.h"
+#include "support/results_files.h"
 
 namespace evovox::io {
 namespace {
@@ -22,13 +21,6 @@ struct Scratch {
   ~Scratch() { fs::remove_all(path); }
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(AtomicOutput, TwoWritersOfOnePathEachHaveTheirOwnTemporaryFile) {
   const Scratch dir;
   const std::string path = (dir.path / "x.json").string();
@@ -36,9 +28,9 @@ TEST(AtomicOutput, TwoWritersOfOnePathEachHaveTheirOwnTemporaryFile) {
   first.write("first");
   second.write("second");
   first.commit();
-  EXPECT_EQ(slurp(path), "first");
+  EXPECT_EQ(test::read_file(path), "first");
   second.commit();  // with one shared X.tmp, this rename failed: the first had taken the file
-  EXPECT_EQ(slurp(path), "second");
+  EXPECT_EQ(test::read_file(path), "second");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
 }
 

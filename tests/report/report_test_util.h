@@ -10,12 +10,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/results_files.h"
 #include "support/run_command.h"
 
 namespace evovox::test {
@@ -75,13 +75,6 @@ inline int channel(std::uint32_t p, int shift) { return static_cast<int>((p >> s
 inline bool near(std::uint32_t p, int r, int g, int b, int tolerance = 12) {
   return std::abs(channel(p, 16) - r) <= tolerance && std::abs(channel(p, 8) - g) <= tolerance &&
          std::abs(channel(p, 0) - b) <= tolerance;
-}
-
-inline std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // The rows (numbers) of each data block of a .dat file; blocks are separated by blank lines.

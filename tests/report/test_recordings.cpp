@@ -156,7 +156,7 @@ TEST(Paths, AnAxisOfAlmostNoSpanGetsASensibleRange) {
   EXPECT_NE(script.find("set autoscale x\n"), std::string::npos) << script;   // x spans 5 voxels
   test::ScratchResults dir("flat");
   draw_path_figure(f, dir.str());
-  const std::string svg = test::slurp((dir.path / "flat.svg").string());
+  const std::string svg = test::read_file((dir.path / "flat.svg").string());
   EXPECT_EQ(svg.find("e-1"), std::string::npos);  // no tick label like 1e-12
   EXPECT_NE(svg.find("<text> 1.5</text>"), std::string::npos) << svg;  // ticks over the y range [-2, 2]
 }

@@ -107,7 +107,7 @@ TEST(Report, WritesFiguresDataAndAPage) {
     EXPECT_EQ(px.height, 480) << name;
     EXPECT_GT(px.distinct(), 20u) << name;                              // lines, bands, text
     EXPECT_GT(px.not_background(), std::size_t(800 * 480 / 50)) << name;  // more than 2 %
-    const std::string svg = test::slurp(dir.report(name + ".svg"));
+    const std::string svg = test::read_file(dir.report(name + ".svg"));
     EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir.report(name + ".gp"))) << name;
@@ -117,25 +117,25 @@ TEST(Report, WritesFiguresDataAndAPage) {
   fs::create_directories(artifacts);
   fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png", fs::copy_options::overwrite_existing);
   // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max runs.
-  const auto fit = test::dat_blocks(test::slurp(dir.report("fitness_ground.dat")));
+  const auto fit = test::dat_blocks(test::read_file(dir.report("fitness_ground.dat")));
   ASSERT_EQ(fit.size(), 2u);
   ASSERT_EQ(fit[0].size(), 3u);
   EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2}));
   EXPECT_DOUBLE_EQ(fit[1][1][1], 0.2);
-  const auto vox = test::dat_blocks(test::slurp(dir.report("voxels_ground.dat")));
+  const auto vox = test::dat_blocks(test::read_file(dir.report("voxels_ground.dat")));
   ASSERT_EQ(vox.size(), 6u);  // 2 conditions × total, muscle, passive
   EXPECT_DOUBLE_EQ(vox[0][2][1], 6.5);
   EXPECT_DOUBLE_EQ(vox[1][2][1], 4.0);
   EXPECT_DOUBLE_EQ(vox[3][0][1], 25.0);
-  const auto share = test::dat_blocks(test::slurp(dir.report("muscle_share.dat")));
+  const auto share = test::dat_blocks(test::read_file(dir.report("muscle_share.dat")));
   ASSERT_EQ(share.size(), 3u);  // ground: ground, both; water: both
   EXPECT_DOUBLE_EQ(share[0][0][1], 55.0);
-  const auto final_share = test::dat_blocks(test::slurp(dir.report("muscle_share_final.dat")));
+  const auto final_share = test::dat_blocks(test::read_file(dir.report("muscle_share_final.dat")));
   ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs
   ASSERT_EQ(final_share[1].size(), 1u);
   EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2}));
 
-  const std::string html = test::slurp(dir.report("report.html"));
+  const std::string html = test::read_file(dir.report("report.html"));
   std::size_t images = 0;
   for (std::size_t p = 0; (p = html.find("src=\"data:image/png;base64,", p)) != std::string::npos; ++p) ++images;
   EXPECT_EQ(images, kFigures.size() + 1);  // the figures and the one morphology panel
@@ -155,7 +155,7 @@ TEST(Report, WritesFiguresDataAndAPage) {
 TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
   ScratchResults dir("comparison");
   make_report(dir.str(), no_recordings());
-  std::string html = test::slurp(dir.report("report.html"));
+  std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<table id=\"comparison\">"), std::string::npos);
   EXPECT_NE(html.find("These runs: scale unknown (no config.toml). The paper: 200 generations, population 30, 30 runs "
                       "per condition, 10 s per evaluation."), std::string::npos) << html;
@@ -176,7 +176,7 @@ TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
   std::ofstream(dir.path / "config.toml") << "[experiment]\nconditions = [\"ground\", \"both\"]\nruns = 2\n"
                                              "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
   make_report(dir.str(), no_recordings());
-  html = test::slurp(dir.report("report.html"));
+  html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("These runs: 2 generations, population 4, 2 runs per condition, 0.5 s per evaluation (<code>" +
                       (dir.path / "config.toml").string() + "</code>)."), std::string::npos) << html;
   EXPECT_NE(html.find("These runs are far smaller than the paper's"), std::string::npos);
@@ -211,19 +211,19 @@ TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
   options.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
   options.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
   make_report(dir.str(), options);
-  const std::string html = test::slurp(dir.report("report.html"));
+  const std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<canvas id=\"replay-canvas\""), std::string::npos);
   EXPECT_NE(html.find("trajectory.json (ground, 4 frames)"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-0\">"
                       "{\"format\":\"evovox-trajectory\""), std::string::npos);
-  const std::string three = test::slurp(options.three);
+  const std::string three = test::read_file(options.three);
   const std::string b64 = io::base64_encode({reinterpret_cast<const unsigned char*>(three.data()), three.size()});
   EXPECT_NE(html.find("<script type=\"text/plain\" id=\"three-module\">" + b64 + "</script>"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"module\">"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   // Without replays the page has no player and needs no three.js.
   make_report(dir.str(), no_recordings());
-  EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+  EXPECT_EQ(test::read_file(dir.report("report.html")).find("replay-canvas"), std::string::npos);
 }
 
 TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
@@ -265,16 +265,16 @@ TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   EXPECT_TRUE(fs::exists(dir.report("fitness_ground.png")));
   EXPECT_NE(r.output.find("wrote " + dir.report("trajectories/ground_ground.json")), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("trajectories/multi_target_ground.json")));
-  EXPECT_NE(test::slurp(dir.report("report.html")).find("id=\"replay-data-0\""), std::string::npos);
+  EXPECT_NE(test::read_file(dir.report("report.html")).find("id=\"replay-data-0\""), std::string::npos);
   const Command none = run_evovox("report " + dir.str() + " --no-replays");
   ASSERT_EQ(none.exit_code, 0) << none.output;
   EXPECT_EQ(none.output.find("Fig. 1"), std::string::npos) << none.output;  // not asked for: not missing
   EXPECT_FALSE(fs::exists(dir.report("trajectories")));
-  EXPECT_EQ(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+  EXPECT_EQ(test::read_file(dir.report("report.html")).find("replay-canvas"), std::string::npos);
   const Command replay = run_evovox("report " + dir.str() + " --no-replays --replay " + EVOVOX_TEST_DATA +
                                     "/report/trajectory.json --three " + EVOVOX_TEST_DATA + "/report/fake_three.js");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  EXPECT_NE(test::slurp(dir.report("report.html")).find("replay-canvas"), std::string::npos);
+  EXPECT_NE(test::read_file(dir.report("report.html")).find("replay-canvas"), std::string::npos);
 }
 
 TEST(ReportCommand, BadInputsGiveAClearError) {

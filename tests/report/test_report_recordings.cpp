@@ -68,10 +68,10 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   // The .dat numbers: the robot's path starts and ends where the recording's result says (in
   // voxel lengths); the box starts at its centre (15, 0).
   const TrajectoryFile t = read_trajectory(dir.report("trajectories/ground_ground.json"));
-  const auto blocks = test::dat_blocks(test::slurp(dir.report("trajectories_ground.dat")));
+  const auto blocks = test::dat_blocks(test::read_file(dir.report("trajectories_ground.dat")));
   ASSERT_EQ(blocks.size(), 4u);  // ground: robot, box 0; both: robot, box 0
   ASSERT_EQ(blocks[0].size(), t.frames.size());
-  const std::string json = test::slurp(dir.report("trajectories/ground_ground.json"));
+  const std::string json = test::read_file(dir.report("trajectories/ground_ground.json"));
   const auto field = [&](const std::string& key) {  // the first number after "key": [ in the result
     const std::size_t at = json.find("\"" + key + "\":[", json.find("\"result\":"));
     return std::stod(json.substr(json.find('[', at) + 1));
@@ -82,7 +82,7 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   EXPECT_NEAR(blocks[0].back()[0], 0.1, 1e-3);
   EXPECT_NEAR(blocks[1].front()[1], 15.0, 1e-4);
   EXPECT_NEAR(blocks[1].front()[2], 0.0, 1e-4);
-  const auto multi = test::dat_blocks(test::slurp(dir.report("multi_target.dat")));
+  const auto multi = test::dat_blocks(test::read_file(dir.report("multi_target.dat")));
   ASSERT_EQ(multi.size(), 14u);  // per environment: robot, 5 boxes, the targets
   EXPECT_NEAR(multi[0].back()[0], 0.3, 1e-3);
   EXPECT_NEAR(multi[7].back()[0], 0.3, 1e-3);
@@ -100,7 +100,7 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
 
   // Fig. 10: the ground panel is the recording both_ground (the same numbers as its panel in
   // Fig. 11), the water panel the same robot in water: the same voxels, another path.
-  const auto same = test::dat_blocks(test::slurp(dir.report("same_robot.dat")));
+  const auto same = test::dat_blocks(test::read_file(dir.report("same_robot.dat")));
   ASSERT_EQ(same.size(), 4u);  // ground: robot, box 0; water: robot, box 0
   EXPECT_EQ(same[0], blocks[2]);
   const TrajectoryFile in_ground = read_trajectory(dir.report("trajectories/both_ground.json"));
@@ -116,7 +116,7 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   for (const char* name : recordings) expect_image(dir.report(std::string("frame_") + name + ".png"), 640, 480);
 
   // The page: the recordings' table, the path figures and frames, and every replay embedded.
-  const std::string html = test::slurp(dir.report("report.html"));
+  const std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<table id=\"recordings\">"), std::string::npos);
   for (const char* id : {"same_robot.png", "trajectories_ground.png", "trajectories_water.png", "multi_target.png",
                          "frame_ground_ground.png", "frame_both_water.png", "frame_both_ground_in_water.png"})
@@ -163,7 +163,7 @@ TEST(ReportRecordings, WithoutThreeJsTheRecordingsAreMadeAndThePageSaysWhy) {
   EXPECT_NE(r.output.find("evovox: warning: no 3D replay in report.html: "), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("trajectories/ground_ground.json")));
   EXPECT_TRUE(fs::exists(dir.report("trajectories_ground.png")));
-  const std::string html = test::slurp(dir.report("report.html"));
+  const std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<p>No 3D replay: "), std::string::npos);
   EXPECT_EQ(html.find("replay-canvas"), std::string::npos);
   // Asked for explicitly, a missing three.js is an error.

@@ -44,7 +44,7 @@ TEST(ResultsReader, BestRobotFileFallsBackToTheLastWritten) {
 TEST(ResultsReader, IgnoresAnIncompleteLastLineAndReadsEmptyFieldsAsNaN) {
   ScratchResults dir("partial");
   const std::string file = (dir.path / "ground/run-001/generations.csv").string();
-  std::string text = test::slurp(file);
+  std::string text = test::read_file(file);
   text.pop_back();  // the last row loses its newline: a run killed while writing it
   // An empty fitness (no value) in generation 1.
   const auto p = text.find("\n1,4,5,4,0,0,0,2,0.1,");
@@ -75,7 +75,7 @@ TEST(ResultsReader, ErrorsNameThePath) {
 
   ScratchResults dir("badcsv");
   const std::string file = (dir.path / "both/run-000/generations.csv").string();
-  std::string text = test::slurp(file);
+  std::string text = test::read_file(file);
   text.replace(text.find("\n1,4,5,8,0,0,0,2,0.3,"), 21, "\n1,4,5,8,0,0,0,2,abc,");
   std::ofstream(file, std::ios::binary) << text;
   try {
