@@ -37,12 +37,13 @@ double StageProfile::median_ns(int stage) const {
 
 void StageProfile::print(std::FILE* out) const {
   if (steps_ == 0) return;
+  physics::StageTimes median{};
   double median_sum = 0;
-  for (int s = 0; s < physics::kStageCount; ++s) median_sum += median_ns(s);
+  for (int s = 0; s < physics::kStageCount; ++s) median_sum += median[s] = median_ns(s);
   std::fprintf(out, "stages       wall time per step, median and mean (us), and the median's share\n");
   for (int s = 0; s < physics::kStageCount; ++s)
-    std::fprintf(out, "  %-12s %9.3f %9.3f %6.1f %%\n", physics::stage_name(s), median_ns(s) / 1e3,
-                 sum_ns_[s] / steps_ / 1e3, 100 * median_ns(s) / median_sum);
+    std::fprintf(out, "  %-12s %9.3f %9.3f %6.1f %%\n", physics::stage_name(s), median[s] / 1e3,
+                 sum_ns_[s] / steps_ / 1e3, 100 * median[s] / median_sum);
   double mean_sum = 0;
   for (double ns : sum_ns_) mean_sum += ns;
   std::fprintf(out, "  %-12s %9.3f %9.3f\n", "all", median_sum / 1e3, mean_sum / steps_ / 1e3);

@@ -46,8 +46,9 @@ using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
 // double (large_axis, for the kinematics loop), and, in Real, its history and constants
 // (large_in), so that both loops read in order. What the kinematics loop leaves to the forces
 // loop, in Real (link_large): the axial displacement, both end rotations, the link frame as each
-// end voxel sees it, 1/rest, 1 where the link is left to the scalar path, and the axis masks. The
-// forces go into a LinkForceColumns of their own (large_force).
+// end voxel sees it, 1/rest, 1 where the link is left to the scalar path, and the axis masks again
+// (in Real: each loop keeps one lane width). The forces go into a LinkForceColumns of their own
+// (large_force).
 enum LinkAxisMask : int { kIsY, kIsZ, kAxisMasks };
 using LinkAxisColumns = Columns<double, kAxisMasks, kLinkBlock>;
 enum LinkLargeIn : int {

@@ -19,7 +19,7 @@ const char* stage_name(int stage);  // "actuation", "links", ...
 // diverged state is never stepped again.
 bool step(const Model& m, State& st);
 
-// step(), with each stage's wall time in nanoseconds written into stage_ns (for `evovox bench
+// step(), with each stage's wall time in nanoseconds written into stage_ns (for `evovox simulate
 // --stages`; step() itself has no timers). The same results as step().
 using StageTimes = std::array<double, kStageCount>;
 bool step_timed(const Model& m, State& st, StageTimes& stage_ns);
