@@ -209,10 +209,10 @@ Model compile(const SceneDef& scene) {
     }
   }
   m.axis_begin[3] = m.n_links();
-  m.face_row.resize(m.voxel_link.size());
-  for (size_t r = 0; r < m.face_row.size(); ++r) {
+  m.face_at.resize(m.voxel_link.size());
+  for (size_t r = 0; r < m.face_at.size(); ++r) {
     const int l = m.voxel_link[r];  // + faces (even) are the neg end of their link
-    m.face_row[r] = l == kNoLink ? 2 * m.n_links() : r % 2 == 0 ? neg_end(l) : pos_end(l);
+    m.face_at[r] = LinkEndForce::kFields * (l == kNoLink ? 2 * m.n_links() : r % 2 == 0 ? neg_end(l) : pos_end(l));
   }
   for (int i = 0; i < n; ++i)
     if (m.fixed[i]) m.fixed_voxels.push_back(i);

@@ -16,7 +16,17 @@ namespace evovox::physics {
 enum Face : int { PosX = 0, NegX = 1, PosY = 2, NegY = 3, PosZ = 4, NegZ = 5 };
 inline constexpr int kNoLink = -1;
 
-// The rows of a link's two end records in State::link_end_force (Model::face_row points at them).
+// This step's beam force and moment on one end voxel of a link, in that voxel's body frame: a
+// record per link end (AoS), so that stage_voxels reads each face's six numbers with one vector
+// load. The neg end's record (F1, M1) is row 2l, the pos end's (F2, M2) row 2l + 1 (neg_end,
+// pos_end); the model's face_at points each face at its record.
+struct alignas(8 * sizeof(Real)) LinkEndForce {
+  enum Field : int { kFx, kFy, kFz, kMx, kMy, kMz, kPad0, kPad1, kFields };
+  Real v[kFields];  // the two pads stay 0: a float record is one 256-bit vector
+};
+static_assert(sizeof(LinkEndForce) == LinkEndForce::kFields * sizeof(Real), "records are packed vectors");
+
+// The rows of a link's two end records in State::link_end_force (Model::face_at points at them).
 inline int neg_end(int link) { return 2 * link; }
 inline int pos_end(int link) { return 2 * link + 1; }
 
@@ -46,7 +56,11 @@ struct Model {
   std::vector<double> floor_stiffness;  // 2 E s
   std::vector<double> contact_damping;  // zeta_c * 2 sqrt(m E s)
   std::vector<int32_t> voxel_link;      // 6 per voxel (Face order), link index or kNoLink
-  std::vector<int32_t> face_row;        // the same as State::link_end_force rows (its zero record for kNoLink)
+  // Per face, where its record starts in State::link_end_force seen as one flat array of Real (its
+  // row times LinkEndForce::kFields; the zero record for kNoLink): an index that needs no scaling
+  // beyond an address's own, so the voxel stage's face sum loads with one instruction. int32 holds
+  // it: the lattice's 2^24 cells have under 2^26 links, 2^30 numbers in records.
+  std::vector<int32_t> face_at;
 
   // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
   std::array<int, 4> axis_begin = {0, 0, 0, 0};

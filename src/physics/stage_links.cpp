@@ -362,7 +362,7 @@ bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real 
   return store_large_angle(m, st, kc, n, max_strain);
 }
 
-// The block's force columns into the links' end records (LinkEndForce, state.h): F1, M1 into
+// The block's force columns into the links' end records (LinkEndForce, model.h): F1, M1 into
 // the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
 // group past `count` reads rows the block has but does not use, and stores only the links it
 // has; the records' pads are never written (0 from make_state).

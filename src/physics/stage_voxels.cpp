@@ -38,24 +38,21 @@ void stage_clear_forces(const Model&, State& st) {
 namespace {
 
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
-// columns. Each face's force and moment are one record (LinkEndForce, state.h), read as two
+// columns. Each face's force and moment are one record (LinkEndForce, model.h), read as two
 // vectors of four; four voxels at a time, so that a 4x4 transpose turns their sums into rows of
 // the columns (voxel_work has rows for n rounded up to 4: lanes::for_groups_of_four).
 void sum_link_forces(const Model& m, State& st) {
-  const LinkEndForce* __restrict rec = st.link_end_force.data();
-  const int32_t* __restrict rows = m.face_row.data();
+  const Real* __restrict rec = st.link_end_force.data()->v;
+  const int32_t* __restrict at = m.face_at.data();
   double* const out[6] = {st.voxel_work[kSumFx], st.voxel_work[kSumFy], st.voxel_work[kSumFz],
                           st.voxel_work[kSumMx], st.voxel_work[kSumMy], st.voxel_work[kSumMz]};
   // In double: six floats then sum exactly (unless their sizes differ by over 2^29), so that a
   // link's equal and opposite forces still cancel across the body (summed in float, the centre
   // of mass of a free bar drifts ~1e-9 m in 1 s; docs/engine.md, "Precision").
   const auto face_sum = [&](int voxel, lanes::Double4& lo, lanes::Double4& hi) {
-    const int32_t* row = rows + 6 * voxel;
-    lo = lanes::Double4{}, hi = lanes::Double4{};
-    for (int face = 0; face < 6; ++face) {
-      const Real* r = rec[row[face]].v;
-      lo += lanes::load_double4(r), hi += lanes::load_double4(r + 4);
-    }
+    const int32_t* face = at + 6 * voxel;
+    lo = lanes::load_double4(rec + face[0]), hi = lanes::load_double4(rec + face[0] + 4);
+    for (int f = 1; f < 6; ++f) lo += lanes::load_double4(rec + face[f]), hi += lanes::load_double4(rec + face[f] + 4);
   };
   lanes::for_groups_of_four(m.n_voxels, [&](int i, int a, int b, int e, int d) {
     lanes::Double4 sum[2][4];  // [fx fy fz mx], [my mz 0 0] of each of the four voxels

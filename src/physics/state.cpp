@@ -72,7 +72,7 @@ bool link_small_angle(const State& st, int l) { return st.history[st.current][kS
 
 namespace {
 Vec3 face_value(const Model& m, const State& st, int v, int face, LinkEndForce::Field x) {
-  const Real* r = st.link_end_force[m.face_row[6 * v + face]].v;  // the zero record for no link
+  const Real* r = st.link_end_force.data()->v + m.face_at[6 * v + face];  // the zero record for no link
   return cast<double>(Vec3T<Real>{r[x], r[x + 1], r[x + 2]});
 }
 }  // namespace

@@ -16,15 +16,7 @@ namespace evovox::physics {
 enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
 using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
 
-// This step's beam force and moment on one end voxel of a link, in that voxel's body frame: a
-// record per link end (AoS), so that stage_voxels reads each face's six numbers with one vector
-// load. The neg end's record (F1, M1) is row 2l, the pos end's (F2, M2) row 2l + 1 (neg_end,
-// pos_end); the model's face_row points each face at its record.
-struct alignas(8 * sizeof(Real)) LinkEndForce {
-  enum Field : int { kFx, kFy, kFz, kMx, kMy, kMz, kPad0, kPad1, kFields };
-  Real v[kFields];  // the two pads stay 0: a float record is one 256-bit vector
-};
-static_assert(sizeof(LinkEndForce) == LinkEndForce::kFields * sizeof(Real), "records are packed vectors");
+// LinkEndForce, the per-end records of the link forces, is in model.h (the Model points faces at them).
 
 // stage_links works on blocks of this many links, so its scratch stays in the L1 cache. Its
 // scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
