@@ -209,6 +209,10 @@ Model compile(const SceneDef& scene) {
     }
   }
   m.axis_begin[3] = m.n_links();
+  for (int l = 0; l < m.n_links(); ++l) {
+    m.link_neg_at.push_back(4 * m.link_neg[l]);
+    m.link_pos_at.push_back(4 * m.link_pos[l]);
+  }
   m.face_at.resize(m.voxel_link.size());
   for (size_t r = 0; r < m.face_at.size(); ++r) {
     const int l = m.voxel_link[r];  // + faces (even) are the neg end of their link

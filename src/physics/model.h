@@ -65,6 +65,10 @@ struct Model {
   // Links, grouped by axis: [axis_begin[a], axis_begin[a+1]) have axis a (0 x, 1 y, 2 z).
   std::array<int, 4> axis_begin = {0, 0, 0, 0};
   std::vector<int32_t> link_neg, link_pos;  // neg: lower lattice coordinate along the axis
+  // 4 link_neg, 4 link_pos: where the end voxels' records start in a per-voxel array of 4-double
+  // records (orientations, the link stage's poses) seen as doubles, so that the gather's loads
+  // take the index as it is (an address scales by 8 at most).
+  std::vector<int32_t> link_neg_at, link_pos_at;
   // Per-link constants of the link stage, in its precision (real.h).
   std::vector<Real> link_modulus;         // E_L, springs in series (link_modulus_of)
   std::vector<Real> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots

@@ -118,11 +118,12 @@ void pack_poses(const Model& m, State& st) {
 // The block's end-voxel data (LinkGathered, state.h): both orientations, the offset pos - neg and
 // the mean rest size, four links at a time from whole records (quaternions, poses).
 void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int first, int count) {
-  const int32_t* __restrict neg = m.link_neg.data() + first;
-  const int32_t* __restrict pos = m.link_pos.data() + first;
-  gather_orientations(st.orientation.data(), neg, count, g, kQnW);
-  gather_orientations(st.orientation.data(), pos, count, g, kQpW);
-  const VoxelPose* __restrict pose = st.link_pose.data();
+  static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(VoxelPose) == 4 * sizeof(double), "records of four");
+  const int32_t* __restrict neg = m.link_neg_at.data() + first;
+  const int32_t* __restrict pos = m.link_pos_at.data() + first;
+  gather_orientations(&st.orientation.data()->w, neg, count, g, kQnW);
+  gather_orientations(&st.orientation.data()->w, pos, count, g, kQpW);
+  const double* __restrict pose = &st.link_pose.data()->x;
   lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     lanes::Double4 pn[4], pp[4];  // x, y, z, rest of the four neg ends, then of the pos ends
     gather_detail::load4(pose, neg[a], neg[b], neg[e], neg[d], pn);
