@@ -11,8 +11,6 @@
 namespace evovox::physics::lanes {
 
 using Double4 = double __attribute__((vector_size(32)));
-using Float2 = float __attribute__((vector_size(8)));
-using Float4 = float __attribute__((vector_size(16)));
 using Float8 = float __attribute__((vector_size(32)));
 
 template <class V, class T>
@@ -54,37 +52,36 @@ template <class F>
   r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7), r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
-// Rows k..k+7 of six float columns into fields 0..5 of eight records (record j at rec + j *
-// stride gets row k + j); the records' other fields are left alone. Cheaper than a whole 8x8
-// transpose: fields 0..3 are a 4x4 transpose in each 128-bit half, 4..5 one interleave, stored as
-// 128- and 64-bit pieces. Only the first n records are written.
+// Rows k..k+7 of six float columns into eight whole records of eight floats (record j at rec + j *
+// stride gets row k + j in fields 0..5, and in fields 6 and 7 copies of two others: the records'
+// pads, which nothing reads). An 8x8 transpose with two of its columns left as they fall: 20
+// shuffles, and one 256-bit store a record. Only the first n records are written.
 [[gnu::always_inline]] inline void columns_to_records(const std::array<const float*, 6>& col, int k, float* rec, int stride, int n) {
   Float8 c[6];
   for (int j = 0; j < 6; ++j) c[j] = load<Float8>(col[j] + k);
-  const Float8 ab_lo = __builtin_shufflevector(c[0], c[1], 0, 8, 1, 9, 4, 12, 5, 13);
-  const Float8 ab_hi = __builtin_shufflevector(c[0], c[1], 2, 10, 3, 11, 6, 14, 7, 15);
-  const Float8 cd_lo = __builtin_shufflevector(c[2], c[3], 0, 8, 1, 9, 4, 12, 5, 13);
-  const Float8 cd_hi = __builtin_shufflevector(c[2], c[3], 2, 10, 3, 11, 6, 14, 7, 15);
-  // Row j's four first fields: the low half of quad[j % 4] for j < 4, its high half for j >= 4.
-  const Float8 quad[4] = {__builtin_shufflevector(ab_lo, cd_lo, 0, 1, 8, 9, 4, 5, 12, 13),
-                          __builtin_shufflevector(ab_lo, cd_lo, 2, 3, 10, 11, 6, 7, 14, 15),
-                          __builtin_shufflevector(ab_hi, cd_hi, 0, 1, 8, 9, 4, 5, 12, 13),
-                          __builtin_shufflevector(ab_hi, cd_hi, 2, 3, 10, 11, 6, 7, 14, 15)};
-  // Rows 0, 1, 4, 5 then 2, 3, 6, 7 of fields 4 and 5, in pairs.
-  const Float8 pair[2] = {__builtin_shufflevector(c[4], c[5], 0, 8, 1, 9, 4, 12, 5, 13),
-                          __builtin_shufflevector(c[4], c[5], 2, 10, 3, 11, 6, 14, 7, 15)};
-  const auto store_row = [&](int j) {
-    const Float8 q = quad[j % 4], p = pair[(j / 2) % 2];
-    const Float4 first = j < 4 ? __builtin_shufflevector(q, q, 0, 1, 2, 3) : __builtin_shufflevector(q, q, 4, 5, 6, 7);
-    const int at = 2 * (j % 2) + 4 * (j / 4);  // the pair's place in p
-    const Float2 second = {p[at], p[at + 1]};
-    store(rec + j * stride, first);
-    store(rec + j * stride + 4, second);
+  // Pairs of fields 0-1, 2-3, 4-5, interleaved: rows 0, 1, 4, 5 (lo), rows 2, 3, 6, 7 (hi).
+  Float8 lo[3], hi[3];
+  for (int j = 0; j < 3; ++j) {
+    lo[j] = __builtin_shufflevector(c[2 * j], c[2 * j + 1], 0, 8, 1, 9, 4, 12, 5, 13);
+    hi[j] = __builtin_shufflevector(c[2 * j], c[2 * j + 1], 2, 10, 3, 11, 6, 14, 7, 15);
+  }
+  // Fields 0..3 of rows j and j + 4 in quad[j]'s halves; fields 4, 5 of rows j and j + 4 first in
+  // pair[j]'s halves (then a copy of another row's, in the pads).
+  const Float8 quad[4] = {__builtin_shufflevector(lo[0], lo[1], 0, 1, 8, 9, 4, 5, 12, 13),
+                          __builtin_shufflevector(lo[0], lo[1], 2, 3, 10, 11, 6, 7, 14, 15),
+                          __builtin_shufflevector(hi[0], hi[1], 0, 1, 8, 9, 4, 5, 12, 13),
+                          __builtin_shufflevector(hi[0], hi[1], 2, 3, 10, 11, 6, 7, 14, 15)};
+  const Float8 pair[4] = {lo[2], __builtin_shufflevector(lo[2], lo[2], 2, 3, 0, 1, 6, 7, 4, 5), hi[2],
+                          __builtin_shufflevector(hi[2], hi[2], 2, 3, 0, 1, 6, 7, 4, 5)};
+  const auto row = [&](int j) {
+    const Float8 q = quad[j % 4], p = pair[j % 4];
+    return j < 4 ? __builtin_shufflevector(q, p, 0, 1, 2, 3, 8, 9, 10, 11)
+                 : __builtin_shufflevector(q, p, 4, 5, 6, 7, 12, 13, 14, 15);
   };
   if (n == 8) {  // a whole group: stores at fixed offsets, no count checks
-    for (int j = 0; j < 8; ++j) store_row(j);
+    for (int j = 0; j < 8; ++j) store(rec + j * stride, row(j));
   } else {
-    for (int j = 0; j < n; ++j) store_row(j);
+    for (int j = 0; j < n; ++j) store(rec + j * stride, row(j));
   }
 }
 

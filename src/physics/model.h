@@ -22,7 +22,7 @@ inline constexpr int kNoLink = -1;
 // pos_end); the model's face_at points each face at its record.
 struct alignas(8 * sizeof(Real)) LinkEndForce {
   enum Field : int { kFx, kFy, kFz, kMx, kMy, kMz, kPad0, kPad1, kFields };
-  Real v[kFields];  // the two pads stay 0: a float record is one 256-bit vector
+  Real v[kFields];  // the pads make a float record one 256-bit vector; nothing reads them
 };
 static_assert(sizeof(LinkEndForce) == LinkEndForce::kFields * sizeof(Real), "records are packed vectors");
 

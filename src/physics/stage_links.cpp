@@ -366,7 +366,8 @@ bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real 
 // The block's force columns into the links' end records (LinkEndForce, model.h): F1, M1 into
 // the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
 // group past `count` reads rows the block has but does not use, and stores only the links it
-// has; the records' pads are never written (0 from make_state).
+// has. The float build writes whole records, the pads with copies of other numbers (a row past
+// `count` may lend them its stale ones); the double build leaves the pads 0. Nothing reads them.
 void store_end_forces(LinkForceColumns::ConstView f, LinkEndForce* __restrict out, int count) {
   const auto six_from = [f](LinkForce first) {
     return std::array<const Real*, 6>{f[first], f[column_after(first, 1)], f[column_after(first, 2)],

@@ -314,8 +314,6 @@ TEST(Voxels, FaceSumsAreTheSixFacesRecords) {
     EXPECT_EQ(sum_m.z, mo.z) << "voxel " << i;
     EXPECT_NE(length(f) + length(mo), 0.0) << "voxel " << i << ": a perturbed voxel feels its links";
   }
-  for (const physics::LinkEndForce& r : st.link_end_force)
-    EXPECT_TRUE(r.v[physics::LinkEndForce::kPad0] == 0 && r.v[physics::LinkEndForce::kPad1] == 0);
   const physics::LinkEndForce& none = st.link_end_force.back();
   EXPECT_TRUE(std::all_of(std::begin(none.v), std::end(none.v), [](physics::Real x) { return x == 0; }));
 }
