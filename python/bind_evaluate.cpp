@@ -30,7 +30,7 @@ struct Frames {
     target.push_back(sim.target());
     for (int i = 0; i < n; ++i) {
       const physics::Vec3 v = sim.task_position(i);
-      const physics::Quat& o = sim.state().orientation[i];
+      const physics::Quat o = sim.state().orientation[i];
       p.insert(p.end(), {v.x, v.y, v.z});
       q.insert(q.end(), {o.w, o.x, o.y, o.z});
     }

@@ -29,7 +29,8 @@ namespace {
 // (ivdep: the arrays never overlap, which GCC cannot always see through restrict pointers.)
 template <bool kTwoSided>
 void face_drag(const Model& m, State& st, double k) {
-  const double* __restrict ori = &st.orientation.data()->w;  // w, x, y, z per voxel
+  const double *__restrict qw = st.orientation.w(), *__restrict qx = st.orientation.x();
+  const double *__restrict qy = st.orientation.y(), *__restrict qz = st.orientation.z();
   const Vec3Pointers<const double> p = st.lin_mom.pointers();
   const Vec3Pointers<double> out = st.force.pointers();
   const double* __restrict inv_mass = m.inv_mass.data();
@@ -44,7 +45,7 @@ void face_drag(const Model& m, State& st, double k) {
   };
 #pragma GCC ivdep
   for (int i = 0; i < m.n_voxels; ++i) {
-    const double w = ori[4 * i], x = ori[4 * i + 1], y = ori[4 * i + 2], z = ori[4 * i + 3];
+    const double w = qw[i], x = qx[i], y = qy[i], z = qz[i];
     const double im = inv_mass[i];
     const double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
     // Rotation matrix of q (body -> world); the body-frame velocity is R^T v.

@@ -80,8 +80,8 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const Flag was_small = prev[kSmallAngle][l] != 0;
   Flag small = was_small;
   // The kinematics in double, the beam in Real, as on the vectorised path.
-  const LinkFrame<double> fd = link_frame(Axis, Vec3(st.position[p]) - Vec3(st.position[n]), st.orientation[n],
-                                          st.orientation[p], rest_length, small);
+  const LinkFrame<double> fd = link_frame(Axis, Vec3(st.position[p]) - Vec3(st.position[n]), Quat(st.orientation[n]),
+                                          Quat(st.orientation[p]), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
   const bool damp = prev[kDampingValid][l] != 0 && small == was_small;
   const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
@@ -98,21 +98,27 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   return st.link_strain[l] = std::abs(u.x * inv_rest);
 }
 
-// Every voxel's position and rest size into its VoxelPose record (state.h), four voxels at a
-// time by a 4x4 transpose; the last few one by one (the columns end at n).
-void pack_poses(const Model& m, State& st) {
-  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
-  const double* __restrict rest = st.rest_size.data();
-  VoxelPose* __restrict out = st.link_pose.data();
-  const int n = m.n_voxels;
+// Four columns of n numbers into n records of four (row i of column j into field j of record i),
+// four records at a time by a 4x4 transpose; the last few one by one.
+void pack_records(const std::array<const double*, 4>& col, double* __restrict out, int n) {
   int i = 0;
   for (; i + 4 <= n; i += 4) {
-    lanes::Double4 r[4] = {lanes::load_double4(x + i), lanes::load_double4(y + i), lanes::load_double4(z + i),
-                           lanes::load_double4(rest + i)};
+    lanes::Double4 r[4] = {lanes::load_double4(col[0] + i), lanes::load_double4(col[1] + i),
+                           lanes::load_double4(col[2] + i), lanes::load_double4(col[3] + i)};
     lanes::transpose(r);
-    for (int j = 0; j < 4; ++j) lanes::store(&out[i + j].x, r[j]);
+    for (int j = 0; j < 4; ++j) lanes::store(out + 4 * (i + j), r[j]);
   }
-  for (; i < n; ++i) out[i] = {x[i], y[i], z[i], rest[i]};
+  for (; i < n; ++i)
+    for (int j = 0; j < 4; ++j) out[4 * i + j] = col[j][i];
+}
+
+// Every voxel's position and rest size into its VoxelPose record, its orientation into its Quat
+// record (state.h), for the gather.
+void pack_voxels(const Model& m, State& st) {
+  pack_records({st.position.x(), st.position.y(), st.position.z(), st.rest_size.data()}, &st.link_pose.data()->x,
+               m.n_voxels);
+  const QuatColumns& q = st.orientation;
+  pack_records({q.w(), q.x(), q.y(), q.z()}, &st.link_orientation.data()->w, m.n_voxels);
 }
 
 // The block's end-voxel data (LinkGathered, state.h): both orientations, the offset pos - neg and
@@ -121,8 +127,8 @@ void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int fi
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(VoxelPose) == 4 * sizeof(double), "records of four");
   const int32_t* __restrict neg = m.link_neg_at.data() + first;
   const int32_t* __restrict pos = m.link_pos_at.data() + first;
-  gather_orientations(&st.orientation.data()->w, neg, count, g, kQnW);
-  gather_orientations(&st.orientation.data()->w, pos, count, g, kQpW);
+  gather_orientations(&st.link_orientation.data()->w, neg, count, g, kQnW);
+  gather_orientations(&st.link_orientation.data()->w, pos, count, g, kQpW);
   const double* __restrict pose = &st.link_pose.data()->x;
   lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     lanes::Double4 pn[4], pp[4];  // x, y, z, rest of the four neg ends, then of the pos ends
@@ -412,7 +418,7 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
 }  // namespace
 
 void stage_links(const Model& m, State& st) {
-  pack_poses(m, st);
+  pack_voxels(m, st);
   const BeamConstants k(m.s);
   bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
   over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links

@@ -67,7 +67,7 @@ void sum_link_forces(const Model& m, State& st) {
 // (vec3_columns.h), so the loop loads and stores whole lanes.
 struct VoxelArrays {
   Vec3Pointers<double> pos, mom, ang;
-  double* __restrict ori;  // w, x, y, z per voxel
+  QuatPointers<double> ori;
   double* __restrict stuck;
   Vec3Pointers<const double> acc_f, acc_m, ext_f, ext_m;  // fluid and contact forces; loads
   const double *__restrict rest, *__restrict mass, *__restrict inv_mass, *__restrict inv_inertia;
@@ -77,7 +77,7 @@ struct VoxelArrays {
 };
 
 VoxelArrays voxel_arrays(const Model& m, State& st) {
-  return {st.position.pointers(), st.lin_mom.pointers(), st.ang_mom.pointers(), &st.orientation.data()->w,
+  return {st.position.pointers(), st.lin_mom.pointers(), st.ang_mom.pointers(), st.orientation.pointers(),
           st.stuck.data(), st.force.pointers(), st.moment.pointers(), m.ext_force.pointers(),
           m.ext_moment.pointers(), st.rest_size.data(), m.mass.data(), m.inv_mass.data(),
           m.inv_inertia.data(), m.global_damp_lin.data(), m.global_damp_ang.data(),
@@ -110,7 +110,7 @@ bool translate(const Model& m, State& st) {
   uint64_t any_bad = 0;
 #pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
-    const Quat q{a.ori[4 * i], a.ori[4 * i + 1], a.ori[4 * i + 2], a.ori[4 * i + 3]};
+    const Quat q = a.ori[i];
     const Vec3 p0 = a.mom[i], x0 = a.pos[i];
     const Vec3 fw = rotate(q, Vec3{a.work[kSumFx][i], a.work[kSumFy][i], a.work[kSumFz][i]});
     const double dl = a.damp_lin[i] * a.inv_mass[i];
@@ -169,8 +169,7 @@ VoxelFlags rotate_voxels(const Model& m, State& st) {
   uint64_t any_bad = 0, any_turn = 0;
 #pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
-    const double qw = a.ori[4 * i], qx = a.ori[4 * i + 1], qy = a.ori[4 * i + 2], qz = a.ori[4 * i + 3];
-    const Quat q{qw, qx, qy, qz};
+    const Quat q = a.ori[i];
     const Vec3 L0 = a.ang[i];
     const Vec3 mw = rotate(q, Vec3{a.work[kSumMx][i], a.work[kSumMy][i], a.work[kSumMz][i]});
     const double da = a.damp_ang[i] * a.inv_inertia[i];
@@ -185,8 +184,8 @@ VoxelFlags rotate_voxels(const Model& m, State& st) {
     const double a2 = dot(turn, turn);
     const bool series = a2 < kRotationSeriesLimit;
     const Quat qn = renormalized(rotation_series(turn, a2) * q);
-    a.ori[4 * i] = series ? qn.w : qw, a.ori[4 * i + 1] = series ? qn.x : qx;
-    a.ori[4 * i + 2] = series ? qn.y : qy, a.ori[4 * i + 3] = series ? qn.z : qz;
+    a.ori.w[i] = series ? qn.w : q.w, a.ori.x[i] = series ? qn.x : q.x;
+    a.ori.y[i] = series ? qn.y : q.y, a.ori.z[i] = series ? qn.z : q.z;
     const double turned = series ? 0.0 : 1.0;
     a.work[kBigTurn][i] = turned;
     any_turn |= flag_bits(turned);
@@ -204,7 +203,7 @@ void redo_big_turns(const Model& m, State& st) {
     if (big_turn[i] != 0.0) {
       const double r = m.dt * m.inv_inertia[i];
       const Vec3 L = st.ang_mom[i];
-      st.orientation[i] = renormalized(from_rotation_vector(Vec3{r * L.x, r * L.y, r * L.z}) * st.orientation[i]);
+      st.orientation[i] = renormalized(from_rotation_vector(Vec3{r * L.x, r * L.y, r * L.z}) * Quat(st.orientation[i]));
     }
   }
 }

@@ -45,6 +45,7 @@ State make_state(const Model& m) {
   st.link_large.resize();
   st.large_force.resize();
   st.link_pose.assign(n, VoxelPose{});
+  st.link_orientation.assign(n, Quat{});
   st.link_strain.assign(nl, Real(0));
   st.voxel_work.resize((n + 3) / 4 * 4);
 

@@ -58,9 +58,9 @@ using LinkLargeColumns = Columns<Real, kLargeColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
 static_assert(kQnZ - kQnW == 3 && kQpZ - kQpW == 3, "gather_orientations fills w, x, y, z in turn");
 
-// A voxel's position and rest size as one record: stage_links packs them from the State's
-// columns at its start, so that its gather loads each link end with one vector load, as it loads
-// orientations (block_gather.h).
+// A voxel's position and rest size as one record: stage_links packs them, and the orientations
+// (as Quat records), from the State's columns at its start, so that its gather loads each link
+// end's with one vector load (block_gather.h).
 struct alignas(4 * sizeof(double)) VoxelPose {
   double x, y, z, rest;
 };
@@ -77,7 +77,7 @@ struct State {
 
   // Per voxel.
   Vec3Columns position, lin_mom, ang_mom;  // SoA, see vec3_columns.h
-  std::vector<Quat> orientation;
+  QuatColumns orientation;  // SoA, as the vectors above
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
   Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
@@ -104,7 +104,8 @@ struct State {
   LinkLargeInColumns large_in;
   LinkLargeColumns link_large;
   LinkForceColumns large_force;
-  std::vector<VoxelPose> link_pose;  // per voxel
+  std::vector<VoxelPose> link_pose;      // per voxel
+  std::vector<Quat> link_orientation;  // per voxel: the orientations as records, for the gather
   VoxelWorkColumns voxel_work;
 
   // Voxel contacts: candidate pairs found by the spatial grid, and scratch space for it.

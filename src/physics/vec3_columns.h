@@ -1,7 +1,8 @@
-// Per-voxel 3-vectors stored as three columns (every x, then every y, then every z), so that the
-// loops across voxels load and store whole SIMD lanes instead of shuffling x, y, z apart and back.
-// Element access reads a Vec3, or (non-const) gives a proxy with x, y, z references that assigns
-// from a Vec3, so code that touches one voxel reads as it would with std::vector<Vec3>.
+// Per-voxel 3-vectors stored as three columns (every x, then every y, then every z), and
+// quaternions as four, so that the loops across voxels load and store whole SIMD lanes instead of
+// shuffling components apart and back. Element access reads a Vec3 (a Quat), or (non-const) gives
+// a proxy with references to the components that assigns from one, so code that touches one
+// voxel reads as it would with std::vector<Vec3>.
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -25,7 +26,35 @@ struct Vec3Pointers {
   }
 };
 
-class Vec3Columns {
+// The four columns of quaternions the same way.
+template <class T>
+struct QuatPointers {
+  T *__restrict w, *__restrict x, *__restrict y, *__restrict z;
+  Quat operator[](int i) const { return {w[i], x[i], y[i], z[i]}; }
+};
+
+// The storage of K per-voxel columns: every voxel's first component, then every second, ...
+template <int K>
+class ComponentColumns {
+ public:
+  int size() const { return size_; }
+  double* column(int k) { return data_.data() + k * static_cast<size_t>(size_); }
+  const double* column(int k) const { return data_.data() + k * static_cast<size_t>(size_); }
+  // All K columns as one array of K * size() doubles (to compare or copy states whole).
+  const std::vector<double>& values() const { return data_; }
+
+ protected:
+  void resize(int n) {
+    size_ = n;
+    data_.resize(K * static_cast<size_t>(n));
+  }
+
+ private:
+  std::vector<double> data_;
+  int size_ = 0;
+};
+
+class Vec3Columns : public ComponentColumns<3> {
  public:
   // One element, by reference. Copies of it alias the element: read it into a Vec3 to keep a value.
   struct Ref {
@@ -43,38 +72,68 @@ class Vec3Columns {
   Vec3Columns() = default;
   explicit Vec3Columns(const std::vector<Vec3>& values) {
     assign(static_cast<int>(values.size()), Vec3{});
-    for (int i = 0; i < size_; ++i) (*this)[i] = values[i];
+    for (int i = 0; i < size(); ++i) (*this)[i] = values[i];
   }
   void assign(int n, Vec3 v) {
-    size_ = n;
-    data_.resize(3 * static_cast<size_t>(n));
+    resize(n);
     fill(v);
   }
   void fill(Vec3 v) {
-    std::fill_n(x(), size_, v.x);
-    std::fill_n(y(), size_, v.y);
-    std::fill_n(z(), size_, v.z);
+    std::fill_n(x(), size(), v.x);
+    std::fill_n(y(), size(), v.y);
+    std::fill_n(z(), size(), v.z);
   }
 
-  int size() const { return size_; }
   Ref operator[](int i) { return {x()[i], y()[i], z()[i]}; }
   Vec3 operator[](int i) const { return {x()[i], y()[i], z()[i]}; }
 
   // The columns, for loops across voxels.
-  double* x() { return data_.data(); }
-  double* y() { return data_.data() + size_; }
-  double* z() { return data_.data() + 2 * static_cast<size_t>(size_); }
-  const double* x() const { return data_.data(); }
-  const double* y() const { return data_.data() + size_; }
-  const double* z() const { return data_.data() + 2 * static_cast<size_t>(size_); }
+  double* x() { return column(0); }
+  double* y() { return column(1); }
+  double* z() { return column(2); }
+  const double* x() const { return column(0); }
+  const double* y() const { return column(1); }
+  const double* z() const { return column(2); }
   Vec3Pointers<double> pointers() { return {x(), y(), z()}; }
   Vec3Pointers<const double> pointers() const { return {x(), y(), z()}; }
-  // All three columns as one array of 3 * size() doubles (to compare or copy states whole).
-  const std::vector<double>& values() const { return data_; }
+};
 
- private:
-  std::vector<double> data_;
-  int size_ = 0;
+// Per-voxel quaternions as four columns (w, x, y, z), the same way.
+class QuatColumns : public ComponentColumns<4> {
+ public:
+  struct Ref {
+    double &w, &x, &y, &z;
+    operator Quat() const { return {w, x, y, z}; }
+    const Ref& operator=(Quat q) const {
+      w = q.w, x = q.x, y = q.y, z = q.z;
+      return *this;
+    }
+    const Ref& operator=(const Ref& r) const { return *this = Quat(r); }
+  };
+
+  void assign(int n, Quat q) {
+    resize(n);
+    fill(q);
+  }
+  void fill(Quat q) {
+    std::fill_n(w(), size(), q.w);
+    std::fill_n(x(), size(), q.x);
+    std::fill_n(y(), size(), q.y);
+    std::fill_n(z(), size(), q.z);
+  }
+
+  Ref operator[](int i) { return {w()[i], x()[i], y()[i], z()[i]}; }
+  Quat operator[](int i) const { return {w()[i], x()[i], y()[i], z()[i]}; }
+
+  double* w() { return column(0); }
+  double* x() { return column(1); }
+  double* y() { return column(2); }
+  double* z() { return column(3); }
+  const double* w() const { return column(0); }
+  const double* x() const { return column(1); }
+  const double* y() const { return column(2); }
+  const double* z() const { return column(3); }
+  QuatPointers<double> pointers() { return {w(), x(), y(), z()}; }
 };
 
 }  // namespace evovox::physics

@@ -80,7 +80,7 @@ std::string frame_json(const TaskSimulation& sim) {
   }
   out += "],\"q\":[";
   for (int i = 0; i < n; ++i) {
-    const physics::Quat& q = st.orientation[i];
+    const physics::Quat q = st.orientation[i];
     if (i) out += ',';
     put_number(out, q.w), out += ',', put_number(out, q.x), out += ',', put_number(out, q.y);
     out += ',', put_number(out, q.z);

@@ -211,7 +211,7 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
   const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
   const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
   const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-  ReferenceLink r{physics::link_frame<double>(axis, offset, st.orientation[n], st.orientation[p], rest, mode), 0, {}};
+  ReferenceLink r{physics::link_frame<double>(axis, offset, physics::Quat(st.orientation[n]), physics::Quat(st.orientation[p]), rest, mode), 0, {}};
   const physics::LinkFrame<double>& f = r.frame;
   r.strain = std::abs(f.u.x / rest);
   const physics::BeamForces b = physics::beam_forces(
@@ -400,13 +400,13 @@ TEST(Determinism, SameSceneTwiceIsBitIdentical) {
   const physics::State a = run(false), b = run(false), c = run(true);
   ASSERT_EQ(a.step, b.step);
   ASSERT_EQ(a.step, c.step);
-  const auto same_bits = [](const physics::Vec3Columns& x, const physics::Vec3Columns& y) {
-    return std::memcmp(x.values().data(), y.values().data(), x.values().size() * sizeof(double)) == 0;
+  const auto same_bits = [](const auto& x, const auto& y) {
+    return x.values().size() == y.values().size() &&
+           std::memcmp(x.values().data(), y.values().data(), x.values().size() * sizeof(double)) == 0;
   };
   for (const physics::State* other : {&b, &c}) {
     EXPECT_TRUE(same_bits(a.position, other->position));
-    EXPECT_EQ(std::memcmp(a.orientation.data(), other->orientation.data(), a.orientation.size() * sizeof(physics::Quat)),
-              0);
+    EXPECT_TRUE(same_bits(a.orientation, other->orientation));
     EXPECT_TRUE(same_bits(a.lin_mom, other->lin_mom));
   }
   // and the actuation did something

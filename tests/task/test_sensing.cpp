@@ -109,7 +109,7 @@ TEST(VoxelPhase, RotatingTheBodyRotatesTheFaces) {
   CubeScene c;
   // Turn every voxel 90 degrees about +z: body +x now points along world +y, body -y along +x.
   const physics::Quat quarter = {std::cos(kPi / 4), 0.0, 0.0, std::sin(kPi / 4)};
-  for (auto& q : c.state.orientation) q = quarter;
+  c.state.orientation.fill(quarter);
   // (1, 0, 1): its exposed body +x face points along world +y; the target is at (14, 1) from it.
   EXPECT_NEAR(c.phase(1, 0, 1), std::acos(1.0 / std::hypot(14.0, 1.0)), 1e-9);
   // (0, -1, 1): its exposed body -y face now points along world +x; the target is at (15, 2).
@@ -118,7 +118,7 @@ TEST(VoxelPhase, RotatingTheBodyRotatesTheFaces) {
   EXPECT_EQ(c.phase(-1, 0, 1), 0.0);
   // The other way round (-90 degrees): (-1, 0, 1)'s -x face points along world +y.
   const physics::Quat back = {std::cos(kPi / 4), 0.0, 0.0, -std::sin(kPi / 4)};
-  for (auto& q : c.state.orientation) q = back;
+  c.state.orientation.fill(back);
   EXPECT_NEAR(c.phase(-1, 0, 1), std::acos(1.0 / std::hypot(16.0, 1.0)), 1e-9);
 }
 
