@@ -1,5 +1,5 @@
-// Vec3Columns: per-voxel 3-vectors as three columns, with element access that reads and writes
-// like std::vector<Vec3>.
+// Vec3Columns, QuatColumns: per-voxel 3-vectors and quaternions as columns, with element access
+// that reads and writes like std::vector<Vec3>.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -9,6 +9,8 @@
 namespace evovox::test {
 namespace {
 
+using physics::Quat;
+using physics::QuatColumns;
 using physics::Vec3;
 using physics::Vec3Columns;
 
@@ -38,6 +40,23 @@ TEST(Vec3Columns, ElementsReadAndWriteThrough) {
   EXPECT_EQ(v.z, 33.0);
   c.fill(Vec3{});
   EXPECT_EQ(c.values(), std::vector<double>(9, 0.0));
+}
+
+TEST(QuatColumns, StoresEveryWThenXThenYThenZAndElementsReadAndWriteThrough) {
+  QuatColumns c;
+  c.assign(2, Quat{});
+  c[1] = Quat{0.5, -0.5, 0.25, 1};
+  c[0].z = 3;
+  EXPECT_EQ(c.values(), (std::vector<double>{1, 0.5, 0, -0.5, 0, 0.25, 3, 1}));  // w, x, y, z columns
+  const QuatColumns& read = c;
+  const Quat q = read[1];
+  EXPECT_EQ(q.w, 0.5);
+  EXPECT_EQ(q.x, -0.5);
+  EXPECT_EQ(q.y, 0.25);
+  EXPECT_EQ(q.z, 1.0);
+  EXPECT_EQ(c.pointers()[0].z, 3.0);
+  c.fill(Quat{});
+  EXPECT_EQ(c.values(), (std::vector<double>{1, 1, 0, 0, 0, 0, 0, 0}));
 }
 
 }  // namespace
