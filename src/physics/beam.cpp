@@ -4,13 +4,9 @@
 
 namespace evovox::physics {
 
-void set_beam_stiffness(LinkBeamColumns& beam, int l, double modulus, double s) {
-  const double e = modulus, h = 0.5 * std::sqrt(modulus);  // h: the dashpots' weight on half the change
-  const double s2 = s * s, s3 = s2 * s, s5 = s3 * s2;
-  const auto set = [&](BeamTerm t, double v) { beam[t][l] = static_cast<Real>(v); };
-  set(kEA, e * s2), set(kA2, e * s3 / 12.0), set(kB1, e * s), set(kB2, e * s2 / 2.0), set(kB3, e * s3 / 6.0);
-  set(kDampA1, h * std::sqrt(s)), set(kDampB2, h * std::sqrt(s3 / 4.0));
-  set(kDampA2, h * std::sqrt(s5 / 72.0)), set(kDampB3, h * std::sqrt(s5 / 36.0));
-}
+BeamConstants::BeamConstants(double s)
+    : area(Real(s * s)), a2(Real(s * s * s / 12.0)), b1(Real(s)), b2(Real(s * s / 2.0)), b3(Real(s * s * s / 6.0)),
+      sqrt_a1(Real(std::sqrt(s))), sqrt_b2(Real(std::sqrt(s * s * s / 4.0))),
+      sqrt_a2(Real(std::sqrt(s * s * s * s * s / 72.0))), sqrt_b3(Real(std::sqrt(s * s * s * s * s / 36.0))) {}
 
 }  // namespace evovox::physics

@@ -199,15 +199,16 @@ Model compile(const SceneDef& scene) {
       const int j = it->second;
       if (scene.voxels[order[i]].group != scene.voxels[order[j]].group) continue;
       const int l = m.n_links();
+      const double modulus = link_modulus_of(m.youngs[i], m.youngs[j]);
       m.link_neg.push_back(i);
       m.link_pos.push_back(j);
+      m.link_modulus.push_back(static_cast<Real>(modulus));
+      m.link_modulus_sqrt.push_back(static_cast<Real>(std::sqrt(modulus)));
       m.voxel_link[6 * i + 2 * axis] = l;      // i is the neg end: its + face
       m.voxel_link[6 * j + 2 * axis + 1] = l;  // j is the pos end: its - face
     }
   }
   m.axis_begin[3] = m.n_links();
-  m.link_beam.resize(m.n_links());
-  for (int l = 0; l < m.n_links(); ++l) set_beam_stiffness(m.link_beam, l, link_modulus_of(m, l), m.s);
   for (int l = 0; l < m.n_links(); ++l) {
     m.link_neg_at.push_back(4 * m.link_neg[l]);
     m.link_pos_at.push_back(4 * m.link_pos[l]);

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "beam.h"
 #include "real.h"
 #include "scene.h"
 #include "vec.h"
@@ -71,7 +70,8 @@ struct Model {
   // take the index as it is (an address scales by 8 at most).
   std::vector<int32_t> link_neg_at, link_pos_at;
   // Per-link constants of the link stage, in its precision (real.h).
-  LinkBeamColumns link_beam;  // the beam stiffnesses of E_L (springs in series, link_modulus_of; beam.h)
+  std::vector<Real> link_modulus;         // E_L, springs in series (link_modulus_of)
+  std::vector<Real> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
   std::vector<Real> link_damp_neg, link_damp_pos;  // 2 zeta_int sqrt(m) / dt of each end voxel
   int n_links() const { return static_cast<int>(link_neg.size()); }
 

@@ -72,7 +72,7 @@ struct GatheredLink {
 // row `row` of `out` (a block's or the large-angle batch's force columns). Returns the link's
 // |axial strain|, also kept in link_strain.
 template <int Axis>
-Real link_scalar(const Model& m, State& st, int l, LinkForceColumns& out, int row) {
+Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkForceColumns& out, int row) {
   const LinkHistoryColumns& prev = st.history[st.current];
   LinkHistoryColumns& next = st.history[1 - st.current];
   const int n = m.link_neg[l], p = m.link_pos[l];
@@ -83,16 +83,18 @@ Real link_scalar(const Model& m, State& st, int l, LinkForceColumns& out, int ro
   const LinkFrame<double> fd = link_frame(Axis, Vec3(st.position[p]) - Vec3(st.position[n]), Quat(st.orientation[n]),
                                           Quat(st.orientation[p]), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
-  const bool damp = st.history_valid && small == was_small;
-  const Vec3R du = u - load3(prev, kUx, l), d1 = t1 - load3(prev, kT1x, l), d2 = t2 - load3(prev, kT2x, l);
+  const bool damp = prev[kDampingValid][l] != 0 && small == was_small;
+  const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
+  const Vec3R d1 = Real(0.5) * (t1 - load3(prev, kT1x, l)), d2 = Real(0.5) * (t2 - load3(prev, kT2x, l));
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
-  const BeamForces b = beam_forces(beam_row(m.link_beam, kEA, l), inv_rest, u, t1, t2, du, d1, d2, cn, cp);
+  const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
   store_forces<Axis>(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
   store3(next, kUx, l, u);
   store3(next, kT1x, l, t1);
   store3(next, kT2x, l, t2);
   next[kSmallAngle][l] = static_cast<Real>(small);
+  next[kDampingValid][l] = 1;
   return st.link_strain[l] = std::abs(u.x * inv_rest);
 }
 
@@ -137,9 +139,6 @@ void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int fi
   });
 }
 
-// 1 once there is a previous step to difference against (the bond dashpots), else 0.
-Real damping_valid(const State& st) { return st.history_valid ? Real(1) : Real(0); }
-
 // Output and history columns of one block, as restrict pointers for the vectorised loops.
 struct BlockOut {
   LinkForceColumns::View f;
@@ -172,6 +171,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
     o.next[kT1x][k] = 0, o.next[kT1y][k] = 0, o.next[kT1z][k] = 0;
     o.next[kSmallAngle][k] = 1;
+    o.next[kDampingValid][k] = 1;
     const Real strain = stays_small ? std::abs(u.x * inv_rest) : Real(0);
     o.strain[k] = strain;
     c[kScalar][k] = stays_small ? Real(0) : Real(1);
@@ -180,8 +180,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
 
 // The Model's per-link constants of one block.
 struct BlockConstants {
-  LinkBeamColumns::ConstView beam;
-  const Real *__restrict damp_neg, *__restrict damp_pos;
+  const Real *__restrict modulus, *__restrict modulus_sqrt, *__restrict damp_neg, *__restrict damp_pos;
 };
 
 // What the vectorised pass leaves to the caller: links for the scalar path, a broken strain limit.
@@ -192,7 +191,7 @@ struct BlockFlags {
 // Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
 // flags, as integer OR reductions (those vectorise; conditional ones do not).
 template <int Axis>
-BlockFlags small_angle_forces(const BlockConstants& link, Real valid, Real max_strain,
+BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, Real max_strain,
                               LinkLocalColumns::View c, const BlockOut& o, int count) {
   RealBits any_scalar = 0;  // flag_bits ORed
   // For floats >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
@@ -207,8 +206,10 @@ BlockFlags small_angle_forces(const BlockConstants& link, Real valid, Real max_s
     const auto [t2, r2] = rotation_vector_series(q_rel);
     const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
     const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
-    const BeamForces b = beam_forces(beam_row(link.beam, kEA, k), inv_rest, u, Vec3R{}, t2, u - pu, Vec3R{}, t2 - pt2,
-                                     valid * link.damp_neg[k], valid * link.damp_pos[k]);
+    const Real valid = o.prev[kDampingValid][k];  // 0 on the first step: nothing to difference
+    const BeamForces b =
+        beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, Real(0.5) * (u - pu), Vec3R{},
+                    Real(0.5) * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
     const Vec3R f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
     const Vec3R f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
     store_row(o.f, k, f1, m1, f2, m2);
@@ -230,8 +231,9 @@ void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstVie
   for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
   st.large_axis[kIsY][n] = axis == 1, st.large_axis[kIsZ][n] = axis == 2;
   for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = prev[column_after(kUx, x)][k];
+  st.large_in[kInDampingValid][n] = prev[kDampingValid][k];
+  st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
   st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
-  for (int t = 0; t < kBeamTerms; ++t) st.large_in[column_after(kInBeam, t)][n] = m.link_beam[static_cast<BeamTerm>(t)][l];
 }
 
 // Appends the block's links left to the scalar path that were large-angle to the large-angle
@@ -290,7 +292,7 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::C
 }
 
 // Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
-void large_angle_forces(LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, Real valid, int n,
+void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, int n,
                         LinkForceColumns::View f) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
@@ -300,7 +302,9 @@ void large_angle_forces(LinkLargeColumns::ConstView c, LinkLargeInColumns::Const
     const Vec3R pu{in[kInUx][j], in[kInUy][j], in[kInUz][j]};
     const Vec3R pt1{in[kInT1x][j], in[kInT1y][j], in[kInT1z][j]};
     const Vec3R pt2{in[kInT2x][j], in[kInT2y][j], in[kInT2z][j]};
-    const BeamForces b = beam_forces(beam_row(in, kInBeam, j), c[kLargeInvRest][j], u, t1, t2, u - pu, t1 - pt1, t2 - pt2,
+    const Real valid = in[kInDampingValid][j];  // the mode stays: damping is skipped only on step 1
+    const BeamForces b = beam_forces(kc, in[kInModulus][j], in[kInModulusSqrt][j], c[kLargeInvRest][j], u, t1, t2,
+                                     Real(0.5) * (u - pu), Real(0.5) * (t1 - pt1), Real(0.5) * (t2 - pt2),
                                      valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
     const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
     const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
@@ -314,16 +318,17 @@ void large_angle_forces(LinkLargeColumns::ConstView c, LinkLargeInColumns::Const
 }
 
 // Link l on the scalar path, whatever its axis, into row `row` of `out`.
-Real link_scalar_any_axis(const Model& m, State& st, int axis, int l, LinkForceColumns& out, int row) {
-  if (axis == 1) return link_scalar<1>(m, st, l, out, row);
-  if (axis == 2) return link_scalar<2>(m, st, l, out, row);
-  return link_scalar<0>(m, st, l, out, row);
+Real link_scalar_any_axis(const Model& m, State& st, const BeamConstants& k, int axis, int l, LinkForceColumns& out,
+                          int row) {
+  if (axis == 1) return link_scalar<1>(m, st, k, l, out, row);
+  if (axis == 2) return link_scalar<2>(m, st, k, l, out, row);
+  return link_scalar<0>(m, st, k, l, out, row);
 }
 
 // Pass 3c: the batch's results into its links' history, strain and end records; the links it
 // marked go through the scalar path first (into the batch's force rows). Returns whether one
 // broke the strain limit.
-bool store_large_angle(const Model& m, State& st, int n, Real max_strain) {
+bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n, Real max_strain) {
   const LinkLargeColumns& c = st.link_large;
   LinkHistoryColumns& next = st.history[1 - st.current];
   bool over = false;
@@ -331,7 +336,7 @@ bool store_large_angle(const Model& m, State& st, int n, Real max_strain) {
     const int l = st.large_link[j];
     if (c[kLargeScalar][j] != 0) {
       const int axis = st.large_axis[kIsY][j] != 0 ? 1 : st.large_axis[kIsZ][j] != 0 ? 2 : 0;
-      over |= !(link_scalar_any_axis(m, st, axis, l, st.large_force, j) <= max_strain);
+      over |= !(link_scalar_any_axis(m, st, kc, axis, l, st.large_force, j) <= max_strain);
     } else {
       next[kUx][l] = c[kLargeUx][j], next[kUy][l] = 0, next[kUz][l] = 0;
       next[kT1x][l] = c[kLargeT1x][j], next[kT1y][l] = c[kLargeT1y][j], next[kT1z][l] = c[kLargeT1z][j];
@@ -351,7 +356,7 @@ bool store_large_angle(const Model& m, State& st, int n, Real max_strain) {
 
 // Pass 3: the large-angle batch, computed and emptied. Returns whether a link broke the strain
 // limit.
-bool flush_large_angle(const Model& m, State& st, Real max_strain) {
+bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real max_strain) {
   const int n = st.n_large;
   if (n == 0) return false;
   // The loops run on whole vectors: up to a multiple of 8 rows. Those past n hold what an earlier
@@ -359,9 +364,9 @@ bool flush_large_angle(const Model& m, State& st, Real max_strain) {
   // only the first n rows are stored.
   const int padded = (n + 7) / 8 * 8;
   large_angle_kinematics(st.large_gathered.view(), st.large_axis.view(), padded, st.link_large.view());
-  large_angle_forces(st.link_large.view(), st.large_in.view(), damping_valid(st), padded, st.large_force.view());
+  large_angle_forces(kc, st.link_large.view(), st.large_in.view(), padded, st.large_force.view());
   st.n_large = 0;
-  return store_large_angle(m, st, n, max_strain);
+  return store_large_angle(m, st, kc, n, max_strain);
 }
 
 // The block's force columns into the links' end records (LinkEndForce, model.h): F1, M1 into
@@ -382,7 +387,7 @@ void store_end_forces(LinkForceColumns::ConstView f, LinkEndForce* __restrict ou
 
 // Returns whether a link of the axis broke the strain limit.
 template <int Axis>
-bool links_of_axis(const Model& m, State& st) {
+bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
   const Real max_strain = static_cast<Real>(m.settings.max_strain);
   bool over = false;
   const LinkGatheredColumns::View g = st.link_gathered.view();
@@ -394,15 +399,16 @@ bool links_of_axis(const Model& m, State& st) {
     gather(m, st, g, first, count);
     const BlockOut o{st.link_block_force.view(), next.view(first), prev.view(first), st.link_strain.data() + first};
     small_angle_kinematics<Axis>(g, c, o, count);
-    const BlockConstants link{m.link_beam.view(first), m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
-    const BlockFlags flags = small_angle_forces<Axis>(link, damping_valid(st), max_strain, c, o, count);
+    const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
+                              m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
+    const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
     over |= flags.over;
     if (flags.scalar) {
-      if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, max_strain);
+      if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, k, max_strain);
       if (collect_large_angle<Axis>(m, st, c, g, o, first, count) > 0)
         for (int j = 0; j < count; ++j)
           if (c[kScalar][j] != 0 && o.prev[kSmallAngle][j] != 0)
-            over |= !(link_scalar<Axis>(m, st, first + j, st.link_block_force, j) <= max_strain);
+            over |= !(link_scalar<Axis>(m, st, k, first + j, st.link_block_force, j) <= max_strain);
     }
     store_end_forces(st.link_block_force.view(), st.link_end_force.data() + neg_end(first), count);
   }
@@ -413,10 +419,10 @@ bool links_of_axis(const Model& m, State& st) {
 
 void stage_links(const Model& m, State& st) {
   pack_voxels(m, st);
-  bool over = links_of_axis<0>(m, st) | links_of_axis<1>(m, st) | links_of_axis<2>(m, st);
-  over |= flush_large_angle(m, st, static_cast<Real>(m.settings.max_strain));  // the batch's last links
+  const BeamConstants k(m.s);
+  bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
+  over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links
   st.current = 1 - st.current;
-  st.history_valid = true;
   if (over) {
     const int worst = largest_strain_link(st);
     report_divergence(st, DivergenceCause::Strain, worst, largest_link_strain(st), m.settings.max_strain);

@@ -48,12 +48,8 @@ TEST(Model, SurfacesBodiesAndModulus) {
   // Springs in series: 2 E1 E2 / (E1 + E2) between voxel 0 (1e7) and voxel 1 (1e6).
   const int l = m.voxel_link[6 * 0 + physics::PosX];
   EXPECT_NEAR(physics::link_modulus_of(m, l), 2e13 / 1.1e7, 1e-3);
-  // The link stage's stiffnesses are its multiples, computed in double and rounded once to its
-  // precision (physics/real.h, beam.h): E_L s^2 axially, E_L s^3 / 6 in bending.
-  const double E = physics::link_modulus_of(m, l), s2 = m.s * m.s;
-  EXPECT_EQ(m.link_beam[physics::kEA][l], static_cast<physics::Real>(E * s2));
-  EXPECT_EQ(m.link_beam[physics::kB3][l], static_cast<physics::Real>(E * (s2 * m.s) / 6.0));
-  EXPECT_EQ(m.link_beam[physics::kDampA1][l], static_cast<physics::Real>(0.5 * std::sqrt(E) * std::sqrt(m.s)));
+  // The link stage's copy is that number rounded to its precision (physics/real.h).
+  EXPECT_EQ(m.link_modulus[l], static_cast<physics::Real>(2e13 / 1.1e7));
 }
 
 TEST(Model, GroupsKeepTouchingBodiesApart) {
@@ -219,7 +215,7 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
   const physics::LinkFrame<double>& f = r.frame;
   r.strain = std::abs(f.u.x / rest);
   const physics::BeamForces b = physics::beam_forces(
-      physics::beam_row(m.link_beam, physics::kEA, l), static_cast<physics::Real>(1 / rest),
+      physics::BeamConstants(m.s), m.link_modulus[l], m.link_modulus_sqrt[l], static_cast<physics::Real>(1 / rest),
       physics::cast<physics::Real>(f.u), physics::cast<physics::Real>(f.theta1), physics::cast<physics::Real>(f.theta2),
       {}, {}, {}, 0, 0);
   const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
