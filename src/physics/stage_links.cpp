@@ -83,7 +83,7 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const LinkFrame<double> fd = link_frame(Axis, Vec3(st.position[p]) - Vec3(st.position[n]), Quat(st.orientation[n]),
                                           Quat(st.orientation[p]), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
-  const bool damp = prev[kDampingValid][l] != 0 && small == was_small;
+  const bool damp = st.history_valid && small == was_small;
   const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
   const Vec3R d1 = Real(0.5) * (t1 - load3(prev, kT1x, l)), d2 = Real(0.5) * (t2 - load3(prev, kT2x, l));
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
@@ -94,7 +94,6 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   store3(next, kT1x, l, t1);
   store3(next, kT2x, l, t2);
   next[kSmallAngle][l] = static_cast<Real>(small);
-  next[kDampingValid][l] = 1;
   return st.link_strain[l] = std::abs(u.x * inv_rest);
 }
 
@@ -139,6 +138,9 @@ void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int fi
   });
 }
 
+// 1 once there is a previous step to difference against (the bond dashpots), else 0.
+Real damping_valid(const State& st) { return st.history_valid ? Real(1) : Real(0); }
+
 // Output and history columns of one block, as restrict pointers for the vectorised loops.
 struct BlockOut {
   LinkForceColumns::View f;
@@ -171,7 +173,6 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
     o.next[kT1x][k] = 0, o.next[kT1y][k] = 0, o.next[kT1z][k] = 0;
     o.next[kSmallAngle][k] = 1;
-    o.next[kDampingValid][k] = 1;
     const Real strain = stays_small ? std::abs(u.x * inv_rest) : Real(0);
     o.strain[k] = strain;
     c[kScalar][k] = stays_small ? Real(0) : Real(1);
@@ -191,7 +192,7 @@ struct BlockFlags {
 // Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
 // flags, as integer OR reductions (those vectorise; conditional ones do not).
 template <int Axis>
-BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, Real max_strain,
+BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, Real valid, Real max_strain,
                               LinkLocalColumns::View c, const BlockOut& o, int count) {
   RealBits any_scalar = 0;  // flag_bits ORed
   // For floats >= 0 the bits, as integers, order like the numbers (NaN above +Inf), so strain >
@@ -206,7 +207,6 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     const auto [t2, r2] = rotation_vector_series(q_rel);
     const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
     const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
-    const Real valid = o.prev[kDampingValid][k];  // 0 on the first step: nothing to difference
     const BeamForces b =
         beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, Real(0.5) * (u - pu), Vec3R{},
                     Real(0.5) * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
@@ -231,7 +231,6 @@ void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstVie
   for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
   st.large_axis[kIsY][n] = axis == 1, st.large_axis[kIsZ][n] = axis == 2;
   for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = prev[column_after(kUx, x)][k];
-  st.large_in[kInDampingValid][n] = prev[kDampingValid][k];
   st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
   st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
 }
@@ -292,7 +291,7 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::C
 }
 
 // Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
-void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, int n,
+void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, Real valid, int n,
                         LinkForceColumns::View f) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
@@ -302,7 +301,6 @@ void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, 
     const Vec3R pu{in[kInUx][j], in[kInUy][j], in[kInUz][j]};
     const Vec3R pt1{in[kInT1x][j], in[kInT1y][j], in[kInT1z][j]};
     const Vec3R pt2{in[kInT2x][j], in[kInT2y][j], in[kInT2z][j]};
-    const Real valid = in[kInDampingValid][j];  // the mode stays: damping is skipped only on step 1
     const BeamForces b = beam_forces(kc, in[kInModulus][j], in[kInModulusSqrt][j], c[kLargeInvRest][j], u, t1, t2,
                                      Real(0.5) * (u - pu), Real(0.5) * (t1 - pt1), Real(0.5) * (t2 - pt2),
                                      valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
@@ -364,7 +362,7 @@ bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real 
   // only the first n rows are stored.
   const int padded = (n + 7) / 8 * 8;
   large_angle_kinematics(st.large_gathered.view(), st.large_axis.view(), padded, st.link_large.view());
-  large_angle_forces(kc, st.link_large.view(), st.large_in.view(), padded, st.large_force.view());
+  large_angle_forces(kc, st.link_large.view(), st.large_in.view(), damping_valid(st), padded, st.large_force.view());
   st.n_large = 0;
   return store_large_angle(m, st, kc, n, max_strain);
 }
@@ -401,7 +399,7 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
     small_angle_kinematics<Axis>(g, c, o, count);
     const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
-    const BlockFlags flags = small_angle_forces<Axis>(link, k, max_strain, c, o, count);
+    const BlockFlags flags = small_angle_forces<Axis>(link, k, damping_valid(st), max_strain, c, o, count);
     over |= flags.over;
     if (flags.scalar) {
       if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, k, max_strain);
@@ -423,6 +421,7 @@ void stage_links(const Model& m, State& st) {
   bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
   over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links
   st.current = 1 - st.current;
+  st.history_valid = true;
   if (over) {
     const int worst = largest_strain_link(st);
     report_divergence(st, DivergenceCause::Strain, worst, largest_link_strain(st), m.settings.max_strain);

@@ -32,7 +32,6 @@ State make_state(const Model& m) {
   for (LinkHistoryColumns& h : st.history) {
     h.resize(nl);
     std::fill_n(h[kSmallAngle], nl, Real(1));  // links start in small-angle mode
-    // kDampingValid stays 0: there is no previous step to difference against yet.
   }
   st.link_end_force.assign(2 * nl + 1, LinkEndForce{});
   st.link_gathered.resize();

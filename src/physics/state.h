@@ -13,7 +13,7 @@ namespace evovox::physics {
 
 // The State's column layouts (columns.h): each enum names its columns and ends with their count.
 // Per link, in Real: the history of the previous step.
-enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kDampingValid, kHistoryColumns };
+enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kHistoryColumns };
 using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
 
 // LinkEndForce, the per-end records of the link forces, is in model.h (the Model points faces at them).
@@ -45,7 +45,7 @@ enum LinkAxisMask : int { kIsY, kIsZ, kAxisMasks };
 using LinkAxisColumns = Columns<double, kAxisMasks, kLinkBlock>;
 enum LinkLargeIn : int {
   kInUx, kInUy, kInUz, kInT1x, kInT1y, kInT1z, kInT2x, kInT2y, kInT2z,
-  kInDampingValid, kInModulus, kInModulusSqrt, kInDampNeg, kInDampPos, kLargeInColumns
+  kInModulus, kInModulusSqrt, kInDampNeg, kInDampPos, kLargeInColumns
 };
 using LinkLargeInColumns = Columns<Real, kLargeInColumns, kLinkBlock>;
 static_assert(kInT2z - kInUx == kT2z - kUx, "large_in starts with the history's u, theta1, theta2, in its order");
@@ -89,6 +89,7 @@ struct State {
   // pass and the scalar pass never see each other's writes.
   LinkHistoryColumns history[2];
   int current = 0;
+  bool history_valid = false;  // false until the first step: no previous step to difference against
   std::vector<LinkEndForce> link_end_force;  // this step's beam forces, two per link; then one
                                               // zero record that faces without a link point at
   std::vector<Real> link_strain;    // |axial strain| of this step
