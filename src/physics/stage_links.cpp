@@ -85,7 +85,8 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
   const bool damp = st.history_valid && small == was_small;
   const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
-  const Vec3R d1 = Real(0.5) * (t1 - load3(prev, kT1x, l)), d2 = Real(0.5) * (t2 - load3(prev, kT2x, l));
+  const Vec3R prev_t1 = was_small ? Vec3R{} : load3(prev, kT1x, l);  // 0 in small-angle mode, not stored
+  const Vec3R d1 = Real(0.5) * (t1 - prev_t1), d2 = Real(0.5) * (t2 - load3(prev, kT2x, l));
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
@@ -153,7 +154,9 @@ struct BlockOut {
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
 // (docs/engine.md, "Precision"). Two passes instead of one keep each loop within the vector
-// registers (no spills). The strain of a link that changes mode is left to the scalar path.
+// registers (no spills). The strain of a link that changes mode is left to the scalar path. Its
+// theta1, 0 in this mode, is not stored: the scalar path takes a small-angle link's previous
+// theta1 as 0, and the large-angle paths store theirs.
 template <int Axis>
 void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::View c, const BlockOut& o, int count) {
 #pragma GCC ivdep
@@ -171,7 +174,6 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     const QuatR q = cast<Real>(q_rel);
     c[kRelW][k] = q.w, c[kRelX][k] = q.x, c[kRelY][k] = q.y, c[kRelZ][k] = q.z;
     o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
-    o.next[kT1x][k] = 0, o.next[kT1y][k] = 0, o.next[kT1z][k] = 0;
     o.next[kSmallAngle][k] = 1;
     const Real strain = stays_small ? std::abs(u.x * inv_rest) : Real(0);
     o.strain[k] = strain;

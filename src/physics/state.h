@@ -12,7 +12,8 @@
 namespace evovox::physics {
 
 // The State's column layouts (columns.h): each enum names its columns and ends with their count.
-// Per link, in Real: the history of the previous step.
+// Per link, in Real: the history of the previous step (theta1 only where the link was large-angle;
+// in small-angle mode it is 0, and stage_links reads it as that).
 enum LinkHistory : int { kUx, kUy, kUz, kT1x, kT1y, kT1z, kT2x, kT2y, kT2z, kSmallAngle, kHistoryColumns };
 using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
 
