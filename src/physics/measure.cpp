@@ -49,8 +49,8 @@ double elastic_energy(const Model& m, const State& st) {
       const int n = m.link_neg[l], p = m.link_pos[l];
       const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
       Flag mode = link_small_angle(st, l);
-      const LinkFrame<double> f =
-          link_frame(axis, Vec3(st.position[p]) - st.position[n], Quat(st.orientation[n]), Quat(st.orientation[p]), rest, mode);
+      const Quat qn = st.orientation[n], qp = st.orientation[p];
+      const LinkFrame<double> f = link_frame(axis, Vec3(st.position[p]) - st.position[n], qn, qp, rest, mode);
       const double E = link_modulus_of(m, l);
       const double a2 = E * s * s * s / 12.0, b1 = E * s, b2 = E * s * s / 2.0, b3 = E * s * s * s / 6.0;
       const Vec3 u = f.u, t1 = f.theta1, t2 = f.theta2;

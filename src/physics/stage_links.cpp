@@ -293,8 +293,8 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::C
 }
 
 // Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
-void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in, Real valid, int n,
-                        LinkForceColumns::View f) {
+void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in,
+                        Real valid, int n, LinkForceColumns::View f) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
     const Vec3R u{c[kLargeUx][j], 0, 0};

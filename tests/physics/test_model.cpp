@@ -211,7 +211,8 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
   const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
   const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
   const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-  ReferenceLink r{physics::link_frame<double>(axis, offset, physics::Quat(st.orientation[n]), physics::Quat(st.orientation[p]), rest, mode), 0, {}};
+  const physics::Quat qn = st.orientation[n], qp = st.orientation[p];
+  ReferenceLink r{physics::link_frame<double>(axis, offset, qn, qp, rest, mode), 0, {}};
   const physics::LinkFrame<double>& f = r.frame;
   r.strain = std::abs(f.u.x / rest);
   const physics::BeamForces b = physics::beam_forces(
