@@ -5,6 +5,7 @@
 // voxel reads as it would with std::vector<Vec3>.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <type_traits>
 #include <vector>
@@ -44,9 +45,14 @@ class ComponentColumns {
   const std::vector<double>& values() const { return data_; }
 
  protected:
-  void resize(int n) {
+  // n rows, each component k set to v[k] (the subclasses' assign and fill).
+  void assign_components(int n, const std::array<double, K>& v) {
     size_ = n;
     data_.resize(K * static_cast<size_t>(n));
+    fill_components(v);
+  }
+  void fill_components(const std::array<double, K>& v) {
+    for (int k = 0; k < K; ++k) std::fill_n(column(k), size_, v[k]);
   }
 
  private:
@@ -74,15 +80,8 @@ class Vec3Columns : public ComponentColumns<3> {
     assign(static_cast<int>(values.size()), Vec3{});
     for (int i = 0; i < size(); ++i) (*this)[i] = values[i];
   }
-  void assign(int n, Vec3 v) {
-    resize(n);
-    fill(v);
-  }
-  void fill(Vec3 v) {
-    std::fill_n(x(), size(), v.x);
-    std::fill_n(y(), size(), v.y);
-    std::fill_n(z(), size(), v.z);
-  }
+  void assign(int n, Vec3 v) { assign_components(n, {v.x, v.y, v.z}); }
+  void fill(Vec3 v) { fill_components({v.x, v.y, v.z}); }
 
   Ref operator[](int i) { return {x()[i], y()[i], z()[i]}; }
   Vec3 operator[](int i) const { return {x()[i], y()[i], z()[i]}; }
@@ -111,16 +110,8 @@ class QuatColumns : public ComponentColumns<4> {
     const Ref& operator=(const Ref& r) const { return *this = Quat(r); }
   };
 
-  void assign(int n, Quat q) {
-    resize(n);
-    fill(q);
-  }
-  void fill(Quat q) {
-    std::fill_n(w(), size(), q.w);
-    std::fill_n(x(), size(), q.x);
-    std::fill_n(y(), size(), q.y);
-    std::fill_n(z(), size(), q.z);
-  }
+  void assign(int n, Quat q) { assign_components(n, {q.w, q.x, q.y, q.z}); }
+  void fill(Quat q) { fill_components({q.w, q.x, q.y, q.z}); }
 
   Ref operator[](int i) { return {w()[i], x()[i], y()[i], z()[i]}; }
   Quat operator[](int i) const { return {w()[i], x()[i], y()[i], z()[i]}; }
