@@ -5,6 +5,7 @@
 
 #include "columns.h"
 #include "lanes.h"
+#include "link_frame.h"
 #include "vec.h"
 
 namespace evovox::physics {
@@ -30,13 +31,17 @@ namespace gather_detail {
 }  // namespace gather_detail
 
 // The orientations whose records start at q[at[0..count)] into the columns w, x, y, z (w's column
-// and the three after it) of `out`, a view of block scratch. Four at a time: four whole quaternion
-// loads and a 4x4 transpose, where index loads would take one instruction or two per number.
+// and the three after it) of `out`, a view of block scratch, the vector part in the link axes of
+// `axis` (link_frame.h: a reordering of the columns). Four at a time: four whole
+// quaternion loads and a 4x4 transpose, where index loads would take one instruction or two per
+// number.
 template <class View>
 [[gnu::always_inline]] inline void gather_orientations(const double* __restrict q, const int32_t* __restrict at,
-                                                       int count, View out, typename View::Column w) {
+                                                       int count, const AxisMap& axis, View out,
+                                                       typename View::Column w) {
   static_assert(View::kRows % 4 == 0, "the last group of four must fit the block");
-  double* const c[4] = {out[w], out[column_after(w, 1)], out[column_after(w, 2)], out[column_after(w, 3)]};
+  double* const c[4] = {out[w], out[column_after(w, 1 + axis.to[0])], out[column_after(w, 1 + axis.to[1])],
+                        out[column_after(w, 1 + axis.to[2])]};
   lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     gather_detail::gather4(q, at[a], at[b], at[e], at[d], c, k);
   });

@@ -8,33 +8,42 @@
 
 namespace evovox::physics {
 
-// The link axis is permuted onto +x: x-link unchanged, y-link (x,y,z)->(y,-x,z),
-// z-link (x,y,z)->(z,y,-x). Both are proper rotations, so quaternion vector parts map the same.
+// The link axis is turned onto +x by a cyclic permutation: x-link unchanged, y-link
+// (x,y,z)->(y,z,x), z-link (x,y,z)->(z,x,y). docs/model.md words the frame with (y,-x,z) and
+// (z,y,-x); the two differ by a quarter turn about the link axis, which changes no load: the beam's
+// square section makes its formulas (beam.h) and the mode test symmetric under that turn
+// (Links.CyclicAxesGiveTheModelsLoads checks it). A cyclic map is a pure reordering, so the link
+// stage moves its columns by it without changing a sign. Both are proper rotations, so
+// quaternion vector parts map the same.
 template <class T> inline Vec3T<T> to_link_axis(int axis, Vec3T<T> v) {
-  if (axis == 1) return {v.y, -v.x, v.z};
-  if (axis == 2) return {v.z, v.y, -v.x};
+  if (axis == 1) return {v.y, v.z, v.x};
+  if (axis == 2) return {v.z, v.x, v.y};
   return v;
 }
 template <class T> inline Vec3T<T> from_link_axis(int axis, Vec3T<T> v) {
-  if (axis == 1) return {-v.y, v.x, v.z};
-  if (axis == 2) return {-v.z, v.y, v.x};
+  if (axis == 1) return {v.z, v.x, v.y};
+  if (axis == 2) return {v.y, v.z, v.x};
   return v;
 }
 template <class T> inline QuatT<T> to_link_axis(int axis, QuatT<T> q) {
   const Vec3T<T> v = to_link_axis(axis, Vec3T<T>{q.x, q.y, q.z});
   return {q.w, v.x, v.y, v.z};
 }
-// The same permutations for an axis given per lane, as 0/1 masks (is_y, is_z), by selects: the
-// large-angle batch holds links of every axis in one vectorised loop.
-template <class T> [[gnu::always_inline]] inline Vec3T<T> to_link_axis(T is_y, T is_z, Vec3T<T> v) {
-  return {is_y != 0 ? v.y : is_z != 0 ? v.z : v.x, is_y != 0 ? -v.x : v.y, is_z != 0 ? -v.x : v.z};
-}
-template <class T> [[gnu::always_inline]] inline Vec3T<T> from_link_axis(T is_y, T is_z, Vec3T<T> v) {
-  return {is_y != 0 ? -v.y : is_z != 0 ? -v.z : v.x, is_y != 0 ? v.x : v.y, is_z != 0 ? v.x : v.z};
-}
-template <class T> [[gnu::always_inline]] inline QuatT<T> to_link_axis(T is_y, T is_z, QuatT<T> q) {
-  const Vec3T<T> v = to_link_axis(is_y, is_z, Vec3T<T>{q.x, q.y, q.z});
-  return {q.w, v.x, v.y, v.z};
+// to_link_axis as a permutation: world component i is the link frame's component to[i], so
+// from_link_axis takes world component i from link component to[i]. The link stage applies it
+// where it moves data in and out (its gather, its records), so that one compiled loop serves all
+// three axes.
+struct AxisMap {
+  int to[3];
+};
+inline AxisMap axis_map(int axis) {
+  AxisMap a{};
+  const Vec3 unit[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 e = to_link_axis(axis, unit[i]);
+    a.to[i] = e.x != 0 ? 0 : e.y != 0 ? 1 : 2;
+  }
+  return a;
 }
 
 // Small-angle mode thresholds with hysteresis.
@@ -48,19 +57,18 @@ struct LinkFrame {
   QuatT<T> to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
 };
 
-// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame (the
-// axis as an int, or as the two masks).
+// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame.
 template <class T>
 struct LinkRelative {
   Vec3T<T> d;
   QuatT<T> q_rel;
 };
 
-template <class T, class... Axis>
+template <class T>
 [[gnu::always_inline]] inline LinkRelative<T> link_relative(Vec3T<T> offset_world, QuatT<T> q_neg, QuatT<T> q_pos,
-                                                            Axis... axis) {
+                                                            int axis) {
   const QuatT<T> q_neg_inv = conjugate(q_neg);
-  return {to_link_axis(axis..., rotate(q_neg_inv, offset_world)), to_link_axis(axis..., q_neg_inv * q_pos)};
+  return {to_link_axis(axis, rotate(q_neg_inv, offset_world)), to_link_axis(axis, q_neg_inv * q_pos)};
 }
 
 // The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with

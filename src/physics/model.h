@@ -94,6 +94,9 @@ struct Model {
   std::vector<double> fluid_drag_cap;
 };
 
+// The axis of link l (0 x, 1 y, 2 z), from the Model's grouping.
+inline int link_axis(const Model& m, int l) { return l >= m.axis_begin[2] ? 2 : l >= m.axis_begin[1] ? 1 : 0; }
+
 // E_L of a link between voxels of moduli e1 and e2: the two half-voxels as springs in series.
 inline double link_modulus_of(double e1, double e2) { return 2.0 * e1 * e2 / (e1 + e2); }
 // The same for link l of a model, in double.

@@ -39,12 +39,19 @@ void store3(Columns<Real, kCount, kRows>& c, decltype(kCount) x, int l, Vec3R v)
   c[column_after(x, 2)][l] = v.z;
 }
 
-template <int Axis>
+// The beam forces in each end voxel's frame, with the link's axes (permuted: link_frame.h).
 void store_forces(LinkForceColumns& out, int l, const BeamForces& b, QuatR to_neg, QuatR to_pos, bool rotate_neg) {
-  store3(out, kF1x, l, from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.f1) : b.f1));
-  store3(out, kM1x, l, from_link_axis(Axis, rotate_neg ? rotate_inv(to_neg, b.m1) : b.m1));
-  store3(out, kF2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.f2)));
-  store3(out, kM2x, l, from_link_axis(Axis, rotate_inv(to_pos, b.m2)));
+  store3(out, kF1x, l, rotate_neg ? rotate_inv(to_neg, b.f1) : b.f1);
+  store3(out, kM1x, l, rotate_neg ? rotate_inv(to_neg, b.m1) : b.m1);
+  store3(out, kF2x, l, rotate_inv(to_pos, b.f2));
+  store3(out, kM2x, l, rotate_inv(to_pos, b.m2));
+}
+
+// Field `field` (0..5) of an end record, in the voxel's own axes, is this force column (of F1, M1
+// from first = kF1x, of F2, M2 from kF2x), in the link's permuted axes: from_link_axis as the
+// AxisMap says.
+LinkForce record_column(LinkForce first, const AxisMap& a, int field) {
+  return column_after(first, 3 * (field / 3) + a.to[field % 3]);
 }
 
 // Row k of the block's gathered columns (LinkGathered).
@@ -69,9 +76,9 @@ struct GatheredLink {
 }
 
 // The full scalar path: either mode, with the switch and its damping skip; its forces go into
-// row `row` of `out` (a block's or the large-angle batch's force columns). Returns the link's
-// |axial strain|, also kept in link_strain.
-template <int Axis>
+// row `row` of `out` (a block's or the large-angle batch's force columns), with the link's axes,
+// as the vectorised paths leave theirs. Returns the link's |axial strain|, also kept in
+// link_strain.
 Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkForceColumns& out, int row) {
   const LinkHistoryColumns& prev = st.history[st.current];
   LinkHistoryColumns& next = st.history[1 - st.current];
@@ -79,9 +86,12 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const double rest_length = 0.5 * (st.rest_size[n] + st.rest_size[p]);
   const Flag was_small = prev[kSmallAngle][l] != 0;
   Flag small = was_small;
-  // The kinematics in double, the beam in Real, as on the vectorised path.
-  const LinkFrame<double> fd = link_frame(Axis, Vec3(st.position[p]) - Vec3(st.position[n]), Quat(st.orientation[n]),
-                                          Quat(st.orientation[p]), rest_length, small);
+  // The kinematics in double, the beam in Real, as on the vectorised path; and as there, on the
+  // data turned into the link's axes first, so that both round alike.
+  const int axis = link_axis(m, l);
+  const LinkFrame<double> fd =
+      link_frame(0, to_link_axis(axis, Vec3(st.position[p]) - Vec3(st.position[n])),
+                 to_link_axis(axis, Quat(st.orientation[n])), to_link_axis(axis, Quat(st.orientation[p])), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
   const bool damp = st.history_valid && small == was_small;
   const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
@@ -90,7 +100,7 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
-  store_forces<Axis>(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
+  store_forces(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
   store3(next, kUx, l, u);
   store3(next, kT1x, l, t1);
   store3(next, kT2x, l, t2);
@@ -122,20 +132,23 @@ void pack_voxels(const Model& m, State& st) {
 }
 
 // The block's end-voxel data (LinkGathered, state.h): both orientations, the offset pos - neg and
-// the mean rest size, four links at a time from whole records (quaternions, poses).
-void gather(const Model& m, const State& st, LinkGatheredColumns::View g, int first, int count) {
+// the mean rest size, four links at a time from whole records (quaternions, poses). The vectors
+// and the quaternions' vector parts go in the links' permuted axes (`axis`, link_frame.h).
+void gather(const Model& m, const State& st, const AxisMap& axis, LinkGatheredColumns::View g, int first, int count) {
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(VoxelPose) == 4 * sizeof(double), "records of four");
   const int32_t* __restrict neg = m.link_neg_at.data() + first;
   const int32_t* __restrict pos = m.link_pos_at.data() + first;
-  gather_orientations(&st.link_orientation.data()->w, neg, count, g, kQnW);
-  gather_orientations(&st.link_orientation.data()->w, pos, count, g, kQpW);
+  gather_orientations(&st.link_orientation.data()->w, neg, count, axis, g, kQnW);
+  gather_orientations(&st.link_orientation.data()->w, pos, count, axis, g, kQpW);
   const double* __restrict pose = &st.link_pose.data()->x;
+  double* const offset[3] = {g[column_after(kDx, axis.to[0])], g[column_after(kDx, axis.to[1])],
+                             g[column_after(kDx, axis.to[2])]};
   lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
     lanes::Double4 pn[4], pp[4];  // x, y, z, rest of the four neg ends, then of the pos ends
     gather_detail::load4(pose, neg[a], neg[b], neg[e], neg[d], pn);
     gather_detail::load4(pose, pos[a], pos[b], pos[e], pos[d], pp);
-    lanes::store(g[kDx] + k, pp[0] - pn[0]), lanes::store(g[kDy] + k, pp[1] - pn[1]);
-    lanes::store(g[kDz] + k, pp[2] - pn[2]), lanes::store(g[kRest] + k, 0.5 * (pn[3] + pp[3]));
+    for (int i = 0; i < 3; ++i) lanes::store(offset[i] + k, pp[i] - pn[i]);
+    lanes::store(g[kRest] + k, 0.5 * (pn[3] + pp[3]));
   });
 }
 
@@ -153,17 +166,17 @@ struct BlockOut {
 // Pass 1 of the small-angle case: the link's kinematics (docs/model.md §2.2) in double, since u is a
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
-// (docs/engine.md, "Precision"). Two passes instead of one keep each loop within the vector
+// (docs/engine.md, "Precision"). The gathered data is in the link's permuted axes already (axis 0
+// below). Two passes instead of one keep each loop within the vector
 // registers (no spills). The strain of a link that changes mode is left to the scalar path. Its
 // theta1, 0 in this mode, is not stored: the scalar path takes a small-angle link's previous
 // theta1 as 0, and the large-angle paths store theirs.
-template <int Axis>
 void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::View c, const BlockOut& o, int count) {
 #pragma GCC ivdep
   for (int k = 0; k < count; ++k) {
     const GatheredLink e = gathered_row(g, k);
     const double rest = e.rest;
-    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, Axis);
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, 0);
     const bool was_small = o.prev[kSmallAngle][k] != 0;
     const bool small = next_link_mode(was_small, d, rest);
     const Vec3R u = cast<Real>(Vec3{d.x - rest, d.y, d.z});
@@ -191,9 +204,8 @@ struct BlockFlags {
   bool scalar, over;
 };
 
-// Pass 2: theta2, the beam forces, and the forces in each end voxel's frame; and the block's
-// flags, as integer OR reductions (those vectorise; conditional ones do not).
-template <int Axis>
+// Pass 2: theta2, the beam forces, and the forces in each end voxel's frame (with the link's
+// axes); and the block's flags, as integer OR reductions (those vectorise; conditional ones do not).
 BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& kc, Real valid, Real max_strain,
                               LinkLocalColumns::View c, const BlockOut& o, int count) {
   RealBits any_scalar = 0;  // flag_bits ORed
@@ -212,9 +224,7 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     const BeamForces b =
         beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, Real(0.5) * (u - pu), Vec3R{},
                     Real(0.5) * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
-    const Vec3R f1 = from_link_axis(Axis, b.f1), m1 = from_link_axis(Axis, b.m1);
-    const Vec3R f2 = from_link_axis(Axis, rotate_inv(q_rel, b.f2)), m2 = from_link_axis(Axis, rotate_inv(q_rel, b.m2));
-    store_row(o.f, k, f1, m1, f2, m2);
+    store_row(o.f, k, b.f1, b.m1, rotate_inv(q_rel, b.f2), rotate_inv(q_rel, b.m2));
     o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
     // Not small-angle before and after, or beyond the series: the scalar path redoes it.
     const Real scalar = r2 < Real(kAtanSeriesLimit) ? c[kScalar][k] : Real(1);
@@ -227,22 +237,20 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
 
 // Row k of a block (link first + k) into the next row of the large-angle batch.
 void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstView g, LinkHistoryColumns::ConstView prev,
-                        int axis, int first, int k) {
+                        int first, int k) {
   const int n = st.n_large++, l = first + k;
   st.large_link[n] = l;
   for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
-  st.large_axis[kIsY][n] = axis == 1, st.large_axis[kIsZ][n] = axis == 2;
   for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = prev[column_after(kUx, x)][k];
   st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
   st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
 }
 
 // Appends the block's links left to the scalar path that were large-angle to the large-angle
-// batch (state.h): their gathered data, axis, history and constants, packed in order. Returns how
+// batch (state.h): their gathered data, history and constants, packed in order. Returns how
 // many others the block leaves to the scalar path (small-angle before: they switch mode or turn
 // beyond the series). The test is a vectorised loop into one byte per row (1: to the batch, 2:
 // scalar), read back eight rows at a time: most words are 0.
-template <int Axis>
 int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g,
                         const BlockOut& o, int first, int count) {
   alignas(8) uint8_t take[kLinkBlock];
@@ -254,7 +262,7 @@ int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c
     std::memcpy(&bits, take + w, sizeof bits);
     for (; bits != 0; bits &= bits - 1) {
       const int at = std::countr_zero(bits);
-      if (at % 8 == 0) add_to_large_batch(m, st, g, o.prev, Axis, first, w + at / 8);
+      if (at % 8 == 0) add_to_large_batch(m, st, g, o.prev, first, w + at / 8);
       else ++scalar;
     }
   }
@@ -262,15 +270,14 @@ int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c
 }
 
 // Pass 3a, for the batch: link_frame's large-angle kinematics in double (the same formulas,
-// without branches; the axis by its masks), into the scratch in Real. A link that enters
+// without branches; the gathered data in the link's axes), into the scratch in Real. A link that enters
 // small-angle mode, or turns beyond the series, is marked for the scalar path.
-void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::ConstView axis, int n,
-                            LinkLargeColumns::View c) {
+void large_angle_kinematics(LinkGatheredColumns::ConstView g, int n, LinkLargeColumns::View c) {
 #pragma GCC ivdep
   for (int j = 0; j < n; ++j) {
     const GatheredLink e = gathered_row(g, j);
-    const double rest = e.rest, is_y = axis[kIsY][j], is_z = axis[kIsZ][j];
-    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, is_y, is_z);
+    const double rest = e.rest;
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, 0);
     const Quat q_a = rotation_onto_x(d);
     const Quat q2 = q_a * q_rel;
     const SeriesRotation<double> t1 = rotation_vector_series(q_a), t2 = rotation_vector_series(q2);
@@ -288,11 +295,10 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, LinkAxisColumns::C
     // vectorising the loop.
     const double beyond = std::max(t1.r2 < kAtanSeriesLimit ? 0.0 : 1.0, t2.r2 < kAtanSeriesLimit ? 0.0 : 1.0);
     c[kLargeScalar][j] = static_cast<Real>(next_link_mode(false, d, rest) ? 1.0 : beyond);
-    c[kLargeIsY][j] = static_cast<Real>(is_y), c[kLargeIsZ][j] = static_cast<Real>(is_z);
   }
 }
 
-// Pass 3b: their beam forces, in each end voxel's frame, as the scalar path's.
+// Pass 3b: their beam forces, in each end voxel's frame with the link's axes, as the scalar path's.
 void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, LinkLargeInColumns::ConstView in,
                         Real valid, int n, LinkForceColumns::View f) {
 #pragma GCC ivdep
@@ -308,35 +314,23 @@ void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, 
                                      valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
     const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
     const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
-    const Real is_y = c[kLargeIsY][j], is_z = c[kLargeIsZ][j];
-    const Vec3R f1 = from_link_axis(is_y, is_z, rotate_inv(to_neg, b.f1));
-    const Vec3R m1 = from_link_axis(is_y, is_z, rotate_inv(to_neg, b.m1));
-    const Vec3R f2 = from_link_axis(is_y, is_z, rotate_inv(to_pos, b.f2));
-    const Vec3R m2 = from_link_axis(is_y, is_z, rotate_inv(to_pos, b.m2));
-    store_row(f, j, f1, m1, f2, m2);
+    store_row(f, j, rotate_inv(to_neg, b.f1), rotate_inv(to_neg, b.m1), rotate_inv(to_pos, b.f2),
+              rotate_inv(to_pos, b.m2));
   }
 }
 
-// Link l on the scalar path, whatever its axis, into row `row` of `out`.
-Real link_scalar_any_axis(const Model& m, State& st, const BeamConstants& k, int axis, int l, LinkForceColumns& out,
-                          int row) {
-  if (axis == 1) return link_scalar<1>(m, st, k, l, out, row);
-  if (axis == 2) return link_scalar<2>(m, st, k, l, out, row);
-  return link_scalar<0>(m, st, k, l, out, row);
-}
-
-// Pass 3c: the batch's results into its links' history, strain and end records; the links it
-// marked go through the scalar path first (into the batch's force rows). Returns whether one
-// broke the strain limit.
+// Pass 3c: the batch's results into its links' history, strain and end records (in the voxels'
+// own axes); the links it marked go through the scalar path first (into the batch's force rows).
+// Returns whether one broke the strain limit.
 bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n, Real max_strain) {
   const LinkLargeColumns& c = st.link_large;
   LinkHistoryColumns& next = st.history[1 - st.current];
+  const AxisMap maps[3] = {axis_map(0), axis_map(1), axis_map(2)};
   bool over = false;
   for (int j = 0; j < n; ++j) {
     const int l = st.large_link[j];
     if (c[kLargeScalar][j] != 0) {
-      const int axis = st.large_axis[kIsY][j] != 0 ? 1 : st.large_axis[kIsZ][j] != 0 ? 2 : 0;
-      over |= !(link_scalar_any_axis(m, st, kc, axis, l, st.large_force, j) <= max_strain);
+      over |= !(link_scalar(m, st, kc, l, st.large_force, j) <= max_strain);
     } else {
       next[kUx][l] = c[kLargeUx][j], next[kUy][l] = 0, next[kUz][l] = 0;
       next[kT1x][l] = c[kLargeT1x][j], next[kT1y][l] = c[kLargeT1y][j], next[kT1z][l] = c[kLargeT1z][j];
@@ -346,9 +340,10 @@ bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n
       st.link_strain[l] = strain;
       over |= !(strain <= max_strain);
     }
+    const AxisMap& a = maps[link_axis(m, l)];
     for (int x = 0; x < 6; ++x) {
-      st.link_end_force[neg_end(l)].v[x] = st.large_force[column_after(kF1x, x)][j];
-      st.link_end_force[pos_end(l)].v[x] = st.large_force[column_after(kF2x, x)][j];
+      st.link_end_force[neg_end(l)].v[x] = st.large_force[record_column(kF1x, a, x)][j];
+      st.link_end_force[pos_end(l)].v[x] = st.large_force[record_column(kF2x, a, x)][j];
     }
   }
   return over;
@@ -363,54 +358,52 @@ bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real 
   // batch left there, or the zeros of make_state (NaNs from them cost nothing and go nowhere):
   // only the first n rows are stored.
   const int padded = (n + 7) / 8 * 8;
-  large_angle_kinematics(st.large_gathered.view(), st.large_axis.view(), padded, st.link_large.view());
+  large_angle_kinematics(st.large_gathered.view(), padded, st.link_large.view());
   large_angle_forces(kc, st.link_large.view(), st.large_in.view(), damping_valid(st), padded, st.large_force.view());
   st.n_large = 0;
   return store_large_angle(m, st, kc, n, max_strain);
 }
 
-// The block's force columns into the links' end records (LinkEndForce, model.h): F1, M1 into
-// the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
+// The block's force columns into the links' end records (LinkEndForce, model.h), in the voxels'
+// own axes (from the links', `axis`): F1, M1 into the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
 // group past `count` reads rows the block has but does not use, and stores only the links it
 // has. The float build writes whole records, the pads with copies of other numbers (a row past
 // `count` may lend them its stale ones); the double build leaves the pads 0. Nothing reads them.
-void store_end_forces(LinkForceColumns::ConstView f, LinkEndForce* __restrict out, int count) {
-  const auto six_from = [f](LinkForce first) {
-    return std::array<const Real*, 6>{f[first], f[column_after(first, 1)], f[column_after(first, 2)],
-                                      f[column_after(first, 3)], f[column_after(first, 4)], f[column_after(first, 5)]};
-  };
-  const std::array<const Real*, 6> ends[2] = {six_from(kF1x), six_from(kF2x)};  // neg, pos
+void store_end_forces(LinkForceColumns::ConstView f, const AxisMap& axis, LinkEndForce* __restrict out, int count) {
+  std::array<const Real*, 6> ends[2];  // neg, pos
+  for (int x = 0; x < 6; ++x) ends[0][x] = f[record_column(kF1x, axis, x)], ends[1][x] = f[record_column(kF2x, axis, x)];
   for (int k = 0; k < count; k += 8)
     for (int end = 0; end < 2; ++end)
       lanes::columns_to_records(ends[end], k, out[2 * k + end].v, 2 * LinkEndForce::kFields, std::min(8, count - k));
 }
 
-// Returns whether a link of the axis broke the strain limit.
-template <int Axis>
-bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
+// Returns whether a link of the axis broke the strain limit. One compiled loop for the three axes:
+// the gather and the records permute them (AxisMap).
+bool links_of_axis(const Model& m, State& st, const BeamConstants& k, int axis) {
+  const AxisMap map = axis_map(axis);
   const Real max_strain = static_cast<Real>(m.settings.max_strain);
   bool over = false;
   const LinkGatheredColumns::View g = st.link_gathered.view();
   const LinkLocalColumns::View c = st.link_local.view();
   const LinkHistoryColumns& prev = st.history[st.current];
   LinkHistoryColumns& next = st.history[1 - st.current];
-  for (int first = m.axis_begin[Axis]; first < m.axis_begin[Axis + 1]; first += kLinkBlock) {
-    const int count = std::min(kLinkBlock, m.axis_begin[Axis + 1] - first);
-    gather(m, st, g, first, count);
+  for (int first = m.axis_begin[axis]; first < m.axis_begin[axis + 1]; first += kLinkBlock) {
+    const int count = std::min(kLinkBlock, m.axis_begin[axis + 1] - first);
+    gather(m, st, map, g, first, count);
     const BlockOut o{st.link_block_force.view(), next.view(first), prev.view(first), st.link_strain.data() + first};
-    small_angle_kinematics<Axis>(g, c, o, count);
+    small_angle_kinematics(g, c, o, count);
     const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
-    const BlockFlags flags = small_angle_forces<Axis>(link, k, damping_valid(st), max_strain, c, o, count);
+    const BlockFlags flags = small_angle_forces(link, k, damping_valid(st), max_strain, c, o, count);
     over |= flags.over;
     if (flags.scalar) {
       if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, k, max_strain);
-      if (collect_large_angle<Axis>(m, st, c, g, o, first, count) > 0)
+      if (collect_large_angle(m, st, c, g, o, first, count) > 0)
         for (int j = 0; j < count; ++j)
           if (c[kScalar][j] != 0 && o.prev[kSmallAngle][j] != 0)
-            over |= !(link_scalar<Axis>(m, st, k, first + j, st.link_block_force, j) <= max_strain);
+            over |= !(link_scalar(m, st, k, first + j, st.link_block_force, j) <= max_strain);
     }
-    store_end_forces(st.link_block_force.view(), st.link_end_force.data() + neg_end(first), count);
+    store_end_forces(st.link_block_force.view(), map, st.link_end_force.data() + neg_end(first), count);
   }
   return over;
 }
@@ -420,7 +413,8 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k) {
 void stage_links(const Model& m, State& st) {
   pack_voxels(m, st);
   const BeamConstants k(m.s);
-  bool over = links_of_axis<0>(m, st, k) | links_of_axis<1>(m, st, k) | links_of_axis<2>(m, st, k);
+  bool over = false;
+  for (int axis = 0; axis < 3; ++axis) over |= links_of_axis(m, st, k, axis);
   over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links
   st.current = 1 - st.current;
   st.history_valid = true;

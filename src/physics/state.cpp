@@ -39,7 +39,6 @@ State make_state(const Model& m) {
   st.link_block_force.resize();
   st.large_link.assign(kLinkBlock, 0);
   st.large_gathered.resize();
-  st.large_axis.resize();
   st.large_in.resize();
   st.link_large.resize();
   st.large_force.resize();

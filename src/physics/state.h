@@ -23,7 +23,8 @@ using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
 // scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
 // mean rest size), what the kinematics pass leaves to the forces pass in Real (u, q_rel, 1/rest,
 // and the flag for the scalar path), and the forces in columns (F1, M1 on the neg end, F2, M2 on
-// the pos end) before they go into the LinkEndForce records. docs/engine.md, "The link stage,
+// the pos end) before they go into the LinkEndForce records. The vectors in these columns are in
+// the links' permuted axes (link_frame.h), the records' in the voxels' own. docs/engine.md, "The link stage,
 // laid out for SIMD".
 inline constexpr int kLinkBlock = 128;
 enum LinkGathered : int { kDx, kDy, kDz, kQnW, kQnX, kQnY, kQnZ, kQpW, kQpX, kQpY, kQpZ, kRest, kGatheredColumns };
@@ -35,15 +36,12 @@ using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
 // The large-angle pass works on a batch of up to kLinkBlock links of every axis, gathered from
 // the blocks as they go and computed once the batch is full or the last block is done, so that its
 // loops run on whole vectors (~5 such links a block in the paper's evaluation). Per batch row:
-// the link (State::large_link), its gathered data (large_gathered), its axis as 0/1 masks in
-// double (large_axis, for the kinematics loop), and, in Real, its history and constants
-// (large_in), so that both loops read in order. What the kinematics loop leaves to the forces
-// loop, in Real (link_large): the axial displacement, both end rotations, the link frame as each
-// end voxel sees it, 1/rest, 1 where the link is left to the scalar path, and the axis masks again
-// (in Real: each loop keeps one lane width). The forces go into a LinkForceColumns of their own
+// the link (State::large_link), its gathered data (large_gathered, in the link's permuted axes as
+// the block's), and, in Real, its history and constants (large_in), so that both loops read in
+// order. What the kinematics loop leaves to the forces loop, in Real (link_large): the axial
+// displacement, both end rotations, the link frame as each end voxel sees it, 1/rest, and 1
+// where the link is left to the scalar path. The forces go into a LinkForceColumns of their own
 // (large_force).
-enum LinkAxisMask : int { kIsY, kIsZ, kAxisMasks };
-using LinkAxisColumns = Columns<double, kAxisMasks, kLinkBlock>;
 enum LinkLargeIn : int {
   kInUx, kInUy, kInUz, kInT1x, kInT1y, kInT1z, kInT2x, kInT2y, kInT2z,
   kInModulus, kInModulusSqrt, kInDampNeg, kInDampPos, kLargeInColumns
@@ -53,7 +51,7 @@ static_assert(kInT2z - kInUx == kT2z - kUx, "large_in starts with the history's 
 enum LinkLarge : int {
   kLargeUx, kLargeT1x, kLargeT1y, kLargeT1z, kLargeT2x, kLargeT2y, kLargeT2z,
   kLargeNegW, kLargeNegX, kLargeNegY, kLargeNegZ, kLargePosW, kLargePosX, kLargePosY, kLargePosZ,
-  kLargeInvRest, kLargeScalar, kLargeIsY, kLargeIsZ, kLargeColumns
+  kLargeInvRest, kLargeScalar, kLargeColumns
 };
 using LinkLargeColumns = Columns<Real, kLargeColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
@@ -102,7 +100,6 @@ struct State {
   std::vector<int32_t> large_link;  // the large-angle batch (kLinkBlock rows): its links
   int n_large = 0;                   // and how many it holds
   LinkGatheredColumns large_gathered;
-  LinkAxisColumns large_axis;
   LinkLargeInColumns large_in;
   LinkLargeColumns link_large;
   LinkForceColumns large_force;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -104,7 +105,6 @@ TEST(Model, TimeStepFollowsTheStiffestLink) {
 }
 
 // The axis of link l (links are grouped by axis: Model::axis_begin).
-int link_axis(const physics::Model& m, int l) { return l < m.axis_begin[1] ? 0 : l < m.axis_begin[2] ? 1 : 2; }
 
 // Positions and orientations of a rigidly rotated lattice.
 void rotate_rigidly(const physics::Model& m, physics::State& st, physics::Quat q) {
@@ -207,14 +207,12 @@ struct ReferenceLink {
   double strain;
   physics::Vec3 force[4];
 };
-ReferenceLink reference_link(const physics::Model& m, const physics::State& st, int l, physics::Flag& mode) {
-  const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
-  const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
-  const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-  const physics::Quat qn = st.orientation[n], qp = st.orientation[p];
-  ReferenceLink r{physics::link_frame<double>(axis, offset, qn, qp, rest, mode), 0, {}};
-  const physics::LinkFrame<double>& f = r.frame;
-  r.strain = std::abs(f.u.x / rest);
+// The strain and loads of a link in frame f (its permuted axes), undone into the voxels' axes by
+// from_axis.
+template <class FromAxis>
+ReferenceLink loads_of_frame(const physics::Model& m, int l, const physics::LinkFrame<double>& f, double rest,
+                             FromAxis from_axis) {
+  ReferenceLink r{f, std::abs(f.u.x / rest), {}};
   const physics::BeamForces b = physics::beam_forces(
       physics::BeamConstants(m.s), m.link_modulus[l], m.link_modulus_sqrt[l], static_cast<physics::Real>(1 / rest),
       physics::cast<physics::Real>(f.u), physics::cast<physics::Real>(f.theta1), physics::cast<physics::Real>(f.theta2),
@@ -222,8 +220,40 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
   const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
   const physics::Vec3R in_voxel[4] = {physics::rotate_inv(to_neg, b.f1), physics::rotate_inv(to_neg, b.m1),
                                       physics::rotate_inv(to_pos, b.f2), physics::rotate_inv(to_pos, b.m2)};
-  for (int e = 0; e < 4; ++e) r.force[e] = physics::cast<double>(physics::from_link_axis(axis, in_voxel[e]));
+  for (int e = 0; e < 4; ++e) r.force[e] = physics::cast<double>(from_axis(in_voxel[e]));
   return r;
+}
+ReferenceLink reference_link(const physics::Model& m, const physics::State& st, int l, physics::Flag& mode) {
+  const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
+  const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
+  const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
+  const physics::Quat qn = st.orientation[n], qp = st.orientation[p];
+  return loads_of_frame(m, l, physics::link_frame<double>(axis, offset, qn, qp, rest, mode), rest,
+                        [axis](physics::Vec3R v) { return physics::from_link_axis(axis, v); });
+}
+
+// docs/model.md's words for the y- and z-link frames, (x,y,z) -> (y,-x,z) and (z,y,-x), and their
+// inverses; the engine turns them a quarter turn further about the link axis (link_frame.h).
+template <class T> physics::Vec3T<T> model_to_axis(int axis, physics::Vec3T<T> v) {
+  return axis == 1 ? physics::Vec3T<T>{v.y, -v.x, v.z} : physics::Vec3T<T>{v.z, v.y, -v.x};
+}
+template <class T> physics::Vec3T<T> model_from_axis(int axis, physics::Vec3T<T> v) {
+  return axis == 1 ? physics::Vec3T<T>{-v.y, v.x, v.z} : physics::Vec3T<T>{-v.z, v.y, v.x};
+}
+physics::Quat model_to_axis(int axis, physics::Quat q) {
+  const physics::Vec3 v = model_to_axis(axis, physics::Vec3{q.x, q.y, q.z});
+  return {q.w, v.x, v.y, v.z};
+}
+// reference_link for a y- or z-link in docs/model.md's frame: the world data turned by its map,
+// then the x-link's formulas.
+ReferenceLink model_frame_link(const physics::Model& m, const physics::State& st, int l, physics::Flag& mode) {
+  const int axis = link_axis(m, l), n = m.link_neg[l], p = m.link_pos[l];
+  const physics::Vec3 offset = physics::Vec3(st.position[p]) - physics::Vec3(st.position[n]);
+  const double rest = 0.5 * (st.rest_size[n] + st.rest_size[p]);
+  const physics::LinkFrame<double> f =
+      physics::link_frame<double>(0, model_to_axis(axis, offset), model_to_axis(axis, physics::Quat(st.orientation[n])),
+                                  model_to_axis(axis, physics::Quat(st.orientation[p])), rest, mode);
+  return loads_of_frame(m, l, f, rest, [axis](physics::Vec3R v) { return model_from_axis(axis, v); });
 }
 
 // Every path of the link stage (LinkPaths) against reference_link, link by link, on a perturbed
@@ -288,6 +318,40 @@ TEST(Links, ScalarPathMatchesTheDoubleFrame) {
   const LinkPaths paths = links_against_the_double_frame(0.15, 0.2, 0.8);
   EXPECT_GE(paths.switches, 20);
   EXPECT_GE(paths.beyond, 1);
+}
+
+// The engine's cyclic link axes and docs/model.md's (y,-x,z), (z,y,-x) differ by a quarter turn
+// about the link axis, under which the square beam's loads and its mode test do not change: the
+// same modes, strains and loads in the voxels' frames, on perturbed 3x3x3 blocks (small and large
+// perturbations: links in both modes). The loads' tolerances are links_against_the_double_frame's
+// (the frames differ in rounding only). The strain comes from the double frame in both builds: the
+// two frames sum |d| in other orders, an ulp or two of the rest length apart, ~2e-16 of strain
+// (measured 1.7e-16); 1e-14 allows for 50. Returns how many links were compared in large- and
+// small-angle mode.
+std::array<int, 2> cyclic_against_model_axes(double shift, double turn) {
+  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  std::vector<physics::Flag> was_small;
+  const physics::State st = perturbed_state(m, shift, turn, was_small);
+  const bool in_float = std::is_same_v<physics::Real, float>;
+  const double tol = in_float ? 1e-5 : 1e-10;
+  std::array<int, 2> modes = {0, 0};
+  for (int l = m.axis_begin[1]; l < m.n_links(); ++l) {
+    physics::Flag engine_mode = was_small[l], model_mode = was_small[l];
+    const ReferenceLink engine = reference_link(m, st, l, engine_mode), model = model_frame_link(m, st, l, model_mode);
+    EXPECT_EQ(engine_mode, model_mode) << "link " << l;
+    ++modes[engine_mode != 0];
+    EXPECT_NEAR(engine.strain, model.strain, 1e-14) << "link " << l;
+    for (int e = 0; e < 4; ++e) {
+      const physics::Vec3 w = model.force[e], got = engine.force[e];
+      const double scale = std::max({std::abs(w.x), std::abs(w.y), std::abs(w.z)});
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR((&got.x)[c], (&w.x)[c], tol * scale) << "link " << l << " load " << e;
+    }
+  }
+  return modes;
+}
+TEST(Links, CyclicAxesGiveTheModelsLoads) {
+  EXPECT_GE(cyclic_against_model_axes(0.01, 0.02)[1], 20);  // small-angle links
+  EXPECT_GE(cyclic_against_model_axes(0.15, 0.2)[0], 20);   // large-angle links
 }
 
 // stage_voxels sums each voxel's six face records four voxels at a time (the last group of the
