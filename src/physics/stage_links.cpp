@@ -80,11 +80,10 @@ struct GatheredLink {
 // as the vectorised paths leave theirs. Returns the link's |axial strain|, also kept in
 // link_strain.
 Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkForceColumns& out, int row) {
-  const LinkHistoryColumns& prev = st.history[st.current];
-  LinkHistoryColumns& next = st.history[1 - st.current];
+  LinkHistoryColumns& hist = st.history;  // read before it is written, as the vectorised passes do
   const int n = m.link_neg[l], p = m.link_pos[l];
   const double rest_length = 0.5 * (st.rest_size[n] + st.rest_size[p]);
-  const Flag was_small = prev[kSmallAngle][l] != 0;
+  const Flag was_small = hist[kSmallAngle][l] != 0;
   Flag small = was_small;
   // The kinematics in double, the beam in Real, as on the vectorised path; and as there, on the
   // data turned into the link's axes first, so that both round alike.
@@ -94,17 +93,17 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
                  to_link_axis(axis, Quat(st.orientation[n])), to_link_axis(axis, Quat(st.orientation[p])), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
   const bool damp = st.history_valid && small == was_small;
-  const Vec3R du = Real(0.5) * (u - load3(prev, kUx, l));
-  const Vec3R prev_t1 = was_small ? Vec3R{} : load3(prev, kT1x, l);  // 0 in small-angle mode, not stored
-  const Vec3R d1 = Real(0.5) * (t1 - prev_t1), d2 = Real(0.5) * (t2 - load3(prev, kT2x, l));
+  const Vec3R du = u - load3(hist, kUx, l);
+  const Vec3R prev_t1 = was_small ? Vec3R{} : load3(hist, kT1x, l);  // 0 in small-angle mode, not stored
+  const Vec3R d1 = t1 - prev_t1, d2 = t2 - load3(hist, kT2x, l);
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
   const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
   store_forces(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
-  store3(next, kUx, l, u);
-  store3(next, kT1x, l, t1);
-  store3(next, kT2x, l, t2);
-  next[kSmallAngle][l] = static_cast<Real>(small);
+  store3(hist, kUx, l, u);
+  store3(hist, kT1x, l, t1);
+  store3(hist, kT2x, l, t2);
+  hist[kSmallAngle][l] = static_cast<Real>(small);
   return st.link_strain[l] = std::abs(u.x * inv_rest);
 }
 
@@ -155,29 +154,36 @@ void gather(const Model& m, const State& st, const AxisMap& axis, LinkGatheredCo
 // 1 once there is a previous step to difference against (the bond dashpots), else 0.
 Real damping_valid(const State& st) { return st.history_valid ? Real(1) : Real(0); }
 
-// Output and history columns of one block, as restrict pointers for the vectorised loops.
+// Output and history columns of one block, as restrict pointers for the vectorised loops. The
+// history is updated in place: each row is read before it is written, in the same iteration.
 struct BlockOut {
   LinkForceColumns::View f;
-  LinkHistoryColumns::View next;
-  LinkHistoryColumns::ConstView prev;
+  LinkHistoryColumns::View hist;
   Real* __restrict strain;
 };
+
+// The block's rows for the paths after the vectorised passes (LinkLocal's kScalar): small-angle
+// before and after, done; large-angle before, to the large-angle batch; small-angle before and
+// switching mode or turning beyond the series, to the scalar path. Those the passes leave keep
+// their history as it was, which the later paths read.
+inline constexpr Real kDone = 0, kToBatch = 1, kToScalar = 2;
 
 // Pass 1 of the small-angle case: the link's kinematics (docs/model.md §2.2) in double, since u is a
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
 // (docs/engine.md, "Precision"). The gathered data is in the link's permuted axes already (axis 0
 // below). Two passes instead of one keep each loop within the vector
-// registers (no spills). The strain of a link that changes mode is left to the scalar path. Its
-// theta1, 0 in this mode, is not stored: the scalar path takes a small-angle link's previous
-// theta1 as 0, and the large-angle paths store theirs.
+// registers (no spills). The strain of a link that changes mode is left to the scalar path. It
+// writes no history (pass 2 does, for the rows done). A small-angle link's theta1, 0 in this mode,
+// is not stored: the scalar path takes its previous theta1 as 0, and the large-angle paths store
+// theirs.
 void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::View c, const BlockOut& o, int count) {
 #pragma GCC ivdep
   for (int k = 0; k < count; ++k) {
     const GatheredLink e = gathered_row(g, k);
     const double rest = e.rest;
     const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, 0);
-    const bool was_small = o.prev[kSmallAngle][k] != 0;
+    const bool was_small = o.hist[kSmallAngle][k] != 0;
     const bool small = next_link_mode(was_small, d, rest);
     const Vec3R u = cast<Real>(Vec3{d.x - rest, d.y, d.z});
     const Real inv_rest = static_cast<Real>(1.0 / rest);
@@ -186,11 +192,9 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
     c[kLocalUx][k] = u.x, c[kLocalUy][k] = u.y, c[kLocalUz][k] = u.z;
     const QuatR q = cast<Real>(q_rel);
     c[kRelW][k] = q.w, c[kRelX][k] = q.x, c[kRelY][k] = q.y, c[kRelZ][k] = q.z;
-    o.next[kUx][k] = u.x, o.next[kUy][k] = u.y, o.next[kUz][k] = u.z;
-    o.next[kSmallAngle][k] = 1;
     const Real strain = stays_small ? std::abs(u.x * inv_rest) : Real(0);
     o.strain[k] = strain;
-    c[kScalar][k] = stays_small ? Real(0) : Real(1);
+    c[kScalar][k] = stays_small ? kDone : was_small ? kToScalar : kToBatch;
   }
 }
 
@@ -219,16 +223,20 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     const QuatR q_rel{c[kRelW][k], c[kRelX][k], c[kRelY][k], c[kRelZ][k]};
     const Real inv_rest = c[kInvRest][k];
     const auto [t2, r2] = rotation_vector_series(q_rel);
-    const Vec3R pu{o.prev[kUx][k], o.prev[kUy][k], o.prev[kUz][k]};
-    const Vec3R pt2{o.prev[kT2x][k], o.prev[kT2y][k], o.prev[kT2z][k]};
+    const Vec3R pu{o.hist[kUx][k], o.hist[kUy][k], o.hist[kUz][k]};
+    const Vec3R pt2{o.hist[kT2x][k], o.hist[kT2y][k], o.hist[kT2z][k]};
     const BeamForces b =
-        beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, Real(0.5) * (u - pu), Vec3R{},
-                    Real(0.5) * (t2 - pt2), valid * link.damp_neg[k], valid * link.damp_pos[k]);
+        beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, u - pu, Vec3R{}, t2 - pt2,
+                    valid * link.damp_neg[k], valid * link.damp_pos[k]);
     store_row(o.f, k, b.f1, b.m1, rotate_inv(q_rel, b.f2), rotate_inv(q_rel, b.m2));
-    o.next[kT2x][k] = t2.x, o.next[kT2y][k] = t2.y, o.next[kT2z][k] = t2.z;
-    // Not small-angle before and after, or beyond the series: the scalar path redoes it.
-    const Real scalar = r2 < Real(kAtanSeriesLimit) ? c[kScalar][k] : Real(1);
+    // Beyond the series, a row that was done goes to the scalar path.
+    const Real path = c[kScalar][k], beyond = path == kDone ? kToScalar : path;
+    const Real scalar = r2 < Real(kAtanSeriesLimit) ? path : beyond;
     c[kScalar][k] = scalar;
+    const bool done = scalar == kDone;  // only these rows' history moves on here
+    o.hist[kUx][k] = done ? u.x : pu.x, o.hist[kUy][k] = done ? u.y : pu.y, o.hist[kUz][k] = done ? u.z : pu.z;
+    o.hist[kT2x][k] = done ? t2.x : pt2.x, o.hist[kT2y][k] = done ? t2.y : pt2.y;
+    o.hist[kT2z][k] = done ? t2.z : pt2.z;
     any_scalar |= flag_bits(scalar);
     any_over |= static_cast<RealBits>(max_bits - std::bit_cast<RealSignedBits>(o.strain[k]));
   }
@@ -236,12 +244,12 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
 }
 
 // Row k of a block (link first + k) into the next row of the large-angle batch.
-void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstView g, LinkHistoryColumns::ConstView prev,
+void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstView g, LinkHistoryColumns::ConstView hist,
                         int first, int k) {
   const int n = st.n_large++, l = first + k;
   st.large_link[n] = l;
   for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
-  for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = prev[column_after(kUx, x)][k];
+  for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = hist[column_after(kUx, x)][k];
   st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
   st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
 }
@@ -254,7 +262,7 @@ void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstVie
 int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g,
                         const BlockOut& o, int first, int count) {
   alignas(8) uint8_t take[kLinkBlock];
-  for (int k = 0; k < count; ++k) take[k] = c[kScalar][k] != 0 ? (o.prev[kSmallAngle][k] != 0 ? 2 : 1) : 0;
+  for (int k = 0; k < count; ++k) take[k] = c[kScalar][k] == kToScalar ? 2 : c[kScalar][k] == kToBatch ? 1 : 0;
   std::fill(take + count, take + (count + 7) / 8 * 8, uint8_t{0});
   int scalar = 0;
   for (int w = 0; w < count; w += 8) {
@@ -262,7 +270,7 @@ int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c
     std::memcpy(&bits, take + w, sizeof bits);
     for (; bits != 0; bits &= bits - 1) {
       const int at = std::countr_zero(bits);
-      if (at % 8 == 0) add_to_large_batch(m, st, g, o.prev, first, w + at / 8);
+      if (at % 8 == 0) add_to_large_batch(m, st, g, o.hist, first, w + at / 8);
       else ++scalar;
     }
   }
@@ -310,7 +318,7 @@ void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, 
     const Vec3R pt1{in[kInT1x][j], in[kInT1y][j], in[kInT1z][j]};
     const Vec3R pt2{in[kInT2x][j], in[kInT2y][j], in[kInT2z][j]};
     const BeamForces b = beam_forces(kc, in[kInModulus][j], in[kInModulusSqrt][j], c[kLargeInvRest][j], u, t1, t2,
-                                     Real(0.5) * (u - pu), Real(0.5) * (t1 - pt1), Real(0.5) * (t2 - pt2),
+                                     u - pu, t1 - pt1, t2 - pt2,
                                      valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
     const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
     const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
@@ -324,7 +332,7 @@ void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, 
 // Returns whether one broke the strain limit.
 bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n, Real max_strain) {
   const LinkLargeColumns& c = st.link_large;
-  LinkHistoryColumns& next = st.history[1 - st.current];
+  LinkHistoryColumns& hist = st.history;
   const AxisMap maps[3] = {axis_map(0), axis_map(1), axis_map(2)};
   bool over = false;
   for (int j = 0; j < n; ++j) {
@@ -332,10 +340,10 @@ bool store_large_angle(const Model& m, State& st, const BeamConstants& kc, int n
     if (c[kLargeScalar][j] != 0) {
       over |= !(link_scalar(m, st, kc, l, st.large_force, j) <= max_strain);
     } else {
-      next[kUx][l] = c[kLargeUx][j], next[kUy][l] = 0, next[kUz][l] = 0;
-      next[kT1x][l] = c[kLargeT1x][j], next[kT1y][l] = c[kLargeT1y][j], next[kT1z][l] = c[kLargeT1z][j];
-      next[kT2x][l] = c[kLargeT2x][j], next[kT2y][l] = c[kLargeT2y][j], next[kT2z][l] = c[kLargeT2z][j];
-      next[kSmallAngle][l] = 0;
+      hist[kUx][l] = c[kLargeUx][j], hist[kUy][l] = 0, hist[kUz][l] = 0;
+      hist[kT1x][l] = c[kLargeT1x][j], hist[kT1y][l] = c[kLargeT1y][j], hist[kT1z][l] = c[kLargeT1z][j];
+      hist[kT2x][l] = c[kLargeT2x][j], hist[kT2y][l] = c[kLargeT2y][j], hist[kT2z][l] = c[kLargeT2z][j];
+      hist[kSmallAngle][l] = 0;
       const Real strain = std::abs(c[kLargeUx][j] * c[kLargeInvRest][j]);
       st.link_strain[l] = strain;
       over |= !(strain <= max_strain);
@@ -385,12 +393,11 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k, int axis) 
   bool over = false;
   const LinkGatheredColumns::View g = st.link_gathered.view();
   const LinkLocalColumns::View c = st.link_local.view();
-  const LinkHistoryColumns& prev = st.history[st.current];
-  LinkHistoryColumns& next = st.history[1 - st.current];
+  LinkHistoryColumns& hist = st.history;
   for (int first = m.axis_begin[axis]; first < m.axis_begin[axis + 1]; first += kLinkBlock) {
     const int count = std::min(kLinkBlock, m.axis_begin[axis + 1] - first);
     gather(m, st, map, g, first, count);
-    const BlockOut o{st.link_block_force.view(), next.view(first), prev.view(first), st.link_strain.data() + first};
+    const BlockOut o{st.link_block_force.view(), hist.view(first), st.link_strain.data() + first};
     small_angle_kinematics(g, c, o, count);
     const BlockConstants link{m.link_modulus.data() + first, m.link_modulus_sqrt.data() + first,
                               m.link_damp_neg.data() + first, m.link_damp_pos.data() + first};
@@ -400,7 +407,7 @@ bool links_of_axis(const Model& m, State& st, const BeamConstants& k, int axis) 
       if (st.n_large + count > kLinkBlock) over |= flush_large_angle(m, st, k, max_strain);
       if (collect_large_angle(m, st, c, g, o, first, count) > 0)
         for (int j = 0; j < count; ++j)
-          if (c[kScalar][j] != 0 && o.prev[kSmallAngle][j] != 0)
+          if (c[kScalar][j] == kToScalar)
             over |= !(link_scalar(m, st, k, first + j, st.link_block_force, j) <= max_strain);
     }
     store_end_forces(st.link_block_force.view(), map, st.link_end_force.data() + neg_end(first), count);
@@ -416,7 +423,6 @@ void stage_links(const Model& m, State& st) {
   bool over = false;
   for (int axis = 0; axis < 3; ++axis) over |= links_of_axis(m, st, k, axis);
   over |= flush_large_angle(m, st, k, static_cast<Real>(m.settings.max_strain));  // the batch's last links
-  st.current = 1 - st.current;
   st.history_valid = true;
   if (over) {
     const int worst = largest_strain_link(st);

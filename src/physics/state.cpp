@@ -29,10 +29,8 @@ State make_state(const Model& m) {
   for (int i = 0; i < n; ++i)
     if (m.initial_velocity[i].x != 0 || m.initial_velocity[i].y != 0) st.stuck[i] = 0;
 
-  for (LinkHistoryColumns& h : st.history) {
-    h.resize(nl);
-    std::fill_n(h[kSmallAngle], nl, Real(1));  // links start in small-angle mode
-  }
+  st.history.resize(nl);
+  std::fill_n(st.history[kSmallAngle], nl, Real(1));  // links start in small-angle mode
   st.link_end_force.assign(2 * nl + 1, LinkEndForce{});
   st.link_gathered.resize();
   st.link_local.resize();
@@ -67,7 +65,7 @@ State make_state(const Model& m) {
   return st;
 }
 
-bool link_small_angle(const State& st, int l) { return st.history[st.current][kSmallAngle][l] != 0.0; }
+bool link_small_angle(const State& st, int l) { return st.history[kSmallAngle][l] != 0.0; }
 
 namespace {
 Vec3 face_value(const Model& m, const State& st, int v, int face, LinkEndForce::Field x) {

@@ -83,11 +83,9 @@ struct State {
   std::vector<double> stuck;  // floor friction state, 0 or 1 (static friction holds): a double,
                               // so that the voxel pass keeps one lane width (docs/engine.md)
 
-  // Per link, SoA (the layouts above). The history of the previous step is double-buffered:
-  // stage_links reads history[current] and writes the other, then flips `current`, so the vector
-  // pass and the scalar pass never see each other's writes.
-  LinkHistoryColumns history[2];
-  int current = 0;
+  // Per link, SoA (the layouts above). The history of the previous step, which stage_links
+  // updates in place: a link's row is rewritten only once the path that computes it has read it.
+  LinkHistoryColumns history;
   bool history_valid = false;  // false until the first step: no previous step to difference against
   std::vector<LinkEndForce> link_end_force;  // this step's beam forces, two per link; then one
                                               // zero record that faces without a link point at

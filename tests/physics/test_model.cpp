@@ -194,7 +194,7 @@ physics::State perturbed_state(const physics::Model& m, double shift, double tur
   was_small.assign(m.n_links(), 0);
   for (int l = 0; l < m.n_links(); ++l) {
     was_small[l] = coin(rng) < small_share;
-    st.history[st.current][physics::kSmallAngle][l] = static_cast<physics::Real>(was_small[l]);
+    st.history[physics::kSmallAngle][l] = static_cast<physics::Real>(was_small[l]);
   }
   return st;
 }
