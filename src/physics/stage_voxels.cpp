@@ -30,11 +30,6 @@ void report_bad_voxel(const Model& m, State& st) {
 
 }  // namespace
 
-void stage_clear_forces(const Model&, State& st) {
-  st.force.fill(Vec3{});  // plain fills, which become memsets
-  st.moment.fill(Vec3{});
-}
-
 namespace {
 
 // Pass 1: the link forces through each voxel's six faces, summed in the body frame into SoA
@@ -69,7 +64,8 @@ struct VoxelArrays {
   Vec3Pointers<double> pos, mom, ang;
   QuatPointers<double> ori;
   double* __restrict stuck;
-  Vec3Pointers<const double> acc_f, acc_m, ext_f, ext_m;  // fluid and contact forces; loads
+  Vec3Pointers<double> acc_f, acc_m;  // fluid and contact forces: zeroed once read, for the next step
+  Vec3Pointers<const double> ext_f, ext_m;  // loads
   const double *__restrict rest, *__restrict mass, *__restrict inv_mass, *__restrict inv_inertia;
   const double *__restrict damp_lin, *__restrict damp_ang, *__restrict k_floor, *__restrict c_floor;
   const double *__restrict mu_s, *__restrict mu_k;
@@ -117,6 +113,7 @@ bool translate(const Model& m, State& st) {
     double fx = fw.x + a.ext_f.x[i] + a.acc_f.x[i] - dl * p0.x;
     double fy = fw.y + a.ext_f.y[i] + a.acc_f.y[i] - dl * p0.y;
     double fz = fw.z + a.ext_f.z[i] + a.acc_f.z[i] - dl * p0.z;
+    a.acc_f.x[i] = 0, a.acc_f.y[i] = 0, a.acc_f.z[i] = 0;
     fz += a.mass[i] * g;
 
     // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state. The
@@ -176,6 +173,7 @@ VoxelFlags rotate_voxels(const Model& m, State& st) {
     const double mx = mw.x + a.ext_m.x[i] + a.acc_m.x[i] - da * L0.x;
     const double my = mw.y + a.ext_m.y[i] + a.acc_m.y[i] - da * L0.y;
     const double mz = mw.z + a.ext_m.z[i] + a.acc_m.z[i] - da * L0.z;
+    a.acc_m.x[i] = 0, a.acc_m.y[i] = 0, a.acc_m.z[i] = 0;
     const double Lx = L0.x + dt * mx, Ly = L0.y + dt * my, Lz = L0.z + dt * mz;
     a.ang.x[i] = Lx, a.ang.y[i] = Ly, a.ang.z[i] = Lz;
     // q <- quat(L dt / I) q by from_rotation_vector's series.

@@ -11,7 +11,6 @@ namespace evovox::physics {
 
 void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
 void stage_links(const Model& m, State& st);         // beam forces into the link force columns
-void stage_clear_forces(const Model& m, State& st);  // zero the fluid and contact accumulators
 void stage_fluid(const Model& m, State& st);         // buoyancy and drag (docs/model.md §2.7)
 void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
 void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration

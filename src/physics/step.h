@@ -9,7 +9,7 @@ namespace evovox::physics {
 
 // The stages of a step, in order (docs/engine.md, "The step"), listed once: step() calls them,
 // step_timed() times them and stage_name() names them. X(name) stands for stage_<name>.
-#define EVOVOX_STAGES(X) X(actuation) X(links) X(clear_forces) X(fluid) X(collisions) X(voxels)
+#define EVOVOX_STAGES(X) X(actuation) X(links) X(fluid) X(collisions) X(voxels)
 #define EVOVOX_COUNT_STAGE(name) +1
 inline constexpr int kStageCount = 0 EVOVOX_STAGES(EVOVOX_COUNT_STAGE);
 #undef EVOVOX_COUNT_STAGE

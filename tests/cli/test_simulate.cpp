@@ -64,7 +64,7 @@ TEST(Simulate, StagesSaysWhereTheTimeGoes) {
   std::string line;
   std::getline(out, line);
   double share_sum = 0, largest = 0;
-  for (const char* stage : {"actuation", "links", "clear_forces", "fluid", "collisions", "voxels"}) {
+  for (const char* stage : {"actuation", "links", "fluid", "collisions", "voxels"}) {
     ASSERT_TRUE(std::getline(out, line)) << r.output;
     std::stringstream row(line);
     std::string name, percent;
