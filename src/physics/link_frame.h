@@ -57,7 +57,8 @@ struct LinkFrame {
   QuatT<T> to_pos_frame;  // link frame -> pos voxel frame is the inverse of this (q_a * q_rel)
 };
 
-// The pos voxel's offset d and relative rotation q_rel, in the neg voxel's permuted frame.
+// The pos voxel's offset d and relative rotation q_rel in the neg voxel's frame, from the offset
+// and both orientations already in the link's axes (to_link_axis), as the link stage gathers them.
 template <class T>
 struct LinkRelative {
   Vec3T<T> d;
@@ -65,10 +66,9 @@ struct LinkRelative {
 };
 
 template <class T>
-[[gnu::always_inline]] inline LinkRelative<T> link_relative(Vec3T<T> offset_world, QuatT<T> q_neg, QuatT<T> q_pos,
-                                                            int axis) {
+[[gnu::always_inline]] inline LinkRelative<T> link_relative(Vec3T<T> offset, QuatT<T> q_neg, QuatT<T> q_pos) {
   const QuatT<T> q_neg_inv = conjugate(q_neg);
-  return {to_link_axis(axis, rotate(q_neg_inv, offset_world)), to_link_axis(axis, q_neg_inv * q_pos)};
+  return {rotate(q_neg_inv, offset), q_neg_inv * q_pos};
 }
 
 // The link mode after this step's hysteresis test (1 small-angle, 0 large-angle). Written with
@@ -85,11 +85,12 @@ template <class T>
 }
 
 // Updates `small_angle` by the hysteresis test and returns the link's frame in that mode; offset
-// is the pos voxel's position minus the neg voxel's (world frame).
+// is the pos voxel's position minus the neg voxel's (world frame). The world data is turned into
+// the link's axes first, as the link stage's gather does, so that every path rounds alike.
 template <class T>
 [[gnu::always_inline]] inline LinkFrame<T> link_frame(int axis, Vec3T<T> offset, QuatT<T> q_neg, QuatT<T> q_pos,
                                                       T rest_length, Flag& small_angle) {
-  const auto [d, q_rel] = link_relative(offset, q_neg, q_pos, axis);
+  const auto [d, q_rel] = link_relative(to_link_axis(axis, offset), to_link_axis(axis, q_neg), to_link_axis(axis, q_pos));
   small_angle = next_link_mode(small_angle, d, rest_length);
   LinkFrame<T> f;
   if (small_angle) {

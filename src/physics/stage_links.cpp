@@ -85,12 +85,9 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const double rest_length = 0.5 * (st.rest_size[n] + st.rest_size[p]);
   const Flag was_small = hist[kSmallAngle][l] != 0;
   Flag small = was_small;
-  // The kinematics in double, the beam in Real, as on the vectorised path; and as there, on the
-  // data turned into the link's axes first, so that both round alike.
-  const int axis = link_axis(m, l);
-  const LinkFrame<double> fd =
-      link_frame(0, to_link_axis(axis, Vec3(st.position[p]) - Vec3(st.position[n])),
-                 to_link_axis(axis, Quat(st.orientation[n])), to_link_axis(axis, Quat(st.orientation[p])), rest_length, small);
+  // The kinematics in double, the beam in Real, as on the vectorised path.
+  const LinkFrame<double> fd = link_frame(link_axis(m, l), Vec3(st.position[p]) - Vec3(st.position[n]),
+                                          Quat(st.orientation[n]), Quat(st.orientation[p]), rest_length, small);
   const Vec3R u = cast<Real>(fd.u), t1 = cast<Real>(fd.theta1), t2 = cast<Real>(fd.theta2);
   const bool damp = st.history_valid && small == was_small;
   const Vec3R du = u - load3(hist, kUx, l);
@@ -165,14 +162,15 @@ struct BlockOut {
 // The block's rows for the paths after the vectorised passes (LinkLocal's kScalar): small-angle
 // before and after, done; large-angle before, to the large-angle batch; small-angle before and
 // switching mode or turning beyond the series, to the scalar path. Those the passes leave keep
-// their history as it was, which the later paths read.
+// their history as it was, which the later paths read. collect_large_angle reads the codes as
+// bytes (1: to the batch, 2: scalar).
 inline constexpr Real kDone = 0, kToBatch = 1, kToScalar = 2;
 
 // Pass 1 of the small-angle case: the link's kinematics (docs/model.md §2.2) in double, since u is a
 // small difference of voxel positions and q_rel's vector part a small difference of
 // orientations; both are then rounded to Real, where they keep their small sizes' precision
-// (docs/engine.md, "Precision"). The gathered data is in the link's permuted axes already (axis 0
-// below). Two passes instead of one keep each loop within the vector
+// (docs/engine.md, "Precision"). The gathered data is in the link's permuted axes already. Two
+// passes instead of one keep each loop within the vector
 // registers (no spills). The strain of a link that changes mode is left to the scalar path. It
 // writes no history (pass 2 does, for the rows done). A small-angle link's theta1, 0 in this mode,
 // is not stored: the scalar path takes its previous theta1 as 0, and the large-angle paths store
@@ -182,7 +180,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
   for (int k = 0; k < count; ++k) {
     const GatheredLink e = gathered_row(g, k);
     const double rest = e.rest;
-    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, 0);
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp);
     const bool was_small = o.hist[kSmallAngle][k] != 0;
     const bool small = next_link_mode(was_small, d, rest);
     const Vec3R u = cast<Real>(Vec3{d.x - rest, d.y, d.z});
@@ -262,7 +260,7 @@ void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstVie
 int collect_large_angle(const Model& m, State& st, LinkLocalColumns::ConstView c, LinkGatheredColumns::ConstView g,
                         const BlockOut& o, int first, int count) {
   alignas(8) uint8_t take[kLinkBlock];
-  for (int k = 0; k < count; ++k) take[k] = c[kScalar][k] == kToScalar ? 2 : c[kScalar][k] == kToBatch ? 1 : 0;
+  for (int k = 0; k < count; ++k) take[k] = static_cast<uint8_t>(c[kScalar][k]);  // the path's code is the byte
   std::fill(take + count, take + (count + 7) / 8 * 8, uint8_t{0});
   int scalar = 0;
   for (int w = 0; w < count; w += 8) {
@@ -285,7 +283,7 @@ void large_angle_kinematics(LinkGatheredColumns::ConstView g, int n, LinkLargeCo
   for (int j = 0; j < n; ++j) {
     const GatheredLink e = gathered_row(g, j);
     const double rest = e.rest;
-    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp, 0);
+    const auto [d, q_rel] = link_relative(e.offset, e.qn, e.qp);
     const Quat q_a = rotation_onto_x(d);
     const Quat q2 = q_a * q_rel;
     const SeriesRotation<double> t1 = rotation_vector_series(q_a), t2 = rotation_vector_series(q2);
@@ -373,13 +371,15 @@ bool flush_large_angle(const Model& m, State& st, const BeamConstants& kc, Real 
 }
 
 // The block's force columns into the links' end records (LinkEndForce, model.h), in the voxels'
-// own axes (from the links', `axis`): F1, M1 into the neg end's, F2, M2 into the pos end's, by transposes of groups of 8 links (lanes.h). A
+// own axes (from the links', `axis`): F1, M1 into the neg end's, F2, M2 into the pos end's, by
+// transposes of groups of 8 links (lanes.h). A
 // group past `count` reads rows the block has but does not use, and stores only the links it
 // has. The float build writes whole records, the pads with copies of other numbers (a row past
 // `count` may lend them its stale ones); the double build leaves the pads 0. Nothing reads them.
 void store_end_forces(LinkForceColumns::ConstView f, const AxisMap& axis, LinkEndForce* __restrict out, int count) {
   std::array<const Real*, 6> ends[2];  // neg, pos
-  for (int x = 0; x < 6; ++x) ends[0][x] = f[record_column(kF1x, axis, x)], ends[1][x] = f[record_column(kF2x, axis, x)];
+  for (int x = 0; x < 6; ++x)
+    ends[0][x] = f[record_column(kF1x, axis, x)], ends[1][x] = f[record_column(kF2x, axis, x)];
   for (int k = 0; k < count; k += 8)
     for (int end = 0; end < 2; ++end)
       lanes::columns_to_records(ends[end], k, out[2 * k + end].v, 2 * LinkEndForce::kFields, std::min(8, count - k));

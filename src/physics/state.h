@@ -22,7 +22,7 @@ using LinkHistoryColumns = Columns<Real, kHistoryColumns>;
 // stage_links works on blocks of this many links, so its scratch stays in the L1 cache. Its
 // scratch: the end voxels' data gathered in double (the offset pos - neg, both orientations, the
 // mean rest size), what the kinematics pass leaves to the forces pass in Real (u, q_rel, 1/rest,
-// and the flag for the scalar path), and the forces in columns (F1, M1 on the neg end, F2, M2 on
+// and the row's path after the passes: stage_links' kDone, kToBatch, kToScalar), and the forces in columns (F1, M1 on the neg end, F2, M2 on
 // the pos end) before they go into the LinkEndForce records. The vectors in these columns are in
 // the links' permuted axes (link_frame.h), the records' in the voxels' own. docs/engine.md, "The link stage,
 // laid out for SIMD".
