@@ -66,40 +66,64 @@ void find_bodies(Model& m) {
   }
 }
 
-// Voxels fewer than 6 link hops apart in one body never collide (docs/model.md §2.5).
-void find_near_voxels(Model& m) {
-  constexpr int kHops = 5;
-  m.near_begin.assign(m.n_voxels + 1, 0);
-  std::vector<int> depth(m.n_voxels, -1), frontier, next, reached;
-  for (int v = 0; v < m.n_voxels; ++v) {
-    m.near_begin[v] = static_cast<int32_t>(m.near_voxels.size());
-    if (!m.is_surface[v]) continue;
-    reached.clear();
-    frontier.assign(1, v);
-    depth[v] = 0;
-    reached.push_back(v);
-    for (int d = 1; d <= kHops && !frontier.empty(); ++d) {
-      next.clear();
-      for (int u : frontier)
-        for (int f = 0; f < 6; ++f) {
-          const int l = m.voxel_link[6 * u + f];
-          if (l == kNoLink) continue;
-          const int o = (f % 2 == 0) ? m.link_pos[l] : m.link_neg[l];
-          if (depth[o] < 0) {
-            depth[o] = d;
-            next.push_back(o);
-            reached.push_back(o);
-          }
+// The voxels within kNearHops link hops of v, their depth[] set (the caller resets it); frontier
+// and next are scratch.
+void reach_within_hops(const Model& m, int v, std::vector<int>& depth, std::vector<int>& reached,
+                       std::vector<int>& frontier, std::vector<int>& next) {
+  frontier.assign(1, v);
+  depth[v] = 0;
+  reached.assign(1, v);
+  for (int d = 1; d <= kNearHops && !frontier.empty(); ++d) {
+    next.clear();
+    for (int u : frontier)
+      for (int f = 0; f < 6; ++f) {
+        const int l = m.voxel_link[6 * u + f];
+        if (l == kNoLink) continue;
+        const int o = (f % 2 == 0) ? m.link_pos[l] : m.link_neg[l];
+        if (depth[o] < 0) {
+          depth[o] = d;
+          next.push_back(o);
+          reached.push_back(o);
         }
-      frontier.swap(next);
-    }
-    std::sort(reached.begin(), reached.end());
-    for (int o : reached) {
-      if (o != v && m.is_surface[o]) m.near_voxels.push_back(o);
-      depth[o] = -1;
-    }
+      }
+    frontier.swap(next);
   }
-  m.near_begin[m.n_voxels] = static_cast<int32_t>(m.near_voxels.size());
+}
+
+// The voxel at lattice cell c, or -1 (voxels are in ascending lattice index).
+int voxel_at(const Model& m, const std::array<int, 3>& lattice, const std::array<int, 3>& c) {
+  for (int a = 0; a < 3; ++a)
+    if (c[a] < 0 || c[a] >= lattice[a]) return -1;
+  const int index = c[0] + lattice[0] * (c[1] + lattice[1] * c[2]);
+  const auto it = std::lower_bound(m.lattice_index.begin(), m.lattice_index.end(), index);
+  return it != m.lattice_index.end() && *it == index ? static_cast<int>(it - m.lattice_index.begin()) : -1;
+}
+
+// Voxels fewer than 6 link hops apart in one body never collide (docs/model.md §2.5). A link joins
+// face neighbours, so such voxels are at most 5 lattice steps apart (|dx| + |dy| + |dz| <= 5); the
+// Model keeps, per surface voxel, only the surface voxels of its body within 5 steps that are 6 or
+// more hops away (a body that bends back on itself), the exceptions to that rule. Most lists are
+// empty, so the contact search tests a pair with a subtraction, not a search of every near voxel.
+
+void find_hop_exceptions(Model& m, const std::array<int, 3>& lattice) {
+  constexpr int r = kNearHops;
+  m.hop_exception_begin.assign(m.n_voxels + 1, 0);
+  std::vector<int> depth(m.n_voxels, -1), reached, frontier, next;
+  for (int v = 0; v < m.n_voxels; ++v) {
+    m.hop_exception_begin[v] = static_cast<int32_t>(m.hop_exceptions.size());
+    if (!m.is_surface[v]) continue;
+    reach_within_hops(m, v, depth, reached, frontier, next);
+    // z, then y, then x: ascending lattice index, so each list comes out sorted.
+    for (int dz = -r; dz <= r; ++dz)
+      for (int dy = -(r - std::abs(dz)); dy <= r - std::abs(dz); ++dy)
+        for (int dx = -(r - std::abs(dz) - std::abs(dy)); dx <= r - std::abs(dz) - std::abs(dy); ++dx) {
+          const int o = voxel_at(m, lattice, {m.cell[v][0] + dx, m.cell[v][1] + dy, m.cell[v][2] + dz});
+          if (o >= 0 && o != v && m.is_surface[o] && m.body[o] == m.body[v] && depth[o] < 0)
+            m.hop_exceptions.push_back(o);
+        }
+    for (int o : reached) depth[o] = -1;
+  }
+  m.hop_exception_begin[m.n_voxels] = static_cast<int32_t>(m.hop_exceptions.size());
 }
 
 }  // namespace
@@ -233,7 +257,7 @@ Model compile(const SceneDef& scene) {
       }
   for (int i = 0; i < n; ++i)
     if (m.is_surface[i]) m.surface_voxels.push_back(i);
-  if (scene.settings.collisions) find_near_voxels(m);
+  if (scene.settings.collisions) find_hop_exceptions(m, scene.lattice);
 
   m.dt = scene.settings.dt_frac * recommended_dt(m);
   const double zeta_int = scene.settings.bond_damping;

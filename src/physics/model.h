@@ -81,9 +81,11 @@ struct Model {
   std::vector<int32_t> exposed_face_voxel;
   std::vector<uint8_t> exposed_face_dir;  // Face
 
-  // Voxel contacts: for each voxel, the sorted voxels of its body fewer than 6 link hops away
-  // (CSR), which never collide. Filled only when collisions are enabled.
-  std::vector<int32_t> near_begin, near_voxels;
+  // Voxel contacts: voxels of one body fewer than 6 link hops apart never collide, and are at most
+  // 5 lattice steps apart. For each surface voxel, the sorted surface voxels of its body within 5
+  // steps that are 6 or more hops away (CSR; most lists are empty). Filled only
+  // when collisions are enabled.
+  std::vector<int32_t> hop_exception_begin, hop_exceptions;
   double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
 
   // Fluid (docs/model.md §2.7; filled by compile_fluid in fluid_model.cpp). Per voxel, the number
@@ -96,6 +98,9 @@ struct Model {
 
 // The axis of link l (0 x, 1 y, 2 z), from the Model's grouping.
 inline int link_axis(const Model& m, int l) { return l >= m.axis_begin[2] ? 2 : l >= m.axis_begin[1] ? 1 : 0; }
+
+// Voxels of one body fewer than this many plus one link hops apart never collide.
+inline constexpr int kNearHops = 5;
 
 // E_L of a link between voxels of moduli e1 and e2: the two half-voxels as springs in series.
 inline double link_modulus_of(double e1, double e2) { return 2.0 * e1 * e2 / (e1 + e2); }

@@ -18,6 +18,9 @@ void stage_voxels(const Model& m, State& st);        // per voxel: all forces, f
 // The contact search's reach: surface voxels nearer than this are candidate pairs (but those of one
 // body fewer than 6 hops apart); pairs beyond it cannot touch before some voxel moves by the margin.
 double contact_candidate_cutoff(const Model& m);
+// Whether voxels a and b of one body are fewer than 6 link hops apart, so that they never collide
+// (docs/model.md §2.5).
+bool near_in_body(const Model& m, int a, int b);
 
 // The bits of a 0/1 double or float, for flags ORed across a vectorised loop ("did any voxel
 // ..."): GCC vectorises an integer OR reduction, not a floating max, and not an OR it has turned

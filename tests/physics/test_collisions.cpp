@@ -6,6 +6,7 @@
 #include <random>
 #include <set>
 #include <utility>
+#include <vector>
 
 #include "helpers.h"
 #include "physics/measure.h"
@@ -146,18 +147,33 @@ TEST(Collisions, SelfContactBeyondTheHopLimitRepels) {
   EXPECT_GT(min_tip_gap(true), 0.8 * 0.01);   // with contacts the tips bounce apart
 }
 
+// Link hops from voxel a to every voxel, by breadth-first search over all links (-1: unreachable,
+// another body).
+std::vector<int> hops_from(const physics::Model& m, int a) {
+  std::vector<int> hops(m.n_voxels, -1);
+  std::vector<int> queue{a};
+  hops[a] = 0;
+  for (size_t i = 0; i < queue.size(); ++i)
+    for (int l = 0; l < m.n_links(); ++l) {
+      const int u = queue[i], n = m.link_neg[l], p = m.link_pos[l];
+      const int o = n == u ? p : p == u ? n : -1;
+      if (o >= 0 && hops[o] < 0) hops[o] = hops[u] + 1, queue.push_back(o);
+    }
+  return hops;
+}
+
 // Every pair of surface voxels nearer than the cutoff, but those of one body fewer than 6 hops
 // apart, by brute force.
 std::set<std::pair<int, int>> candidates_by_brute_force(const physics::Model& m, const physics::State& st) {
   const double cutoff = physics::contact_candidate_cutoff(m);
   std::set<std::pair<int, int>> pairs;
-  for (int a : m.surface_voxels)
+  for (int a : m.surface_voxels) {
+    const std::vector<int> hops = hops_from(m, a);
     for (int b : m.surface_voxels) {
-      const auto near = m.near_voxels.begin();
-      const bool near_in_body = m.body[a] == m.body[b] &&
-                                std::find(near + m.near_begin[a], near + m.near_begin[a + 1], b) != near + m.near_begin[a + 1];
+      const bool near_in_body = hops[b] >= 0 && hops[b] < 6;
       if (a < b && length(st.position[b] - st.position[a]) < cutoff && !near_in_body) pairs.insert({a, b});
     }
+  }
   return pairs;
 }
 
@@ -215,8 +231,39 @@ TEST(Collisions, NeighboursWithinFiveHopsAreExcluded) {
   physics::Settings s = contact_settings();
   const physics::Model m = physics::compile_model(physics::block_scene(8, 1, 1, rubber(), s));
   // Voxel 0 is near 1..5 (fewer than 6 hops), not 6 or 7.
-  const std::vector<int32_t> near(m.near_voxels.begin() + m.near_begin[0], m.near_voxels.begin() + m.near_begin[1]);
+  std::vector<int32_t> near;
+  for (int b = 1; b < m.n_voxels; ++b)
+    if (physics::near_in_body(m, 0, b)) near.push_back(b);
   EXPECT_EQ(near, (std::vector<int32_t>{1, 2, 3, 4, 5}));
+}
+
+// The hop test by lattice steps and exceptions agrees with a breadth-first search on every pair of
+// surface voxels of one body: in the U, whose arms are 2 steps apart and up to 16 hops (the
+// exceptions), and in the three bodies of the search test above.
+TEST(Collisions, NearInBodyIsFewerThanSixHops) {
+  physics::SceneDef heap;
+  heap.settings = contact_settings();
+  heap.materials = {rubber()};
+  heap.lattice = {12, 6, 6};
+  add_block(heap, 0, 0, 0, 3, 3, 3, 0);
+  add_block(heap, 3, 0, 1, 3, 2, 2, 1);
+  add_block(heap, 0, 4, 0, 12, 1, 1, 2);
+  for (const physics::SceneDef& scene : {folded_u(true), heap}) {
+    const physics::Model m = physics::compile_model(scene);
+    int near = 0, far = 0;
+    for (int a : m.surface_voxels) {
+      const std::vector<int> hops = hops_from(m, a);
+      for (int b : m.surface_voxels)
+        if (b != a && m.body[b] == m.body[a]) {
+          EXPECT_EQ(physics::near_in_body(m, a, b), hops[b] < 6) << a << "-" << b << ", " << hops[b] << " hops";
+          ++(hops[b] < 6 ? near : far);
+        }
+    }
+    EXPECT_GT(near, 50);
+    EXPECT_GT(far, 20);
+  }
+  const physics::Model u = physics::compile_model(folded_u(true));
+  EXPECT_GT(u.hop_exceptions.size(), 20u);  // arm voxels 2 steps apart and 6 or more hops
 }
 
 }  // namespace
