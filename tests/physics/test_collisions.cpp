@@ -192,9 +192,8 @@ void place_overflowing_voxel(const physics::Model& m, physics::State& st) {
   st.position[b] = physics::Vec3{1.5 * cell, 3.5 * cell, 0.5 * cell};
 }
 
-// The search (a sorted grid with a cursor per row of cells) finds exactly the brute-force pairs,
-// each once, in shaken heaps of three bodies: two blocks and a long bar that can touch itself.
-TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
+// Three bodies: two blocks and a long bar that can touch itself.
+physics::SceneDef three_bodies() {
   physics::SceneDef scene;
   scene.settings = contact_settings();
   scene.materials = {rubber()};
@@ -202,7 +201,13 @@ TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
   add_block(scene, 0, 0, 0, 3, 3, 3, 0);
   add_block(scene, 3, 0, 1, 3, 2, 2, 1);
   add_block(scene, 0, 4, 0, 12, 1, 1, 2);
-  const physics::Model m = physics::compile_model(scene);
+  return scene;
+}
+
+// The search (a sorted grid with a cursor per row of cells) finds exactly the brute-force pairs,
+// each once, in shaken heaps of the three bodies.
+TEST(Collisions, TheSearchFindsEveryPairNearerThanTheCutoff) {
+  const physics::Model m = physics::compile_model(three_bodies());
   std::mt19937 rng(11);
   int found = 0;
   for (int trial = 0; trial < 40; ++trial) {
@@ -241,14 +246,7 @@ TEST(Collisions, NeighboursWithinFiveHopsAreExcluded) {
 // surface voxels of one body: in the U, whose arms are 2 steps apart and up to 16 hops (the
 // exceptions), and in the three bodies of the search test above.
 TEST(Collisions, NearInBodyIsFewerThanSixHops) {
-  physics::SceneDef heap;
-  heap.settings = contact_settings();
-  heap.materials = {rubber()};
-  heap.lattice = {12, 6, 6};
-  add_block(heap, 0, 0, 0, 3, 3, 3, 0);
-  add_block(heap, 3, 0, 1, 3, 2, 2, 1);
-  add_block(heap, 0, 4, 0, 12, 1, 1, 2);
-  for (const physics::SceneDef& scene : {folded_u(true), heap}) {
+  for (const physics::SceneDef& scene : {folded_u(true), three_bodies()}) {
     const physics::Model m = physics::compile_model(scene);
     int near = 0, far = 0;
     for (int a : m.surface_voxels) {
