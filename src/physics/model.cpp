@@ -104,7 +104,6 @@ int voxel_at(const Model& m, const std::array<int, 3>& lattice, const std::array
 // Model keeps, per surface voxel, only the surface voxels of its body within 5 steps that are 6 or
 // more hops away (a body that bends back on itself), the exceptions to that rule. Most lists are
 // empty, so the contact search tests a pair with a subtraction, not a search of every near voxel.
-
 void find_hop_exceptions(Model& m, const std::array<int, 3>& lattice) {
   constexpr int r = kNearHops;
   m.hop_exception_begin.assign(m.n_voxels + 1, 0);
@@ -115,12 +114,14 @@ void find_hop_exceptions(Model& m, const std::array<int, 3>& lattice) {
     reach_within_hops(m, v, depth, reached, frontier, next);
     // z, then y, then x: ascending lattice index, so each list comes out sorted.
     for (int dz = -r; dz <= r; ++dz)
-      for (int dy = -(r - std::abs(dz)); dy <= r - std::abs(dz); ++dy)
-        for (int dx = -(r - std::abs(dz) - std::abs(dy)); dx <= r - std::abs(dz) - std::abs(dy); ++dx) {
+      for (int dy = -(r - std::abs(dz)); dy <= r - std::abs(dz); ++dy) {
+        const int rx = r - std::abs(dz) - std::abs(dy);  // |dx| + |dy| + |dz| <= r
+        for (int dx = -rx; dx <= rx; ++dx) {
           const int o = voxel_at(m, lattice, {m.cell[v][0] + dx, m.cell[v][1] + dy, m.cell[v][2] + dz});
           if (o >= 0 && o != v && m.is_surface[o] && m.body[o] == m.body[v] && depth[o] < 0)
             m.hop_exceptions.push_back(o);
         }
+      }
     for (int o : reached) depth[o] = -1;
   }
   m.hop_exception_begin[m.n_voxels] = static_cast<int32_t>(m.hop_exceptions.size());

@@ -83,8 +83,8 @@ struct Model {
 
   // Voxel contacts: voxels of one body fewer than 6 link hops apart never collide, and are at most
   // 5 lattice steps apart. For each surface voxel, the sorted surface voxels of its body within 5
-  // steps that are 6 or more hops away (CSR; most lists are empty). Filled only
-  // when collisions are enabled.
+  // steps that are 6 or more hops away (CSR; most lists are empty). Filled only when collisions
+  // are enabled.
   std::vector<int32_t> hop_exception_begin, hop_exceptions;
   double max_rest_size = 0.0;  // largest rest size any voxel can reach under its actuation
 
@@ -99,7 +99,8 @@ struct Model {
 // The axis of link l (0 x, 1 y, 2 z), from the Model's grouping.
 inline int link_axis(const Model& m, int l) { return l >= m.axis_begin[2] ? 2 : l >= m.axis_begin[1] ? 1 : 0; }
 
-// Voxels of one body fewer than this many plus one link hops apart never collide.
+// Voxels of one body at most this many link hops apart never collide (docs/model.md §2.5: fewer
+// than 6).
 inline constexpr int kNearHops = 5;
 
 // E_L of a link between voxels of moduli e1 and e2: the two half-voxels as springs in series.

@@ -2,8 +2,6 @@
 // come from a sorted spatial grid and are re-found only after some voxel has moved further than
 // the margin since the last search, so the candidates always include every touching pair.
 #include <algorithm>
-#include <array>
-#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -18,18 +16,6 @@ constexpr int64_t kCellBias = int64_t{1} << 20;
 
 uint64_t cell_key(int64_t cx, int64_t cy, int64_t cz) {
   return static_cast<uint64_t>((cx + kCellBias) | ((cy + kCellBias) << 21) | ((cz + kCellBias) << 42));
-}
-
-// near_in_body (stages.h): within kNearHops lattice steps, and not one of a's exceptions
-// (Model::hop_exceptions, nearly always none).
-inline bool within_hop_limit(const Model& m, int a, int b) {
-  const std::array<int, 3>&ca = m.cell[a], &cb = m.cell[b];
-  const int steps = std::abs(ca[0] - cb[0]) + std::abs(ca[1] - cb[1]) + std::abs(ca[2] - cb[2]);
-  const int32_t first = m.hop_exception_begin[a], last = m.hop_exception_begin[a + 1];
-  if (steps > kNearHops) return false;
-  if (first == last) return true;
-  const int32_t* const list = m.hop_exceptions.data();
-  return std::find(list + first, list + last, b) == list + last;
 }
 
 // Whether some surface voxel moved further than the margin since the last search. Every voxel is
@@ -142,7 +128,7 @@ void find_candidates(const Model& m, State& st) {
       const int hits = scan_row(st, cursor[r], first_key + 2, a, xa, cutoff2);
       for (int h = 0; h < hits; ++h) {
         const int b = st.grid_hits[h];
-        if (m.body[a] == m.body[b] && within_hop_limit(m, a, b)) continue;
+        if (m.body[a] == m.body[b] && near_in_body(m, a, b)) continue;
         if (!add_pair(m, st, a, b)) return;
       }
     }
@@ -152,8 +138,6 @@ void find_candidates(const Model& m, State& st) {
 }
 
 }  // namespace
-
-bool near_in_body(const Model& m, int a, int b) { return within_hop_limit(m, a, b); }
 
 // Any pair not found by the search is at least 2 * max radius apart until some voxel moves by the
 // margin.
