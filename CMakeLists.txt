@@ -87,6 +87,19 @@ function(evovox_module name)
 endfunction()
 
 evovox_module(base PkgConfig::TOMLPP)
+# The build's record (src/base/build_info.h): the version, the build type and fp-contract here; the
+# git commit from cmake/build_commit.cmake, run at every build and rewriting its file only when the
+# commit (or the tree's dirtiness) changed.
+set(evovox_build_commit_cpp ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(evovox_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${evovox_build_commit_cpp}
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${evovox_build_commit_cpp} VERBATIM)
+set_source_files_properties(${evovox_build_commit_cpp} PROPERTIES GENERATED ON SKIP_UNITY_BUILD_INCLUSION ON)
+target_sources(evovox_base PRIVATE ${evovox_build_commit_cpp})
+add_dependencies(evovox_base evovox_build_commit)
+target_compile_definitions(evovox_base PRIVATE EVOVOX_VERSION="${PROJECT_VERSION}"
+                           EVOVOX_BUILD_TYPE="${CMAKE_BUILD_TYPE}" EVOVOX_FP_CONTRACT="${EVOVOX_FP_CONTRACT}")
 evovox_module(physics evovox_base)
 evovox_module(develop evovox_base evovox_physics)
 evovox_module(io evovox_base evovox_physics evovox_develop pugixml::pugixml ZLIB::ZLIB nlohmann_json::nlohmann_json)

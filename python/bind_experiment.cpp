@@ -5,6 +5,7 @@
 
 #include <pybind11/stl.h>
 
+#include "base/error.h"
 #include "experiment/experiment.h"
 #include "experiment/launch.h"
 #include "module.h"
@@ -24,8 +25,20 @@ std::vector<std::string> overrides_of(const py::dict& set) {
   return out;
 }
 
+// stop_after as --stop-after takes it: a duration text ("2h30m"), or a number of seconds.
+double stop_after_of(const py::object& v) {
+  const std::string what = "evovox.evolve: stop_after";
+  if (v.is_none()) return 0.0;
+  if (py::isinstance<py::str>(v)) return experiment::stop_after_seconds(v.cast<std::string>(), what);
+  if (!py::isinstance<py::bool_>(v) && (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v))) {
+    return experiment::stop_after_seconds(std::string(py::str(v)) + "s", what);
+  }
+  throw InputError(what + ": expected a duration such as '2h30m' or a number of seconds, got a " +
+                   std::string(py::str(v.get_type().attr("__name__"))));
+}
+
 py::dict evolve(const std::optional<std::string>& config, const std::optional<std::string>& out, const py::dict& set,
-                int threads, bool resume) {
+                int threads, bool resume, const py::object& stop_after) {
   const experiment::NamedConfig named = experiment::load_config_or_quick(config.value_or(""), overrides_of(set));
   experiment::check_evaluation_work(named.config, threads, task::WorkLimits{});
   experiment::ExperimentOptions options;
@@ -33,6 +46,7 @@ py::dict evolve(const std::optional<std::string>& config, const std::optional<st
   options.threads = threads;
   options.resume = resume;
   options.progress = 0;  // plain lines: a notebook is no terminal
+  options.stop_after = stop_after_of(stop_after);
   experiment::ExperimentSummary s;
   {
     py::gil_scoped_release release;
@@ -44,6 +58,8 @@ py::dict evolve(const std::optional<std::string>& config, const std::optional<st
   d["runs_resumed"] = s.runs_resumed;
   d["runs_complete"] = s.runs_complete;
   d["generations_computed"] = s.generations_computed;
+  d["runs_incomplete"] = s.runs_incomplete;
+  d["complete"] = s.runs_incomplete == 0;
   d["wall_s"] = s.wall_s;
   return d;
 }
@@ -71,12 +87,14 @@ py::dict report(const std::string& folder, const std::vector<std::string>& repla
 
 void bind_experiment(py::module_& m) {
   m.def("evolve", &evolve, py::arg("config") = py::none(), py::arg("out") = py::none(), py::arg("set") = py::dict(),
-        py::arg("threads") = 0, py::arg("resume") = false,
+        py::arg("threads") = 0, py::arg("resume") = false, py::arg("stop_after") = py::none(),
         "Run an experiment, as `evovox evolve --config CONFIG --out OUT --set KEY=VALUE... --threads N`: no config "
         "is the quick one, no out is results/<config name>. `set` maps config keys (docs/evolve.md) to values, "
         "e.g. {'evolution.generations': 3, 'experiment.conditions': ['ground']}; a bad key or value raises "
-        "ValueError with the CLI's message. Progress is printed to stdout, one line per generation. Returns the "
-        "summary: out, runs_computed, runs_resumed, runs_complete, generations_computed, wall_s.");
+        "ValueError with the CLI's message. stop_after ('2h30m', '90m', or seconds) is --stop-after: past it every "
+        "run stops at its next generation boundary, checkpointed, and complete is False (resume=True continues). "
+        "Progress is printed to stdout, one line per generation. Returns the summary: out, runs_computed, "
+        "runs_resumed, runs_complete, generations_computed, runs_incomplete, complete, wall_s.");
   m.def("report", &report, py::arg("folder"), py::arg("replays") = std::vector<std::string>{},
         py::arg("record") = true, py::arg("multi_target_duration") = py::none(),
         "Write the report of a results folder, as `evovox report FOLDER` (docs/report.md); record=False is "

@@ -30,6 +30,6 @@ for src in "$root/bench/blob110.vxa" "$root/tests/data/voxelyze/gaits/wave_bar.v
 done
 "$bin" evolve --config "$root/configs/quick.toml" --out evolve --threads 2 --runs 1 --set evolution.generations=3 \
   --set evolution.population=8 --set task.duration=0.5 > /dev/null
-find evolve -type f \( -name '*.csv' -o -name '*.json' -o -name '*.toml' -o -name '*.bin' \) ! -name timing.csv \
+find evolve -type f \( -name '*.csv' -o -name '*.json' -o -name '*.toml' -o -name '*.bin' \) ! -name timing.csv ! -name segments.csv \
   | sort | while read -r f; do sum "$f"; done
 for f in robot*.json robot*.vxa fitness*.json trajectory1.json multi_target.json *.csv; do sum "$f"; done

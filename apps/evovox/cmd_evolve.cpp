@@ -14,6 +14,7 @@
 #include "checks.h"
 #include "commands.h"
 #include "config_options.h"
+#include "exit_codes.h"
 #include "experiment/config.h"
 #include "experiment/experiment.h"
 #include "experiment/launch.h"
@@ -36,6 +37,7 @@ struct EvolveOptions {
   bool print_config = false;
   bool list_keys = false;
   double mpi_timeout = 600.0;
+  std::string stop_after;
   task::WorkLimits limits;
 };
 
@@ -61,13 +63,16 @@ void run_evolve(const EvolveOptions& o) {
   }
   experiment::check_evaluation_work(config, o.threads, o.limits);
   experiment::ExperimentOptions options;
+  if (!o.stop_after.empty()) options.stop_after = experiment::stop_after_seconds(o.stop_after, "--stop-after");
   options.out = o.out.empty() ? "results/" + named.name : o.out;
   options.threads = o.threads;
   options.resume = o.resume;
   options.run_indices = o.run_index;
   options.parallel_runs = o.parallel_runs;
   options.mpi_timeout = o.mpi_timeout;
-  experiment::run_experiment(config, options);
+  const experiment::ExperimentSummary summary = experiment::run_experiment(config, options);
+  // Not a failure: the runs are sound and --resume continues them (README, "Exit codes").
+  if (summary.stopped) throw CLI::RuntimeError(kExitIncomplete);
 }
 
 }  // namespace
@@ -95,6 +100,9 @@ void add_evolve_command(CLI::App& app) {
                   "under mpirun: seconds rank 0 waits for one result before it names the rank and ends the job "
                   "(default 600)")
       ->check(finite_positive());
+  cmd->add_option("--stop-after", options->stop_after,
+                  "stop at the first generation boundary past this time (2h30m, 90m, 600s), every run "
+                  "checkpointed, with exit status 6; --resume continues");
   cmd->add_flag("--print-config", options->print_config, "print the resolved config and exit");
   cmd->add_flag("--list-keys", options->list_keys, "list every config key with its default and range, and exit");
   add_work_limits(cmd, options->limits);

@@ -11,6 +11,7 @@ enum ExitCode : int {
   kExitOutput = 3,     // an output could not be written (OutputError)
   kExitInUse = 4,      // the results folder is in use by another process (InUseError)
   kExitInternal = 5,   // anything else: out of memory, a bug
+  kExitIncomplete = 6, // evolve stopped by --stop-after: every run checkpointed, --resume continues
 };
 
 }  // namespace evovox::app

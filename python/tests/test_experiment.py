@@ -10,9 +10,9 @@ TINY = {"experiment.conditions": ["ground"], "experiment.runs": 1, "evolution.ge
 
 
 def results(folder):
-    """Every results file but the timings, by path."""
+    """Every results file but the machine-dependent ones (timings, segments), by path."""
     return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*"))
-            if p.is_file() and p.name != "timing.csv" and "report" not in p.parts}
+            if p.is_file() and p.name not in ("timing.csv", "segments.csv") and "report" not in p.parts}
 
 
 def test_evolve_writes_the_programs_results(tmp_path):

@@ -391,9 +391,15 @@ void flatten(const toml::table& t, const std::string& prefix, std::map<std::stri
 
 std::vector<std::string> incompatible_keys(const std::string& a, const std::string& b) {
   static const std::set<std::string> kFree = {"experiment.runs", "experiment.conditions", "evolution.generations"};
+  // Each read through today's key table first: a key added since `a` was written takes its default
+  // in both, as it would in a config that does not name it (so results folders of an older build
+  // stay resumable), and a key that is gone is refused with the table's message.
+  const auto resolved = [](const std::string& text) {
+    return resolved_toml(parse_experiment(text, "(the config a checkpoint was written with)"));
+  };
   std::map<std::string, std::string> fa, fb;
-  flatten(toml::parse(std::string_view(a)), "", fa);
-  flatten(toml::parse(std::string_view(b)), "", fb);
+  flatten(toml::parse(std::string_view(resolved(a))), "", fa);
+  flatten(toml::parse(std::string_view(resolved(b))), "", fb);
   std::set<std::string> keys;
   for (const auto& [k, v] : fa) keys.insert(k);
   for (const auto& [k, v] : fb) keys.insert(k);

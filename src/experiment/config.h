@@ -96,7 +96,8 @@ inline constexpr const char* kResolvedHeader = "# evovox experiment, resolved";
 
 // The keys a checkpoint must agree on to be resumed: every key except experiment.runs,
 // experiment.conditions and evolution.generations. Returns the keys whose values differ between
-// two resolved configs (empty: compatible).
+// two resolved configs (empty: compatible), each read with today's keys and defaults, so that a key
+// added after a checkpoint was written counts as its default there.
 std::vector<std::string> incompatible_keys(const std::string& resolved_a, const std::string& resolved_b);
 
 // Every key of the config with its kind, default and range, for docs and --help-config.

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "experiment/checkpoint.h"
 #include "experiment/robot_problem.h"
 #include "experiment/run.h"
+#include "base/duration.h"
 #include "base/text.h"
 #include "exec/evaluation.h"
 #include "exec/mpi_backend.h"
@@ -29,20 +31,6 @@ namespace evovox::experiment {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string duration_text(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  char buf[64];
-  const long t = std::lround(s);
-  if (t >= 3600) {
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
-  } else if (t >= 60) {
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
-  } else {
-    std::snprintf(buf, sizeof buf, "%lds", t);
-  }
-  return buf;
-}
 
 std::string fixed(double v, int digits) {
   if (std::isnan(v)) return "-";
@@ -103,7 +91,7 @@ class Progress : public RunObserver {
                   "%.0f%% done, %.1f eval/s, ETA %s",
                   label(*r.spec).c_str(), r.generation, generations_, r.counts.evaluated, r.counts.simulations,
                   r.counts.cache_hits, r.counts.invalid, r.counts.diverged, r.front, best.c_str(),
-                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, duration_text(eta).c_str());
+                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, format_duration(eta).c_str());
     print_line(line, false);
     if (r.generation == generations_) {
       std::string text = "[";
@@ -149,6 +137,42 @@ class Progress : public RunObserver {
   long simulations_ = 0;
   bool pending_ = false;
   std::chrono::steady_clock::time_point start_;
+};
+
+// --stop-after: raises `stop` when the limit has passed, so that every run ends at its next
+// generation boundary with its checkpoint written and no run starts after it.
+class StopClock {
+ public:
+  StopClock(double seconds, std::atomic<bool>& stop) {
+    if (seconds <= 0) return;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    thread_ = std::thread([this, deadline, &stop] {
+      std::unique_lock lock(mutex_);
+      if (!wake_.wait_until(lock, deadline, [this] { return done_; })) {
+        fired_ = true;
+        stop = true;
+      }
+    });
+  }
+  ~StopClock() { cancel(); }
+  StopClock(const StopClock&) = delete;
+  StopClock& operator=(const StopClock&) = delete;
+  // Ends the clock (the runs are over); afterwards fired() says whether the limit stopped them.
+  void cancel() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  bool fired() const { return fired_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false, fired_ = false;
+  std::thread thread_;
 };
 
 ProblemFactory or_default(const ProblemFactory& factory) {
@@ -305,8 +329,11 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
   std::atomic<int> finished{0};
+  std::vector<char> started(plan.size(), 0);
+  StopClock clock(options.stop_after, stop);
   const auto runner = [&] {
     for (std::size_t i; !stop.load() && (i = next++) < plan.size();) {
+      started[i] = 1;
       try {
         exec::EvaluationService service(pool, job_runners[static_cast<std::size_t>(plan[i].problem_index)]);
         outcomes[i] = run_evolution(plan[i].spec, *plan[i].problem, service, options.resume, &progress, &stop);
@@ -322,6 +349,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
   if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
   for (std::thread& t : threads_of_runs) t.join();
+  clock.cancel();
   dispatcher.reset();
   progress.finish();
   for (const std::exception_ptr& e : errors) {
@@ -330,7 +358,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
 
   ExperimentSummary summary;
   std::vector<std::vector<double>> finals;
-  for (const RunOutcome& out : outcomes) {
+  for (std::size_t j = 0; j < outcomes.size(); ++j) {
+    const RunOutcome& out = outcomes[j];
+    if (!started[j] || out.stopped) ++summary.runs_incomplete;
     if (out.start == RunStart::Complete) ++summary.runs_complete;
     else if (out.start == RunStart::Resumed) ++summary.runs_resumed;
     else ++summary.runs_computed;
@@ -338,6 +368,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     finals.push_back(out.best);
   }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  summary.stopped = clock.fired() && summary.runs_incomplete > 0;
 
   // Mean final best per condition and objective.
   std::size_t i = 0;
@@ -356,14 +387,19 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       else std::snprintf(buf, sizeof buf, "%s%s none (no run has a finite best)", k ? ", " : "", names[k].c_str());
       text += buf;
     }
-    std::fprintf(options.log, "%s: final best fitness, mean of %zu run(s): %s\n", to_string(condition), runs.size(),
-                 text.c_str());
+    std::fprintf(options.log, "%s: %s, mean of %zu run(s): %s\n", to_string(condition),
+                 summary.stopped ? "best fitness so far" : "final best fitness", runs.size(), text.c_str());
     i += runs.size();
   }
   std::fprintf(options.log, "done in %s: %d generation(s) computed (%d run(s) new, %d resumed, %d already "
                "complete); results in %s\n",
-               duration_text(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
+               format_duration(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
                summary.runs_resumed, summary.runs_complete, options.out.c_str());
+  if (summary.stopped) {
+    std::fprintf(options.log, "stopped by --stop-after %s at a generation boundary: %d of %zu run(s) incomplete, "
+                 "each at its last checkpoint; continue with --resume\n",
+                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size());
+  }
   std::fflush(options.log);
   return summary;
 }

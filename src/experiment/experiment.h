@@ -26,6 +26,8 @@ struct ExperimentOptions {
   std::FILE* log = stdout;       // progress and summary
   int progress = -1;             // 1: a terminal's updating line, 0: plain lines, -1: isatty(log)
   double mpi_timeout = 600.0;    // s: under MPI, the longest wait for one result before aborting
+  double stop_after = 0.0;       // s: past this, every run stops at its next generation boundary
+                                 // with its checkpoint written, and no run starts (0: no limit)
 };
 
 // Makes the problem of one condition (default: RobotProblem).
@@ -34,6 +36,8 @@ using ProblemFactory = std::function<std::unique_ptr<evolve::Problem>(const Expe
 struct ExperimentSummary {
   int runs_computed = 0, runs_resumed = 0, runs_complete = 0;  // complete: nothing left to do
   int generations_computed = 0;
+  int runs_incomplete = 0;  // runs of the plan not at their last generation when this call ended
+  bool stopped = false;     // stop_after passed with runs incomplete: --resume continues them
   double wall_s = 0.0;
 };
 

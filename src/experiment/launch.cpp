@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
+
+#include "base/duration.h"
+#include "base/error.h"
 
 #include "exec/thread_pool.h"
 #include "experiment/quick_config.h"
@@ -12,6 +16,14 @@ NamedConfig load_config_or_quick(const std::string& path, const std::vector<std:
   if (!path.empty()) return {load_experiment(path, overrides), std::filesystem::path(path).stem().string()};
   if (std::filesystem::exists(kQuickConfigPath)) return {load_experiment(kQuickConfigPath, overrides), "quick"};
   return {parse_experiment(kQuickConfig, "(built-in quick.toml)", overrides), "quick"};
+}
+
+double stop_after_seconds(const std::string& text, const std::string& what) {
+  try {
+    return parse_duration(text);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(what + ": " + e.what());
+  }
 }
 
 void check_evaluation_work(const ExperimentConfig& c, int threads, const task::WorkLimits& limits) {

@@ -22,6 +22,10 @@ NamedConfig load_config_or_quick(const std::string& path, const std::vector<std:
 // Refuses (InputError) an experiment whose one evaluation of the largest body the design space
 // holds, in the stiffest and lightest of its materials, times the `threads` evaluations that run at
 // once (0: every hardware thread), is past `limits` (task/work_limits.h).
+// The seconds of a --stop-after value (base/duration.h: "2h30m", "90m", "600s"); `what` names the
+// option or argument in the InputError of a bad one ("--stop-after", "evovox.evolve: stop_after").
+double stop_after_seconds(const std::string& text, const std::string& what);
+
 void check_evaluation_work(const ExperimentConfig& config, int threads, const task::WorkLimits& limits);
 
 }  // namespace evovox::experiment

@@ -3,12 +3,14 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 
 #include "experiment/checkpoint.h"
+#include "base/build_info.h"
 #include "base/text.h"
 #include "io/atomic_file.h"
 #include "base/error.h"
@@ -84,6 +86,16 @@ void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t ob
 
 namespace {
 
+// "2026-12-24T16:42:05Z".
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm t{};
+  ::gmtime_r(&now, &t);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &t);
+  return buf;
+}
+
 CsvRow timing_header() {
   CsvRow timing;
   for (const char* c : {"generation", "wall_s", "simulations", "simulations_per_s", "voxel_steps_per_s", "threads",
@@ -123,6 +135,7 @@ class Run {
                   double wall_s, GenerationReport& report);
   void write_checkpoint_now();
   void check_best_files(int generation) const;
+  void record_segment(int first) const;
 
   const RunSpec& spec_;
   const evolve::Problem& problem_;
@@ -208,6 +221,22 @@ void Run::check_best_files(int generation) const {
       }
     }
   }
+}
+
+// segments.csv, the run's log: a row each time the run is started or continued, naming the machine
+// and the build that compute its generations from `first` on (results are identical per build and
+// CPU, not across them: docs/evolve.md, "Segments"). Like timing.csv it depends on the machine, and
+// the checkpoint does not vouch for it; unlike timing.csv nothing in it is cut on resume.
+void Run::record_segment(int first) const {
+  CsvRow header;
+  for (const char* c : {"first_generation", "started_utc", "host", "cpu", "isa", "build", "threads"}) header.add(c);
+  ResultsFile log;
+  log.resume_rows(path("segments.csv"), std::numeric_limits<int>::max(), header.line());
+  CsvRow row;
+  row.add(first).add(utc_now()).add(csv_field(host_)).add(csv_field(cpu_model())).add(csv_field(isa_text()));
+  row.add(csv_field(build_text())).add(service_.threads());
+  log.append(row.line());
+  log.sync();
 }
 
 void Run::write_checkpoint_now() {
@@ -354,6 +383,7 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
                         spec_.config_text + "\n# this run: condition " + to_string(spec_.condition) + ", run " +
                             std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n");
   out.first_generation = afp_.generation() + 1;
+  if (out.first_generation <= spec_.generations && !(stop && stop->load())) record_segment(out.first_generation);
   if (observer_) observer_->on_start(spec_, out.first_generation);
   for (int g = out.first_generation; g <= spec_.generations; ++g) {
     if (stop && stop->load()) {
