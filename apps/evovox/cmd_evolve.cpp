@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,7 +38,7 @@ struct EvolveOptions {
   bool print_config = false;
   bool list_keys = false;
   double mpi_timeout = 600.0;
-  std::string stop_after;
+  std::optional<std::string> stop_after;  // given, even empty: checked
   task::WorkLimits limits;
 };
 
@@ -63,7 +64,7 @@ void run_evolve(const EvolveOptions& o) {
   }
   experiment::check_evaluation_work(config, o.threads, o.limits);
   experiment::ExperimentOptions options;
-  if (!o.stop_after.empty()) options.stop_after = experiment::stop_after_seconds(o.stop_after, "--stop-after");
+  if (o.stop_after) options.stop_after = experiment::stop_after_seconds(*o.stop_after, "--stop-after");
   options.out = o.out.empty() ? "results/" + named.name : o.out;
   options.threads = o.threads;
   options.resume = o.resume;

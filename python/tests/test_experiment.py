@@ -43,3 +43,28 @@ def test_a_bad_override_is_the_programs_message(tmp_path):
 def test_a_missing_results_folder_is_a_value_error(tmp_path):
     with pytest.raises(ValueError, match="nothing"):
         evovox.report(str(tmp_path / "nothing"))
+
+
+LONG = dict(TINY, **{"evolution.generations": 60, "task.duration": 0.05,
+                     "experiment.conditions": ["ground", "both"]})
+
+
+def test_stop_after_leaves_runs_that_resume_to_the_uninterrupted_files(tmp_path):
+    whole = evovox.evolve(str(QUICK), out=str(tmp_path / "whole"), set=LONG, threads=1)
+    assert whole["complete"] and whole["runs_incomplete"] == 0
+    cut = evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set=LONG, threads=1, stop_after="1s")
+    assert not cut["complete"] and cut["runs_incomplete"] >= 1
+    rest = evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set=LONG, threads=1, resume=True, stop_after=3600)
+    assert rest["complete"]
+    assert results(tmp_path / "cut") == results(tmp_path / "whole")
+
+
+@pytest.mark.parametrize("bad", ["10x", "0", "-5m", ""])
+def test_a_bad_stop_after_is_the_programs_message(tmp_path, bad):
+    with pytest.raises(ValueError) as e:
+        evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=TINY, stop_after=bad)
+    cli = cli_error("evolve", "--config", QUICK, "--out", tmp_path / "y", "--stop-after", bad)
+    assert str(e.value) == cli.replace("--stop-after", "evovox.evolve: stop_after")
+    assert not (tmp_path / "x").exists()
+    with pytest.raises(ValueError, match="stop_after: expected a duration"):
+        evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=TINY, stop_after=[1])

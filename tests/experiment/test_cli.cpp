@@ -35,14 +35,6 @@ CommandResult run(const std::string& args) { return evovox::test::run_evovox(arg
 using test::contains;
 
 
-void expect_same_files(const fs::path& a, const fs::path& b) {
-  const auto fa = test::results_files(a), fb = test::results_files(b);
-  EXPECT_EQ(fa.size(), fb.size());
-  for (const auto& [name, text] : fa) {
-    ASSERT_TRUE(fb.count(name)) << name;
-    EXPECT_TRUE(text == fb.at(name)) << name << " differs between " << a << " and " << b;
-  }
-}
 
 const std::string kConfig = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml";
 
@@ -82,7 +74,7 @@ TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
 
   const CommandResult b = run(tiny(3) + " --threads 2 --out " + dir.file("b"));
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  expect_same_files(dir.file("a"), dir.file("b"));
+  test::expect_same_results(dir.file("a"), dir.file("b"));
   const std::string timing = test::read_file(fs::path(dir.file("b")) / "both" / "run-000" / "timing.csv");
   EXPECT_TRUE(contains(timing, "generation,wall_s,simulations,simulations_per_s,voxel_steps_per_s,threads,host\n"));
   EXPECT_TRUE(contains(timing, ",2,")) << timing;  // the thread count is there, and only there
@@ -99,12 +91,12 @@ TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
   const CommandResult rest = run(tiny(3) + " --resume --out " + dir.file("c"));
   ASSERT_EQ(rest.exit_code, 0) << rest.output;
   EXPECT_TRUE(contains(rest.output, "resuming after generation 1")) << rest.output;
-  expect_same_files(dir.file("a"), dir.file("c"));
+  test::expect_same_results(dir.file("a"), dir.file("c"));
   // Resuming a finished experiment does nothing.
   const CommandResult done = run(tiny(3) + " --resume --out " + dir.file("c"));
   ASSERT_EQ(done.exit_code, 0) << done.output;
   EXPECT_TRUE(contains(done.output, "already complete")) << done.output;
-  expect_same_files(dir.file("a"), dir.file("c"));
+  test::expect_same_results(dir.file("a"), dir.file("c"));
 
   // A mismatched or corrupt checkpoint is refused before any work.
   CommandResult bad = run(tiny(4) + " --set evolution.blx_alpha=0.3 --resume --out " + dir.file("c"));
@@ -128,7 +120,7 @@ TEST(EvolveCommand, ARunOfAJobArrayEqualsTheSameRunOfTheWholeExperiment) {
   const CommandResult one = run(args + "--run-index 1 --out " + dir.file("one"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_FALSE(fs::exists(fs::path(dir.file("one")) / "ground" / "run-000"));
-  expect_same_files(fs::path(dir.file("whole")) / "ground" / "run-001", fs::path(dir.file("one")) / "ground" / "run-001");
+  test::expect_same_results(fs::path(dir.file("whole")) / "ground" / "run-001", fs::path(dir.file("one")) / "ground" / "run-001");
   // Runs differ from each other.
   EXPECT_NE(test::read_file(fs::path(dir.file("whole")) / "ground" / "run-000" / "individuals.csv"),
             test::read_file(fs::path(dir.file("whole")) / "ground" / "run-001" / "individuals.csv"));
@@ -164,7 +156,7 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
   if (WIFSIGNALED(status)) {
     EXPECT_LT(at_kill.generation, 6);
   }
-  expect_same_files(dir.file("whole"), dir.file("killed"));
+  test::expect_same_results(dir.file("whole"), dir.file("killed"));
   // timing.csv holds one row per generation, in order, whatever was cut.
   const std::string timing = test::read_file(fs::path(dir.file("killed")) / "ground" / "run-000" / "timing.csv");
   std::istringstream lines(timing);

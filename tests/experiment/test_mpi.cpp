@@ -67,15 +67,6 @@ Result mpirun(const test::TempDir& dir, int ranks, const std::string& args, cons
   return r;
 }
 
-void expect_same_files(const fs::path& a, const fs::path& b) {
-  const auto fa = test::results_files(a), fb = test::results_files(b);
-  EXPECT_EQ(fa.size(), fb.size()) << a << " and " << b;
-  EXPECT_GT(fa.size(), 5u) << a;
-  for (const auto& [name, text] : fa) {
-    ASSERT_TRUE(fb.count(name)) << name << " is in " << a << " but not in " << b;
-    EXPECT_TRUE(text == fb.at(name)) << name << " differs between " << a << " and " << b;
-  }
-}
 
 const std::string kConfig = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml";
 
@@ -104,12 +95,12 @@ TEST(MpiEvolve, ResultsAreByteIdenticalToAThreadedRunForAnyRankCount) {
   EXPECT_TRUE(contains(three.out, "3 MPI ranks x 1 thread(s)")) << three.out;
   EXPECT_EQ(count(three.out, "evovox evolve:"), 1) << three.out;  // only rank 0 speaks
   EXPECT_TRUE(contains(three.out, "[both run 2/2] complete")) << three.out;
-  expect_same_files(dir.file("threaded"), dir.file("np3"));
+  test::expect_same_results(dir.file("threaded"), dir.file("np3"));
 
   // Two jobs in flight on the worker (--threads 2), two on rank 0.
   const Result two = mpirun(dir, 2, tiny(2, 2, 2) + " --out " + dir.file("np2"));
   ASSERT_EQ(two.exit_code, 0) << two.out << two.err;
-  expect_same_files(dir.file("threaded"), dir.file("np2"));
+  test::expect_same_results(dir.file("threaded"), dir.file("np2"));
 }
 
 // Every checkpoint a killed job left behind reads back (written atomically), and at least one is
@@ -146,7 +137,7 @@ TEST(MpiEvolve, AKilledWorkerEndsTheJobAndResumeCompletesTheRuns) {
 
   const Result resumed = mpirun(dir, 2, args + " --resume --out " + dir.file("killed"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
-  expect_same_files(dir.file("whole"), dir.file("killed"));
+  test::expect_same_results(dir.file("whole"), dir.file("killed"));
 }
 
 TEST(MpiEvolve, AResultThatNeverComesBackTimesOutAndResumeCompletesTheRuns) {
@@ -169,7 +160,7 @@ TEST(MpiEvolve, AResultThatNeverComesBackTimesOutAndResumeCompletesTheRuns) {
   // Threaded, this time: the checkpoints do not care how they were computed.
   const Result resumed = threaded(dir, tiny(3, 1, 2) + " --resume --out " + dir.file("hung"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
-  expect_same_files(dir.file("whole"), dir.file("hung"));
+  test::expect_same_results(dir.file("whole"), dir.file("hung"));
 }
 
 TEST(MpiEvolve, ARunIndexUnderMpiEqualsTheSameRunOfTheWholeExperiment) {
@@ -181,7 +172,7 @@ TEST(MpiEvolve, ARunIndexUnderMpiEqualsTheSameRunOfTheWholeExperiment) {
   ASSERT_EQ(one.exit_code, 0) << one.out << one.err;
   EXPECT_FALSE(fs::exists(fs::path(dir.file("one")) / "ground" / "run-000"));
   const fs::path run = fs::path("ground") / "run-001";
-  expect_same_files(fs::path(dir.file("whole")) / run, fs::path(dir.file("one")) / run);
+  test::expect_same_results(fs::path(dir.file("whole")) / run, fs::path(dir.file("one")) / run);
 }
 
 TEST(MpiEvolve, WorkersStopCleanlyWhenRank0HasNoWorkForThem) {

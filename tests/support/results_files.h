@@ -1,5 +1,7 @@
 // Reading a results folder in the tests: every file but the machine-dependent ones, by relative path.
 #pragma once
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,6 +31,17 @@ inline std::map<std::string, std::string> results_files(const std::filesystem::p
     out[std::filesystem::relative(e.path(), dir).string()] = read_file(e.path());
   }
   return out;
+}
+
+// Expects the same results files (by results_files) under `a` and `b`, byte for byte.
+inline void expect_same_results(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const auto fa = results_files(a), fb = results_files(b);
+  EXPECT_EQ(fa.size(), fb.size()) << a << " and " << b;
+  EXPECT_GT(fa.size(), 5u) << a;
+  for (const auto& [name, text] : fa) {
+    ASSERT_TRUE(fb.count(name)) << name << " is in " << a << " but not in " << b;
+    EXPECT_TRUE(text == fb.at(name)) << name << " differs between " << a << " and " << b;
+  }
 }
 
 }  // namespace evovox::test

@@ -1,0 +1,143 @@
+// Experiments longer than one sitting (docs/evolve.md, "Long experiments"): --stop-after ends every
+// run at a generation boundary with exit status 6, --resume continues to the same files, a finished
+// experiment is extended by raising evolution.generations and nothing else, a results folder
+// moved elsewhere resumes, and each segment's machine and build are in segments.csv.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiment/checkpoint.h"
+#include "experiment/config.h"
+#include "support/results_files.h"
+#include "support/run_command.h"
+#include "support/temp_dir.h"
+#include "support/text.h"
+
+namespace evovox::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using test::contains;
+
+const std::string kQuickToml = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml";
+
+// Two runs of 60 generations of 4 robots, 0.05 s each: several seconds of one thread's work, so a
+// 1 s limit always falls inside them, even on a fast machine.
+std::string long_tiny(int generations) {
+  return "evolve --config " + kQuickToml + " --set task.duration=0.05 --set evolution.population=4 --set "
+         "experiment.conditions=ground,both --runs 1 --threads 1 --set evolution.generations=" +
+         std::to_string(generations);
+}
+
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(LongRuns, StopAfterEndsEveryRunAtAGenerationBoundaryAndResumeGivesTheUninterruptedFiles) {
+  const test::TempDir dir;
+  const test::CommandResult whole = test::run_evovox(long_tiny(60) + " --out " + dir.file("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+
+  const test::CommandResult stopped = test::run_evovox(long_tiny(60) + " --stop-after 1s --out " + dir.file("cut"));
+  ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
+  EXPECT_TRUE(contains(stopped.output, "stopped by --stop-after 1s at a generation boundary")) << stopped.output;
+  EXPECT_TRUE(contains(stopped.output, "best fitness so far")) << stopped.output;
+  EXPECT_TRUE(contains(stopped.output, "continue with --resume")) << stopped.output;
+  // Each run that started is at a checkpoint short of the end, and holds no lock.
+  int checkpoints = 0;
+  for (const char* condition : {"ground", "both"}) {
+    const fs::path run = fs::path(dir.file("cut")) / condition / "run-000";
+    EXPECT_FALSE(fs::exists(run / ".lock")) << run;
+    if (!fs::exists(run / "checkpoint.json")) continue;
+    ++checkpoints;
+    EXPECT_LT(read_checkpoint((run / "checkpoint.json").string()).generation, 60);
+  }
+  EXPECT_GE(checkpoints, 1);
+
+  const test::CommandResult rest = test::run_evovox(long_tiny(60) + " --resume --out " + dir.file("cut"));
+  ASSERT_EQ(rest.exit_code, 0) << rest.output;
+  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+}
+
+TEST(LongRuns, EverySegmentRecordsItsFirstGenerationMachineAndBuild) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("r")).exit_code, 0);
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("r")).exit_code, 0);
+  // A complete run continued again computes nothing and records no segment.
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("r")).exit_code, 0);
+  const std::vector<std::string> rows =
+      lines_of(test::read_file(fs::path(dir.file("r")) / "ground" / "run-000" / "segments.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], "first_generation,started_utc,host,cpu,isa,build,threads");
+  EXPECT_EQ(rows[1].substr(0, 2), "0,");
+  EXPECT_EQ(rows[2].substr(0, 2), "3,");
+  for (const std::string& row : {rows[1], rows[2]}) {
+    EXPECT_TRUE(contains(row, "\"evovox ")) << row;
+    EXPECT_TRUE(contains(row, ", commit ")) << row;
+    EXPECT_TRUE(contains(row, ", link stage ")) << row;
+    EXPECT_EQ(row.substr(row.size() - 2), ",1") << row;  // one thread
+  }
+}
+
+TEST(LongRuns, AFinishedExperimentIsExtendedByItsGenerationsAndByNothingElse) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --out " + dir.file("whole")).exit_code, 0);
+  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("grown")).exit_code, 0);
+  const test::CommandResult refused =
+      test::run_evovox(long_tiny(4) + " --set task.duration=0.06 --resume --out " + dir.file("grown"));
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_TRUE(contains(refused.output, "was written with a different config (task.duration)")) << refused.output;
+  EXPECT_TRUE(contains(refused.output, "only experiment.runs, experiment.conditions and evolution.generations"))
+      << refused.output;
+  const test::CommandResult grown = test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("grown"));
+  ASSERT_EQ(grown.exit_code, 0) << grown.output;
+  EXPECT_TRUE(contains(grown.output, "resuming after generation 2")) << grown.output;
+  test::expect_same_results(dir.file("whole"), dir.file("grown"));
+}
+
+TEST(LongRuns, AResultsFolderMovedElsewhereResumesToTheSameFiles) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --out " + dir.file("whole")).exit_code, 0);
+  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("here")).exit_code, 0);
+  fs::rename(dir.file("here"), dir.file("there"));
+  const test::CommandResult r = test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("there"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  test::expect_same_results(dir.file("whole"), dir.file("there"));
+}
+
+TEST(LongRuns, BadStopAfterValuesAreRefusedBeforeAnyWork) {
+  const test::TempDir dir;
+  for (const char* bad : {"''", "10x", "0", "-5m", "inf", "1e3s"}) {
+    const test::CommandResult r =
+        test::run_evovox(long_tiny(2) + " --stop-after " + bad + " --out " + dir.file("x"));
+    EXPECT_EQ(r.exit_code, 1) << bad << ": " << r.output;
+    EXPECT_TRUE(contains(r.output, "--stop-after: expected a duration such as 2h30m, 90m, 600s")) << r.output;
+    EXPECT_FALSE(fs::exists(dir.file("x"))) << bad;
+  }
+}
+
+// A checkpoint written before a key existed resumes: the key counts as its default there.
+TEST(LongRuns, AKeyAddedAfterACheckpointCountsAsItsDefault) {
+  const std::string now = resolved_toml(ExperimentConfig());
+  std::string older = now;
+  const std::size_t at = older.find("\ntournament_size = ");
+  ASSERT_NE(at, std::string::npos);
+  older.erase(at + 1, older.find('\n', at + 1) - at);
+  EXPECT_TRUE(incompatible_keys(older, now).empty());
+  std::string changed = now;
+  const std::size_t value = changed.find("\ntournament_size = 2");
+  ASSERT_NE(value, std::string::npos);
+  changed.replace(value, 20, "\ntournament_size = 3");
+  EXPECT_EQ(incompatible_keys(changed, now), std::vector<std::string>{"evolution.tournament_size"});
+  EXPECT_EQ(incompatible_keys(changed, older), std::vector<std::string>{"evolution.tournament_size"});
+}
+
+}  // namespace
+}  // namespace evovox::experiment
