@@ -12,8 +12,10 @@
 #include <stdexcept>
 
 #include "experiment/condition.h"
+#include "physics/environment.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
+#include "report/statistics.h"
 
 namespace evovox::report {
 
@@ -29,22 +31,6 @@ std::string condition_colour(const std::string& condition) {
   const auto known = std::find(names.begin(), names.end(), condition);
   if (known != names.end()) return kPaper[known - names.begin()];
   return kOthers[std::hash<std::string>{}(condition) % 5];
-}
-
-// Mean, sample sd, min and max of `values` (not empty).
-Band band_of(int generation, const std::vector<double>& values) {
-  Band b;
-  b.generation = generation;
-  b.runs = static_cast<int>(values.size());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  b.mean = sum / b.runs;
-  double sq = 0.0;
-  for (double v : values) sq += (v - b.mean) * (v - b.mean);
-  b.sd = b.runs > 1 ? std::sqrt(sq / (b.runs - 1)) : 0.0;
-  b.min = *std::min_element(values.begin(), values.end());
-  b.max = *std::max_element(values.begin(), values.end());
-  return b;
 }
 
 // Statistics per generation of value(row) over the runs of `condition` in `env`.
@@ -83,7 +69,8 @@ std::string num(double v) { return gnuplot_number(v); }
 Figure final_share_figure(const Results& results) {
   Figure f;
   f.name = "muscle_share_final";
-  f.title = "Share of muscle voxels in the final best robot (mean over runs, bar: min-max)";
+  f.title = "Share of muscle voxels in the final best robot (mean over runs)";
+  f.paper = "Fig. 7";
   f.xlabel = "condition";
   f.ylabel = "muscle voxels (%)";
   f.categories = results.conditions;  // each has a run; a bar's place is the same in every panel
@@ -106,7 +93,7 @@ std::vector<std::string> line_parts(const std::string& dat, const Panel& p, int&
     const std::string block = dat + " index " + std::to_string(index++);
     if (s.points.empty()) continue;
     const std::string colour = quoted(s.colour);
-    parts.push_back(block + " using 1:4:5 with filledcurves fillcolor rgb " + colour +
+    parts.push_back(block + " using 1:7:8 with filledcurves fillcolor rgb " + colour +
                     " fillstyle transparent solid 0.2 noborder notitle");
     parts.push_back(block + " using 1:2 with linespoints pointtype 7 pointsize 0.4 linewidth 2 linecolor rgb " +
                     colour + " title " + quoted(s.title));
@@ -123,7 +110,7 @@ std::vector<std::string> bar_parts(const std::string& dat, const Figure& f, cons
     const auto at = std::find(f.categories.begin(), f.categories.end(), s.title) - f.categories.begin();
     const std::string x = "(" + std::to_string(at + 1) + ")";
     parts.push_back(block + " using " + x + ":2 with boxes fillcolor rgb " + quoted(s.colour) + " notitle");
-    parts.push_back(block + " using " + x + ":2:4:5 with yerrorbars pointtype 7 pointsize 0.4 linecolor rgb \"#000000\" notitle");
+    parts.push_back(block + " using " + x + ":2:7:8 with yerrorbars pointtype 7 pointsize 0.4 linecolor rgb \"#000000\" notitle");
   }
   return parts;
 }
@@ -139,6 +126,40 @@ std::string bar_settings(const Figure& f) {
 }
 
 }  // namespace
+
+Band band_of(int generation, const std::vector<double>& values) {
+  const MeanInterval ci = mean_interval(values);
+  Band b;
+  b.generation = generation;
+  b.runs = ci.n;
+  b.mean = ci.mean;
+  double sq = 0.0;
+  for (double v : values) sq += (v - b.mean) * (v - b.mean);
+  b.sd = b.runs > 1 ? std::sqrt(sq / (b.runs - 1)) : 0.0;
+  b.min = *std::min_element(values.begin(), values.end());
+  b.max = *std::max_element(values.begin(), values.end());
+  b.interval = b.runs >= kMinRunsForInterval;
+  b.lo = b.interval ? ci.lo : b.min;
+  b.hi = b.interval ? ci.hi : b.max;
+  return b;
+}
+
+std::string band_note(const Figure& figure) {
+  bool interval = false, range = false;
+  for (const Panel& p : figure.panels)
+    for (const Series& s : p.series)
+      for (const Band& b : s.points) (b.interval ? interval : range) = true;
+  const std::string what = figure.categories.empty() ? "Bands" : "Error bars";
+  const std::string ci = "the 95 % confidence interval of the mean (Student t)";
+  const std::string few = "the range (min–max) of the runs";
+  if (interval && range)
+    return what + ": " + ci + " where " + std::to_string(kMinRunsForInterval) + " or more runs have a value, else " +
+           few + ".";
+  if (range)
+    return what + ": " + few + " (fewer than " + std::to_string(kMinRunsForInterval) +
+           " runs: no confidence interval).";
+  return interval ? what + ": " + ci + " over the runs." : "";
+}
 
 double muscle_share(const EnvGeneration& g) {
   return g.counts[0] > 0 ? 100.0 * muscle(g.counts) / g.counts[0] : std::nan("");
@@ -167,7 +188,8 @@ std::vector<Figure> build_figures(const Results& results) {
   for (const std::string& env : envs) {
     Figure f;
     f.name = "fitness_" + env;
-    f.title = "Best fitness per generation, " + env + " (mean over runs, band: min-max)";
+    f.title = "Best fitness per generation, " + env + " (mean over runs)";
+    f.paper = "Fig. 4";
     f.xlabel = "generation";
     f.ylabel = "best fitness";
     Panel p;
@@ -179,7 +201,8 @@ std::vector<Figure> build_figures(const Results& results) {
   for (const std::string& env : envs) {
     Figure f;
     f.name = "voxels_" + env;
-    f.title = "Voxels of the best robot, " + env + " (mean over runs, band: min-max)";
+    f.title = "Voxels of the best robot, " + env + " (mean over runs)";
+    f.paper = env == physics::to_string(physics::EnvironmentKind::Water) ? "Fig. 6" : "Fig. 5";
     f.xlabel = "generation";
     f.ylabel = "voxels";
     for (const std::string& c : conditions_with(results, env)) {
@@ -194,7 +217,8 @@ std::vector<Figure> build_figures(const Results& results) {
   }
   Figure share;
   share.name = "muscle_share";
-  share.title = "Share of muscle voxels in the best robot (mean over runs, band: min-max)";
+  share.title = "Share of muscle voxels in the best robot (mean over runs)";
+  share.paper = "Fig. 7";
   share.xlabel = "generation";
   share.ylabel = "muscle voxels (%)";
   for (const std::string& env : envs) {
@@ -220,10 +244,10 @@ std::string dat_text(const Figure& figure) {
       if (!first) out << "\n\n";
       first = false;
       out << "# panel: " << p.title << "; series: " << s.title << "\n";
-      out << "# generation mean sd min max runs\n";
+      out << "# generation mean sd min max runs band_lo band_hi\n";
       for (const Band& b : s.points)
         out << b.generation << ' ' << num(b.mean) << ' ' << num(b.sd) << ' ' << num(b.min) << ' '
-            << num(b.max) << ' ' << b.runs << "\n";
+            << num(b.max) << ' ' << b.runs << ' ' << num(b.lo) << ' ' << num(b.hi) << "\n";
     }
   return out.str();
 }

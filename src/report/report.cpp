@@ -12,7 +12,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/temp_files.h"
-#include "report/comparison.h"
+#include "report/claims.h"
 #include "report/frame_render.h"
 #include "report/html.h"
 #include "report/missing.h"
@@ -20,6 +20,8 @@
 #include "report/recordings.h"
 #include "report/render.h"
 #include "report/replay.h"
+#include "report/run_scale.h"
+#include "report/statistics.h"
 #include "report/trajectory_file.h"
 
 namespace evovox::report {
@@ -268,31 +270,25 @@ std::string scale_text(const RunScale& s) {
   return h.str();
 }
 
-// The final numbers against the paper's (comparison.h), with the scale of the runs behind them.
+// The paper's claims against these runs (claims.h), with the scale of the runs behind them.
 void add_comparison(Report& r) {
   const RunScale scale = run_scale(r.results), paper = paper_scale();
   std::ostringstream h;
-  h << "<h2>Comparison with the paper</h2>\n<p>These runs: "
+  h << "<h2>The paper's claims</h2>\n<p>These runs: "
     << (scale.known ? scale_text(scale) + " (<code>" + html_escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
-    << ". The paper: " << scale_text(paper) << ". Numbers: the mean over a condition's runs of the best robot of "
-    << "their last generation.";
+    << ". The paper: " << scale_text(paper) << ".";
   if (!scale.known || smaller_than_paper(scale))
-    h << " These runs are far smaller than the paper's (the quick experiment is a few minutes on two cores): "
-         "their numbers are not expected to match it.";
-  h << "</p>\n<table id=\"comparison\">\n<tr><th>quantity</th><th>paper</th><th>this report</th>"
-       "<th>matches when</th><th>matches / does not</th></tr>\n";
-  for (const ComparisonRow& row : compare_with_paper(r.results))
-    h << "<tr><td class=\"l\">" << html_escape(row.quantity) << "</td><td>" << html_escape(row.paper) << "</td><td>"
-      << html_escape(row.report) << "</td><td class=\"l\">" << html_escape(row.rule) << "</td><td class=\"l\">"
-      << html_escape(row.verdict) << "</td></tr>\n";
-  r.page.comparison = h.str() + "</table>\n";
+    h << " These runs are smaller than the paper's: verdicts other than \"too early\" need at least "
+      << kMinRunsForInterval << " runs and " << paper.generations / 2 << " generations.";
+  h << "</p>\n";
+  r.page.comparison = h.str() + claims_html(check_claims(r.results));
 }
 
 // Figs. 4–7.
 void add_figures(Report& r) {
   for (const Figure& f : build_figures(r.results)) {
     draw_figure(f, r.tmp.string());
-    embed_plot(r, r.page.figures, f.name, f.title);
+    embed_plot(r, r.page.figures, f.name, "Paper " + f.paper + ". " + band_note(f));
   }
 }
 

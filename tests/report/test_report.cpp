@@ -13,6 +13,7 @@
 #include "report/figures.h"
 #include "report/report.h"
 #include "report_test_util.h"
+#include "synthetic_results.h"
 
 namespace evovox::report {
 namespace {
@@ -78,7 +79,7 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   const std::string script = gnuplot_script(final_share);
   EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)"), std::string::npos) << script;
   EXPECT_NE(script.find("index 1 using (2):2 with boxes"), std::string::npos) << script;
-  EXPECT_NE(script.find("index 2 using (2):2:4:5 with yerrorbars"), std::string::npos) << script;
+  EXPECT_NE(script.find("index 2 using (2):2:7:8 with yerrorbars"), std::string::npos) << script;
 }
 
 TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
@@ -88,6 +89,35 @@ TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
   EXPECT_EQ(b.runs, 1);
   EXPECT_DOUBLE_EQ(b.mean, 60.0);
   EXPECT_EQ(final_band(results, "water", "water", muscle_share).runs, 0);  // no such condition
+}
+
+TEST(Figures, BandsAreTheConfidenceIntervalOfTheMeanFromThreeRuns) {
+  Results results;
+  for (int i = 0; i < 5; ++i)  // best fitness 1, 2, .., 5 at every generation; 2 runs of water
+    test::add_run(results, "ground", {"ground"}, 3, [i](int, const std::string&) {
+      return test::SyntheticBest{1.0 + i, 1, 0, 0, 0};
+    });
+  for (int i = 0; i < 2; ++i)
+    test::add_run(results, "water", {"water"}, 3, [i](int, const std::string&) {
+      return test::SyntheticBest{1.0 + i, 1, 0, 0, 0};
+    });
+  const std::vector<Figure> figures = build_figures(results);
+  const Band& b = figures[0].panels[0].series[0].points[2];
+  EXPECT_TRUE(b.interval);
+  EXPECT_DOUBLE_EQ(b.min, 1.0);
+  EXPECT_NEAR(b.lo, 1.0367568, 1e-6);  // 3 ± 2.7764451·√2.5/√5
+  EXPECT_NEAR(b.hi, 4.9632432, 1e-6);
+  EXPECT_EQ(band_note(figures[0]), "Bands: the 95 % confidence interval of the mean (Student t) over the runs.");
+  const Band& w = figures[1].panels[0].series[0].points[2];  // two runs: their range
+  EXPECT_FALSE(w.interval);
+  EXPECT_DOUBLE_EQ(w.lo, 1.0);
+  EXPECT_DOUBLE_EQ(w.hi, 2.0);
+  EXPECT_EQ(band_note(figures[1]), "Bands: the range (min–max) of the runs (fewer than 3 runs: no confidence interval).");
+  // Fig. 7's panels hold both kinds.
+  EXPECT_EQ(band_note(figures[4]), "Bands: the 95 % confidence interval of the mean (Student t) where 3 or more runs "
+                                   "have a value, else the range (min–max) of the runs.");
+  EXPECT_EQ(band_note(figures[5]).rfind("Error bars: ", 0), 0u);
+  EXPECT_NE(gnuplot_script(figures[0]).find("using 1:7:8 with filledcurves"), std::string::npos);
 }
 
 ReportOptions no_recordings() {
@@ -116,11 +146,12 @@ TEST(Report, WritesFiguresDataAndAPage) {
   const fs::path artifacts = fs::path(EVOVOX_BINARY).parent_path() / "test-artifacts";
   fs::create_directories(artifacts);
   fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png", fs::copy_options::overwrite_existing);
-  // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max runs.
+  // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max
+  // runs band_lo band_hi (2 runs: the band is the range).
   const auto fit = test::dat_blocks(test::read_file(dir.report("fitness_ground.dat")));
   ASSERT_EQ(fit.size(), 2u);
   ASSERT_EQ(fit[0].size(), 3u);
-  EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2}));
+  EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2, 0.1, 0.2}));
   EXPECT_DOUBLE_EQ(fit[1][1][1], 0.2);
   const auto vox = test::dat_blocks(test::read_file(dir.report("voxels_ground.dat")));
   ASSERT_EQ(vox.size(), 6u);  // 2 conditions × total, muscle, passive
@@ -131,9 +162,9 @@ TEST(Report, WritesFiguresDataAndAPage) {
   ASSERT_EQ(share.size(), 3u);  // ground: ground, both; water: both
   EXPECT_DOUBLE_EQ(share[0][0][1], 55.0);
   const auto final_share = test::dat_blocks(test::read_file(dir.report("muscle_share_final.dat")));
-  ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs
+  ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs band_lo band_hi
   ASSERT_EQ(final_share[1].size(), 1u);
-  EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2}));
+  EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2, 40, 75}));
 
   const std::string html = test::read_file(dir.report("report.html"));
   std::size_t images = 0;
@@ -152,26 +183,21 @@ TEST(Report, WritesFiguresDataAndAPage) {
     EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
 }
 
-TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
+TEST(Report, SetsTheClaimsAgainstTheRunsAtTheRunScale) {
   ScratchResults dir("comparison");
   make_report(dir.str(), no_recordings());
   std::string html = test::read_file(dir.report("report.html"));
-  EXPECT_NE(html.find("<table id=\"comparison\">"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"claims\">"), std::string::npos);
   EXPECT_NE(html.find("These runs: scale unknown (no config.toml). The paper: 200 generations, population 30, 30 runs "
                       "per condition, 10 s per evaluation."), std::string::npos) << html;
   EXPECT_NE(html.find("config.toml: no such file; the comparison with the paper has no run scale"), std::string::npos);
-  // Ground runs end with 3 and 10 voxels (2 and 6 muscle): 6.5 voxels, 63.3 % muscle.
-  EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground)</td><td>\u2248 110</td>"
-                      "<td>6.5 (2 runs)</td><td class=\"l\">within 20 % of 110</td><td class=\"l\">does not</td></tr>"),
+  // Ground runs end at generation 2 with 3 and 10 voxels: 6.5, too early with 2 runs.
+  EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground, Fig. 5)</td>"
+                      "<td class=\"l\">\u2248 110</td><td class=\"l\">6.5 [-38.0, 51.0]</td><td>2</td><td>2</td>"
+                      "<td class=\"l\"></td><td class=\"l\">too early</td>"),
             std::string::npos);
-  EXPECT_NE(html.find("<tr><td class=\"l\">muscle share of the best ground robot (%)</td><td>\u2248 70 %</td>"
-                      "<td>63.3 (2 runs)</td><td class=\"l\">within 10 points of 70</td><td class=\"l\">matches</td></tr>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<td>no data</td><td class=\"l\">within 20 % of 60</td><td class=\"l\">no data</td>"),
+  EXPECT_NE(html.find("<td class=\"l\">no data</td><td>0</td><td></td><td class=\"l\"></td><td class=\"l\">no data</td>"),
             std::string::npos);  // no condition water
-  // Final best fitness in ground: both (0.4 + 0.1) / 2 below ground (0.3 + 0.25) / 2.
-  EXPECT_NE(html.find("<td>both 0.250, ground 0.275</td><td class=\"l\">both \u2265 ground</td>"
-                      "<td class=\"l\">does not</td>"), std::string::npos);
 
   std::ofstream(dir.path / "config.toml") << "[experiment]\nconditions = [\"ground\", \"both\"]\nruns = 2\n"
                                              "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
@@ -179,7 +205,7 @@ TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
   html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("These runs: 2 generations, population 4, 2 runs per condition, 0.5 s per evaluation (<code>" +
                       (dir.path / "config.toml").string() + "</code>)."), std::string::npos) << html;
-  EXPECT_NE(html.find("These runs are far smaller than the paper's"), std::string::npos);
+  EXPECT_NE(html.find("These runs are smaller than the paper's"), std::string::npos);
   EXPECT_EQ(html.find("has no run scale"), std::string::npos);
 }
 

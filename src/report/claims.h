@@ -1,0 +1,33 @@
+// The paper's claims (docs/model.md §7) set against a results folder (docs/report.md, "Claims"):
+// for each, the paper's number, evovox's mean and 95 % interval, the runs, the generation reached,
+// the test where one applies and a verdict by the rule the row states.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "report/results_reader.h"
+
+namespace evovox::report {
+
+struct ClaimRow {
+  std::string claim;     // what the paper says, and which conditions are compared
+  std::string paper;     // the paper's number or direction
+  std::string measured;  // evovox: mean [95 % interval] (per condition where two are compared)
+  std::string runs;      // runs with a value (per condition where two)
+  int generation = -1;   // the generation reached (the last one every run has); -1: no run
+  std::string test;      // the Mann–Whitney U and p where the rule uses it, else ""
+  std::string rule;      // when the row is "consistent"
+  std::string verdict;   // consistent, differs, unresolved, too early, or no data
+};
+
+// The generation reached of `condition` in `env`: the last generation every run of the condition
+// with that environment and a completed generation has; -1 if no such run.
+int generation_reached(const Results& results, const std::string& condition, const std::string& env);
+
+// The rows in the order of docs/report.md's table.
+std::vector<ClaimRow> check_claims(const Results& results);
+
+// The table of claims as HTML (id "claims"), with the rule for "too early" above it.
+std::string claims_html(const std::vector<ClaimRow>& rows);
+
+}  // namespace evovox::report
