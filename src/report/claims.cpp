@@ -130,7 +130,7 @@ std::string range_text(double lo, double hi, int digits) { return "[" + decimals
 // A number the paper states: consistent when the 95 % interval overlaps [lo, hi], else differs.
 ClaimRow overlap_row(const Results& results, const std::string& claim, const std::string& paper, const Side& side,
                      const Value& value, double lo, double hi, int digits) {
-  ClaimRow row{claim, paper, "", "", generation_reached(results, side.condition, side.env), "", "", ""};
+  ClaimRow row{claim, paper, "", "", generation_reached(results, side.condition, side.env), "", "", "", {side.env}};
   const std::vector<double> v = values_at(results, side, row.generation, value);
   row.measured = interval_text(v, digits);
   row.runs = std::to_string(v.size());
@@ -154,7 +154,7 @@ ClaimRow above_one_row(const Results& results, const Side& side) {
                "fitness > 1", "", "", generation_reached(results, side.condition, side.env), "",
                "consistent when the 95 % interval's lower end is above 1, differs when its upper end is below 1, "
                "else unresolved",
-               ""};
+               "", {side.env}};
   const std::vector<double> v = values_at(results, side, row.generation, best_of);
   row.measured = interval_text(v, 3);
   row.runs = std::to_string(v.size());
@@ -181,12 +181,17 @@ Pair pair_of(const Results& results, const Side& a, const Side& b, const Value& 
   return p;
 }
 
+std::vector<std::string> envs_of(const Pair& p) {
+  return p.a.env == p.b.env ? std::vector<std::string>{p.a.env} : std::vector<std::string>{p.a.env, p.b.env};
+}
+
 ClaimRow pair_row(const std::string& claim, const std::string& paper, const Pair& p, int digits, const std::string& rule) {
   ClaimRow row{claim, paper,
                side_label(p.a, p.b) + ": " + interval_text(p.va, digits) + "; " + side_label(p.b, p.a) + ": " +
                    interval_text(p.vb, digits),
                std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()), p.generation,
-               p.va.empty() || p.vb.empty() ? "" : test_text(p.mw), rule, precondition({&p.va, &p.vb}, p.generation)};
+               p.va.empty() || p.vb.empty() ? "" : test_text(p.mw), rule, precondition({&p.va, &p.vb}, p.generation),
+               envs_of(p)};
   return row;
 }
 
@@ -220,7 +225,7 @@ ClaimRow half_row(const std::string& claim, const Pair& p) {
                std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()), p.generation, "",
                "consistent when the 95 % interval of the ratio of the means (delta method) overlaps [0.35, 0.65], "
                "else differs",
-               precondition({&p.va, &p.vb}, p.generation)};
+               precondition({&p.va, &p.vb}, p.generation), envs_of(p)};
   const RatioInterval r = ratio_interval(p.va, p.vb);
   if (r.defined) row.measured = decimals(r.ratio, 2) + " " + range_text(r.lo, r.hi, 2);
   if (!row.verdict.empty()) return row;
@@ -277,6 +282,17 @@ std::vector<ClaimRow> check_claims(const Results& results) {
                              "of conditions ground and water, \u00a74.1)",
                              pair_of(results, g, w, passive_of), 1));
   return rows;
+}
+
+void compare_where_in_force(std::vector<ClaimRow>& rows, const Settings& settings) {
+  for (ClaimRow& row : rows) {
+    const std::vector<SettingDiff> blocking = blocking_settings(settings, row.envs);
+    if (blocking.empty()) continue;
+    row.verdict = "not compared";
+    row.rule = "the paper's setting is not in force:";
+    for (std::size_t i = 0; i < blocking.size(); ++i)
+      row.rule += (i ? ", " : " ") + blocking[i].key + " = " + blocking[i].value + " (the paper: " + blocking[i].paper + ")";
+  }
 }
 
 std::string claims_html(const std::vector<ClaimRow>& rows) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report/results_reader.h"
+#include "report/settings.h"
 
 namespace evovox::report {
 
@@ -17,7 +18,8 @@ struct ClaimRow {
   int generation = -1;   // the generation reached (the last one every run has); -1: no run
   std::string test;      // the Mann–Whitney U and p where the rule uses it, else ""
   std::string rule;      // when the row is "consistent"
-  std::string verdict;   // consistent, differs, unresolved, too early, or no data
+  std::string verdict;   // consistent, differs, unresolved, too early, no data, or not compared
+  std::vector<std::string> envs;  // the environments the claim is about
 };
 
 // The generation reached of `condition` in `env`: the last generation every run of the condition
@@ -26,6 +28,10 @@ int generation_reached(const Results& results, const std::string& condition, con
 
 // The rows in the order of docs/report.md's table.
 std::vector<ClaimRow> check_claims(const Results& results);
+
+// Each row whose environments have a setting other than the paper's (blocking_settings) becomes
+// "not compared", its rule naming those settings.
+void compare_where_in_force(std::vector<ClaimRow>& rows, const Settings& settings);
 
 // The table of claims as HTML (id "claims"), with the rule for "too early" above it.
 std::string claims_html(const std::vector<ClaimRow>& rows);

@@ -21,7 +21,7 @@
 #include "report/render.h"
 #include "report/replay.h"
 #include "report/run_scale.h"
-#include "report/statistics.h"
+#include "report/settings.h"
 #include "report/trajectory_file.h"
 
 namespace evovox::report {
@@ -99,6 +99,7 @@ std::string report_html(const Results& results, const PageSections& sections) {
   h << "<h1>evovox report</h1>\n<p>Results folder: <code>" << html_escape(results.dir) << "</code>; "
     << results.conditions.size() << " condition(s), " << results.runs.size() << " run(s).</p>\n";
 
+  h << sections.experiment;
   h << "<h2>Runs</h2>\n<table id=\"runs\">\n<tr><th>condition</th><th>run</th><th>generations</th>";
   for (const std::string& e : envs) h << "<th>final best fitness, " << html_escape(e) << "</th>";
   for (const std::string& e : envs) h << "<th>voxels (muscle / passive), " << html_escape(e) << "</th>";
@@ -264,24 +265,47 @@ void add_missing(Report& r) {
 
 std::string scale_text(const RunScale& s) {
   std::ostringstream h;
-  h << s.generations << " generations, population " << s.population << ", " << s.runs << (s.runs == 1 ? " run" : " runs")
-    << " per condition, "
-    << s.duration << " s per evaluation";
+  h << s.runs << (s.runs == 1 ? " run" : " runs") << " per condition, population " << s.population << ", "
+    << s.generations << " generations, " << s.duration << " s simulated per evaluation";
   return h.str();
 }
 
-// The paper's claims against these runs (claims.h), with the scale of the runs behind them.
-void add_comparison(Report& r) {
+// The settings of DIR/config.toml that differ from the paper's, as a table.
+std::string settings_table(const Settings& settings) {
+  if (settings.differ.empty()) return "<p>Every setting is the paper's.</p>\n";
+  std::ostringstream h;
+  h << "<p>Settings that differ from the paper's (the defaults of the key tables, docs/evolve.md):</p>\n"
+       "<table id=\"settings\">\n<tr><th>key</th><th>this experiment</th><th>the paper</th></tr>\n";
+  for (const SettingDiff& d : settings.differ)
+    h << "<tr><td class=\"l\"><code>" << html_escape(d.key) << "</code></td><td class=\"l\">" << html_escape(d.value)
+      << "</td><td class=\"l\">" << html_escape(d.paper) << "</td></tr>\n";
+  h << "</table>\n<p>A claim about an environment in which a setting other than the scale (runs, seed, conditions, "
+       "generations) or the outputs differs is not compared with the paper.</p>\n";
+  return h.str();
+}
+
+// What the experiment was: its conditions and scale, and the settings that are not the paper's.
+void add_experiment(Report& r) {
+  const Settings settings = read_settings(r.results);
   const RunScale scale = run_scale(r.results), paper = paper_scale();
   std::ostringstream h;
-  h << "<h2>The paper's claims</h2>\n<p>These runs: "
-    << (scale.known ? scale_text(scale) + " (<code>" + html_escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
-    << ". The paper: " << scale_text(paper) << ".";
-  if (!scale.known || smaller_than_paper(scale))
-    h << " These runs are smaller than the paper's: verdicts other than \"too early\" need at least "
-      << kMinRunsForInterval << " runs and " << paper.generations / 2 << " generations.";
-  h << "</p>\n";
-  r.page.comparison = h.str() + claims_html(check_claims(r.results));
+  h << "<h2>The experiment</h2>\n<p>";
+  if (settings.known && scale.known)
+    h << "Conditions " << html_escape(settings.conditions) << "; " << scale_text(scale) << " (<code>"
+      << html_escape(settings.source) << "</code>). ";
+  else
+    h << "No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims below are "
+         "compared as if they were the paper's. ";
+  h << "The paper: " << scale_text(paper) << ".</p>\n";
+  if (settings.known) h << settings_table(settings);
+  r.page.experiment = h.str();
+}
+
+// The paper's claims against these runs (claims.h), where the paper's settings are in force.
+void add_comparison(Report& r) {
+  std::vector<ClaimRow> rows = check_claims(r.results);
+  compare_where_in_force(rows, read_settings(r.results));
+  r.page.comparison = "<h2>The paper's claims</h2>\n" + claims_html(rows);
 }
 
 // Figs. 4–7.
@@ -403,7 +427,7 @@ void write_page(Report& r) {
 
 // The page sections in the order they are made.
 using Section = void (*)(Report&);
-constexpr Section kSections[] = {add_missing,      add_comparison,          add_figures, add_morphologies,
+constexpr Section kSections[] = {add_missing,      add_experiment, add_comparison,          add_figures, add_morphologies,
                                  add_recordings,   add_same_robot_figure,   add_path_figures,
                                  add_multi_target_figure, add_frames, add_replay, write_page};
 

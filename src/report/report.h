@@ -34,7 +34,8 @@ struct PageSections {
   std::vector<EmbeddedImage> frames;        // the last frame of each recording
   std::string replay;                       // the replay section (replay.h)
   std::vector<std::string> missing;         // report/missing.h
-  std::string comparison;                   // the final numbers against the paper's (HTML)
+  std::string experiment;                   // what the experiment was, its settings against the paper's (HTML)
+  std::string comparison;                   // the paper's claims against the runs (HTML)
 };
 std::string report_html(const Results& results, const PageSections& sections);
 

@@ -26,9 +26,5 @@ RunScale run_scale(const Results& results) {
 
 RunScale paper_scale() { return scale_of(experiment::ExperimentConfig(), "the paper"); }
 
-bool smaller_than_paper(const RunScale& s) {
-  const RunScale p = paper_scale();
-  return s.generations < p.generations || s.population < p.population || s.runs < p.runs || s.duration < p.duration;
-}
 
 }  // namespace evovox::report

@@ -17,7 +17,5 @@ struct RunScale {
 RunScale run_scale(const Results& results);
 // The paper's experiment: the defaults of the experiment config (docs/model.md).
 RunScale paper_scale();
-// True when `scale` is smaller than the paper's in generations, population, runs or duration.
-bool smaller_than_paper(const RunScale& scale);
 
 }  // namespace evovox::report

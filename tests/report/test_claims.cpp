@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "report/claims.h"
@@ -195,6 +196,50 @@ TEST(Claims, ThePageShowsTheTableWithItsRules) {
                       "[82.5, 137.5], else differs</td>"),
             std::string::npos);
   EXPECT_NE(html.find("Mann\u2013Whitney U = 25, p = 0.00794 (exact)"), std::string::npos);
+}
+
+TEST(Claims, OnlyClaimsWhoseEnvironmentsHaveThePapersSettingsAreCompared) {
+  Settings settings;
+  settings.known = true;
+  settings.differ = {{"experiment.runs", "5", "30"},
+                     {"evolution.generations", "150", "200"},
+                     {"environment.water.gravity", "false", "true"}};
+  std::vector<ClaimRow> rows = check_claims(paper_like());
+  compare_where_in_force(rows, settings);
+  EXPECT_EQ(row(rows, "the best ground robot touches the box").verdict, "consistent");  // the scale does not block
+  EXPECT_EQ(row(rows, "voxels of the best ground robot").verdict, "consistent");
+  for (const char* water : {"the best water robot touches the box", "the search in water converges earlier",
+                            "voxels of the best water robot", "static-voxel counts are similar",
+                            "the multi-objective best is higher than the single-objective best in water"}) {
+    EXPECT_EQ(row(rows, water).verdict, "not compared") << water;
+    EXPECT_EQ(row(rows, water).rule,
+              "the paper's setting is not in force: environment.water.gravity = false (the paper: true)");
+  }
+  settings.differ.push_back({"task.duration", "2.0", "10.0"});
+  rows = check_claims(paper_like());
+  compare_where_in_force(rows, settings);
+  for (const ClaimRow& r : rows) EXPECT_EQ(r.verdict, "not compared") << r.claim;
+}
+
+TEST(Settings, ListsEveryKeyOfTheConfigThatIsNotThePapers) {
+  test::TempDir tmp;
+  const std::filesystem::path dir = tmp.file("results");
+  test::write_results(paper_like(1, 2), dir);
+  std::ofstream(dir / "config.toml") << "[experiment]\nruns = 1\n[environment.water]\ngravity = false\n"
+                                        "[task]\nduration = 10\n";  // 10 s is the paper's
+  const Settings s = read_settings(read_results(dir.string()));
+  EXPECT_TRUE(s.known);
+  EXPECT_EQ(s.conditions, "ground, water, both");
+  ASSERT_EQ(s.differ.size(), 2u);
+  EXPECT_EQ(s.differ[0].key, "experiment.runs");
+  EXPECT_EQ(s.differ[1].key, "environment.water.gravity");
+  EXPECT_EQ(s.differ[1].value, "false");
+  EXPECT_EQ(s.differ[1].paper, "true");
+  EXPECT_TRUE(scale_key("experiment.runs"));
+  EXPECT_FALSE(scale_key("environment.water.gravity"));
+  EXPECT_FALSE(read_settings(read_results((dir / "ground" / "..").string())).differ.empty());
+  std::filesystem::remove(dir / "config.toml");
+  EXPECT_FALSE(read_settings(read_results(dir.string())).known);
 }
 
 }  // namespace

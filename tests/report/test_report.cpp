@@ -183,13 +183,15 @@ TEST(Report, WritesFiguresDataAndAPage) {
     EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
 }
 
-TEST(Report, SetsTheClaimsAgainstTheRunsAtTheRunScale) {
+TEST(Report, SetsTheClaimsAgainstTheRunsAndSaysWhatTheExperimentWas) {
   ScratchResults dir("comparison");
   make_report(dir.str(), no_recordings());
   std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<table id=\"claims\">"), std::string::npos);
-  EXPECT_NE(html.find("These runs: scale unknown (no config.toml). The paper: 200 generations, population 30, 30 runs "
-                      "per condition, 10 s per evaluation."), std::string::npos) << html;
+  EXPECT_NE(html.find("No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims "
+                      "below are compared as if they were the paper's. The paper: 30 runs per condition, population "
+                      "30, 200 generations, 10 s simulated per evaluation."),
+            std::string::npos) << html;
   EXPECT_NE(html.find("config.toml: no such file; the comparison with the paper has no run scale"), std::string::npos);
   // Ground runs end at generation 2 with 3 and 10 voxels: 6.5, too early with 2 runs.
   EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground, Fig. 5)</td>"
@@ -203,10 +205,30 @@ TEST(Report, SetsTheClaimsAgainstTheRunsAtTheRunScale) {
                                              "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
   make_report(dir.str(), no_recordings());
   html = test::read_file(dir.report("report.html"));
-  EXPECT_NE(html.find("These runs: 2 generations, population 4, 2 runs per condition, 0.5 s per evaluation (<code>" +
-                      (dir.path / "config.toml").string() + "</code>)."), std::string::npos) << html;
-  EXPECT_NE(html.find("These runs are smaller than the paper's"), std::string::npos);
+  EXPECT_NE(html.find("<p>Conditions ground, both; 2 runs per condition, population 4, 2 generations, 0.5 s simulated "
+                      "per evaluation (<code>" + (dir.path / "config.toml").string() + "</code>)."),
+            std::string::npos) << html;
   EXPECT_EQ(html.find("has no run scale"), std::string::npos);
+  // Every key not the paper's, in the key tables' order, at the top of the page.
+  const std::size_t settings = html.find("<table id=\"settings\">");
+  ASSERT_NE(settings, std::string::npos);
+  EXPECT_LT(settings, html.find("<table id=\"runs\">"));
+  EXPECT_NE(html.find("<tr><td class=\"l\"><code>experiment.conditions</code></td><td class=\"l\">[&quot;ground&quot;, "
+                      "&quot;both&quot;]</td><td class=\"l\">[&quot;ground&quot;, &quot;water&quot;, &quot;both&quot;]"
+                      "</td></tr>\n"
+                      "<tr><td class=\"l\"><code>experiment.runs</code></td><td class=\"l\">2</td>"
+                      "<td class=\"l\">30</td></tr>\n"
+                      "<tr><td class=\"l\"><code>evolution.population</code></td><td class=\"l\">4</td>"
+                      "<td class=\"l\">30</td></tr>\n"
+                      "<tr><td class=\"l\"><code>evolution.generations</code></td><td class=\"l\">2</td>"
+                      "<td class=\"l\">200</td></tr>\n"
+                      "<tr><td class=\"l\"><code>task.duration</code></td><td class=\"l\">0.5</td>"
+                      "<td class=\"l\">10.0</td></tr>\n</table>"),
+            std::string::npos) << html;
+  // The population and the task are not the paper's: no claim is compared, each says why.
+  EXPECT_NE(html.find("<td class=\"l\">not compared</td><td class=\"l\">the paper's setting is not in force: "
+                      "evolution.population = 4 (the paper: 30), task.duration = 0.5 (the paper: 10.0)</td>"),
+            std::string::npos) << html;
 }
 
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {

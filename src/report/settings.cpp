@@ -1,0 +1,79 @@
+#include "report/settings.h"
+
+#include <filesystem>
+#include <map>
+
+#include <toml++/toml.h>
+
+#include "base/error.h"
+#include "base/keys.h"
+#include "experiment/condition.h"
+#include "experiment/config.h"
+
+namespace evovox::report {
+
+namespace {
+
+// Every key of a resolved config with its value as TOML text.
+void flatten_toml(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (auto&& [k, v] : t) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (v.is_table())
+      flatten_toml(*v.as_table(), key, out);
+    else
+      out[key] = node_text(v);
+  }
+}
+
+std::map<std::string, std::string> key_values(const experiment::ExperimentConfig& config) {
+  std::map<std::string, std::string> out;
+  flatten_toml(toml::parse(std::string_view(experiment::resolved_toml(config))), "", out);
+  return out;
+}
+
+std::string condition_list(const experiment::ExperimentConfig& config) {
+  std::string out;
+  for (const experiment::Condition c : config.conditions) out += (out.empty() ? "" : ", ") + std::string(experiment::to_string(c));
+  return out;
+}
+
+}  // namespace
+
+Settings read_settings(const Results& results) {
+  Settings s;
+  s.source = (std::filesystem::path(results.dir) / "config.toml").string();
+  if (!std::filesystem::is_regular_file(s.source)) return s;
+  experiment::ExperimentConfig config;
+  try {
+    config = experiment::load_experiment(s.source);
+  } catch (const InputError&) {
+    return s;
+  }
+  s.known = true;
+  s.conditions = condition_list(config);
+  const std::map<std::string, std::string> ours = key_values(config), paper = key_values(experiment::ExperimentConfig());
+  for (const experiment::KeyInfo& k : experiment::config_keys()) {
+    const auto a = ours.find(k.key), b = paper.find(k.key);
+    const std::string value = a == ours.end() ? "" : a->second, fallback = b == paper.end() ? "" : b->second;
+    if (value != fallback) s.differ.push_back({k.key, value, fallback});
+  }
+  return s;
+}
+
+bool scale_key(const std::string& key) {
+  return key == "experiment.runs" || key == "experiment.seed" || key == "experiment.conditions" ||
+         key == "evolution.generations" || key.rfind("output.", 0) == 0;
+}
+
+std::vector<SettingDiff> blocking_settings(const Settings& settings, const std::vector<std::string>& envs) {
+  std::vector<SettingDiff> out;
+  for (const SettingDiff& d : settings.differ) {
+    if (scale_key(d.key)) continue;
+    bool other_env = d.key.rfind("environment.", 0) == 0;
+    for (const std::string& e : envs) other_env = other_env && d.key.rfind("environment." + e + ".", 0) != 0;
+    if (!other_env) out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace evovox::report
