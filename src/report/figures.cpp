@@ -73,7 +73,9 @@ Figure final_share_figure(const Results& results) {
   f.paper = "Fig. 7";
   f.xlabel = "condition";
   f.ylabel = "muscle voxels (%)";
-  f.categories = results.conditions;  // each has a run; a bar's place is the same in every panel
+  f.bars = true;
+  f.y_min = 0;
+  f.y_max = 100;
   for (const std::string& env : results.environments()) {
     Panel p;
     p.title = "environment: " + env;
@@ -86,43 +88,95 @@ Figure final_share_figure(const Results& results) {
   return f;
 }
 
-// The plot commands of a panel's series: per generation, a line and its min-max band.
+// The plot commands of a panel's series: per generation, every band first, then the lines over
+// them in the styles of line_style.
 std::vector<std::string> line_parts(const std::string& dat, const Panel& p, int& index) {
-  std::vector<std::string> parts;
-  for (const Series& s : p.series) {
+  std::vector<std::string> bands, lines;
+  const int n = static_cast<int>(p.series.size());
+  for (int k = 0; k < n; ++k) {
+    const Series& s = p.series[k];
     const std::string block = dat + " index " + std::to_string(index++);
     if (s.points.empty()) continue;
     const std::string colour = quoted(s.colour);
-    parts.push_back(block + " using 1:7:8 with filledcurves fillcolor rgb " + colour +
+    const LineStyle style = line_style(k, n);
+    bands.push_back(block + " using 1:7:8 with filledcurves fillcolor rgb " + colour +
                     " fillstyle transparent solid 0.2 noborder notitle");
-    parts.push_back(block + " using 1:2 with linespoints pointtype 7 pointsize 0.4 linewidth 2 linecolor rgb " +
-                    colour + " title " + quoted(s.title));
+    lines.push_back(block + " using 1:2 with linespoints pointtype " + std::to_string(style.point) +
+                    " pointsize 0.6 linewidth " + num(style.width) + " dashtype " + std::to_string(style.dash) +
+                    " linecolor rgb " + colour + " title " + quoted(s.title));
   }
-  return parts;
+  bands.insert(bands.end(), lines.begin(), lines.end());
+  return bands;
 }
 
-// The plot commands of a bar chart's panel: a bar per series at its category, a min-max error bar.
-std::vector<std::string> bar_parts(const std::string& dat, const Figure& f, const Panel& p, int& index) {
+// The series of a bar chart's panel that have a value: one bar each, at 1, 2, ...
+std::vector<const Series*> bar_series(const Panel& p) {
+  std::vector<const Series*> out;
+  for (const Series& s : p.series)
+    if (!s.points.empty()) out.push_back(&s);
+  return out;
+}
+
+// The plot commands of a bar chart's panel: a bar per series with a value (none drawn for a
+// condition without one) and a line over its band, no marker.
+std::vector<std::string> bar_parts(const std::string& dat, const Panel& p, int& index) {
   std::vector<std::string> parts;
+  int at = 0;
   for (const Series& s : p.series) {
     const std::string block = dat + " index " + std::to_string(index++);
     if (s.points.empty()) continue;
-    const auto at = std::find(f.categories.begin(), f.categories.end(), s.title) - f.categories.begin();
-    const std::string x = "(" + std::to_string(at + 1) + ")";
+    const std::string x = "(" + std::to_string(++at) + ")";
     parts.push_back(block + " using " + x + ":2 with boxes fillcolor rgb " + quoted(s.colour) + " notitle");
-    parts.push_back(block + " using " + x + ":2:7:8 with yerrorbars pointtype 7 pointsize 0.4 linecolor rgb \"#000000\" notitle");
+    // A plain line (gnuplot's error bars leave a white gap at the mean).
+    parts.push_back(block + " using " + x + ":7:(0):($8-$7) with vectors nohead linewidth 1.5 linecolor rgb \"#000000\" notitle");
   }
   return parts;
 }
 
-// The axis settings of a bar chart: its categories as x tics, shares from 0 to 100 %.
-std::string bar_settings(const Figure& f) {
+// A panel's x axis as a bar chart: its conditions with a value as tics.
+std::string bar_axis(const Panel& p) {
+  const std::vector<const Series*> series = bar_series(p);
   std::ostringstream out;
   out << "set xtics (";
-  for (std::size_t i = 0; i < f.categories.size(); ++i) out << (i ? ", " : "") << quoted(f.categories[i]) << ' ' << i + 1;
-  out << ")\nset xrange [0.4:" << f.categories.size() + 0.6 << "]\nset yrange [0:100]\n"
-      << "set boxwidth 0.6\nset style fill solid 0.6 border rgb \"#000000\"\nset key off\n";
+  for (std::size_t i = 0; i < series.size(); ++i) out << (i ? ", " : "") << quoted(series[i]->title) << ' ' << i + 1;
+  out << ")\nset xrange [0.4:" << series.size() + 0.6 << "]\n";
   return out.str();
+}
+
+std::string range_end(double v) { return std::isfinite(v) ? num(v) : "*"; }
+
+// The y range of figure_axes, or autoscale.
+std::string y_axis(const Axes& axes) {
+  if (std::isnan(axes.y_lo) && std::isnan(axes.y_hi)) return "set autoscale y\n";
+  return "set yrange [" + range_end(axes.y_lo) + ":" + range_end(axes.y_hi) + "]\n";
+}
+
+// The lowest and highest mean or band end of a figure's points; NaN without points.
+std::pair<double, double> data_extent(const Figure& f) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const Panel& p : f.panels)
+    for (const Series& s : p.series)
+      for (const Band& b : s.points)
+        for (double v : {b.mean, b.lo, b.hi})
+          if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  return lo <= hi ? std::pair{lo, hi} : std::pair{std::nan(""), std::nan("")};
+}
+
+// Ticks every 1, 2 or 5 times a power of ten generations, at most 10 steps up to `last`.
+int generation_step(int last) {
+  int scale = 1;
+  for (; scale < 100000000; scale *= 10)
+    for (int m : {1, 2, 5})
+      if (last <= 10 * m * scale) return m * scale;
+  return scale;
+}
+
+int last_generation(const Figure& f) {
+  int last = 0;
+  for (const Panel& p : f.panels)
+    for (const Series& s : p.series)
+      for (const Band& b : s.points) last = std::max(last, b.generation);
+  return last;
 }
 
 }  // namespace
@@ -144,12 +198,32 @@ Band band_of(int generation, const std::vector<double>& values) {
   return b;
 }
 
+LineStyle line_style(int k, int n) {
+  static const int kPoints[] = {7, 5, 9, 13, 11};
+  return {1.5 + 1.5 * (n - 1 - k), k % 5 + 1, kPoints[k % 5]};
+}
+
+Axes figure_axes(const Figure& f) {
+  Axes a;
+  a.x_step = generation_step(last_generation(f));
+  a.y_lo = f.y_min;
+  a.y_hi = f.y_max;
+  const auto [lo, hi] = data_extent(f);
+  const double size = std::max(std::abs(lo), std::abs(hi));
+  if (!std::isnan(f.y_max) || std::isnan(lo) || hi - lo > 0.01 * size) return a;
+  // Nearly constant: from 0 to 1.5 times the value (0 to 1 for 0), or from the fixed lower end.
+  a.y_lo = std::isnan(f.y_min) ? (size == 0 ? 0.0 : std::min(0.0, 1.5 * lo)) : f.y_min;
+  a.y_hi = size == 0 ? 1.0 : std::max(0.0, 1.5 * hi);
+  return a;
+}
+
 std::string band_note(const Figure& figure) {
   bool interval = false, range = false;
   for (const Panel& p : figure.panels)
     for (const Series& s : p.series)
       for (const Band& b : s.points) (b.interval ? interval : range) = true;
-  const std::string what = figure.categories.empty() ? "Bands" : "Error bars";
+  const std::string what = figure.bars ? "Bars: the mean over the runs of each condition with a value in the "
+                                         "environment; lines on the bars" : "Bands";
   const std::string ci = "the 95 % confidence interval of the mean (Student t)";
   const std::string few = "the range (min–max) of the runs";
   if (interval && range)
@@ -203,6 +277,7 @@ std::vector<Figure> build_figures(const Results& results) {
     f.name = "voxels_" + env;
     f.title = "Voxels of the best robot, " + env + " (mean over runs)";
     f.paper = env == physics::to_string(physics::EnvironmentKind::Water) ? "Fig. 6" : "Fig. 5";
+    f.y_min = 0;  // counts
     f.xlabel = "generation";
     f.ylabel = "voxels";
     for (const std::string& c : conditions_with(results, env)) {
@@ -219,6 +294,8 @@ std::vector<Figure> build_figures(const Results& results) {
   share.name = "muscle_share";
   share.title = "Share of muscle voxels in the best robot (mean over runs)";
   share.paper = "Fig. 7";
+  share.y_min = 0;
+  share.y_max = 100;
   share.xlabel = "generation";
   share.ylabel = "muscle voxels (%)";
   for (const std::string& env : envs) {
@@ -256,20 +333,23 @@ std::string gnuplot_script(const Figure& figure) {
   std::ostringstream body;
   const std::string dat = quoted(figure.name + ".dat");
   const bool multi = figure.panels.size() > 1;
+  const Axes axes = figure_axes(figure);
   if (multi) body << "set multiplot layout 1," << figure.panels.size() << " title " << quoted(figure.title) << "\n";
   int index = 0;
   for (const Panel& p : figure.panels) {
-    body << "set title " << quoted(multi ? p.title : figure.title) << "\n";
-    body << gnuplot_plot(figure.categories.empty() ? line_parts(dat, p, index) : bar_parts(dat, figure, p, index));
+    // Each panel sets its axes: an empty one's "no data" resets them (gnuplot_plot).
+    body << "set title " << quoted(multi ? p.title : figure.title) << "\n" << y_axis(axes);
+    body << (figure.bars ? bar_axis(p) : "set xtics " + std::to_string(axes.x_step) + "\nset autoscale x\n");
+    body << gnuplot_plot(figure.bars ? bar_parts(dat, p, index) : line_parts(dat, p, index));
   }
   if (multi) body << "unset multiplot\n";
 
   std::ostringstream script;
   script << "# gnuplot script written by evovox report; reads " << figure.name << ".dat\n"
          << "set datafile missing \"NaN\"\n"
-         << "set key top left\nset grid\n"
+         << "set key below horizontal\nset bmargin 6\nset grid\n"  // the margin keeps the key off the x label
          << "set xlabel " << quoted(figure.xlabel) << "\nset ylabel " << quoted(figure.ylabel) << "\n";
-  if (!figure.categories.empty()) script << bar_settings(figure);
+  if (figure.bars) script << "set boxwidth 0.6\nset style fill solid 0.6 border rgb \"#000000\"\nset key off\n";
   script << gnuplot_outputs(figure.name, figure.width(), figure.height(), body.str());
   return script.str();
 }

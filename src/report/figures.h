@@ -2,6 +2,7 @@
 // min and max over runs per generation, or of the runs' final values), their .dat files and
 // gnuplot scripts, and the PNG + SVG that gnuplot draws from them.
 #pragma once
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,9 +40,11 @@ struct Figure {
   std::string title, xlabel, ylabel;
   std::string paper;  // the paper's figure ("Fig. 4"), for the caption
   std::vector<Panel> panels;  // side by side
-  // Non-empty: a bar chart of final values (Fig. 7 as the paper draws it), each series one bar
-  // at x = 1 + the index of its title here, with a min-max error bar.
-  std::vector<std::string> categories;
+  // True: a bar chart of final values (Fig. 7 as the paper draws it), each series with a point one
+  // bar, at x = 1, 2, ... in the panel, with an error bar over its band.
+  bool bars = false;
+  // Fixed ends of the y axis (NaN: from the data, figure_axes): 0 and 100 for shares, 0 below counts.
+  double y_min = std::nan(""), y_max = std::nan("");
   int width() const;          // pixels of the PNG
   int height() const;
 };
@@ -49,6 +52,24 @@ struct Figure {
 // What the figure's bands (or error bars) are, from its points: the confidence interval, the runs'
 // range, or which where.
 std::string band_note(const Figure& figure);
+
+// The axes of a figure, computed from its points: generation ticks on whole numbers (1, 2 or 5
+// times a power of ten, at most 10 steps), and the y range: the figure's fixed ends where it has
+// them; for nearly constant data (a span under 1 % of its size) a range from 0 to 1.5 times the
+// value, so that a constant does not fill the axis with digits; else NaN (gnuplot's autoscale).
+struct Axes {
+  int x_step = 1;
+  double y_lo = std::nan(""), y_hi = std::nan("");
+};
+Axes figure_axes(const Figure& figure);
+
+// The line style of series k of n in a panel: drawn in order with widths falling (the first the
+// widest) and distinct dash patterns and point types, so that series with equal values stay visible.
+struct LineStyle {
+  double width = 2.0;
+  int dash = 1, point = 7;
+};
+LineStyle line_style(int k, int n);
 
 // A number of one environment's columns of a generations.csv row.
 using Value = std::function<double(const EnvGeneration&)>;

@@ -54,8 +54,16 @@ void write_block(std::ostringstream& out, const std::string& header, const Path&
   out << "\n\n";
 }
 
-// The extent of every point of a panel, paths and numbers: x min, x max, y min, y max.
-std::array<double, 4> panel_extent(const PathPanel& p) {
+// 1, 2 or 5 times a power of ten: the least step with at most `ticks` steps over `span`.
+double nice_step(double span, int ticks) {
+  double scale = std::pow(10.0, std::floor(std::log10(span / ticks)));
+  for (;; scale *= 10)
+    for (double m : {1.0, 2.0, 5.0})
+      if (span / (m * scale) <= ticks) return m * scale;
+}
+
+// The extent of every path point and target square of a panel (not the numbers).
+std::array<double, 4> points_extent(const PathPanel& p) {
   std::array<double, 4> e = {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
   const auto add = [&](double x, double y) {
     e = {std::min(e[0], x), std::max(e[1], x), std::min(e[2], y), std::max(e[3], y)};
@@ -63,26 +71,29 @@ std::array<double, 4> panel_extent(const PathPanel& p) {
   for (const PathPoint& q : p.robot) add(q.x, q.y);
   for (const Path& box : p.boxes)
     for (const PathPoint& q : box) add(q.x, q.y);
-  for (const TargetMark& m : p.targets) add(m.label_x, m.label_y);
+  for (const TargetMark& m : p.targets) add(m.x, m.y);
   return e;
 }
 
-// `set Xrange` over kMinPathSpan around the centre for an axis of smaller span, else autoscaled.
-std::string axis_range(const std::string& axis, double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi - lo < kMinPathSpan)) return "set autoscale " + axis + "\n";
-  const double c = 0.5 * (lo + hi);
-  return "set " + axis + "range [" + gnuplot_number(c - kMinPathSpan / 2) + ":" + gnuplot_number(c + kMinPathSpan / 2) +
-         "]\n";
+std::array<double, 4> with_labels(std::array<double, 4> e, const PathPanel& p) {
+  for (const TargetMark& m : p.targets) {
+    const Box2 b = target_label_box(m, p.axes.px_per_voxel);
+    e = {std::min(e[0], b.x0), std::max(e[1], b.x1), std::min(e[2], b.y0), std::max(e[3], b.y1)};
+  }
+  return e;
+}
+
+std::array<double, 4> union_extent(const std::array<double, 4>& a, const std::array<double, 4>& b) {
+  return {std::min(a[0], b[0]), std::max(a[1], b[1]), std::min(a[2], b[2]), std::max(a[3], b[3])};
 }
 
 // The plot commands of the schedule's marks: a square at each box's start, its number beside it
-// on a thin leader line, and the schedule in the key.
-void target_parts(const std::string& block, const std::vector<TargetMark>& marks, std::vector<std::string>& parts) {
-  parts.push_back(block + " using 1:2 with points pointtype 4 pointsize 3 linewidth 1.5 linecolor rgb \"#555555\" "
-                          "title \"targets, in order:\"");
+// on a thin leader line (the schedule is in the caption).
+void target_parts(const std::string& block, std::vector<std::string>& parts) {
+  parts.push_back(block + " using 1:2:5:5 with boxxyerror linewidth 1.5 linecolor rgb \"#555555\" "
+                          "title \"targets (numbered in order)\"");
   parts.push_back(block + " using 1:2:($3-$1):($4-$2) with vectors nohead linewidth 0.5 linecolor rgb \"#888888\" notitle");
-  parts.push_back(block + " using 3:4:5 with labels font \"sans,10\" notitle");
-  for (const TargetMark& m : marks) parts.push_back("keyentry title " + gnuplot_quoted(m.label));
+  parts.push_back(block + " using 3:4:6 with labels font \"sans,10\" notitle");
 }
 
 }  // namespace
@@ -110,31 +121,80 @@ PathPanel path_panel(const std::string& title, const TrajectoryFile& trajectory,
       panel.targets.push_back({start.x, start.y, number,
                                number + ": box " + std::to_string(e.box) + " from " + short_number(e.t_start) + " s"});
     }
-    place_target_labels(panel.targets);
   }
   return panel;
 }
 
-void place_target_labels(std::vector<TargetMark>& marks) {
+PathAxes path_axes(const std::array<double, 4>& e, int width, int height) {
+  const bool any = e[0] <= e[1] && e[2] <= e[3];
+  const double cx = any ? 0.5 * (e[0] + e[1]) : 0.0, cy = any ? 0.5 * (e[2] + e[3]) : 0.0;
+  double sx = std::max(any ? 1.16 * (e[1] - e[0]) : 0.0, kMinPathSpan);
+  double sy = std::max(any ? 1.16 * (e[3] - e[2]) : 0.0, kMinPathSpan);
+  sx = std::max(sx, sy / kMaxPathAspect);
+  sy = std::max(sy, sx / kMaxPathAspect);
+  PathAxes a;
+  a.x0 = cx - sx / 2, a.x1 = cx + sx / 2, a.y0 = cy - sy / 2, a.y1 = cy + sy / 2;
+  a.x_step = nice_step(sx, 5);
+  a.y_step = nice_step(sy, 5);
+  // The plot area is the panel less its margins (axis labels, title, key): at most these pixels.
+  a.px_per_voxel = std::max(1e-6, std::min((width - 130.0) / sx, (height - 170.0) / sy));
+  return a;
+}
+
+Box2 target_square(const TargetMark& m, double px_per_voxel) {
+  const double h = 0.5 * kTargetSquarePx / px_per_voxel;
+  return {m.x - h, m.x + h, m.y - h, m.y + h};
+}
+
+Box2 target_label_box(const TargetMark& m, double px_per_voxel) {
+  const double w = 0.5 * (9.0 * static_cast<double>(m.number.size()) + 6.0) / px_per_voxel, h = 9.0 / px_per_voxel;
+  return {m.label_x - w, m.label_x + w, m.label_y - h, m.label_y + h};
+}
+
+void place_target_labels(std::vector<TargetMark>& marks, double px_per_voxel) {
   double cx = 0.0, cy = 0.0;
   for (const TargetMark& m : marks) {
     cx += m.x / static_cast<double>(marks.size());
     cy += m.y / static_cast<double>(marks.size());
   }
-  for (std::size_t i = 0; i < marks.size(); ++i) {
-    TargetMark& m = marks[i];
+  std::vector<Box2> taken;
+  for (const TargetMark& m : marks) taken.push_back(target_square(m, px_per_voxel));
+  const double ring = 20.0 / px_per_voxel;  // a text box's height and a gap
+  for (TargetMark& m : marks) {
     const double len = std::hypot(m.x - cx, m.y - cy);
-    const double ux = len > 1e-9 ? (m.x - cx) / len : 0.0, uy = len > 1e-9 ? (m.y - cy) / len : 1.0;
-    const auto too_close = [&](double d) {
-      for (std::size_t j = 0; j < i; ++j)
-        if (std::hypot(marks[j].label_x - (m.x + d * ux), marks[j].label_y - (m.y + d * uy)) < kTargetLabelSeparation)
-          return true;
-      return false;
-    };
-    double d = kTargetLabelOffset;
-    while (too_close(d)) d += kTargetLabelSeparation / 2;
-    m.label_x = m.x + d * ux;
-    m.label_y = m.y + d * uy;
+    const double out = len > 1e-9 ? std::atan2(m.y - cy, m.x - cx) : std::acos(0.0);
+    bool placed = false;
+    for (int r = 1; !placed; ++r)
+      for (int k = 0; k < 16 && !placed; ++k) {
+        // Outwards first, then alternately either side of it.
+        const double angle = out + (k % 2 ? 1 : -1) * ((k + 1) / 2) * (std::acos(-1.0) / 8);
+        m.label_x = m.x + r * ring * std::cos(angle);
+        m.label_y = m.y + r * ring * std::sin(angle);
+        const Box2 box = target_label_box(m, px_per_voxel);
+        placed = std::none_of(taken.begin(), taken.end(), [&](const Box2& b) { return b.overlaps(box); });
+        if (placed) taken.push_back(box);
+      }
+  }
+}
+
+void lay_out_path_figure(PathFigure& f) {
+  const int w = f.width() / std::max<int>(1, static_cast<int>(f.panels.size())), h = f.height();
+  std::array<double, 4> shared = {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+  for (const PathPanel& p : f.panels) shared = union_extent(shared, points_extent(p));
+  for (PathPanel& p : f.panels) {
+    const std::array<double, 4> points = f.shared_axes ? shared : points_extent(p);
+    p.axes = path_axes(points, w, h);
+    // The numbers' boxes grow the axes, which shrinks the scale: place again at the smaller scale
+    // until the scale they were placed at is no larger than the one they are drawn at.
+    for (int pass = 0; pass < 8 && !p.targets.empty(); ++pass) {
+      const double scale = p.axes.px_per_voxel;
+      place_target_labels(p.targets, scale);
+      p.axes = path_axes(with_labels(points, p), w, h);
+      if (p.axes.px_per_voxel >= scale) {
+        p.axes.px_per_voxel = scale;
+        break;
+      }
+    }
   }
 }
 
@@ -149,10 +209,11 @@ std::string path_dat_text(const PathFigure& figure) {
     for (std::size_t k = 0; k < p.boxes.size(); ++k)
       write_block(out, "panel: " + p.title + "; series: box " + std::to_string(k) + " (centre)", p.boxes[k]);
     if (!p.targets.empty()) {
-      out << "# panel: " << p.title << "; series: targets\n# x y label\n";
+      out << "# panel: " << p.title << "; series: targets\n# x y label_x label_y half_square number label\n";
       for (const TargetMark& m : p.targets)
         out << gnuplot_number(m.x) << ' ' << gnuplot_number(m.y) << ' ' << gnuplot_number(m.label_x) << ' '
-            << gnuplot_number(m.label_y) << ' ' << gnuplot_quoted(m.number) << ' ' << gnuplot_quoted(m.label) << "\n";
+            << gnuplot_number(m.label_y) << ' ' << gnuplot_number(0.5 * kTargetSquarePx / p.axes.px_per_voxel) << ' '
+            << gnuplot_quoted(m.number) << ' ' << gnuplot_quoted(m.label) << "\n";
       out << "\n\n";
     }
   }
@@ -184,23 +245,27 @@ std::string path_gnuplot_script(const PathFigure& figure) {
     };
     path(p.robot, "#000000", "robot");
     for (std::size_t k = 0; k < p.boxes.size(); ++k) path(p.boxes[k], box_colour(static_cast<int>(k)), "box " + std::to_string(k));
-    if (!p.targets.empty()) target_parts(dat + " index " + std::to_string(index++), p.targets, parts);
-    const std::array<double, 4> e = panel_extent(p);
-    body << axis_range("x", e[0], e[1]) << axis_range("y", e[2], e[3]) << gnuplot_plot(parts);
+    if (!p.targets.empty()) target_parts(dat + " index " + std::to_string(index++), parts);
+    const PathAxes& a = p.axes;
+    body << "set xrange [" << gnuplot_number(a.x0) << ":" << gnuplot_number(a.x1) << "]\nset yrange ["
+         << gnuplot_number(a.y0) << ":" << gnuplot_number(a.y1) << "]\nset xtics " << gnuplot_number(a.x_step)
+         << "\nset ytics " << gnuplot_number(a.y_step) << "\n";
+    if (figure.one_key) body << (&p == &figure.panels.front() ? "set key\n" : "unset key\n");
+    body << gnuplot_plot(parts);
   }
   if (multi) body << "unset multiplot\n";
 
   std::ostringstream script;
   script << "# gnuplot script written by evovox report; reads " << figure.name << ".dat\n"
          << "# Top view: open circles are the start, filled ones the end of each path.\n"
-         << "set datafile missing \"NaN\"\nset key below horizontal\nset grid\nset size ratio -1\n"
-         << "set offsets graph 0.08, graph 0.08, graph 0.08, graph 0.08\n"
+         << "set datafile missing \"NaN\"\nset key below horizontal\nset bmargin 7\nset grid\nset size ratio -1\n"
          << "set xlabel \"x (voxels)\"\nset ylabel \"y (voxels)\"\n";
   script << gnuplot_outputs(figure.name, figure.width(), figure.height(), body.str());
   return script.str();
 }
 
-void draw_path_figure(const PathFigure& figure, const std::string& dir) {
+void draw_path_figure(PathFigure figure, const std::string& dir) {
+  lay_out_path_figure(figure);
   draw_gnuplot(dir, figure.name, path_dat_text(figure), path_gnuplot_script(figure));
 }
 

@@ -25,28 +25,45 @@ Path box_path(const TrajectoryFile& trajectory, int box);
 struct TargetMark {
   double x = 0.0, y = 0.0;  // the box's centre at t = 0, voxel lengths
   std::string number;       // its place in the schedule, "1", "2", ...: drawn next to the mark
-  std::string label;        // "1: box k from t s": in the key
+  std::string label;        // "1: box k from t s": in the caption
   double label_x = 0.0, label_y = 0.0;  // where the number is drawn (place_target_labels)
 };
 
-// Voxel lengths: the least distance between two marks' numbers, and from a mark to its number
-// (the box's half width, 1.5, and a margin).
-constexpr double kTargetLabelSeparation = 3.0;
-constexpr double kTargetLabelOffset = 2.5;
-// Places each mark's number kTargetLabelOffset outwards from the marks' centre (upwards for a
-// mark at the centre), and further out while it is closer than kTargetLabelSeparation to an
-// earlier number, so that numbers never overlap however close the boxes are.
-void place_target_labels(std::vector<TargetMark>& marks);
-
-// An axis whose points span less than this (voxel lengths) is drawn over this span around their
-// centre: a robot moving only along x has a y span of ~1e-12, whose tick labels would overlap.
+// A panel's axes: equal scales, ranges padded around the points, an axis whose points span less
+// than kMinPathSpan voxel lengths (a robot moving only along x has a y span of ~1e-12, whose tick
+// labels would overlap) drawn over that span, and neither axis more than kMaxPathAspect times the
+// other (a strip of a panel is unreadable); ticks every 1, 2 or 5 times a power of ten, at most 6.
+// px_per_voxel: a lower bound of the pixels per voxel length of the drawn panel.
 constexpr double kMinPathSpan = 4.0;
+constexpr double kMaxPathAspect = 2.0;
+struct PathAxes {
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+  double x_step = 1, y_step = 1;
+  double px_per_voxel = 1;
+};
+// `extent` is x min, x max, y min, y max of the points; the panel is width x height pixels.
+PathAxes path_axes(const std::array<double, 4>& extent, int width, int height);
+
+// A rectangle in voxel lengths.
+struct Box2 {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool overlaps(const Box2& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+// The pixels of a target's square and of a number's text box (generous for sans 10).
+constexpr double kTargetSquarePx = 16.0;
+Box2 target_square(const TargetMark& mark, double px_per_voxel);
+Box2 target_label_box(const TargetMark& mark, double px_per_voxel);
+// Places each mark's number next to it, in the first of rings of candidate places (outwards from
+// the marks' centre first) whose text box overlaps no target's square and no earlier number's box
+// at the scale px_per_voxel, so that numbers never overlap however close the boxes are.
+void place_target_labels(std::vector<TargetMark>& marks, double px_per_voxel);
 
 struct PathPanel {
   std::string title;
   Path robot;
   std::vector<Path> boxes;
   std::vector<TargetMark> targets;  // empty: not marked
+  PathAxes axes;                    // set by lay_out_path_figure
 };
 
 // One panel from a trajectory: the robot's and every box's path; with `mark_targets`, each box
@@ -58,15 +75,22 @@ struct PathFigure {
   std::string name;  // file stem
   std::string title;
   std::vector<PathPanel> panels;  // side by side
+  bool shared_axes = false;       // every panel over the same ranges (the same size and scale)
+  bool one_key = false;           // the key under the first panel only (the others' are the same)
   int width() const;              // 800, or 420 px per panel when wider
   int height() const;             // 480
 };
+// Each panel's axes (path_axes of its points, or of every panel's with shared_axes) and its
+// target numbers placed at the resulting scale (the axes grown to hold them).
+void lay_out_path_figure(PathFigure& figure);
 
 // The .dat file: per panel, one block (gnuplot index) for the robot, one per box, then one of the
 // target marks if any; path blocks have columns t x y, the marks x y label_x label_y number label.
 std::string path_dat_text(const PathFigure& figure);
+// The script of a figure laid out by lay_out_path_figure.
 std::string path_gnuplot_script(const PathFigure& figure);
-// Writes NAME.dat and NAME.gp into `dir` and runs gnuplot there (std::runtime_error on failure).
-void draw_path_figure(const PathFigure& figure, const std::string& dir);
+// Lays the figure out, writes NAME.dat and NAME.gp into `dir` and runs gnuplot there
+// (std::runtime_error on failure).
+void draw_path_figure(PathFigure figure, const std::string& dir);
 
 }  // namespace evovox::report

@@ -346,6 +346,11 @@ void add_recordings(Report& r) {
   }
 }
 
+// What the path figures' markers mean.
+const std::string kPathMarkers =
+    "Black: the robot's centre of mass; coloured: each box's centre; open circle: the start of a path, filled "
+    "circle: its end.";
+
 // Fig. 11: one figure per environment, one panel per condition.
 void add_path_figures(Report& r) {
   for (const std::string& env : r.results.environments()) {
@@ -359,8 +364,9 @@ void add_path_figures(Report& r) {
                                           std::to_string(r.plan[i].best.generation) + ")",
                                       r.trajectories[i], r.plan[i].density()));
     if (f.panels.empty()) continue;
+    f.shared_axes = true;
     draw_path_figure(f, r.tmp.string());
-    embed_plot(r, r.page.paths, f.name, f.title);
+    embed_plot(r, r.page.paths, f.name, "Paper Fig. 11. " + kPathMarkers);
   }
 }
 
@@ -375,8 +381,9 @@ void add_same_robot_figure(Report& r) {
             std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
   for (std::size_t i : same)
     f.panels.push_back(path_panel(physics::to_string(r.plan[i].env.kind), r.trajectories[i], r.plan[i].density()));
+  f.shared_axes = true;
   draw_path_figure(f, r.tmp.string());
-  embed_plot(r, r.page.paths, f.name, f.title + ": paths of the robot (black) and the box");
+  embed_plot(r, r.page.paths, f.name, "Paper Fig. 10. Both panels over the same ranges. " + kPathMarkers);
 }
 
 // Fig. 12: the multi-target test of the best robot of each environment, a panel each.
@@ -392,8 +399,13 @@ void add_multi_target_figure(Report& r) {
   }
   if (f.panels.empty()) return;
   f.title = "Multi-target test";
+  f.one_key = true;
   draw_path_figure(f, r.tmp.string());
-  embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets numbered in the order of the schedule");
+  std::string schedule;
+  for (const TargetMark& m : f.panels.front().targets) schedule += (schedule.empty() ? "" : ", ") + m.label;
+  embed_plot(r, r.page.paths, f.name,
+             "Paper Fig. 12. Grey squares: each target box where it starts, numbered in the order of the schedule (" +
+                 schedule + "). " + kPathMarkers);
 }
 
 // The last frame of each recording, in its deformed pose.

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "report/paths.h"
 #include "support/results_files.h"
 #include "support/run_command.h"
 
@@ -100,5 +101,17 @@ inline std::vector<std::vector<std::vector<double>>> dat_blocks(const std::strin
 
 using Command = CommandResult;
 inline Command run(const std::string& command) { return run_command(command); }
+
+// True if no two of the numbers' boxes overlap and none overlaps a target's square.
+inline bool labels_clear(const std::vector<report::TargetMark>& marks, double scale) {
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    const report::Box2 box = report::target_label_box(marks[i], scale);
+    for (const report::TargetMark& m : marks)
+      if (box.overlaps(report::target_square(m, scale))) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (box.overlaps(report::target_label_box(marks[j], scale))) return false;
+  }
+  return true;
+}
 
 }  // namespace evovox::test

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "report/gnuplot.h"
 #include "report/paths.h"
 #include "report/recordings.h"
 #include "report/trajectory_file.h"
@@ -126,22 +127,79 @@ TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
 
 }
 
-TEST(Paths, TargetNumbersAreApartHoweverCloseTheMarks) {
-  // Two marks at one place, a third 1 voxel away: the numbers still keep their distance.
-  std::vector<TargetMark> marks = {{0, 0, "1", "", 0, 0}, {0, 0, "2", "", 0, 0}, {1, 0, "3", "", 0, 0}};
-  place_target_labels(marks);
-  for (std::size_t i = 0; i < marks.size(); ++i) {
-    EXPECT_GE(std::hypot(marks[i].label_x - marks[i].x, marks[i].label_y - marks[i].y), kTargetLabelOffset - 1e-12);
-    for (std::size_t j = 0; j < i; ++j)
-      EXPECT_GE(std::hypot(marks[i].label_x - marks[j].label_x, marks[i].label_y - marks[j].label_y),
-                kTargetLabelSeparation) << i << " " << j;
+TEST(Paths, TargetNumbersOverlapNoNumberAndNoSquare) {
+  // Two marks at one place, a third 1 voxel away, at a coarse scale (2 px per voxel length) and a
+  // fine one: no box overlaps another.
+  for (double scale : {2.0, 20.0}) {
+    std::vector<TargetMark> marks = {{0, 0, "1", "", 0, 0}, {0, 0, "2", "", 0, 0}, {1, 0, "3", "", 0, 0}};
+    place_target_labels(marks, scale);
+    EXPECT_TRUE(test::labels_clear(marks, scale)) << scale;
   }
-  // Far apart, each number sits just outside its mark, away from the others.
+  // The multi-target layout: box 0 at (15, 0), boxes 1-4 around the origin.
+  std::vector<TargetMark> five = {{15, 0, "1", "", 0, 0}, {5, 14, "2", "", 0, 0}, {-14, 5, "3", "", 0, 0},
+                                  {-14, -5, "4", "", 0, 0}, {5, -14, "5", "", 0, 0}};
+  place_target_labels(five, 1.5);
+  EXPECT_TRUE(test::labels_clear(five, 1.5));
+  // Far apart, each number sits just outside its square, away from the others.
   std::vector<TargetMark> apart = {{10, 0, "1", "", 0, 0}, {-10, 0, "2", "", 0, 0}};
-  place_target_labels(apart);
-  EXPECT_DOUBLE_EQ(apart[0].label_x, 10 + kTargetLabelOffset);
-  EXPECT_DOUBLE_EQ(apart[1].label_x, -10 - kTargetLabelOffset);
-  EXPECT_DOUBLE_EQ(apart[0].label_y, 0.0);
+  place_target_labels(apart, 10);
+  EXPECT_GT(apart[0].label_x, 10.0);
+  EXPECT_LT(apart[0].label_x, 13.0);
+  EXPECT_LT(apart[1].label_x, -10.0);
+  EXPECT_NEAR(apart[0].label_y, 0.0, 1e-12);
+  EXPECT_TRUE(test::labels_clear(apart, 10));
+}
+
+TEST(Paths, LaidOutNumbersStayClearAtTheScaleTheyAreDrawnAt) {
+  PathFigure f;
+  f.name = "targets";
+  PathPanel p;
+  for (int k = 0; k <= 10; ++k) p.robot.push_back({0.1 * k, -25.0 * k, 0});  // a long path: a coarse scale
+  p.targets = {{15, 0, "1", "", 0, 0}, {5, 14, "2", "", 0, 0}, {-14, 5, "3", "", 0, 0}, {-14, -5, "4", "", 0, 0}};
+  f.panels = {p, p};
+  lay_out_path_figure(f);
+  for (const PathPanel& q : f.panels) {
+    EXPECT_TRUE(test::labels_clear(q.targets, q.axes.px_per_voxel));
+    // The axes hold every number, and their scale is no coarser than the one the numbers were placed at.
+    for (const TargetMark& m : q.targets) {
+      const Box2 b = target_label_box(m, q.axes.px_per_voxel);
+      EXPECT_GE(b.x0, q.axes.x0);
+      EXPECT_LE(b.x1, q.axes.x1);
+      EXPECT_GE(b.y0, q.axes.y0);
+      EXPECT_LE(b.y1, q.axes.y1);
+    }
+    const PathAxes drawn = path_axes({q.axes.x0, q.axes.x1, q.axes.y0, q.axes.y1}, 420, 480);
+    EXPECT_GE(drawn.px_per_voxel * 1.17, q.axes.px_per_voxel);  // path_axes pads 16 %
+  }
+}
+
+TEST(Paths, PanelsAreNeverThinStripsAndTheirTicksAreFew) {
+  // A path 250 voxel lengths along x and 3 across: y is drawn over at least half of x's span.
+  const PathAxes a = path_axes({-250, 0, -1.5, 1.5}, 420, 480);
+  EXPECT_LE((a.x1 - a.x0) / (a.y1 - a.y0), kMaxPathAspect + 1e-12);
+  EXPECT_LE((a.x1 - a.x0) / a.x_step, 5.0);  // not "-250-200-150-100-50" crowded together
+  EXPECT_LE((a.y1 - a.y0) / a.y_step, 5.0);
+  EXPECT_GE(a.x0, -300.0);
+  EXPECT_LE(a.x1, 50.0);
+}
+
+TEST(Paths, SharedAxesGiveEveryPanelTheSameRangesAndScale) {
+  PathFigure f;
+  f.name = "same";
+  f.shared_axes = true;
+  PathPanel small, large;
+  small.robot = {{0, 0, 0}, {1, 1, 0}};
+  large.robot = {{0, 0, 0}, {1, 40, 10}};
+  f.panels = {small, large};
+  lay_out_path_figure(f);
+  EXPECT_EQ(f.panels[0].axes.x0, f.panels[1].axes.x0);
+  EXPECT_EQ(f.panels[0].axes.x1, f.panels[1].axes.x1);
+  EXPECT_EQ(f.panels[0].axes.y0, f.panels[1].axes.y0);
+  EXPECT_EQ(f.panels[0].axes.y1, f.panels[1].axes.y1);
+  EXPECT_EQ(f.panels[0].axes.px_per_voxel, f.panels[1].axes.px_per_voxel);
+  const std::string script = path_gnuplot_script(f);
+  const std::string range = "set xrange [" + gnuplot_number(f.panels[0].axes.x0);
+  EXPECT_NE(script.find(range), script.rfind(range)) << script;
 }
 
 TEST(Paths, AnAxisOfAlmostNoSpanGetsASensibleRange) {
@@ -151,14 +209,15 @@ TEST(Paths, AnAxisOfAlmostNoSpanGetsASensibleRange) {
   PathPanel p;
   for (int k = 0; k <= 10; ++k) p.robot.push_back({0.1 * k, 0.5 * k, 1e-12 * (k % 2)});
   f.panels.push_back(p);
+  lay_out_path_figure(f);
   const std::string script = path_gnuplot_script(f);
-  EXPECT_NE(script.find("set yrange [-2:2]\n"), std::string::npos) << script;  // kMinPathSpan around y = 0
-  EXPECT_NE(script.find("set autoscale x\n"), std::string::npos) << script;   // x spans 5 voxels
+  // y over max(kMinPathSpan, x's padded span 5.8 / kMaxPathAspect) around y = 0.
+  EXPECT_NE(script.find("set yrange [-2:2]\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xrange [-0.4:5.4]\n"), std::string::npos) << script;
   test::ScratchResults dir("flat");
   draw_path_figure(f, dir.str());
   const std::string svg = test::read_file((dir.path / "flat.svg").string());
   EXPECT_EQ(svg.find("e-1"), std::string::npos);  // no tick label like 1e-12
-  EXPECT_NE(svg.find("<text> 1.5</text>"), std::string::npos) << svg;  // ticks over the y range [-2, 2]
 }
 
 TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
@@ -192,7 +251,9 @@ TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   EXPECT_EQ(panel.targets[0].label, "1: box 0 from 0 s");
   EXPECT_EQ(panel.targets[0].number, "1");
   // The numbers outwards from the marks' centre: box 0 at (15, 0) has its number to its right.
-  EXPECT_GT(panel.targets[0].label_x, 15.0 + kTargetLabelOffset / 2);
+  std::vector<TargetMark> marks = panel.targets;
+  place_target_labels(marks, 2.0);
+  EXPECT_GT(marks[0].label_x, 15.0);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
 
   // Fig. 7 as the paper draws it: the final rate per condition, one bar each, per environment.
   const Figure& final_share = figures[5];
-  EXPECT_EQ(final_share.categories, (std::vector<std::string>{"ground", "both"}));
+  EXPECT_TRUE(final_share.bars);
   ASSERT_EQ(final_share.panels.size(), 2u);
   ASSERT_EQ(final_share.panels[0].series.size(), 2u);
   ASSERT_EQ(final_share.panels[0].series[0].points.size(), 1u);
@@ -75,11 +75,13 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   EXPECT_DOUBLE_EQ(final_share.panels[0].series[1].points[0].mean, 57.5);  // both: 15/20 and 12/30
   EXPECT_EQ(final_share.panels[1].series[0].title, "both");
   EXPECT_DOUBLE_EQ(final_share.panels[1].series[0].points[0].mean, 50.0);
-  // Bars at x = 1 + the condition's index in both panels, so a condition has one place.
+  // Bars only for the conditions with a value in a panel: water has no slot for condition ground.
   const std::string script = gnuplot_script(final_share);
-  EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)\nset xrange [0.4:2.6]"), std::string::npos) << script;
   EXPECT_NE(script.find("index 1 using (2):2 with boxes"), std::string::npos) << script;
-  EXPECT_NE(script.find("index 2 using (2):2:7:8 with yerrorbars"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xtics (\"both\" 1)\nset xrange [0.4:1.6]"), std::string::npos) << script;
+  EXPECT_NE(script.find("index 2 using (1):7:(0):($8-$7) with vectors nohead"), std::string::npos) << script;
+  EXPECT_NE(script.find("set yrange [0:100]"), std::string::npos) << script;
 }
 
 TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
@@ -116,8 +118,79 @@ TEST(Figures, BandsAreTheConfidenceIntervalOfTheMeanFromThreeRuns) {
   // Fig. 7's panels hold both kinds.
   EXPECT_EQ(band_note(figures[4]), "Bands: the 95 % confidence interval of the mean (Student t) where 3 or more runs "
                                    "have a value, else the range (min–max) of the runs.");
-  EXPECT_EQ(band_note(figures[5]).rfind("Error bars: ", 0), 0u);
+  EXPECT_EQ(band_note(figures[5]).rfind("Bars: the mean over the runs of each condition with a value in the "
+                                        "environment; lines on the bars: ", 0), 0u) << band_note(figures[5]);
   EXPECT_NE(gnuplot_script(figures[0]).find("using 1:7:8 with filledcurves"), std::string::npos);
+}
+
+// A figure of one series whose every point is `value` over generations 0..last.
+Figure constant_figure(double value, int last) {
+  Figure f;
+  Series s{"c", "#000000", {}};
+  for (int g = 0; g <= last; ++g) s.points.push_back(band_of(g, {value}));
+  f.panels.push_back({"", {s}});
+  return f;
+}
+
+TEST(Figures, GenerationTicksAreWholeNumbers) {
+  EXPECT_EQ(figure_axes(constant_figure(1, 4)).x_step, 1);
+  EXPECT_EQ(figure_axes(constant_figure(1, 10)).x_step, 1);
+  EXPECT_EQ(figure_axes(constant_figure(1, 11)).x_step, 2);
+  EXPECT_EQ(figure_axes(constant_figure(1, 47)).x_step, 5);
+  EXPECT_EQ(figure_axes(constant_figure(1, 200)).x_step, 20);
+  EXPECT_EQ(figure_axes(constant_figure(1, 0)).x_step, 1);
+  EXPECT_NE(gnuplot_script(constant_figure(1, 4)).find("set xtics 1\n"), std::string::npos);
+}
+
+TEST(Figures, AConstantSeriesGetsARangeFromZero) {
+  // 0.0975 at every generation: 0 to 0.14625, not 0.0964-0.0986.
+  Axes a = figure_axes(constant_figure(0.0975, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, 0.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 1.5 * 0.0975);
+  a = figure_axes(constant_figure(-2, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, -3.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 0.0);
+  a = figure_axes(constant_figure(0, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, 0.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 1.0);
+  // A series that varies is autoscaled; counts from 0.
+  Figure rising = constant_figure(1, 4);
+  rising.panels[0].series[0].points[4] = band_of(4, {2});
+  EXPECT_TRUE(std::isnan(figure_axes(rising).y_lo));
+  rising.y_min = 0;
+  EXPECT_DOUBLE_EQ(figure_axes(rising).y_lo, 0.0);
+  EXPECT_TRUE(std::isnan(figure_axes(rising).y_hi));
+  EXPECT_NE(gnuplot_script(rising).find("set yrange [0:*]"), std::string::npos);
+}
+
+TEST(Figures, SharesAreDrawnFrom0To100Percent) {
+  const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  for (const Figure& f : build_figures(results)) {
+    if (f.name.rfind("muscle_share", 0) != 0) continue;
+    const Axes a = figure_axes(f);  // even for the constant shares of condition both
+    EXPECT_DOUBLE_EQ(a.y_lo, 0.0) << f.name;
+    EXPECT_DOUBLE_EQ(a.y_hi, 100.0) << f.name;
+  }
+}
+
+TEST(Figures, SeriesWithEqualValuesStayVisible) {
+  // Drawn in order, each narrower than the one before and with its own dash and point type, so a
+  // line on top of an equal one leaves the wider one showing on both sides.
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_LT(line_style(k, 3).width, line_style(k - 1, 3).width);
+    EXPECT_NE(line_style(k, 3).dash, line_style(k - 1, 3).dash);
+    EXPECT_NE(line_style(k, 3).point, line_style(k - 1, 3).point);
+  }
+  const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  const std::string script = gnuplot_script(build_figures(results)[2]);  // voxels: total, muscle, passive
+  const std::size_t total = script.find("linewidth 4.5 dashtype 1"), muscle = script.find("linewidth 3 dashtype 2"),
+                    passive = script.find("linewidth 1.5 dashtype 3");
+  EXPECT_LT(total, muscle);
+  EXPECT_LT(muscle, passive);
+  EXPECT_NE(passive, std::string::npos) << script;
+  // Bands under every line; legends below the panels, off the data.
+  EXPECT_LT(script.rfind("filledcurves", script.find("set title \"condition: both\"")), script.find("linespoints"));
+  EXPECT_NE(script.find("set key below horizontal"), std::string::npos);
 }
 
 ReportOptions no_recordings() {

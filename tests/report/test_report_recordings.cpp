@@ -91,12 +91,13 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
     EXPECT_NEAR(multi[targets][2][0], -12.0, 1e-4);  // box 2 at (-12, 9)
     EXPECT_NEAR(multi[targets][2][1], 9.0, 1e-4);
   }
-  // Fig. 12's numbers (columns 3, 4) are apart from each other and from their marks.
-  for (const auto& row : multi[6]) EXPECT_GE(std::hypot(row[2] - row[0], row[3] - row[1]), kTargetLabelOffset - 1e-6);
-  for (std::size_t i = 0; i < 5; ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      EXPECT_GE(std::hypot(multi[6][i][2] - multi[6][j][2], multi[6][i][3] - multi[6][j][3]), kTargetLabelSeparation)
-          << i << " " << j;
+  // Fig. 12's numbers (columns 3, 4) overlap no number and no target's square (column 5: its half
+  // width) at the scale they were placed at.
+  for (int targets : {6, 13}) {
+    std::vector<TargetMark> marks;
+    for (const auto& row : multi[targets]) marks.push_back({row[0], row[1], "1", "", row[2], row[3]});
+    EXPECT_TRUE(test::labels_clear(marks, 0.5 * kTargetSquarePx / multi[targets][0][4])) << targets;
+  }
 
   // Fig. 10: the ground panel is the recording both_ground (the same numbers as its panel in
   // Fig. 11), the water panel the same robot in water: the same voxels, another path.
