@@ -91,7 +91,7 @@ std::array<double, 4> union_extent(const std::array<double, 4>& a, const std::ar
 // on a thin leader line (the schedule is in the caption).
 void target_parts(const std::string& block, std::vector<std::string>& parts) {
   parts.push_back(block + " using 1:2:5:5 with boxxyerror linewidth 1.5 linecolor rgb \"#555555\" "
-                          "title \"targets (numbered in order)\"");
+                          "title \"targets\"");
   parts.push_back(block + " using 1:2:($3-$1):($4-$2) with vectors nohead linewidth 0.5 linecolor rgb \"#888888\" notitle");
   parts.push_back(block + " using 3:4:6 with labels font \"sans,10\" notitle");
 }
@@ -250,7 +250,10 @@ std::string path_gnuplot_script(const PathFigure& figure) {
     body << "set xrange [" << gnuplot_number(a.x0) << ":" << gnuplot_number(a.x1) << "]\nset yrange ["
          << gnuplot_number(a.y0) << ":" << gnuplot_number(a.y1) << "]\nset xtics " << gnuplot_number(a.x_step)
          << "\nset ytics " << gnuplot_number(a.y_step) << "\n";
-    if (figure.one_key) body << (&p == &figure.panels.front() ? "set key\n" : "unset key\n");
+    // One key for all panels, at the bottom of the image so that it takes no panel's room.
+    if (figure.one_key)
+      body << (&p == &figure.panels.front() ? "set key at screen 0.5, screen 0.02 center bottom horizontal\n"
+                                            : "unset key\n");
     body << gnuplot_plot(parts);
   }
   if (multi) body << "unset multiplot\n";

@@ -165,6 +165,12 @@ std::vector<Recording> plan_recordings(const Results& results, const RecordingOp
   return plan;
 }
 
+std::string frame_heading(const Recording& r) {
+  if (r.multi_target) return "multi-target, best " + r.best.env + " robot of " + r.best.condition;
+  if (r.same_robot) return r.best.condition + ", the best " + r.best.env + " robot";
+  return r.best.condition;
+}
+
 std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& plan) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {

@@ -76,6 +76,11 @@ inline const std::string kMultiObjectiveCondition = experiment::to_string(experi
 // nothing.
 std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options = {});
 
+// The heading of a recording's frames, told apart from every other recording's of the same
+// environment: the condition, and which robot where that is not the condition's best there
+// ("both, the best ground robot"; "multi-target, best water robot of water").
+std::string frame_heading(const Recording& recording);
+
 // Fig. 10's recordings, one per environment: the first of condition both, then its same_robot
 // recordings; empty if there are fewer than two.
 std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& plan);

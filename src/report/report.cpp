@@ -95,7 +95,7 @@ std::string report_html(const Results& results, const PageSections& sections) {
     << "<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
        "th{background:#eee}td.l{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}"
-       "figcaption{color:#444}</style>\n</head>\n<body>\n";
+       "figcaption{color:#444}table{max-width:100%}td code{overflow-wrap:anywhere}</style>\n</head>\n<body>\n";
   h << "<h1>evovox report</h1>\n<p>Results folder: <code>" << html_escape(results.dir) << "</code>; "
     << results.conditions.size() << " condition(s), " << results.runs.size() << " run(s).</p>\n";
 
@@ -160,12 +160,20 @@ std::string report_html(const Results& results, const PageSections& sections) {
 namespace {
 
 // The table of the recorded robots: which robot, its settings, and what the recording scored.
-std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results) {
+// `path` relative to the results folder `dir` where it lies in it (shorter table cells).
+std::string in_results(const std::string& path, const std::string& dir) {
+  const fs::path rel = fs::path(path).lexically_relative(dir);
+  return rel.empty() || *rel.begin() == ".." ? path : rel.string();
+}
+
+std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results,
+                             const std::string& dir) {
   std::ostringstream h;
   h << "<p>The final best robot of each condition in each of its environments (from the run with the highest "
        "final best fitness), re-evaluated with its run's task settings and recorded; the final best ground robot "
        "of condition both in its other environments too (paper Fig. 10); the multi-target test (paper Fig. 12) "
-       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>.</p>\n"
+       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>; paths relative to the "
+       "results folder.</p>\n"
        "<table id=\"recordings\">\n<tr><th>recording</th><th>condition</th><th>environment</th><th>run</th>"
        "<th>generation</th><th>robot file</th><th>voxels</th><th>simulated (s)</th><th>fitness</th>"
        "<th>D_box</th><th>D_robot</th><th>task settings</th></tr>\n";
@@ -177,10 +185,10 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     h << "<tr><td class=\"l\">" << html_escape(r.name) << "</td><td class=\"l\">" << html_escape(r.best.condition)
       << "</td><td class=\"l\">" << html_escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
       << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>"
-      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(r.best.robot_path)
+      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(in_results(r.best.robot_path, dir))
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
-      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(r.config_source)
+      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(in_results(r.config_source, dir))
       << "</code></td></tr>\n";
   }
   h << "</table>\n";
@@ -335,7 +343,7 @@ void add_recordings(Report& r) {
   fs::create_directories(traj_dir, ec);
   if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
   r.evaluated = record(r.plan, traj_dir.string(), r.options.threads);
-  r.page.recordings = recordings_table(r.plan, r.evaluated);
+  r.page.recordings = recordings_table(r.plan, r.evaluated, r.results.dir);
   for (const Recording& rec : r.plan) {
     const std::string path = (traj_dir / (rec.name + ".json")).string();
     r.files.files.push_back("trajectories/" + rec.name + ".json");
@@ -416,7 +424,7 @@ void add_frames(Report& r) {
     const std::string name = "frame_" + r.plan[i].name + ".png";
     const int w = 640, h = 480;
     write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
-                    r.plan[i].best.condition + " / " + frame_label(t, last), (r.tmp / name).string());
+                    frame_heading(r.plan[i]) + " / " + frame_label(t, last), (r.tmp / name).string());
     embed_png(r, r.page.frames, name, "Last frame: " + r.plan[i].title);
   }
 }

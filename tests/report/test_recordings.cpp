@@ -256,5 +256,35 @@ TEST(Paths, TheRobotPathIsItsCentreOfMassAsTheTaskComputesIt) {
   EXPECT_GT(marks[0].label_x, 15.0);
 }
 
+TEST(Recordings, FrameHeadingsTellEveryRecordingOfAnEnvironmentApart) {
+  Recording best_water, ground_robot_in_water, multi;
+  best_water.best.condition = ground_robot_in_water.best.condition = "both";
+  best_water.best.env = "water";
+  ground_robot_in_water.best.env = "ground";
+  ground_robot_in_water.same_robot = true;
+  multi.best.condition = "water";
+  multi.best.env = "water";
+  multi.multi_target = true;
+  EXPECT_EQ(frame_heading(best_water), "both");
+  EXPECT_EQ(frame_heading(ground_robot_in_water), "both, the best ground robot");
+  EXPECT_EQ(frame_heading(multi), "multi-target, best water robot of water");
+}
+
+TEST(Paths, AFigureWithOneKeyDrawsItOnceBelowEveryPanel) {
+  PathFigure f;
+  f.name = "keys";
+  f.one_key = true;
+  PathPanel p;
+  p.robot = {{0, 0, 0}, {1, 1, 0}};
+  f.panels = {p, p};
+  lay_out_path_figure(f);
+  const std::string script = path_gnuplot_script(f);
+  const std::string key = "set key at screen 0.5, screen 0.02 center bottom horizontal\n";
+  EXPECT_NE(script.find(key), std::string::npos);
+  EXPECT_LT(script.find(key), script.find("unset key\n"));
+  // Once per terminal (PNG, SVG): two keys and two panels without.
+  EXPECT_EQ(script.find(key, script.find(key) + 1), script.rfind(key));
+}
+
 }  // namespace
 }  // namespace evovox::report

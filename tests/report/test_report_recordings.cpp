@@ -119,6 +119,10 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   // The page: the recordings' table, the path figures and frames, and every replay embedded.
   const std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<table id=\"recordings\">"), std::string::npos);
+  // Its long cells wrap (the table fits the page): paths relative to the results folder, breakable.
+  EXPECT_NE(html.find("td code{overflow-wrap:anywhere}"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"l\"><code>ground/run-000/best/ground/gen-0002.json</code></td>"), std::string::npos);
+  EXPECT_EQ(html.find("<code>" + dir.str() + "/ground/run-000/best"), std::string::npos);
   for (const char* id : {"same_robot.png", "trajectories_ground.png", "trajectories_water.png", "multi_target.png",
                          "frame_ground_ground.png", "frame_both_water.png", "frame_both_ground_in_water.png"})
     EXPECT_NE(html.find(std::string("<figure id=\"") + id + "\"><img"), std::string::npos) << id;
