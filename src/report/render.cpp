@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "io/atomic_file.h"
 #include "base/error.h"
@@ -110,6 +111,22 @@ IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double
   return fit_view(lo, hi, x, y, w, h);
 }
 
+IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w, double h) {
+  IsoView view = fit_cells(cells, x, y, w, h);
+  // fit_cells centres the box at its own scale; the same centre at `scale`.
+  const double cu = x + w / 2, cv = y + h / 2;
+  view.ox = cu - (cu - view.ox) * scale / view.scale;
+  view.oy = cv - (cv - view.oy) * scale / view.scale;
+  view.scale = scale;
+  return view;
+}
+
+double shared_scale(const std::vector<develop::Robot>& robots, double w, double h) {
+  double scale = HUGE_VAL;
+  for (const develop::Robot& r : robots) scale = std::min(scale, fit_cells(r.cells, 0, 0, w, h).scale);
+  return std::isfinite(scale) ? scale : 1.0;
+}
+
 IsoView fit_design_space(const develop::Robot& robot, double x, double y, double w, double h) {
   const double lo[3] = {0, 0, 0};
   const double hi[3] = {double(robot.design_space[0]), double(robot.design_space[1]), double(robot.design_space[2])};
@@ -173,6 +190,34 @@ std::vector<int> panel_generations(int last, int columns) {
   return out;
 }
 
+namespace {
+
+// The key of the materials' colours in a row from (x, y).
+void material_key(cairo_t* cr, double x, double y) {
+  static const std::pair<const char*, Rgb> kKey[] = {
+      {"hard muscle", {1, 0, 0}}, {"soft muscle", {1, 0.5, 0}}, {"bone", {0, 0, 1}}, {"fat", {0, 1, 1}}};
+  for (const auto& [name, c] : kKey) {
+    cairo_rectangle(cr, x, y - 11, 14, 14);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_fill(cr);
+    label(cr, name, x + 20, y, 13, false);
+    x += 130;
+  }
+}
+
+// The best robot file of each run (rows) at each generation (columns); "" where there is none.
+std::vector<std::vector<std::string>> panel_files(const std::vector<const RunData*>& runs, const std::string& env,
+                                                  const std::vector<int>& gens) {
+  std::vector<std::vector<std::string>> files;
+  for (const RunData* run : runs) {
+    files.emplace_back();
+    for (int g : gens) files.back().push_back(best_robot_path(*run, env, g));
+  }
+  return files;
+}
+
+}  // namespace
+
 bool write_morphology_panel(const Results& results, const std::string& condition, const std::string& env,
                             const std::string& path, int max_runs, int columns) {
   std::vector<const RunData*> runs;
@@ -185,38 +230,43 @@ bool write_morphology_panel(const Results& results, const std::string& condition
     }
   if (runs.empty()) return false;
   const std::vector<int> gens = panel_generations(last, columns);
+  const std::vector<std::vector<std::string>> files = panel_files(runs, env, gens);
+  std::vector<develop::Robot> robots;
+  for (const auto& row : files)
+    for (const std::string& f : row)
+      if (!f.empty()) robots.push_back(io::read_robot(f));
+  if (robots.empty()) return false;
 
-  const int cell = 170, left = 80, top = 56;
-  const int width = left + cell * static_cast<int>(gens.size()) + 10;
+  const int cell = 170, left = 80, top = 84, pad = 8, caption = 22;
+  const int width = std::max(left + cell * static_cast<int>(gens.size()) + 10, 560);
   const int height = top + cell * static_cast<int>(runs.size()) + 10;
+  const double scale = shared_scale(robots, cell - 2 * pad, cell - pad - caption);
   Context cr;
   Surface s = white_surface(width, height, cr);
   label(cr.get(), "Best robot in " + env + ", condition " + condition, width / 2.0, 20, 15, true);
+  material_key(cr.get(), left, 44);
   for (std::size_t c = 0; c < gens.size(); ++c)
-    label(cr.get(), "gen " + std::to_string(gens[c]), left + cell * (c + 0.5), top - 8, 12, true);
-  bool any = false;
+    label(cr.get(), "gen " + std::to_string(gens[c]), left + cell * (c + 0.5), top - 8, 13, true);
+  std::size_t next = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
     char name[32];
     std::snprintf(name, sizeof name, "run %03d", runs[r]->index);
-    label(cr.get(), name, 8, top + cell * (r + 0.5), 12, false);
+    label(cr.get(), name, 8, top + cell * (r + 0.5), 13, false);
     for (std::size_t c = 0; c < gens.size(); ++c) {
       const double x = left + cell * double(c), y = top + cell * double(r);
       cairo_set_source_rgb(cr.get(), 0.85, 0.85, 0.85);
       cairo_set_line_width(cr.get(), 1);
       cairo_rectangle(cr.get(), x + 0.5, y + 0.5, cell - 1, cell - 1);
       cairo_stroke(cr.get());
-      const std::string file = best_robot_path(*runs[r], env, gens[c]);
-      if (file.empty()) {
-        label(cr.get(), "no robot file", x + cell / 2.0, y + cell / 2.0, 10, true);
+      if (files[r][c].empty()) {
+        label(cr.get(), "no robot file", x + cell / 2.0, y + cell / 2.0, 12, true);
         continue;
       }
-      const develop::Robot robot = io::read_robot(file);
-      any = true;
-      draw_body(cr.get(), robot, fit_design_space(robot, x + 8, y + 8, cell - 16, cell - 24));
-      label(cr.get(), std::to_string(robot.cells.size()) + " voxels", x + cell / 2.0, y + cell - 6, 10, true);
+      const develop::Robot& robot = robots[next++];
+      draw_body(cr.get(), robot, centre_cells(robot.cells, scale, x + pad, y + pad, cell - 2 * pad, cell - pad - caption));
+      label(cr.get(), std::to_string(robot.cells.size()) + " voxels", x + cell / 2.0, y + cell - 7, 13, true);
     }
   }
-  if (!any) return false;
   cairo_surface_flush(s.get());
   write_png(s.get(), path);
   return true;

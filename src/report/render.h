@@ -35,6 +35,12 @@ IsoView fit_view(const double lo[3], const double hi[3], double x, double y, dou
 IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double y, double w, double h);
 IsoView fit_design_space(const develop::Robot& robot, double x, double y, double w, double h);
 
+// The view at `scale` with the occupied cells' box centred in the rectangle (x, y, w, h).
+IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w, double h);
+// The largest scale at which every one of `robots` fits a w × h rectangle (robots drawn at it fill
+// their cells as far as the largest allows, and sizes still compare across cells).
+double shared_scale(const std::vector<develop::Robot>& robots, double w, double h);
+
 // The top face of each cube has the material colour, the +x face 75 % and the +y face 55 % of it;
 // thin darker edges. Faces touching another voxel are skipped.
 void draw_body(cairo_t* cr, const develop::Robot& robot, const IsoView& view);
@@ -50,7 +56,8 @@ void write_body_png(const develop::Robot& robot, const std::string& path, int wi
 std::vector<int> panel_generations(int last, int columns);
 
 // The best robot in `env` at evenly spaced generations (columns) for the first `max_runs` runs of
-// `condition` (rows), one PNG; returns false (and writes nothing) when no run has a best robot file.
+// `condition` (rows), every robot at the shared_scale of the panel's robots, under a key of the
+// materials' colours; one PNG; returns false (and writes nothing) when no run has a best robot file.
 bool write_morphology_panel(const Results& results, const std::string& condition, const std::string& env,
                             const std::string& path, int max_runs = 5, int columns = 6);
 

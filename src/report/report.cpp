@@ -331,7 +331,8 @@ void add_morphologies(Report& r) {
       const std::string name = "morphology_" + c + "_" + e + ".png";
       if (!write_morphology_panel(r.results, c, e, (r.tmp / name).string())) continue;
       embed_png(r, r.page.morphologies, name,
-                "Best robot in " + e + " at evenly spaced generations, condition " + c + " (rows: runs, up to five)");
+                "Paper Figs. 8\u20139. Rows: runs (up to five); columns: evenly spaced generations. Every robot of "
+                "the panel at one scale, the largest filling its cell, so that sizes compare.");
     }
 }
 

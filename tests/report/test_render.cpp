@@ -1,6 +1,8 @@
 // The voxel renderer: colours, shading and positions of a known body; the morphology panel.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <filesystem>
 
 #include "develop/materials.h"
@@ -70,6 +72,24 @@ TEST(Render, PanelGenerationsAreEvenlySpaced) {
   EXPECT_EQ(panel_generations(10, 3), (std::vector<int>{0, 5, 10}));
 }
 
+TEST(Render, RobotsOfAPanelShareTheScaleOfTheLargest) {
+  develop::Robot small, large;
+  small.cells = {{0, 0, 0, 0}};
+  large.cells = {{0, 0, 0, 0}, {1, 0, 0, 0}, {2, 0, 0, 0}};
+  const double scale = shared_scale({small, large}, 150, 140);
+  EXPECT_DOUBLE_EQ(scale, fit_cells(large.cells, 0, 0, 150, 140).scale);
+  EXPECT_LT(scale, fit_cells(small.cells, 0, 0, 150, 140).scale);
+  // Drawn at that scale, centred in its rectangle.
+  const IsoView v = centre_cells(small.cells, scale, 10, 20, 150, 140);
+  EXPECT_DOUBLE_EQ(v.scale, scale);
+  const IsoView fitted = fit_cells(small.cells, 10, 20, 150, 140);
+  double u = 0, w = 0, uf = 0, wf = 0;
+  v.project(0.5, 0.5, 0.5, u, w);
+  fitted.project(0.5, 0.5, 0.5, uf, wf);
+  EXPECT_NEAR(u, uf, 1e-9);  // the cell's centre stays at the rectangle's centre
+  EXPECT_NEAR(w, wf, 1e-9);
+}
+
 TEST(Render, MorphologyPanelShowsTheBestRobotsOfEachRun) {
   const test::ScratchResults dir("panel");
   const Results results = read_results(dir.str());
@@ -77,9 +97,18 @@ TEST(Render, MorphologyPanelShowsTheBestRobotsOfEachRun) {
   ASSERT_TRUE(write_morphology_panel(results, "ground", "ground", path));
   const test::Pixels px = test::read_png(path);
   EXPECT_EQ(px.width, 80 + 170 * 3 + 10);   // generations 0, 1, 2
-  EXPECT_EQ(px.height, 56 + 170 * 2 + 10);  // runs 000, 001
-  EXPECT_GT(px.count(0xff0000), 20u);       // hard muscle tops (small: drawn at the design space's scale)
-  EXPECT_GT(px.count(0x0000ff), 20u);       // bone tops
+  EXPECT_EQ(px.height, 84 + 170 * 2 + 10);  // the key, runs 000, 001
+  // The robots fill their cells (2- and 3-voxel bodies at the scale of the largest, not of the
+  // 11³ design space): hundreds of pixels of each top colour.
+  EXPECT_GT(px.count(0xff0000), 1000u);     // hard muscle tops
+  EXPECT_GT(px.count(0x0000ff), 1000u);     // bone tops
+  // The key's swatches (14 × 14 px each) in the four colours, above the cells.
+  for (std::uint32_t colour : {0xff0000u, 0xff8000u, 0x0000ffu, 0x00ffffu}) {
+    std::size_t in_key = 0;
+    for (int y = 30; y < 50; ++y)
+      for (int x = 0; x < px.width; ++x) in_key += px.at(x, y) == colour;
+    EXPECT_GE(in_key, 14u * 14u) << std::hex << colour;
+  }
   EXPECT_GT(px.count(0xff8000) + px.count(0xff7f00), 10u);  // the soft muscle of generation 2
   // No robot files in "both": no panel, nothing written.
   const std::string none = (dir.path / "none.png").string();
