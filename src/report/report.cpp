@@ -374,6 +374,7 @@ void add_path_figures(Report& r) {
                                       r.trajectories[i], r.plan[i].density()));
     if (f.panels.empty()) continue;
     f.shared_axes = true;
+    f.one_key = true;
     draw_path_figure(f, r.tmp.string());
     embed_plot(r, r.page.paths, f.name, "Paper Fig. 11. " + kPathMarkers);
   }
@@ -391,6 +392,7 @@ void add_same_robot_figure(Report& r) {
   for (std::size_t i : same)
     f.panels.push_back(path_panel(physics::to_string(r.plan[i].env.kind), r.trajectories[i], r.plan[i].density()));
   f.shared_axes = true;
+  f.one_key = true;
   draw_path_figure(f, r.tmp.string());
   embed_plot(r, r.page.paths, f.name, "Paper Fig. 10. Both panels over the same ranges. " + kPathMarkers);
 }
