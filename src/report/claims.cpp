@@ -125,7 +125,9 @@ std::string side_label(const Side& s, const Side& other) {
   return s.env == other.env ? s.condition : s.condition + " in " + s.env;
 }
 
-std::string range_text(double lo, double hi, int digits) { return "[" + decimals(lo, digits) + ", " + decimals(hi, digits) + "]"; }
+std::string range_text(double lo, double hi, int digits) {
+  return "[" + decimals(lo, digits) + ", " + decimals(hi, digits) + "]";
+}
 
 // A number the paper states: consistent when the 95 % interval overlaps [lo, hi], else differs.
 ClaimRow overlap_row(const Results& results, const std::string& claim, const std::string& paper, const Side& side,
@@ -185,7 +187,8 @@ std::vector<std::string> envs_of(const Pair& p) {
   return p.a.env == p.b.env ? std::vector<std::string>{p.a.env} : std::vector<std::string>{p.a.env, p.b.env};
 }
 
-ClaimRow pair_row(const std::string& claim, const std::string& paper, const Pair& p, int digits, const std::string& rule) {
+ClaimRow pair_row(const std::string& claim, const std::string& paper, const Pair& p, int digits,
+                  const std::string& rule) {
   ClaimRow row{claim, paper,
                side_label(p.a, p.b) + ": " + interval_text(p.va, digits) + "; " + side_label(p.b, p.a) + ": " +
                    interval_text(p.vb, digits),
@@ -254,7 +257,8 @@ int generation_reached(const Results& results, const std::string& condition, con
 }
 
 std::vector<ClaimRow> check_claims(const Results& results) {
-  const Side g{ground_name(), ground_name()}, w{water_name(), water_name()}, bg{both_name(), ground_name()}, bw{both_name(), water_name()};
+  const Side g{ground_name(), ground_name()}, w{water_name(), water_name()};
+  const Side bg{both_name(), ground_name()}, bw{both_name(), water_name()};
   const auto share = [](const EnvGeneration& e) { return muscle_share(e); };
   std::vector<ClaimRow> rows;
   rows.push_back(above_one_row(results, g));
@@ -291,7 +295,8 @@ void compare_where_in_force(std::vector<ClaimRow>& rows, const Settings& setting
     row.verdict = "not compared";
     row.rule = "the paper's setting is not in force:";
     for (std::size_t i = 0; i < blocking.size(); ++i)
-      row.rule += (i ? ", " : " ") + blocking[i].key + " = " + blocking[i].value + " (the paper: " + blocking[i].paper + ")";
+      row.rule += (i ? ", " : " ") + blocking[i].key + " = " + blocking[i].value + " (the paper: " + blocking[i].paper +
+                  ")";
   }
 }
 

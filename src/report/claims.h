@@ -1,6 +1,6 @@
-// The paper's claims (docs/model.md §7) set against a results folder (docs/report.md, "Claims"):
-// for each, the paper's number, evovox's mean and 95 % interval, the runs, the generation reached,
-// the test where one applies and a verdict by the rule the row states.
+// The paper's claims (docs/model.md §7) set against a results folder (docs/report.md, "The paper's
+// claims"): for each, the paper's number, evovox's mean and 95 % interval, the runs, the generation
+// reached, the test where one applies and a verdict by the rule the row states.
 #pragma once
 #include <string>
 #include <vector>

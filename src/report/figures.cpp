@@ -128,7 +128,8 @@ std::vector<std::string> bar_parts(const std::string& dat, const Panel& p, int& 
     const std::string x = "(" + std::to_string(++at) + ")";
     parts.push_back(block + " using " + x + ":2 with boxes fillcolor rgb " + quoted(s.colour) + " notitle");
     // A plain line (gnuplot's error bars leave a white gap at the mean).
-    parts.push_back(block + " using " + x + ":7:(0):($8-$7) with vectors nohead linewidth 1.5 linecolor rgb \"#000000\" notitle");
+    parts.push_back(block + " using " + x +
+                    ":7:(0):($8-$7) with vectors nohead linewidth 1.5 linecolor rgb \"#000000\" notitle");
   }
   return parts;
 }

@@ -1,7 +1,7 @@
-// The settings of the experiment behind a report against the paper's (docs/report.md, "Settings"):
-// every key of the results folder's config.toml whose value differs from its default in the key
-// tables (the defaults are the paper's settings, docs/model.md), in the key tables' order, and
-// which of them keep a claim from being compared with the paper.
+// The settings of the experiment behind a report against the paper's (docs/report.md, "The
+// experiment and its settings"): every key of the results folder's config.toml whose value differs
+// from its default in the key tables (the defaults are the paper's settings, docs/model.md), in the
+// key tables' order, and which of them keep a claim from being compared with the paper.
 #pragma once
 #include <string>
 #include <vector>

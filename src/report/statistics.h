@@ -1,6 +1,7 @@
-// The statistics of the report (docs/report.md, "Statistics"): the Student t interval of a mean,
-// the Mann–Whitney U test (exact for small samples without ties, else the normal approximation
-// with tie correction) and an interval for a ratio of two means. Distributions from Boost.Math.
+// The statistics of the report (docs/report.md, "Figures" and "The paper's claims"): the Student t
+// interval of a mean, the Mann–Whitney U test (exact for small samples without ties, else the
+// normal approximation with tie correction) and an interval for a ratio of two means. Distributions
+// from Boost.Math.
 #pragma once
 #include <vector>
 

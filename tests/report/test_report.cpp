@@ -11,6 +11,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "report/figures.h"
+#include "report/html.h"
 #include "report/report.h"
 #include "report_test_util.h"
 #include "synthetic_results.h"
@@ -245,6 +246,10 @@ TEST(Report, WritesFiguresDataAndAPage) {
   EXPECT_EQ(images, kFigures.size() + 1);  // the figures and the one morphology panel
   for (const std::string& name : kFigures) EXPECT_NE(html.find("id=\"" + name + ".png\""), std::string::npos) << name;
   EXPECT_NE(html.find("id=\"morphology_ground_ground.png\""), std::string::npos);
+  // Captions name the paper's figure and the bands, not the title drawn in the image.
+  EXPECT_NE(html.find("<figcaption>Paper Fig. 4. Bands: the range (min\u2013max) of the runs"), std::string::npos);
+  for (const Figure& f : build_figures(read_results(dir.str())))
+    EXPECT_EQ(html.find("<figcaption>" + html_escape(f.title)), std::string::npos) << f.title;
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);  // self-contained
   EXPECT_NE(html.find("<table id=\"runs\">"), std::string::npos);
   // Rows: condition, run, generations, final best ground, final best water, voxels per environment.
