@@ -12,7 +12,7 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/temp_files.h"
-#include "report/comparison.h"
+#include "report/claims.h"
 #include "report/frame_render.h"
 #include "report/html.h"
 #include "report/missing.h"
@@ -20,6 +20,8 @@
 #include "report/recordings.h"
 #include "report/render.h"
 #include "report/replay.h"
+#include "report/run_scale.h"
+#include "report/settings.h"
 #include "report/trajectory_file.h"
 
 namespace evovox::report {
@@ -93,10 +95,11 @@ std::string report_html(const Results& results, const PageSections& sections) {
     << "<style>body{font-family:sans-serif;margin:2em;max-width:1400px}"
        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}"
        "th{background:#eee}td.l{text-align:left}figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}"
-       "figcaption{color:#444}</style>\n</head>\n<body>\n";
+       "figcaption{color:#444}table{max-width:100%}td code{overflow-wrap:anywhere}</style>\n</head>\n<body>\n";
   h << "<h1>evovox report</h1>\n<p>Results folder: <code>" << html_escape(results.dir) << "</code>; "
     << results.conditions.size() << " condition(s), " << results.runs.size() << " run(s).</p>\n";
 
+  h << sections.experiment;
   h << "<h2>Runs</h2>\n<table id=\"runs\">\n<tr><th>condition</th><th>run</th><th>generations</th>";
   for (const std::string& e : envs) h << "<th>final best fitness, " << html_escape(e) << "</th>";
   for (const std::string& e : envs) h << "<th>voxels (muscle / passive), " << html_escape(e) << "</th>";
@@ -157,12 +160,20 @@ std::string report_html(const Results& results, const PageSections& sections) {
 namespace {
 
 // The table of the recorded robots: which robot, its settings, and what the recording scored.
-std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results) {
+// `path` relative to the results folder `dir` where it lies in it (shorter table cells).
+std::string in_results(const std::string& path, const std::string& dir) {
+  const fs::path rel = fs::path(path).lexically_relative(dir);
+  return rel.empty() || *rel.begin() == ".." ? path : rel.string();
+}
+
+std::string recordings_table(const std::vector<Recording>& plan, const std::vector<task::EvaluationResult>& results,
+                             const std::string& dir) {
   std::ostringstream h;
   h << "<p>The final best robot of each condition in each of its environments (from the run with the highest "
        "final best fitness), re-evaluated with its run's task settings and recorded; the final best ground robot "
        "of condition both in its other environments too (paper Fig. 10); the multi-target test (paper Fig. 12) "
-       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>.</p>\n"
+       "with the best robot of each environment. Trajectory files: <code>trajectories/</code>; paths relative to the "
+       "results folder.</p>\n"
        "<table id=\"recordings\">\n<tr><th>recording</th><th>condition</th><th>environment</th><th>run</th>"
        "<th>generation</th><th>robot file</th><th>voxels</th><th>simulated (s)</th><th>fitness</th>"
        "<th>D_box</th><th>D_robot</th><th>task settings</th></tr>\n";
@@ -174,10 +185,10 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     h << "<tr><td class=\"l\">" << html_escape(r.name) << "</td><td class=\"l\">" << html_escape(r.best.condition)
       << "</td><td class=\"l\">" << html_escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
       << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>"
-      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(r.best.robot_path)
+      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(in_results(r.best.robot_path, dir))
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
       << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
-      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(r.config_source)
+      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(in_results(r.config_source, dir))
       << "</code></td></tr>\n";
   }
   h << "</table>\n";
@@ -262,37 +273,54 @@ void add_missing(Report& r) {
 
 std::string scale_text(const RunScale& s) {
   std::ostringstream h;
-  h << s.generations << " generations, population " << s.population << ", " << s.runs << (s.runs == 1 ? " run" : " runs")
-    << " per condition, "
-    << s.duration << " s per evaluation";
+  h << s.runs << (s.runs == 1 ? " run" : " runs") << " per condition, population " << s.population << ", "
+    << s.generations << " generations, " << s.duration << " s simulated per evaluation";
   return h.str();
 }
 
-// The final numbers against the paper's (comparison.h), with the scale of the runs behind them.
-void add_comparison(Report& r) {
+// The settings of DIR/config.toml that differ from the paper's, as a table.
+std::string settings_table(const Settings& settings) {
+  if (settings.differ.empty()) return "<p>Every setting is the paper's.</p>\n";
+  std::ostringstream h;
+  h << "<p>Settings that differ from the paper's (the defaults of the key tables, docs/evolve.md):</p>\n"
+       "<table id=\"settings\">\n<tr><th>key</th><th>this experiment</th><th>the paper</th></tr>\n";
+  for (const SettingDiff& d : settings.differ)
+    h << "<tr><td class=\"l\"><code>" << html_escape(d.key) << "</code></td><td class=\"l\">" << html_escape(d.value)
+      << "</td><td class=\"l\">" << html_escape(d.paper) << "</td></tr>\n";
+  h << "</table>\n<p>A claim about an environment in which a setting other than the scale (runs, seed, conditions, "
+       "generations) or the outputs differs is not compared with the paper.</p>\n";
+  return h.str();
+}
+
+// What the experiment was: its conditions and scale, and the settings that are not the paper's.
+void add_experiment(Report& r) {
+  const Settings settings = read_settings(r.results);
   const RunScale scale = run_scale(r.results), paper = paper_scale();
   std::ostringstream h;
-  h << "<h2>Comparison with the paper</h2>\n<p>These runs: "
-    << (scale.known ? scale_text(scale) + " (<code>" + html_escape(scale.source) + "</code>)" : "scale unknown (no config.toml)")
-    << ". The paper: " << scale_text(paper) << ". Numbers: the mean over a condition's runs of the best robot of "
-    << "their last generation.";
-  if (!scale.known || smaller_than_paper(scale))
-    h << " These runs are far smaller than the paper's (the quick experiment is a few minutes on two cores): "
-         "their numbers are not expected to match it.";
-  h << "</p>\n<table id=\"comparison\">\n<tr><th>quantity</th><th>paper</th><th>this report</th>"
-       "<th>matches when</th><th>matches / does not</th></tr>\n";
-  for (const ComparisonRow& row : compare_with_paper(r.results))
-    h << "<tr><td class=\"l\">" << html_escape(row.quantity) << "</td><td>" << html_escape(row.paper) << "</td><td>"
-      << html_escape(row.report) << "</td><td class=\"l\">" << html_escape(row.rule) << "</td><td class=\"l\">"
-      << html_escape(row.verdict) << "</td></tr>\n";
-  r.page.comparison = h.str() + "</table>\n";
+  h << "<h2>The experiment</h2>\n<p>";
+  if (settings.known && scale.known)
+    h << "Conditions " << html_escape(settings.conditions) << "; " << scale_text(scale) << " (<code>"
+      << html_escape(settings.source) << "</code>). ";
+  else
+    h << "No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims below are "
+         "compared as if they were the paper's. ";
+  h << "The paper: " << scale_text(paper) << ".</p>\n";
+  if (settings.known) h << settings_table(settings);
+  r.page.experiment = h.str();
+}
+
+// The paper's claims against these runs (claims.h), where the paper's settings are in force.
+void add_comparison(Report& r) {
+  std::vector<ClaimRow> rows = check_claims(r.results);
+  compare_where_in_force(rows, read_settings(r.results));
+  r.page.comparison = "<h2>The paper's claims</h2>\n" + claims_html(rows);
 }
 
 // Figs. 4–7.
 void add_figures(Report& r) {
   for (const Figure& f : build_figures(r.results)) {
     draw_figure(f, r.tmp.string());
-    embed_plot(r, r.page.figures, f.name, f.title);
+    embed_plot(r, r.page.figures, f.name, "Paper " + f.paper + ". " + band_note(f));
   }
 }
 
@@ -303,7 +331,8 @@ void add_morphologies(Report& r) {
       const std::string name = "morphology_" + c + "_" + e + ".png";
       if (!write_morphology_panel(r.results, c, e, (r.tmp / name).string())) continue;
       embed_png(r, r.page.morphologies, name,
-                "Best robot in " + e + " at evenly spaced generations, condition " + c + " (rows: runs, up to five)");
+                "Paper Figs. 8\u20139. Rows: runs (up to five); columns: evenly spaced generations. Every robot of "
+                "the panel at one scale, the largest filling its cell, so that sizes compare.");
     }
 }
 
@@ -315,7 +344,7 @@ void add_recordings(Report& r) {
   fs::create_directories(traj_dir, ec);
   if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
   r.evaluated = record(r.plan, traj_dir.string(), r.options.threads);
-  r.page.recordings = recordings_table(r.plan, r.evaluated);
+  r.page.recordings = recordings_table(r.plan, r.evaluated, r.results.dir);
   for (const Recording& rec : r.plan) {
     const std::string path = (traj_dir / (rec.name + ".json")).string();
     r.files.files.push_back("trajectories/" + rec.name + ".json");
@@ -325,6 +354,11 @@ void add_recordings(Report& r) {
     r.trajectories.push_back(read_trajectory(path));
   }
 }
+
+// What the path figures' markers mean.
+const std::string kPathMarkers =
+    "Black: the robot's centre of mass; coloured: each box's centre; open circle: the start of a path, filled "
+    "circle: its end.";
 
 // Fig. 11: one figure per environment, one panel per condition.
 void add_path_figures(Report& r) {
@@ -339,8 +373,10 @@ void add_path_figures(Report& r) {
                                           std::to_string(r.plan[i].best.generation) + ")",
                                       r.trajectories[i], r.plan[i].density()));
     if (f.panels.empty()) continue;
+    f.shared_axes = true;
+    f.one_key = true;
     draw_path_figure(f, r.tmp.string());
-    embed_plot(r, r.page.paths, f.name, f.title);
+    embed_plot(r, r.page.paths, f.name, "Paper Fig. 11. " + kPathMarkers);
   }
 }
 
@@ -355,8 +391,10 @@ void add_same_robot_figure(Report& r) {
             std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
   for (std::size_t i : same)
     f.panels.push_back(path_panel(physics::to_string(r.plan[i].env.kind), r.trajectories[i], r.plan[i].density()));
+  f.shared_axes = true;
+  f.one_key = true;
   draw_path_figure(f, r.tmp.string());
-  embed_plot(r, r.page.paths, f.name, f.title + ": paths of the robot (black) and the box");
+  embed_plot(r, r.page.paths, f.name, "Paper Fig. 10. Both panels over the same ranges. " + kPathMarkers);
 }
 
 // Fig. 12: the multi-target test of the best robot of each environment, a panel each.
@@ -372,8 +410,13 @@ void add_multi_target_figure(Report& r) {
   }
   if (f.panels.empty()) return;
   f.title = "Multi-target test";
+  f.one_key = true;
   draw_path_figure(f, r.tmp.string());
-  embed_plot(r, r.page.paths, f.name, f.title + ": robot and box paths, the targets numbered in the order of the schedule");
+  std::string schedule;
+  for (const TargetMark& m : f.panels.front().targets) schedule += (schedule.empty() ? "" : ", ") + m.label;
+  embed_plot(r, r.page.paths, f.name,
+             "Paper Fig. 12. Grey squares: each target box where it starts, numbered in the order of the schedule (" +
+                 schedule + "). " + kPathMarkers);
 }
 
 // The last frame of each recording, in its deformed pose.
@@ -384,7 +427,7 @@ void add_frames(Report& r) {
     const std::string name = "frame_" + r.plan[i].name + ".png";
     const int w = 640, h = 480;
     write_frame_png(t, last, follow_camera(fit_camera(t, w, h), t, last), w, h,
-                    r.plan[i].best.condition + " / " + frame_label(t, last), (r.tmp / name).string());
+                    frame_heading(r.plan[i]) + " / " + frame_label(t, last), (r.tmp / name).string());
     embed_png(r, r.page.frames, name, "Last frame: " + r.plan[i].title);
   }
 }
@@ -407,7 +450,7 @@ void write_page(Report& r) {
 
 // The page sections in the order they are made.
 using Section = void (*)(Report&);
-constexpr Section kSections[] = {add_missing,      add_comparison,          add_figures, add_morphologies,
+constexpr Section kSections[] = {add_missing,      add_experiment, add_comparison,          add_figures, add_morphologies,
                                  add_recordings,   add_same_robot_figure,   add_path_figures,
                                  add_multi_target_figure, add_frames, add_replay, write_page};
 

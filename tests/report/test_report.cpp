@@ -11,8 +11,10 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "report/figures.h"
+#include "report/html.h"
 #include "report/report.h"
 #include "report_test_util.h"
+#include "synthetic_results.h"
 
 namespace evovox::report {
 namespace {
@@ -61,7 +63,7 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
 
   // Fig. 7 as the paper draws it: the final rate per condition, one bar each, per environment.
   const Figure& final_share = figures[5];
-  EXPECT_EQ(final_share.categories, (std::vector<std::string>{"ground", "both"}));
+  EXPECT_TRUE(final_share.bars);
   ASSERT_EQ(final_share.panels.size(), 2u);
   ASSERT_EQ(final_share.panels[0].series.size(), 2u);
   ASSERT_EQ(final_share.panels[0].series[0].points.size(), 1u);
@@ -74,11 +76,13 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   EXPECT_DOUBLE_EQ(final_share.panels[0].series[1].points[0].mean, 57.5);  // both: 15/20 and 12/30
   EXPECT_EQ(final_share.panels[1].series[0].title, "both");
   EXPECT_DOUBLE_EQ(final_share.panels[1].series[0].points[0].mean, 50.0);
-  // Bars at x = 1 + the condition's index in both panels, so a condition has one place.
+  // Bars only for the conditions with a value in a panel: water has no slot for condition ground.
   const std::string script = gnuplot_script(final_share);
-  EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xtics (\"ground\" 1, \"both\" 2)\nset xrange [0.4:2.6]"), std::string::npos) << script;
   EXPECT_NE(script.find("index 1 using (2):2 with boxes"), std::string::npos) << script;
-  EXPECT_NE(script.find("index 2 using (2):2:4:5 with yerrorbars"), std::string::npos) << script;
+  EXPECT_NE(script.find("set xtics (\"both\" 1)\nset xrange [0.4:1.6]"), std::string::npos) << script;
+  EXPECT_NE(script.find("index 2 using (1):7:(0):($8-$7) with vectors nohead"), std::string::npos) << script;
+  EXPECT_NE(script.find("set yrange [0:100]"), std::string::npos) << script;
 }
 
 TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
@@ -88,6 +92,106 @@ TEST(Figures, AFinalRateLeavesOutRunsWithoutAValue) {
   EXPECT_EQ(b.runs, 1);
   EXPECT_DOUBLE_EQ(b.mean, 60.0);
   EXPECT_EQ(final_band(results, "water", "water", muscle_share).runs, 0);  // no such condition
+}
+
+TEST(Figures, BandsAreTheConfidenceIntervalOfTheMeanFromThreeRuns) {
+  Results results;
+  for (int i = 0; i < 5; ++i)  // best fitness 1, 2, .., 5 at every generation; 2 runs of water
+    test::add_run(results, "ground", {"ground"}, 3, [i](int, const std::string&) {
+      return test::SyntheticBest{1.0 + i, 1, 0, 0, 0};
+    });
+  for (int i = 0; i < 2; ++i)
+    test::add_run(results, "water", {"water"}, 3, [i](int, const std::string&) {
+      return test::SyntheticBest{1.0 + i, 1, 0, 0, 0};
+    });
+  const std::vector<Figure> figures = build_figures(results);
+  const Band& b = figures[0].panels[0].series[0].points[2];
+  EXPECT_TRUE(b.interval);
+  EXPECT_DOUBLE_EQ(b.min, 1.0);
+  EXPECT_NEAR(b.lo, 1.0367568, 1e-6);  // 3 ± 2.7764451·√2.5/√5
+  EXPECT_NEAR(b.hi, 4.9632432, 1e-6);
+  EXPECT_EQ(band_note(figures[0]), "Bands: the 95 % confidence interval of the mean (Student t) over the runs.");
+  const Band& w = figures[1].panels[0].series[0].points[2];  // two runs: their range
+  EXPECT_FALSE(w.interval);
+  EXPECT_DOUBLE_EQ(w.lo, 1.0);
+  EXPECT_DOUBLE_EQ(w.hi, 2.0);
+  EXPECT_EQ(band_note(figures[1]), "Bands: the range (min–max) of the runs (fewer than 3 runs: no confidence interval).");
+  // Fig. 7's panels hold both kinds.
+  EXPECT_EQ(band_note(figures[4]), "Bands: the 95 % confidence interval of the mean (Student t) where 3 or more runs "
+                                   "have a value, else the range (min–max) of the runs.");
+  EXPECT_EQ(band_note(figures[5]).rfind("Bars: the mean over the runs of each condition with a value in the "
+                                        "environment; lines on the bars: ", 0), 0u) << band_note(figures[5]);
+  EXPECT_NE(gnuplot_script(figures[0]).find("using 1:7:8 with filledcurves"), std::string::npos);
+}
+
+// A figure of one series whose every point is `value` over generations 0..last.
+Figure constant_figure(double value, int last) {
+  Figure f;
+  Series s{"c", "#000000", {}};
+  for (int g = 0; g <= last; ++g) s.points.push_back(band_of(g, {value}));
+  f.panels.push_back({"", {s}});
+  return f;
+}
+
+TEST(Figures, GenerationTicksAreWholeNumbers) {
+  EXPECT_EQ(figure_axes(constant_figure(1, 4)).x_step, 1);
+  EXPECT_EQ(figure_axes(constant_figure(1, 10)).x_step, 1);
+  EXPECT_EQ(figure_axes(constant_figure(1, 11)).x_step, 2);
+  EXPECT_EQ(figure_axes(constant_figure(1, 47)).x_step, 5);
+  EXPECT_EQ(figure_axes(constant_figure(1, 200)).x_step, 20);
+  EXPECT_EQ(figure_axes(constant_figure(1, 0)).x_step, 1);
+  EXPECT_NE(gnuplot_script(constant_figure(1, 4)).find("set xtics 1\n"), std::string::npos);
+}
+
+TEST(Figures, AConstantSeriesGetsARangeFromZero) {
+  // 0.0975 at every generation: 0 to 0.14625, not 0.0964-0.0986.
+  Axes a = figure_axes(constant_figure(0.0975, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, 0.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 1.5 * 0.0975);
+  a = figure_axes(constant_figure(-2, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, -3.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 0.0);
+  a = figure_axes(constant_figure(0, 4));
+  EXPECT_DOUBLE_EQ(a.y_lo, 0.0);
+  EXPECT_DOUBLE_EQ(a.y_hi, 1.0);
+  // A series that varies is autoscaled; counts from 0.
+  Figure rising = constant_figure(1, 4);
+  rising.panels[0].series[0].points[4] = band_of(4, {2});
+  EXPECT_TRUE(std::isnan(figure_axes(rising).y_lo));
+  rising.y_min = 0;
+  EXPECT_DOUBLE_EQ(figure_axes(rising).y_lo, 0.0);
+  EXPECT_TRUE(std::isnan(figure_axes(rising).y_hi));
+  EXPECT_NE(gnuplot_script(rising).find("set yrange [0:*]"), std::string::npos);
+}
+
+TEST(Figures, SharesAreDrawnFrom0To100Percent) {
+  const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  for (const Figure& f : build_figures(results)) {
+    if (f.name.rfind("muscle_share", 0) != 0) continue;
+    const Axes a = figure_axes(f);  // even for the constant shares of condition both
+    EXPECT_DOUBLE_EQ(a.y_lo, 0.0) << f.name;
+    EXPECT_DOUBLE_EQ(a.y_hi, 100.0) << f.name;
+  }
+}
+
+TEST(Figures, SeriesWithEqualValuesStayVisible) {
+  // Drawn in order, each narrower than the one before and with its own dash and point type, so a
+  // line on top of an equal one leaves the wider one showing on both sides.
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_LT(line_style(k, 3).width, line_style(k - 1, 3).width);
+    EXPECT_NE(line_style(k, 3).dash, line_style(k - 1, 3).dash);
+    EXPECT_NE(line_style(k, 3).point, line_style(k - 1, 3).point);
+  }
+  const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
+  const std::string script = gnuplot_script(build_figures(results)[2]);  // voxels: total, muscle, passive
+  const std::size_t total = script.find("linewidth 4.5 dashtype 1"), muscle = script.find("linewidth 3 dashtype 2"),
+                    passive = script.find("linewidth 1.5 dashtype 3");
+  EXPECT_LT(total, muscle);
+  EXPECT_LT(muscle, passive);
+  EXPECT_NE(passive, std::string::npos) << script;
+  // Bands under every line; legends below the panels, off the data.
+  EXPECT_LT(script.rfind("filledcurves", script.find("set title \"condition: both\"")), script.find("linespoints"));
+  EXPECT_NE(script.find("set key below horizontal"), std::string::npos);
 }
 
 ReportOptions no_recordings() {
@@ -116,11 +220,12 @@ TEST(Report, WritesFiguresDataAndAPage) {
   const fs::path artifacts = fs::path(EVOVOX_BINARY).parent_path() / "test-artifacts";
   fs::create_directories(artifacts);
   fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png", fs::copy_options::overwrite_existing);
-  // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max runs.
+  // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max
+  // runs band_lo band_hi (2 runs: the band is the range).
   const auto fit = test::dat_blocks(test::read_file(dir.report("fitness_ground.dat")));
   ASSERT_EQ(fit.size(), 2u);
   ASSERT_EQ(fit[0].size(), 3u);
-  EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2}));
+  EXPECT_EQ(fit[0][1], (std::vector<double>{1, 0.15, 0.07071067812, 0.1, 0.2, 2, 0.1, 0.2}));
   EXPECT_DOUBLE_EQ(fit[1][1][1], 0.2);
   const auto vox = test::dat_blocks(test::read_file(dir.report("voxels_ground.dat")));
   ASSERT_EQ(vox.size(), 6u);  // 2 conditions × total, muscle, passive
@@ -131,9 +236,9 @@ TEST(Report, WritesFiguresDataAndAPage) {
   ASSERT_EQ(share.size(), 3u);  // ground: ground, both; water: both
   EXPECT_DOUBLE_EQ(share[0][0][1], 55.0);
   const auto final_share = test::dat_blocks(test::read_file(dir.report("muscle_share_final.dat")));
-  ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs
+  ASSERT_EQ(final_share.size(), 3u);  // one row each: generation mean sd min max runs band_lo band_hi
   ASSERT_EQ(final_share[1].size(), 1u);
-  EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2}));
+  EXPECT_EQ(final_share[1][0], (std::vector<double>{2, 57.5, 24.74873734, 40, 75, 2, 40, 75}));
 
   const std::string html = test::read_file(dir.report("report.html"));
   std::size_t images = 0;
@@ -141,6 +246,10 @@ TEST(Report, WritesFiguresDataAndAPage) {
   EXPECT_EQ(images, kFigures.size() + 1);  // the figures and the one morphology panel
   for (const std::string& name : kFigures) EXPECT_NE(html.find("id=\"" + name + ".png\""), std::string::npos) << name;
   EXPECT_NE(html.find("id=\"morphology_ground_ground.png\""), std::string::npos);
+  // Captions name the paper's figure and the bands, not the title drawn in the image.
+  EXPECT_NE(html.find("<figcaption>Paper Fig. 4. Bands: the range (min\u2013max) of the runs"), std::string::npos);
+  for (const Figure& f : build_figures(read_results(dir.str())))
+    EXPECT_EQ(html.find("<figcaption>" + html_escape(f.title)), std::string::npos) << f.title;
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);  // self-contained
   EXPECT_NE(html.find("<table id=\"runs\">"), std::string::npos);
   // Rows: condition, run, generations, final best ground, final best water, voxels per environment.
@@ -152,35 +261,52 @@ TEST(Report, WritesFiguresDataAndAPage) {
     EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
 }
 
-TEST(Report, ComparesTheFinalNumbersWithThePapersAtTheRunScale) {
+TEST(Report, SetsTheClaimsAgainstTheRunsAndSaysWhatTheExperimentWas) {
   ScratchResults dir("comparison");
   make_report(dir.str(), no_recordings());
   std::string html = test::read_file(dir.report("report.html"));
-  EXPECT_NE(html.find("<table id=\"comparison\">"), std::string::npos);
-  EXPECT_NE(html.find("These runs: scale unknown (no config.toml). The paper: 200 generations, population 30, 30 runs "
-                      "per condition, 10 s per evaluation."), std::string::npos) << html;
+  EXPECT_NE(html.find("<table id=\"claims\">"), std::string::npos);
+  EXPECT_NE(html.find("No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims "
+                      "below are compared as if they were the paper's. The paper: 30 runs per condition, population "
+                      "30, 200 generations, 10 s simulated per evaluation."),
+            std::string::npos) << html;
   EXPECT_NE(html.find("config.toml: no such file; the comparison with the paper has no run scale"), std::string::npos);
-  // Ground runs end with 3 and 10 voxels (2 and 6 muscle): 6.5 voxels, 63.3 % muscle.
-  EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground)</td><td>\u2248 110</td>"
-                      "<td>6.5 (2 runs)</td><td class=\"l\">within 20 % of 110</td><td class=\"l\">does not</td></tr>"),
+  // Ground runs end at generation 2 with 3 and 10 voxels: 6.5, too early with 2 runs.
+  EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground, Fig. 5)</td>"
+                      "<td class=\"l\">\u2248 110</td><td class=\"l\">6.5 [-38.0, 51.0]</td><td>2</td><td>2</td>"
+                      "<td class=\"l\"></td><td class=\"l\">too early</td>"),
             std::string::npos);
-  EXPECT_NE(html.find("<tr><td class=\"l\">muscle share of the best ground robot (%)</td><td>\u2248 70 %</td>"
-                      "<td>63.3 (2 runs)</td><td class=\"l\">within 10 points of 70</td><td class=\"l\">matches</td></tr>"),
-            std::string::npos);
-  EXPECT_NE(html.find("<td>no data</td><td class=\"l\">within 20 % of 60</td><td class=\"l\">no data</td>"),
+  EXPECT_NE(html.find("<td class=\"l\">no data</td><td>0</td><td></td><td class=\"l\"></td><td class=\"l\">no data</td>"),
             std::string::npos);  // no condition water
-  // Final best fitness in ground: both (0.4 + 0.1) / 2 below ground (0.3 + 0.25) / 2.
-  EXPECT_NE(html.find("<td>both 0.250, ground 0.275</td><td class=\"l\">both \u2265 ground</td>"
-                      "<td class=\"l\">does not</td>"), std::string::npos);
 
   std::ofstream(dir.path / "config.toml") << "[experiment]\nconditions = [\"ground\", \"both\"]\nruns = 2\n"
                                              "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
   make_report(dir.str(), no_recordings());
   html = test::read_file(dir.report("report.html"));
-  EXPECT_NE(html.find("These runs: 2 generations, population 4, 2 runs per condition, 0.5 s per evaluation (<code>" +
-                      (dir.path / "config.toml").string() + "</code>)."), std::string::npos) << html;
-  EXPECT_NE(html.find("These runs are far smaller than the paper's"), std::string::npos);
+  EXPECT_NE(html.find("<p>Conditions ground, both; 2 runs per condition, population 4, 2 generations, 0.5 s simulated "
+                      "per evaluation (<code>" + (dir.path / "config.toml").string() + "</code>)."),
+            std::string::npos) << html;
   EXPECT_EQ(html.find("has no run scale"), std::string::npos);
+  // Every key not the paper's, in the key tables' order, at the top of the page.
+  const std::size_t settings = html.find("<table id=\"settings\">");
+  ASSERT_NE(settings, std::string::npos);
+  EXPECT_LT(settings, html.find("<table id=\"runs\">"));
+  EXPECT_NE(html.find("<tr><td class=\"l\"><code>experiment.conditions</code></td><td class=\"l\">[&quot;ground&quot;, "
+                      "&quot;both&quot;]</td><td class=\"l\">[&quot;ground&quot;, &quot;water&quot;, &quot;both&quot;]"
+                      "</td></tr>\n"
+                      "<tr><td class=\"l\"><code>experiment.runs</code></td><td class=\"l\">2</td>"
+                      "<td class=\"l\">30</td></tr>\n"
+                      "<tr><td class=\"l\"><code>evolution.population</code></td><td class=\"l\">4</td>"
+                      "<td class=\"l\">30</td></tr>\n"
+                      "<tr><td class=\"l\"><code>evolution.generations</code></td><td class=\"l\">2</td>"
+                      "<td class=\"l\">200</td></tr>\n"
+                      "<tr><td class=\"l\"><code>task.duration</code></td><td class=\"l\">0.5</td>"
+                      "<td class=\"l\">10.0</td></tr>\n</table>"),
+            std::string::npos) << html;
+  // The population and the task are not the paper's: no claim is compared, each says why.
+  EXPECT_NE(html.find("<td class=\"l\">not compared</td><td class=\"l\">the paper's setting is not in force: "
+                      "evolution.population = 4 (the paper: 30), task.duration = 0.5 (the paper: 10.0)</td>"),
+            std::string::npos) << html;
 }
 
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
