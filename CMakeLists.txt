@@ -145,6 +145,8 @@ configure_file(${CMAKE_SOURCE_DIR}/apps/evovox/bench_blob110.cpp.in
 add_executable(evovox ${app_sources} ${CMAKE_BINARY_DIR}/generated/bench_blob110.cpp)
 target_include_directories(evovox PRIVATE ${CMAKE_SOURCE_DIR}/apps/evovox)
 target_link_libraries(evovox PRIVATE evovox_experiment evovox_report CLI11::CLI11)
+# `cmake --install build --prefix ~/.local` (scripts/install.sh) puts the program in ~/.local/bin.
+install(TARGETS evovox RUNTIME DESTINATION bin)
 
 if(EVOVOX_PYTHON)
   # python/*.cpp into build/python/evovox.cpython-*.so: `PYTHONPATH=build/python python3 -c "import evovox"`.
@@ -195,13 +197,24 @@ if(EVOVOX_TESTS)
     set(evovox_python_env PYTHONPATH=${CMAKE_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
         EVOVOX_BINARY=$<TARGET_FILE:evovox> EVOVOX_SOURCE_DIR=${CMAKE_SOURCE_DIR})
     add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
-    add_test(NAME python.example_deap_ga COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/deap_ga.py
+    # Run as programs (their #!/usr/bin/python3 and executable bit) when the module is built for that
+    # interpreter, as the README runs them; through the interpreter otherwise.
+    set(evovox_example_runner ${Python3_EXECUTABLE})
+    if(Python3_EXECUTABLE STREQUAL "/usr/bin/python3")
+      set(evovox_example_runner "")
+    endif()
+    add_test(NAME python.example_deap_ga COMMAND ${evovox_example_runner} ${CMAKE_SOURCE_DIR}/examples/deap_ga.py
              --population 4 --generations 1 --duration 0.2 --threads 2)
-    add_test(NAME python.example_plot_trajectory COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/examples/plot_trajectory.py
+    add_test(NAME python.example_plot_trajectory COMMAND ${evovox_example_runner} ${CMAKE_SOURCE_DIR}/examples/plot_trajectory.py
              --seed 1 --duration 0.2 --out ${CMAKE_BINARY_DIR}/python/trajectory.png)
     set_tests_properties(python.pytest python.example_deap_ga python.example_plot_trajectory PROPERTIES
                          ENVIRONMENT "${evovox_python_env}" TIMEOUT 600)
   endif()
+  # scripts/install.sh (both README commands run it) into a prefix of the build tree: the program
+  # lands in PREFIX/bin, where PATH finds it.
+  add_test(NAME install.puts_the_program_in_prefix_bin
+           COMMAND bash -c "rm -rf \"$1\" && bash \"$2/scripts/install.sh\" \"$3\" \"$1\" && \"$1/bin/evovox\" --version"
+                   install.sh ${CMAKE_BINARY_DIR}/install-test ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)

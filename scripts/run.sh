@@ -8,10 +8,8 @@ bash scripts/setup.sh
 # time of a file-by-file build), in the same folder, so that either script reuses the other's.
 cmake -S . -B build -G Ninja -DCMAKE_UNITY_BUILD=ON
 cmake --build build
-# The Python module (docs/python.md) into this user's site-packages, where python3 finds it.
-if compgen -G "build/python/evovox*.so" > /dev/null; then
-  cmake --install build --prefix "$HOME/.local" > /dev/null
-fi
+# The program into ~/.local/bin and the Python module into this user's site-packages.
+bash scripts/install.sh build
 # A second run continues (or finds complete) the runs already in results/quick.
 resume=()
 [ -f results/quick/config.toml ] && resume=(--resume)

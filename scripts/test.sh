@@ -10,11 +10,8 @@ build=${BUILD_DIR:-build}
 # shellcheck disable=SC2086
 cmake -S . -B "$build" -G Ninja -DCMAKE_UNITY_BUILD=ON ${CMAKE_ARGS:-}
 cmake --build "$build"
-# The Python module (docs/python.md) into this user's site-packages, where python3 finds it.
-if compgen -G "$build/python/evovox*.so" > /dev/null; then
-  cmake --install "$build" --prefix "$HOME/.local" > /dev/null
-  (cd / && /usr/bin/python3 -c "import evovox")  # the installed copy, from outside the tree
-fi
+# The program into ~/.local/bin and the Python module into this user's site-packages.
+bash scripts/install.sh "$build"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 # The report's 3D replay in headless chromium (viewer/, node's test runner).
 EVOVOX_BINARY="$(cd "$build" && pwd)/evovox" npm --prefix viewer test
