@@ -1,11 +1,15 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Evolve growth-network genomes with DEAP's genetic algorithm instead of evovox's AFP.
 
 DEAP (Debian: python3-deap) does selection, crossover and mutation on plain lists of the 245
 weights; evovox grows each genome into a robot and scores a whole generation at once with
 evaluate_many, on every thread, the GIL released. docs/python.md explains the API.
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/deap_ga.py --population 20 --generations 10
+    examples/deap_ga.py --population 20 --generations 10
+
+Runs from any folder once the module is installed (scripts/run.sh or scripts/test.sh); from a build
+alone: PYTHONPATH=build/python examples/deap_ga.py. The shebang is /usr/bin/python3, the
+interpreter the module is built for and whose numpy and DEAP scripts/setup.sh installs.
 """
 import argparse
 import random

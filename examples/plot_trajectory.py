@@ -1,8 +1,12 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Record an evaluation and plot it with matplotlib: the top view of the robot's and the box's
 paths, and how far each has moved over time. Writes a PNG (Agg: no display needed).
 
-    PYTHONPATH=build/python /usr/bin/python3 examples/plot_trajectory.py --seed 1 --out trajectory.png
+    examples/plot_trajectory.py --seed 1 --out trajectory.png
+
+Runs from any folder once the module is installed (scripts/run.sh or scripts/test.sh); from a build
+alone: PYTHONPATH=build/python examples/plot_trajectory.py. The shebang is /usr/bin/python3, the
+interpreter the module is built for and whose numpy and matplotlib scripts/setup.sh installs.
 """
 import argparse
 
