@@ -215,6 +215,9 @@ if(EVOVOX_TESTS)
   add_test(NAME install.puts_the_program_in_prefix_bin
            COMMAND bash -c "rm -rf \"$1\" && bash \"$2/scripts/install.sh\" \"$3\" \"$1\" && \"$1/bin/evovox\" --version"
                    install.sh ${CMAKE_BINARY_DIR}/install-test ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  # scripts/viewer_install.sh (scripts/setup.sh's npm step) against a stand-in npm: offline set-up.
+  add_test(NAME scripts.viewer_install_runs_npm_only_when_needed
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/test_viewer_install.sh)
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)

@@ -21,9 +21,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# The report's 3D replay (viewer/): three.js, and playwright-core for its test in chromium, from npm.
+# The report's 3D replay (viewer/): three.js, and playwright-core for its test in chromium, from npm,
+# installed only when missing or when viewer/package-lock.json changed (scripts/viewer_install.sh).
 if ! command -v npm >/dev/null; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends npm
 fi
-(cd "$(dirname "$0")/../viewer" && npm ci --no-audit --no-fund --loglevel=error)
+bash "$(dirname "$0")/viewer_install.sh"

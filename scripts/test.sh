@@ -13,5 +13,10 @@ cmake --build "$build"
 # The program into ~/.local/bin and the Python module into this user's site-packages.
 bash scripts/install.sh "$build"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
-# The report's 3D replay in headless chromium (viewer/, node's test runner).
-EVOVOX_BINARY="$(cd "$build" && pwd)/evovox" npm --prefix viewer test
+# The report's 3D replay in headless chromium (viewer/, node's test runner), when its packages are
+# installed (scripts/setup.sh said why not otherwise).
+if bash scripts/viewer_install.sh --installed viewer; then
+  EVOVOX_BINARY="$(cd "$build" && pwd)/evovox" npm --prefix viewer test
+else
+  echo "scripts/test.sh: the viewer's test skipped: viewer/node_modules is not installed (see scripts/setup.sh)"
+fi
