@@ -47,6 +47,7 @@ py::dict evolve(const std::optional<std::string>& config, const std::optional<st
   options.resume = resume;
   options.progress = 0;  // plain lines: a notebook is no terminal
   options.stop_after = stop_after_of(stop_after);
+  options.names = {"resume=True", "out=", "stop_after="};  // the messages name this function's arguments
   experiment::ExperimentSummary s;
   {
     py::gil_scoped_release release;

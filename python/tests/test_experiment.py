@@ -43,3 +43,12 @@ def test_a_bad_override_is_the_programs_message(tmp_path):
 def test_a_missing_results_folder_is_a_value_error(tmp_path):
     with pytest.raises(ValueError, match="nothing"):
         evovox.report(str(tmp_path / "nothing"))
+
+
+def test_a_folder_in_use_names_pythons_arguments(tmp_path):
+    evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2)
+    with pytest.raises(ValueError) as e:
+        evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2)
+    assert "pass resume=True to continue the run, or choose another out=" in str(e.value)
+    assert "--resume" not in str(e.value) and "--out" not in str(e.value)
+    assert evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2, resume=True)["runs_complete"] == 1

@@ -195,7 +195,7 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
 }
 
 // DIR/config.toml is evovox's own (the resolved config); a file of the user's there is not replaced.
-void check_config_not_foreign(const std::string& out) {
+void check_config_not_foreign(const std::string& out, const OptionNames& names) {
   const fs::path top = fs::path(out) / "config.toml";
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(top, ec))) return;
@@ -204,7 +204,7 @@ void check_config_not_foreign(const std::string& out) {
   std::getline(in, first);
   if (first.rfind(kResolvedHeader, 0) != 0) {
     throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
-                         std::string(kResolvedHeader) + "...\"); choose another --out, or move the file");
+                         std::string(kResolvedHeader) + "...\"); choose another " + names.out + ", or move the file");
   }
 }
 
@@ -257,6 +257,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       p.spec.best_robots = config.best_robots;
       p.spec.population_csv = config.population_csv;
       p.spec.config_text = resolved;
+      p.spec.names = options.names;
       p.problem = problem;
       plan.push_back(std::move(p));
     }
@@ -265,18 +266,16 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
   std::vector<io::FolderLock> locks;  // held until the runs end
   lock_runs(run_dirs, false, locks);
-  check_config_not_foreign(options.out);
+  check_config_not_foreign(options.out, options.names);
   for (const Planned& p : plan) {
     const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
     if (fs::exists(cp)) {
       if (!options.resume) {
-        throw InputError(p.spec.dir + ": already holds a run (checkpoint.json); pass --resume to continue "
-                             "it, or choose another --out");
+        throw InputError(already_holds(p.spec.dir, "a run (checkpoint.json)", options.names));
       }
       check_checkpoint(p.spec, read_checkpoint(cp), p.problem->objective_names().size(), cp);
     } else if (!options.resume && fs::exists(fs::path(p.spec.dir) / "generations.csv")) {
-      throw InputError(p.spec.dir + ": already holds results (generations.csv); pass --resume to continue "
-                           "the run, or choose another --out");
+      throw InputError(already_holds(p.spec.dir, "results (generations.csv)", options.names));
     }
   }
 
@@ -396,9 +395,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
                format_duration(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
                summary.runs_resumed, summary.runs_complete, options.out.c_str());
   if (summary.stopped) {
-    std::fprintf(options.log, "stopped by --stop-after %s at a generation boundary: %d of %zu run(s) incomplete, "
-                 "each at its last checkpoint; continue with --resume\n",
-                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size());
+    std::fprintf(options.log, "stopped by %s %s at a generation boundary: %d of %zu run(s) incomplete, "
+                 "each at its last checkpoint; continue with %s\n", options.names.stop_after.c_str(),
+                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size(),
+                 options.names.resume.c_str());
   }
   std::fflush(options.log);
   return summary;

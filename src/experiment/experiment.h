@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "experiment/config.h"
+#include "experiment/run.h"
 #include "evolve/objectives.h"
 
 namespace evovox::experiment {
@@ -28,6 +29,7 @@ struct ExperimentOptions {
   double mpi_timeout = 600.0;    // s: under MPI, the longest wait for one result before aborting
   double stop_after = 0.0;       // s: past this, every run stops at its next generation boundary
                                  // with its checkpoint written, and no run starts (0: no limit)
+  OptionNames names;             // how messages name --resume, --out, --stop-after
 };
 
 // Makes the problem of one condition (default: RobotProblem).

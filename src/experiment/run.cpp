@@ -84,6 +84,11 @@ void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t ob
   }
 }
 
+std::string already_holds(const std::string& dir, const std::string& what, const OptionNames& names) {
+  return dir + ": already holds " + what + "; pass " + names.resume + " to continue the run, or choose another " +
+         names.out;
+}
+
 namespace {
 
 // "2026-12-24T16:42:05Z".
@@ -152,8 +157,7 @@ void Run::start_fresh(bool resume) {
   if (!resume) {
     for (const char* name : kFileNames) {
       if (fs::exists(path(name))) {
-        throw InputError(spec_.dir + ": already holds results (" + name +
-                             "); pass --resume to continue the run, or choose another --out");
+        throw InputError(already_holds(spec_.dir, "results (" + std::string(name) + ")", spec_.names));
       }
     }
   }
@@ -369,8 +373,7 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
   const std::string cp_path = path("checkpoint.json");
   if (fs::exists(cp_path)) {
     if (!resume) {
-      throw InputError(spec_.dir + ": already holds a run (checkpoint.json); pass --resume to continue "
-                           "it, or choose another --out");
+      throw InputError(already_holds(spec_.dir, "a run (checkpoint.json)", spec_.names));
     }
     continue_from(read_checkpoint(cp_path));
     out.start = afp_.generation() >= spec_.generations ? RunStart::Complete : RunStart::Resumed;

@@ -23,6 +23,15 @@
 
 namespace evovox::experiment {
 
+// How the front end running an experiment spells the options its messages point to: the program's
+// flags by default, the Python module's arguments in python/bind_experiment.cpp.
+struct OptionNames {
+  std::string resume = "--resume", out = "--out", stop_after = "--stop-after";
+};
+
+// "DIR: already holds WHAT; pass --resume to continue the run, or choose another --out", in `names`.
+std::string already_holds(const std::string& dir, const std::string& what, const OptionNames& names);
+
 struct RunSpec {
   std::string dir;        // the run folder
   Condition condition = Condition::Ground;  // recorded and checked on resume
@@ -33,6 +42,7 @@ struct RunSpec {
   BestRobots best_robots = BestRobots::Every;
   bool population_csv = true;
   std::string config_text;  // the resolved config: compared with a checkpoint's on resume
+  OptionNames names;        // for messages
 };
 
 struct GenerationReport {
