@@ -69,15 +69,6 @@ class Progress : public RunObserver {
     simulations_ += r.counts.simulations;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = elapsed > 0 ? simulations_ / elapsed : 0.0;
-    // With runs side by side, completions start late and then come steadily: the rate is taken
-    // from the first completion on (until there are two, from the start).
-    if (first_done_ < 0) {
-      first_done_ = elapsed;
-      first_work_ = computed_;
-    }
-    const double span = elapsed - first_done_, work = computed_ - first_work_;
-    const double rate_now = span > 0 && work > 0 ? work / span : (elapsed > 0 ? computed_ / elapsed : 0.0);
-    const double eta = rate_now > 0 ? (total_ - done_) / rate_now : NAN;
     std::string best;
     for (std::size_t k = 0; k < r.objectives.size(); ++k) {
       best += ' ';
@@ -88,10 +79,10 @@ class Progress : public RunObserver {
     char line[640];
     std::snprintf(line, sizeof line,
                   "[%s] gen %d/%d: %d new (%d simulated, %d cached, %d invalid, %d diverged), front %d, best%s | "
-                  "%.0f%% done, %.1f eval/s, ETA %s",
+                  "%.0f%% done, %.1f eval/s, %s",
                   label(*r.spec).c_str(), r.generation, generations_, r.counts.evaluated, r.counts.simulations,
                   r.counts.cache_hits, r.counts.invalid, r.counts.diverged, r.front, best.c_str(),
-                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, format_duration(eta).c_str());
+                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, eta_text(elapsed).c_str());
     print_line(line, false);
     if (r.generation == generations_) {
       std::string text = "[";
@@ -110,6 +101,22 @@ class Progress : public RunObserver {
   }
 
  private:
+  // With runs side by side, completions start late (every run's generation 0 is in progress at
+  // once) and then come steadily: the rate is that of the generations completed after the first
+  // completion, so there is no ETA until a second generation is done.
+  std::string eta_text(double elapsed) {
+    if (first_done_ < 0) {
+      first_done_ = elapsed;
+      first_work_ = computed_;
+      return "ETA when a 2nd generation is done";
+    }
+    ++measured_;
+    const double span = elapsed - first_done_, work = computed_ - first_work_;
+    const double eta = span > 0 ? (total_ - done_) * span / work : 0.0;
+    return "ETA " + format_duration(eta) + " (rate of " + std::to_string(measured_) + " generation(s) done in " +
+           format_duration(span) + ")";
+  }
+
   // A terminal shows generation lines on one updating line and keeps the `permanent` ones.
   void print_line(const std::string& text, bool permanent) {
     if (terminal_) {
@@ -134,6 +141,7 @@ class Progress : public RunObserver {
   std::map<std::string, int> weights_;  // run folder -> evaluations per individual
   double total_ = 0, done_ = 0, computed_ = 0;
   double first_done_ = -1, first_work_ = 0;  // elapsed time and work at the first completion
+  int measured_ = 0;                          // generations completed since then
   long simulations_ = 0;
   bool pending_ = false;
   std::chrono::steady_clock::time_point start_;

@@ -14,7 +14,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "experiment/checkpoint.h"
 #include "io/robot_json.h"
@@ -51,6 +53,26 @@ std::string tiny(int generations, int runs = 1) {
   return "evolve --config " + kConfig + " --set task.duration=0.05 --set evolution.population=4 --set " +
          "experiment.conditions=ground,both --set evolution.generations=" + std::to_string(generations) +
          " --runs " + std::to_string(runs);
+}
+
+// The lines of `output` that hold `part`, in order.
+std::vector<std::string> lines_with(const std::string& output, const std::string& part) {
+  std::vector<std::string> out;
+  std::stringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (contains(line, part)) out.push_back(line);
+  return out;
+}
+
+TEST(EvolveCommand, TheFirstEtaWaitsForARateMeasuredOnCompletedGenerations) {
+  const test::TempDir dir;
+  const CommandResult r = run(tiny(2) + " --set experiment.conditions=ground --threads 1 --out " + dir.file("a"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<std::string> gens = lines_with(r.output, "] gen ");
+  ASSERT_EQ(gens.size(), 3u) << r.output;
+  EXPECT_TRUE(contains(gens[0], "ETA when a 2nd generation is done")) << gens[0];
+  EXPECT_TRUE(contains(gens[1], " (rate of 1 generation(s) done in ")) << gens[1];
+  EXPECT_TRUE(contains(gens[2], " (rate of 2 generation(s) done in ")) << gens[2];
 }
 
 TEST(EvolveCommand, WritesTheResultsTreeAndIsDeterministicForAnyThreadCount) {
