@@ -4,10 +4,15 @@
 
 #include <pybind11/stl.h>
 
+#include <optional>
+
 #include "develop/robot.h"
 #include "exec/thread_pool.h"
+#include "experiment/config.h"
+#include "experiment/run_config_of.h"
 #include "module.h"
 #include "task/evaluate.h"
+#include "task/scenario_toml.h"
 #include "task/trajectory.h"
 
 namespace evovox::python {
@@ -48,15 +53,35 @@ struct Frames {
   }
 };
 
+// What an evaluation runs under: the scenario's task and `env`'s preset, or with `config` (a TOML
+// file, as evovox evaluate --config) its [task] and [environment.<env>] keys over them; then the
+// keyword settings over either.
+struct Setting {
+  task::TaskConfig task;
+  physics::Environment env;
+};
+
+Setting setting_of(const std::string& env, const std::string& scenario, const std::optional<std::string>& config,
+                   const py::dict& environment_settings, const py::kwargs& settings, const std::string& source) {
+  if (!config) return {task_config(settings, scenario, source), environment(env, environment_settings, source)};
+  experiment::ExperimentConfig base;
+  base.task = task::load_scenario(scenario);
+  const experiment::ExperimentConfig file = experiment::load_experiment(*config, {}, base);
+  const physics::Environment& preset = experiment::config_environment(file, physics::parse_environment(env, "env"));
+  return {task_config(settings, file.task, source), environment(preset, environment_settings, source)};
+}
+
 struct Result {
   task::EvaluationResult r;
   py::object trajectory = py::none();
 };
 
 Result evaluate_one(const develop::Robot& robot, const std::string& env, bool record, double frame_rate,
-                    const std::string& scenario, const py::dict& environment_settings, const py::kwargs& settings) {
-  const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate");
-  const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate");
+                    const std::string& scenario, const py::dict& environment_settings,
+                    const std::optional<std::string>& config_file, const py::kwargs& settings) {
+  const Setting setting = setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate");
+  const task::TaskConfig& config = setting.task;
+  const physics::Environment& medium = setting.env;
   Frames frames;
   task::EvaluationResult r;
   {
@@ -70,9 +95,10 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
 
 std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, const std::string& env, int threads,
                                   const std::string& scenario, const py::dict& environment_settings,
-                                  const py::kwargs& settings) {
-  const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
-  const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate_many");
+                                  const std::optional<std::string>& config_file, const py::kwargs& settings) {
+  const Setting setting = setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate_many");
+  const task::TaskConfig& config = setting.task;
+  const physics::Environment& medium = setting.env;
   std::vector<task::EvaluationResult> results(robots.size());
   {
     py::gil_scoped_release release;
@@ -136,18 +162,30 @@ void bind_evaluate(py::module_& m) {
   bind_result(m);
   m.def("evaluate", &evaluate_one, py::arg("robot"), py::arg("env") = "ground", py::arg("record") = false,
         py::arg("frame_rate") = task::kDefaultFrameRate, py::arg("scenario") = "paper",
-        py::arg("environment") = py::dict(),
+        py::arg("environment") = py::dict(), py::arg("config") = py::none(),
         "Score a Robot on the box-pushing task in `env` ('ground' or 'water'), as `evovox evaluate --env ENV`. "
         "Keyword arguments are the task's keys over the scenario's (docs/task.md): duration=2.0, "
         "phase_update_interval=..., scored_box=..., boxes=[{'centre': [x, y]}], box={'size': [2, 2, 2]}, "
         "physics={'dt_frac': 0.5}; a bad key or value raises ValueError. environment={...} sets the keys of "
         "`env`'s [environment.<env>] section (docs/readings.md), e.g. environment={'gravity': False, "
         "'global_damper': 'viscosity'}, as --set environment.<env>.KEY=VALUE. record=True keeps the trajectory "
-        "(frame_rate frames per simulated second) as arrays in Result.trajectory.");
+        "(frame_rate frames per simulated second) as arrays in Result.trajectory. config='F.toml' is --config: "
+        "the file's [task] and [environment.<env>] keys over the scenario's, the keyword settings over them; a run's "
+        "robot file gets its recorded fitness with config=evovox.run_config(path).");
   m.def("evaluate_many", &evaluate_many, py::arg("robots"), py::arg("env") = "ground", py::arg("threads") = 0,
-        py::arg("scenario") = "paper", py::arg("environment") = py::dict(),
+        py::arg("scenario") = "paper", py::arg("environment") = py::dict(), py::arg("config") = py::none(),
         "Score many Robots in `env` on `threads` threads (0: every hardware thread), the GIL released; returns "
-        "the Results in the robots' order (each equal to evaluate()'s). Keyword task settings and environment= as for evaluate().");
+        "the Results in the robots' order (each equal to evaluate()'s). Keyword task settings, environment= and config= as for evaluate().");
+  m.def(
+      "run_config",
+      [](const std::string& robot_path) -> std::optional<std::string> {
+        const std::string path = experiment::run_config_of(robot_path);
+        return path.empty() ? std::nullopt : std::optional<std::string>(path);
+      },
+      py::arg("robot_path"),
+      "The config a run scored a robot file under: RUN/config.toml for a file at RUN/best/<env>/gen-NNNN.json "
+      "(the rule of evovox evaluate, docs/task.md), else None. evaluate(Robot.read(p), env, config=run_config(p)) "
+      "gives the fitness the run recorded.");
 }
 
 }  // namespace evovox::python

@@ -43,10 +43,14 @@ std::string settings_text(const py::handle& value, const std::string& source, co
 // The task config of keyword task settings over a scenario ("paper", "multi-target" or a .toml
 // file), read by the scenario file's key table (task/task_keys.h); `source` names the call.
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source);
+// The same over the task `base` (a config file's, read over a scenario).
+task::TaskConfig task_config(const py::dict& settings, const task::TaskConfig& base, const std::string& source);
 // An environment preset by name ("ground", "water"), as --env, with `settings` (the keys of an
 // [environment.<env>] section: gravity=False, global_damper="viscosity", ...) over it, read by the
 // environment's key table (task/task_keys.h); `source` names the call.
 physics::Environment environment(const std::string& name, const py::dict& settings = {},
                                  const std::string& source = "env");
+// The same over the environment `base` (a config file's [environment.<env>]).
+physics::Environment environment(const physics::Environment& base, const py::dict& settings, const std::string& source);
 
 }  // namespace evovox::python

@@ -57,11 +57,19 @@ std::string settings_text(const py::handle& value, const std::string& source, co
 }
 
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source) {
-  return task::task_config_from_toml(settings_table(settings, source), source, task::load_scenario(scenario));
+  return task_config(settings, task::load_scenario(scenario), source);
+}
+
+task::TaskConfig task_config(const py::dict& settings, const task::TaskConfig& base, const std::string& source) {
+  return task::task_config_from_toml(settings_table(settings, source), source, base);
 }
 
 physics::Environment environment(const std::string& name, const py::dict& settings, const std::string& source) {
-  physics::Environment env = physics::environment_preset(name, "env");
+  return environment(physics::environment_preset(name, "env"), settings, source);
+}
+
+physics::Environment environment(const physics::Environment& base, const py::dict& settings, const std::string& source) {
+  physics::Environment env = base;
   const std::string where = source + ": environment";  // "evovox.evaluate: environment: gravity: ..."
   task::environment_keys().apply(settings_table(settings, where), env,
                                  [&where](const std::string&, const toml::node&) { return where; });

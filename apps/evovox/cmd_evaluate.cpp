@@ -1,7 +1,9 @@
 // `evovox evaluate`: one robot file, scored on the box-pushing task (docs/model.md §5) in one or more
 // environments; optionally recording the trajectory for the viewer, or a video of it. --config and
 // --set choose the environments' and the task's keys, as for evolve (docs/evolve.md); the robot
-// file brings its own body, materials and voxel size.
+// file brings its own body, materials and voxel size. A robot file of a run (RUN/best/<env>/) is
+// scored under the run's RUN/config.toml unless --config or --scenario says otherwise, so that it
+// gets the fitness the run recorded (docs/task.md, "Re-scoring a run's robot").
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include "io/atomic_file.h"
 #include "io/robot_json.h"
 #include "experiment/config.h"
+#include "experiment/run_config_of.h"
 #include "report/trajectory_file.h"
 #include "report/video.h"
 #include "task/box_layout.h"
@@ -37,7 +40,7 @@ struct EvaluateOptions {
   std::string robot_path;
   std::vector<std::string> envs;
   std::optional<double> duration;
-  std::string scenario = "paper";
+  std::string scenario;  // --scenario; "" for none: the run's config or the paper's task
   bool json = false;
   std::string record_path;
   double frame_rate = task::kDefaultFrameRate;
@@ -48,25 +51,49 @@ struct EvaluateOptions {
   ConfigOptions config;
 };
 
+std::string scenario_of(const EvaluateOptions& o) { return o.scenario.empty() ? "paper" : o.scenario; }
+
+// The config file the evaluation reads: --config, else (with no --scenario) the run's config
+// beside a robot file of a run, else none.
+std::string settings_file(const EvaluateOptions& o) {
+  if (!o.config.config.empty() || !o.scenario.empty()) return o.config.config;
+  return experiment::run_config_of(o.robot_path);
+}
+
+// "settings: ..." as printed before the results: where the environments' and the task's keys came from.
+std::string settings_line(const EvaluateOptions& o) {
+  const std::string file = settings_file(o);
+  std::string line = "settings: ";
+  if (file.empty()) line += "scenario " + scenario_of(o) + " (docs/task.md), docs/model.md's environments";
+  else if (o.config.config.empty()) line += file + " (the run's config, found from the robot file's folder)";
+  else line += file + " (--config) over scenario " + scenario_of(o);
+  for (const std::string& set : o.config.sets) line += ", --set " + set;
+  if (o.duration) line += ", --duration " + format_double(*o.duration);
+  return line;
+}
+
 // No box of `config` in the robot's design space, named by the scenario.
 void check_boxes(const EvaluateOptions& o, const develop::Robot& robot, const task::TaskConfig& config) {
   const auto& d = robot.design_space;
   const std::vector<std::string> built_in = task::scenario_names();
-  const bool named = std::find(built_in.begin(), built_in.end(), o.scenario) != built_in.end();
-  const std::string scenario = named ? "scenario " + o.scenario : o.scenario;
+  const bool named = std::find(built_in.begin(), built_in.end(), scenario_of(o)) != built_in.end();
+  const std::string scenario = named ? "scenario " + scenario_of(o) : o.scenario;
   task::check_boxes_clear(config, d, scenario + ": ",
                           "the design space [" + std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
                               std::to_string(d[2]) + "] of " + o.robot_path);
 }
 
-// The environments and the task: --scenario's task, then --config and --set over it key by key.
+// The environments and the task: --scenario's task, then --config (or the run's config) and --set
+// over it key by key.
 // The scenario's boxes are checked against the robot's design space first, so that a box in it
 // is named by the scenario and the robot rather than by the config's develop.design_size.
 experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o, const develop::Robot& robot) {
   experiment::ExperimentConfig base;
-  base.task = task::load_scenario(o.scenario);
+  base.task = task::load_scenario(scenario_of(o));
   check_boxes(o, robot, base.task);
-  experiment::ExperimentConfig config = load_config(o.config, {}, base);
+  ConfigOptions options = o.config;
+  options.config = settings_file(o);
+  experiment::ExperimentConfig config = load_config(options, {}, base);
   check_sets_used(o.config, {"environment.", "task."}, "evaluate",
                   "the robot file brings its body and materials; grow another with evovox develop --set");
   return config;
@@ -146,6 +173,7 @@ int run_evaluate(const EvaluateOptions& o) {
   if (!o.json) {
     std::printf("robot: %s (%zu voxels, body hash %s)\n", o.robot_path.c_str(), robot.cells.size(),
                 hex64(develop::body_hash(robot.cells)).c_str());
+    std::printf("%s\n", settings_line(o).c_str());
   }
   TempTrajectory temp;
   // The video is drawn from a recording: the --record file if asked for, else a temporary one at
@@ -184,7 +212,8 @@ void add_evaluate_command(CLI::App& app) {
       ->check(CLI::IsMember(physics::environment_names()));
   cmd->add_option("--duration", options->duration, "simulated seconds (default: the scenario's, 10 s)");
   cmd->add_option("--scenario", options->scenario,
-                  "scenario: paper (default), multi-target (the paper's Fig. 12) or a .toml file");
+                  "scenario: paper (default), multi-target (the paper's Fig. 12) or a .toml file; given, a run's "
+                  "robot file is not scored under its run's config");
   cmd->add_flag("--json", options->json, "print one JSON object per environment");
   cmd->add_option("--record", options->record_path,
                   "write the trajectory of every voxel (JSON, for the viewer)");
@@ -198,7 +227,8 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
   add_config_options(cmd, options->config,
                      "experiment file (TOML) whose [environment.*] and [task] keys are used (over --scenario's "
-                     "task); default: docs/model.md's values");
+                     "task); default: for a robot file of a run (RUN/best/ENV/), RUN/config.toml, else "
+                     "docs/model.md's values");
   run_simulating_command(cmd, options, run_evaluate);
 }
 

@@ -142,3 +142,19 @@ def test_evaluations_in_two_threads_overlap(robot_file):
     shared = min(end for _, end in intervals) - max(start for start, _ in intervals)
     shortest = min(end - start for start, end in intervals)
     assert shared > 0.5 * shortest, intervals
+
+
+def test_a_runs_best_robot_gets_its_recorded_fitness_with_run_config(tmp_path):
+    evovox.evolve(out=str(tmp_path / "out"), threads=2, set={
+        "experiment.conditions": ["water"], "experiment.runs": 1, "evolution.population": 4,
+        "evolution.generations": 1, "task.duration": 0.3})
+    run = tmp_path / "out" / "water" / "run-000"
+    path = str(run / "best" / "water" / "gen-0001.json")
+    assert evovox.run_config(path) == str(run / "config.toml")
+    assert evovox.run_config(str(PUSHER)) is None
+    header, _, gen1 = (run / "generations.csv").read_text().splitlines()[:3]
+    recorded = float(gen1.split(",")[header.split(",").index("best_water")])
+    robot = evovox.Robot.read(path)
+    assert evovox.evaluate(robot, env="water", config=evovox.run_config(path)).fitness.hex() == recorded.hex()
+    [many] = evovox.evaluate_many([robot], env="water", config=evovox.run_config(path))
+    assert many.fitness.hex() == recorded.hex()
