@@ -47,6 +47,7 @@ struct EvaluateOptions {
   std::string video_path;
   double video_fps = 30.0;
   std::string video_size = "640x480";
+  std::string camera = report::kVideoCameraNames.name(report::VideoCamera::Fixed);
   task::WorkLimits limits;
   ConfigOptions config;
 };
@@ -102,6 +103,7 @@ experiment::ExperimentConfig evaluate_config(const EvaluateOptions& o, const dev
 report::VideoOptions video_options(const EvaluateOptions& o) {
   report::VideoOptions v;
   v.fps = o.video_fps;
+  v.camera = report::kVideoCameraNames.parse(o.camera, "--camera");
   int w = 0, h = 0;
   char end = 0;
   if (std::sscanf(o.video_size.c_str(), "%dx%d%c", &w, &h, &end) != 2)
@@ -148,6 +150,17 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
   task::check_work(estimate, o.limits, o.robot_path);
 }
 
+// What the video's "fitness so far" is computed from: the scene's voxel masses in the engine's
+// order (the recording's), the fitness unit and the scored box, as the evaluation scores them.
+report::VideoFitness video_fitness(const develop::Robot& robot, const physics::Environment& env,
+                                   const task::TaskConfig& config) {
+  report::VideoFitness f;
+  f.voxel_mass = task::compile_task(task::build_scene(robot, env, config)).model.mass;
+  f.unit = config.fitness_unit == task::FitnessUnit::Voxels ? robot.voxel_size : 1.0;
+  f.scored_box = config.scored_box;
+  return f;
+}
+
 int run_evaluate(const EvaluateOptions& o) {
   const develop::Robot robot = io::read_robot(o.robot_path);
   const experiment::ExperimentConfig setup = evaluate_config(o, robot);
@@ -191,6 +204,7 @@ int run_evaluate(const EvaluateOptions& o) {
   }
   if (!o.record_path.empty() && !o.json) std::printf("wrote %s\n", o.record_path.c_str());
   if (video) {
+    vo.fitness = video_fitness(robot, envs.front(), config);
     const int frames = report::write_video(report::read_trajectory(record_path), o.video_path, vo);
     if (!o.json)
       std::printf("wrote %s (%d frames, %dx%d, %g fps)\n", o.video_path.c_str(), frames, vo.width, vo.height, vo.fps);
@@ -221,10 +235,13 @@ void add_evaluate_command(CLI::App& app) {
       ->check(finite_positive());
   cmd->add_option("--video", options->video_path,
                   "write a video of the run (H.264 via ffmpeg; e.g. out.mp4): the deformed robot, box and floor, "
-                  "the camera following the robot, the simulated time on each frame");
+                  "with the environment, the time, the fitness so far and a material key on each frame");
   cmd->add_option("--video-fps", options->video_fps, "video frames per simulated second (default 30)")
       ->check(finite_positive());
   cmd->add_option("--video-size", options->video_size, "video size WIDTHxHEIGHT, even numbers (default 640x480)");
+  cmd->add_option("--camera", options->camera,
+                  "the video's camera: fixed (default; framing the whole path of robot and box) or follow (the robot)")
+      ->check(CLI::IsMember(report::kVideoCameraNames.list()));
   add_config_options(cmd, options->config,
                      "experiment file (TOML) whose [environment.*] and [task] keys are used (over --scenario's "
                      "task); default: for a robot file of a run (RUN/best/ENV/), RUN/config.toml, else "

@@ -105,14 +105,74 @@ void draw_floor(cairo_t* cr, const TrajectoryFile& t, const FrameCamera& cam, in
     }
 }
 
+FrameOverlay text_overlay(const std::string& text) {
+  FrameOverlay o;
+  if (!text.empty()) o.lines.push_back(text);
+  return o;
+}
+
 Surface render(const TrajectoryFile& t, int frame, const FrameCamera& cam, int width, int height,
-               const std::string& text) {
+               const FrameOverlay& overlay) {
   Surface s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   if (cairo_surface_status(s.get()) != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cairo: cannot create an image");
   Context cr(cairo_create(s.get()));
-  draw_frame(cr.get(), t, frame, cam, width, height, text);
+  draw_frame(cr.get(), t, frame, cam, width, height, overlay);
   cairo_surface_flush(s.get());
   return s;
+}
+
+// The camera of the given orientation showing every voxel of frames [0, frames) with a margin.
+FrameCamera fit_frames(const TrajectoryFile& t, int width, int height, double azimuth, double elevation,
+                       std::size_t frames) {
+  FrameCamera cam;
+  cam.azimuth = azimuth;
+  cam.elevation = elevation;
+  const Basis b = basis(cam);
+  double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
+  for (std::size_t k = 0; k < frames; ++k)
+    for (std::size_t i = 0; i < t.voxels.size(); ++i) {
+      const double* p = &t.frames[k].p[3 * i];
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+      const double u = dot(p, b.right), v = dot(p, b.up);
+      umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
+    }
+  if (umin > umax) umin = vmin = -t.voxel_size, umax = vmax = t.voxel_size;
+  const double pad = 1.5 * t.voxel_size;  // a cube reaches beyond its centre
+  umin -= pad, umax += pad, vmin -= pad, vmax += pad;
+  cam.scale = std::min(0.85 * width / (umax - umin), 0.85 * height / (vmax - vmin));
+  const double mu = 0.5 * (umin + umax), mv = 0.5 * (vmin + vmax);
+  for (int a = 0; a < 3; ++a) cam.look_at[a] = mu * b.right[a] + mv * b.up[a];
+  return cam;
+}
+
+// One line of text on a light backing (readable over the floor and the voxels); `x`, `y` its
+// baseline's start.
+void backed_text(cairo_t* cr, const std::string& text, double x, double y, double size) {
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr, text.c_str(), &ext);
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
+  cairo_rectangle(cr, x - 0.3 * size, y - 1.15 * size, ext.x_advance + 0.6 * size, 1.5 * size);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, text.c_str());
+}
+
+// The key: one swatch in the drawn colour and the name per material, stacked up from the bottom left.
+void draw_key(cairo_t* cr, const TrajectoryFile& t, int width, int height, double size) {
+  const std::vector<std::pair<std::string, Rgb>> key = material_key(t);
+  const double x = 0.02 * width, line = 1.5 * size;
+  double y = height - 0.02 * width - line * static_cast<double>(key.size() - 1);
+  for (const auto& [name, colour] : key) {
+    backed_text(cr, "     " + name, x, y, size);
+    cairo_rectangle(cr, x, y - 0.85 * size, 0.9 * size, 0.9 * size);
+    cairo_set_source_rgb(cr, colour.r, colour.g, colour.b);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, colour.r * 0.35, colour.g * 0.35, colour.b * 0.35);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+    y += line;
+  }
 }
 
 }  // namespace
@@ -126,25 +186,20 @@ void FrameCamera::project(const double p[3], int width, int height, double& u, d
 }
 
 FrameCamera fit_camera(const TrajectoryFile& t, int width, int height, double azimuth, double elevation) {
-  FrameCamera cam;
-  cam.azimuth = azimuth;
-  cam.elevation = elevation;
-  const Basis b = basis(cam);
-  double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
-  const TrajectoryFrame& f = t.frames.front();
-  for (std::size_t i = 0; i < t.voxels.size(); ++i) {
-    const double* p = &f.p[3 * i];
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
-    const double u = dot(p, b.right), v = dot(p, b.up);
-    umin = std::min(umin, u), umax = std::max(umax, u), vmin = std::min(vmin, v), vmax = std::max(vmax, v);
-  }
-  if (umin > umax) umin = vmin = -t.voxel_size, umax = vmax = t.voxel_size;
-  const double pad = 1.5 * t.voxel_size;  // a cube reaches beyond its centre
-  umin -= pad, umax += pad, vmin -= pad, vmax += pad;
-  cam.scale = std::min(0.85 * width / (umax - umin), 0.85 * height / (vmax - vmin));
-  const double mu = 0.5 * (umin + umax), mv = 0.5 * (vmin + vmax);
-  for (int a = 0; a < 3; ++a) cam.look_at[a] = mu * b.right[a] + mv * b.up[a];
-  return cam;
+  return fit_frames(t, width, height, azimuth, elevation, 1);
+}
+
+FrameCamera fit_path_camera(const TrajectoryFile& t, int width, int height, double azimuth, double elevation) {
+  return fit_frames(t, width, height, azimuth, elevation, t.frames.size());
+}
+
+std::vector<std::pair<std::string, Rgb>> material_key(const TrajectoryFile& t) {
+  std::vector<bool> used(t.palette.size(), false);
+  for (const TrajectoryVoxel& v : t.voxels) used[static_cast<std::size_t>(v.material)] = true;
+  std::vector<std::pair<std::string, Rgb>> key;
+  for (std::size_t m = 0; m < t.palette.size(); ++m)
+    if (used[m]) key.emplace_back(t.palette[m].box ? "box" : t.palette[m].name, voxel_colour(t, static_cast<int>(m)));
+  return key;
 }
 
 FrameCamera follow_camera(const FrameCamera& start, const TrajectoryFile& t, int frame) {
@@ -162,7 +217,7 @@ double face_shade(const double n[3]) {
 }
 
 void draw_frame(cairo_t* cr, const TrajectoryFile& t, int frame, const FrameCamera& cam, int width, int height,
-                const std::string& text) {
+                const FrameOverlay& overlay) {
   if (frame < 0 || frame >= static_cast<int>(t.frames.size()))
     throw std::out_of_range(t.source + ": no frame " + std::to_string(frame));
   const TrajectoryFrame& f = t.frames[static_cast<std::size_t>(frame)];
@@ -210,31 +265,28 @@ void draw_frame(cairo_t* cr, const TrajectoryFile& t, int frame, const FrameCame
       }
   }
 
-  if (!text.empty()) {
-    cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    const double size = std::max(10.0, height / 28.0), x = 0.02 * width, y = 0.02 * width + size;
-    cairo_set_font_size(cr, size);
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, text.c_str(), &ext);
-    // On a light backing, so that it stays readable over the floor and the voxels.
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.75);
-    cairo_rectangle(cr, x - 0.3 * size, y - 1.15 * size, ext.x_advance + 0.6 * size, 1.5 * size);
-    cairo_fill(cr);
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-    cairo_move_to(cr, x, y);
-    cairo_show_text(cr, text.c_str());
-  }
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const double size = std::max(10.0, height / 28.0), x = 0.02 * width;
+  cairo_set_font_size(cr, size);
+  for (std::size_t k = 0; k < overlay.lines.size(); ++k)
+    backed_text(cr, overlay.lines[k], x, 0.02 * width + size + 1.5 * size * static_cast<double>(k), size);
+  if (overlay.material_key) draw_key(cr, t, width, height, size);
 }
 
 void write_frame_png(const TrajectoryFile& t, int frame, const FrameCamera& cam, int width, int height,
                      const std::string& text, const std::string& path) {
-  Surface s = render(t, frame, cam, width, height, text);
+  Surface s = render(t, frame, cam, width, height, text_overlay(text));
   write_png(s.get(), path);
 }
 
 std::string frame_rgb(const TrajectoryFile& t, int frame, const FrameCamera& cam, int width, int height,
                       const std::string& text) {
-  Surface s = render(t, frame, cam, width, height, text);
+  return frame_rgb(t, frame, cam, width, height, text_overlay(text));
+}
+
+std::string frame_rgb(const TrajectoryFile& t, int frame, const FrameCamera& cam, int width, int height,
+                      const FrameOverlay& overlay) {
+  Surface s = render(t, frame, cam, width, height, overlay);
   const int stride = cairo_image_surface_get_stride(s.get());
   const unsigned char* data = cairo_image_surface_get_data(s.get());
   std::string out(static_cast<std::size_t>(width) * height * 3, '\0');

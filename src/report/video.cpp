@@ -16,6 +16,7 @@
 #include "base/error.h"
 #include "report/frame_render.h"
 #include "report/gnuplot.h"
+#include "task/evaluate.h"
 
 namespace evovox::report {
 
@@ -43,6 +44,23 @@ struct RemoveOnExit {
   }
 };
 
+// Mass-weighted centre of the voxels of `part` (-1: the robot, k: box k) at recorded frame `frame`.
+physics::Vec3 part_centre(const TrajectoryFile& t, int frame, int part, const std::vector<double>& mass) {
+  const std::vector<double>& p = t.frames[static_cast<std::size_t>(frame)].p;
+  physics::Vec3 sum{};
+  double total = 0.0;
+  for (std::size_t i = 0; i < t.voxels.size(); ++i)
+    if (t.voxels[i].part == part) {
+      sum += mass[i] * physics::Vec3{p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+      total += mass[i];
+    }
+  return (1.0 / total) * sum;
+}
+
+bool has_part(const TrajectoryFile& t, int part) {
+  return std::any_of(t.voxels.begin(), t.voxels.end(), [part](const TrajectoryVoxel& v) { return v.part == part; });
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream s;
@@ -65,6 +83,37 @@ int recorded_frame_at(const TrajectoryFile& t, double time) {
   if (it == f.end()) return static_cast<int>(f.size()) - 1;
   const auto before = it - 1;
   return static_cast<int>((time - before->t <= it->t - time ? before : it) - f.begin());
+}
+
+FrameCamera video_start_camera(const TrajectoryFile& t, const VideoOptions& o) {
+  return o.camera == VideoCamera::Fixed ? fit_path_camera(t, o.width, o.height) : fit_camera(t, o.width, o.height);
+}
+
+FrameCamera video_camera_at(const FrameCamera& start, const TrajectoryFile& t, int frame, const VideoOptions& o) {
+  return o.camera == VideoCamera::Fixed ? start : follow_camera(start, t, frame);
+}
+
+double fitness_so_far(const TrajectoryFile& t, int frame, const VideoFitness& f) {
+  const int target = t.frames[static_cast<std::size_t>(frame)].target;
+  const int box = f.scored_box >= 0 ? f.scored_box : std::max(target, 0);
+  if (f.voxel_mass.size() != t.voxels.size() || !has_part(t, box) || !has_part(t, -1)) return NAN;
+  return task::score(part_centre(t, 0, box, f.voxel_mass), part_centre(t, frame, box, f.voxel_mass),
+                     part_centre(t, frame, -1, f.voxel_mass), f.unit)
+      .fitness;
+}
+
+FrameOverlay video_overlay(const TrajectoryFile& t, int frame, double time, const VideoOptions& o) {
+  FrameOverlay overlay;
+  overlay.material_key = true;
+  char line[160];
+  std::snprintf(line, sizeof line, "%s, t = %.3f s of %.3f s", t.env.c_str(), time, t.duration);
+  overlay.lines.push_back(line);
+  const double f = fitness_so_far(t, frame, o.fitness);
+  if (std::isfinite(f)) {
+    std::snprintf(line, sizeof line, "fitness so far %.4f", f);
+    overlay.lines.push_back(line);
+  }
+  return overlay;
 }
 
 std::string find_ffmpeg() {
@@ -113,14 +162,12 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
   const IgnoreSigpipe guard;
   FILE* pipe = ::popen(command.c_str(), "w");
   if (!pipe) throw InputError(path + ": cannot start ffmpeg (" + ffmpeg + ")");
-  const FrameCamera start = fit_camera(trajectory, o.width, o.height);
+  const FrameCamera start = video_start_camera(trajectory, o);
   bool written = true;
   for (int k = 0; k < frames && written; ++k) {
     const int f = recorded_frame_at(trajectory, k / o.fps);
-    char text[64];
-    std::snprintf(text, sizeof text, "t = %.3f s", k / o.fps);
-    const std::string rgb =
-        frame_rgb(trajectory, f, follow_camera(start, trajectory, f), o.width, o.height, text);
+    const std::string rgb = frame_rgb(trajectory, f, video_camera_at(start, trajectory, f, o), o.width, o.height,
+                                      video_overlay(trajectory, f, k / o.fps, o));
     written = std::fwrite(rgb.data(), 1, rgb.size(), pipe) == rgb.size();
   }
   const int status = ::pclose(pipe);
