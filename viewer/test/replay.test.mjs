@@ -1,8 +1,9 @@
 // The 3D replay of report.html in headless Chromium: `evovox report` on the fixed test results
 // folder (which records its best robot itself) with one more trajectory given by --replay. The
 // page must load three.js from its inlined copy without console errors, draw on the canvas, change
-// the picture when play is pressed, draw the robot (red, blue) and the box (yellow) of the given
-// trajectory, and seek with the slider. Screenshots are saved as test artifacts.
+// the picture when play is pressed, draw the robot (red, blue, soft muscle orange) and the box
+// (yellow) of the given trajectory, seek with the slider, and in the multi-target replay show which
+// of the five boxes is the target. Screenshots are saved as test artifacts.
 // Run: npm ci && npm test (in viewer/); EVOVOX_BINARY (default ../build/evovox) and CHROMIUM
 // (default /usr/bin/chromium) locate the programs; EVOVOX_ARTIFACTS (default: test-artifacts/ next
 // to the binary, i.e. in the build folder) receives the screenshots.
@@ -33,15 +34,16 @@ async function pixels(page, png) {
     g.drawImage(img, 0, 0);
     const d = g.getImageData(0, 0, c.width, c.height).data;
     const [br, bg, bb] = [d[0], d[1], d[2]];  // a corner: the background
-    let red = 0, blue = 0, yellow = 0, foreground = 0;
+    let red = 0, blue = 0, yellow = 0, orange = 0, foreground = 0;
     for (let i = 0; i < d.length; i += 4) {
       const [r, gr, bl] = [d[i], d[i + 1], d[i + 2]];
       if (r > 120 && gr < 60 && bl < 60) ++red;
       if (bl > 120 && r < 60 && gr < 80) ++blue;
       if (r > 120 && gr > 100 && bl < 60) ++yellow;
+      if (r > 150 && gr > 60 && gr < 0.6 * r && bl < 50) ++orange;  // soft muscle, not the box's yellow
       if (Math.abs(r - br) + Math.abs(gr - bg) + Math.abs(bl - bb) > 30) ++foreground;
     }
-    return {red, blue, yellow, foreground, total: d.length / 4};
+    return {red, blue, yellow, orange, foreground, total: d.length / 4};
   }, png);
 }
 
@@ -111,6 +113,7 @@ test('report.html replays the recorded best robots and given trajectories with t
       assert.ok(counts.red > 20, `hard muscle pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.blue > 20, `bone pixels: ${JSON.stringify(counts)}`);
       assert.ok(counts.yellow > 200, `box pixels: ${JSON.stringify(counts)}`);
+      assert.ok(counts.orange > 20, `soft muscle pixels: ${JSON.stringify(counts)}`);
       // The slider seeks (and pauses playback, so the label cannot move on between the reads).
       const seek = async (frame) => {
         await page.evaluate((f) => {
@@ -124,6 +127,29 @@ test('report.html replays the recorded best robots and given trajectories with t
       const t1 = await seek(2);
       assert.match(t0, /^t = 0\.000 s/);
       assert.match(t1, /^t = 0\.06[67] s/);
+
+      // The multi-target replay: five boxes, the current target in its colour, the others greyed
+      // alike; at the end another box is the target. The key names the materials and the boxes.
+      await page.selectOption('#replay-pick', '1');
+      await page.waitForTimeout(300);
+      const shown = async (frame) => {
+        await seek(frame);
+        return canvas.evaluate((c) => ({target: Number(c.dataset.target), colours: c.dataset.boxColours.split(' ')}));
+      };
+      const frames = Number(await page.locator('#replay-time').getAttribute('max')) + 1;
+      for (const frame of [0, frames - 1]) {
+        const {target, colours} = await shown(frame);
+        assert.equal(colours.length, 5, colours.join(' '));
+        const others = colours.filter((c, b) => b !== target);
+        assert.equal(new Set(others).size, 1, `frame ${frame}: the boxes that are not the target differ: ${colours}`);
+        assert.notEqual(colours[target], others[0], `frame ${frame}: the target ${target} looks like the others`);
+        writeFileSync(join(artifacts, `replay-multi-target-${frame}.png`), await canvas.screenshot());
+      }
+      assert.equal((await shown(0)).target, 0);
+      assert.notEqual((await shown(frames - 1)).target, 0);
+      const key = await page.locator('#replay-key').textContent();
+      assert.match(key, /box \(outlined; the current target black, others greyed\)/);
+      assert.match(key, /hard muscle|soft muscle|bone|fat/);
       assert.deepEqual(errors, []);
     } finally {
       await b.close();
