@@ -45,6 +45,15 @@ def test_a_missing_results_folder_is_a_value_error(tmp_path):
         evovox.report(str(tmp_path / "nothing"))
 
 
+def test_a_folder_in_use_names_pythons_arguments(tmp_path):
+    evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2)
+    with pytest.raises(ValueError) as e:
+        evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2)
+    assert "pass resume=True to continue the run, or choose another out=" in str(e.value)
+    assert "--resume" not in str(e.value) and "--out" not in str(e.value)
+    assert evovox.evolve(out=str(tmp_path / "x"), set=TINY, threads=2, resume=True)["runs_complete"] == 1
+
+
 LONG = dict(TINY, **{"evolution.generations": 60, "task.duration": 0.05,
                      "experiment.conditions": ["ground", "both"]})
 

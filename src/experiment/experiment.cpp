@@ -69,15 +69,6 @@ class Progress : public RunObserver {
     simulations_ += r.counts.simulations;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = elapsed > 0 ? simulations_ / elapsed : 0.0;
-    // With runs side by side, completions start late and then come steadily: the rate is taken
-    // from the first completion on (until there are two, from the start).
-    if (first_done_ < 0) {
-      first_done_ = elapsed;
-      first_work_ = computed_;
-    }
-    const double span = elapsed - first_done_, work = computed_ - first_work_;
-    const double rate_now = span > 0 && work > 0 ? work / span : (elapsed > 0 ? computed_ / elapsed : 0.0);
-    const double eta = rate_now > 0 ? (total_ - done_) / rate_now : NAN;
     std::string best;
     for (std::size_t k = 0; k < r.objectives.size(); ++k) {
       best += ' ';
@@ -88,10 +79,10 @@ class Progress : public RunObserver {
     char line[640];
     std::snprintf(line, sizeof line,
                   "[%s] gen %d/%d: %d new (%d simulated, %d cached, %d invalid, %d diverged), front %d, best%s | "
-                  "%.0f%% done, %.1f eval/s, ETA %s",
+                  "%.0f%% done, %.1f eval/s, %s",
                   label(*r.spec).c_str(), r.generation, generations_, r.counts.evaluated, r.counts.simulations,
                   r.counts.cache_hits, r.counts.invalid, r.counts.diverged, r.front, best.c_str(),
-                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, format_duration(eta).c_str());
+                  total_ > 0 ? 100.0 * done_ / total_ : 100.0, rate, eta_text(elapsed).c_str());
     print_line(line, false);
     if (r.generation == generations_) {
       std::string text = "[";
@@ -110,6 +101,22 @@ class Progress : public RunObserver {
   }
 
  private:
+  // With runs side by side, completions start late (every run's generation 0 is in progress at
+  // once) and then come steadily: the rate is that of the generations completed after the first
+  // completion, so there is no ETA until a second generation is done.
+  std::string eta_text(double elapsed) {
+    if (first_done_ < 0) {
+      first_done_ = elapsed;
+      first_work_ = computed_;
+      return "ETA when a 2nd generation is done";
+    }
+    ++measured_;
+    const double span = elapsed - first_done_, work = computed_ - first_work_;
+    const double eta = span > 0 ? (total_ - done_) * span / work : 0.0;
+    return "ETA " + format_duration(eta) + " (rate of " + std::to_string(measured_) + " generation(s) done in " +
+           format_duration(span) + ")";
+  }
+
   // A terminal shows generation lines on one updating line and keeps the `permanent` ones.
   void print_line(const std::string& text, bool permanent) {
     if (terminal_) {
@@ -134,6 +141,7 @@ class Progress : public RunObserver {
   std::map<std::string, int> weights_;  // run folder -> evaluations per individual
   double total_ = 0, done_ = 0, computed_ = 0;
   double first_done_ = -1, first_work_ = 0;  // elapsed time and work at the first completion
+  int measured_ = 0;                          // generations completed since then
   long simulations_ = 0;
   bool pending_ = false;
   std::chrono::steady_clock::time_point start_;
@@ -195,7 +203,7 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
 }
 
 // DIR/config.toml is evovox's own (the resolved config); a file of the user's there is not replaced.
-void check_config_not_foreign(const std::string& out) {
+void check_config_not_foreign(const std::string& out, const OptionNames& names) {
   const fs::path top = fs::path(out) / "config.toml";
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(top, ec))) return;
@@ -204,7 +212,7 @@ void check_config_not_foreign(const std::string& out) {
   std::getline(in, first);
   if (first.rfind(kResolvedHeader, 0) != 0) {
     throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
-                         std::string(kResolvedHeader) + "...\"); choose another --out, or move the file");
+                         std::string(kResolvedHeader) + "...\"); choose another " + names.out + ", or move the file");
   }
 }
 
@@ -257,6 +265,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       p.spec.best_robots = config.best_robots;
       p.spec.population_csv = config.population_csv;
       p.spec.config_text = resolved;
+      p.spec.names = options.names;
       p.problem = problem;
       plan.push_back(std::move(p));
     }
@@ -265,18 +274,16 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
   std::vector<io::FolderLock> locks;  // held until the runs end
   lock_runs(run_dirs, false, locks);
-  check_config_not_foreign(options.out);
+  check_config_not_foreign(options.out, options.names);
   for (const Planned& p : plan) {
     const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
     if (fs::exists(cp)) {
       if (!options.resume) {
-        throw InputError(p.spec.dir + ": already holds a run (checkpoint.json); pass --resume to continue "
-                             "it, or choose another --out");
+        throw InputError(already_holds(p.spec.dir, "a run (checkpoint.json)", options.names));
       }
       check_checkpoint(p.spec, read_checkpoint(cp), p.problem->objective_names().size(), cp);
     } else if (!options.resume && fs::exists(fs::path(p.spec.dir) / "generations.csv")) {
-      throw InputError(p.spec.dir + ": already holds results (generations.csv); pass --resume to continue "
-                           "the run, or choose another --out");
+      throw InputError(already_holds(p.spec.dir, "results (generations.csv)", options.names));
     }
   }
 
@@ -396,9 +403,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
                format_duration(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
                summary.runs_resumed, summary.runs_complete, options.out.c_str());
   if (summary.stopped) {
-    std::fprintf(options.log, "stopped by --stop-after %s at a generation boundary: %d of %zu run(s) incomplete, "
-                 "each at its last checkpoint; continue with --resume\n",
-                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size());
+    std::fprintf(options.log, "stopped by %s %s at a generation boundary: %d of %zu run(s) incomplete, "
+                 "each at its last checkpoint; continue with %s\n", options.names.stop_after.c_str(),
+                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size(),
+                 options.names.resume.c_str());
   }
   std::fflush(options.log);
   return summary;
