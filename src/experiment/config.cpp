@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <functional>
 #include <map>
@@ -368,7 +369,8 @@ ExperimentConfig load_experiment(const std::string& path, const std::vector<std:
 std::string resolved_toml(const ExperimentConfig& c) {
   std::ostringstream o;
   o << kResolvedHeader << ": every key with the value used (docs/evolve.md).\n";
-  o << "# config: " << (c.source.empty() ? "(defaults)" : c.source) << "\n";
+  // The file name only: the same file gives the same results files whichever folder or path named it.
+  o << "# config: " << (c.source.empty() ? "(defaults)" : std::filesystem::path(c.source).filename().string()) << "\n";
   for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
   o << "\n" << keys().toml(c, true);
   return o.str();

@@ -379,9 +379,12 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
     start_fresh(resume);
     out.start = RunStart::Fresh;
   }
-  io::write_file_atomic(path("config.toml"),
-                        spec_.config_text + "\n# this run: condition " + to_string(spec_.condition) + ", run " +
-                            std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n");
+  // A complete run is left as it is (docs/evolve.md), config.toml included.
+  if (out.start != RunStart::Complete) {
+    io::write_file_atomic(path("config.toml"),
+                          spec_.config_text + "\n# this run: condition " + to_string(spec_.condition) + ", run " +
+                              std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n");
+  }
   out.first_generation = afp_.generation() + 1;
   if (out.first_generation <= spec_.generations && !(stop && stop->load())) record_segment(out.first_generation);
   if (observer_) observer_->on_start(spec_, out.first_generation);

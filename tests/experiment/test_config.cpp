@@ -125,6 +125,16 @@ TEST(Config, SetOverridesAndIsRecorded) {
   EXPECT_TRUE(contains(text, "\npopulation = 5  #")) << text;
 }
 
+TEST(ExperimentConfig, TheResolvedConfigIsTheSameHoweverThePathToTheFileWasWritten) {
+  const std::string relative = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "configs/x.toml"));
+  const std::string absolute = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "/home/u/evovox/configs/x.toml"));
+  const std::string dotted = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "./../evovox/configs/x.toml"));
+  EXPECT_TRUE(contains(relative, "# config: x.toml\n")) << relative;
+  EXPECT_EQ(relative, absolute);
+  EXPECT_EQ(relative, dotted);
+  EXPECT_TRUE(contains(resolved_toml(ExperimentConfig{}), "# config: (defaults)\n"));
+}
+
 TEST(Config, ErrorsNameTheKeyAndWhatWasExpected) {
   std::string e = error_of("[evolution]\npopsize = 3\n");
   EXPECT_TRUE(contains(e, "test.toml:2")) << e;

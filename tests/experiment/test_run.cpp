@@ -113,6 +113,20 @@ TEST(Run, ResumingGivesTheFilesOfAnUninterruptedRun) {
   EXPECT_EQ(test::results_files(dir.file("split")), b);
 }
 
+TEST(Run, ResumingACompleteRunRewritesNoneOfItsFiles) {
+  const test::TempDir dir;
+  run(spec_for(dir.file("run"), 2), 1);
+  const std::string before = test::read_file(fs::path(dir.file("run")) / "config.toml");
+  const auto files = test::results_files(dir.file("run"));
+  // The same keys from another file: compatible, so the resume is accepted, and leaves the run alone.
+  ExperimentConfig other;
+  other.source = "elsewhere/other-name.toml";
+  const RunOutcome again = run(spec_for(dir.file("run"), 2, resolved_toml(other)), 1, true);
+  EXPECT_EQ(again.start, RunStart::Complete);
+  EXPECT_EQ(test::read_file(fs::path(dir.file("run")) / "config.toml"), before);
+  EXPECT_EQ(test::results_files(dir.file("run")), files);
+}
+
 std::string refusal(const RunSpec& spec, bool resume = true) {
   try {
     run(spec, 1, resume);
