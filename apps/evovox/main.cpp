@@ -66,9 +66,10 @@ int run(int argc, char** argv) {
 }  // namespace
 
 // MPI is initialised only when an MPI launcher started the process (exec/mpi_backend.h).
+// The temporary files' signal handlers first: rank 0's SIGTERM note (mpi_init) chains to them.
 int main(int argc, char** argv) {
-  evovox::exec::mpi_init(argc, argv);
   evovox::io::remove_temp_files_on_signals();
+  evovox::exec::mpi_init(argc, argv);
   const int code = run(argc, argv);
   evovox::exec::mpi_finalize();
   return code;

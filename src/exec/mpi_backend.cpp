@@ -20,23 +20,21 @@ namespace {
 bool g_initialised = false;
 bool g_workers_stopped = false;
 MpiWorld g_world;
-
-bool launched_by_mpi() {
-  // Open MPI's mpirun, PMIx (mpirun 4+, srun --mpi=pmix), PMI-1/2 (srun, MPICH's hydra).
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
-    if (std::getenv(v)) return true;
-  }
-  return false;
-}
+void (*g_previous_sigterm)(int) = SIG_DFL;  // io/temp_files.h's, which removes the lock files
 
 // Rank 0 is ended with SIGTERM when mpirun ends the job (another rank died) or a scheduler's time
-// limit is reached: say what that means for the results before going.
-void on_sigterm(int) {
+// limit is reached: say what that means for the results before going, with write(2) (unbuffered,
+// and safe in a signal handler) so that it reaches the log before the process ends.
+void on_sigterm(int signal_number) {
   static const char text[] =
       "evovox: terminated (SIGTERM: the MPI job is being ended; if a rank died, mpirun names it). The last "
       "checkpoint of every run is intact: rerun the same command with --resume to continue.\n";
   const ssize_t ignored = ::write(STDERR_FILENO, text, sizeof text - 1);
   (void)ignored;
+  if (g_previous_sigterm != SIG_DFL && g_previous_sigterm != SIG_IGN && g_previous_sigterm != SIG_ERR) {
+    g_previous_sigterm(signal_number);  // ends the process by the signal
+    return;
+  }
   ::signal(SIGTERM, SIG_DFL);
   ::raise(SIGTERM);
 }
@@ -44,7 +42,7 @@ void on_sigterm(int) {
 }  // namespace
 
 void mpi_init(int& argc, char**& argv) {
-  if (g_initialised || !launched_by_mpi()) return;
+  if (g_initialised || !started_by_mpi_launcher()) return;
   int provided = MPI_THREAD_SINGLE;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   g_initialised = true;
@@ -57,7 +55,8 @@ void mpi_init(int& argc, char**& argv) {
     MPI_Finalize();
     std::exit(1);
   }
-  if (g_world.size > 1 && g_world.rank == 0) ::signal(SIGTERM, on_sigterm);
+  // Any world size: a job of one rank is ended the same way, and its log needs the note as much.
+  if (g_world.rank == 0) g_previous_sigterm = ::signal(SIGTERM, on_sigterm);
 }
 
 void mpi_finalize() {

@@ -21,6 +21,7 @@
 // one MPI job").
 #pragma once
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,6 +35,12 @@ struct MpiWorld {
   int rank = 0;
   int size = 1;
 };
+
+// Reads one environment variable (std::getenv; tests pass their own).
+using EnvLookup = std::function<const char*(const char*)>;
+// Whether an MPI launcher (mpirun, mpiexec, srun --mpi=pmix/pmi2) started this process, from its
+// environment variables: also with one rank, and in a build without MPI (mpi_launcher.cpp).
+bool started_by_mpi_launcher(const EnvLookup& env = std::getenv);
 
 // Initialises MPI (MPI_THREAD_FUNNELED) only when an MPI launcher started this process (mpirun,
 // mpiexec, srun: detected by their environment variables), so that a plain `evovox ...` never

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "experiment/checkpoint.h"
+#include "experiment/progress_mode.h"
 #include "experiment/robot_problem.h"
 #include "experiment/run.h"
 #include "base/duration.h"
@@ -306,9 +307,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     dispatcher->start(resolved, problems, objectives);
     for (std::size_t c = 0; c < job_runners.size(); ++c) job_runners[c] = &dispatcher->runner(static_cast<int>(c));
   }
-  // Under mpirun, rank 0's output is a pseudo-terminal even when the job's log is a file: plain lines.
-  const bool terminal = options.progress < 0 ? world.size == 1 && ::isatty(::fileno(options.log)) != 0
-                                             : options.progress == 1;
+  const bool terminal = updating_progress_line(options.progress, ::isatty(::fileno(options.log)) != 0);
   std::map<std::string, int> weights;
   for (const Planned& p : plan) weights[p.spec.dir] = static_cast<int>(p.problem->objective_names().size());
   Progress progress(options.log, terminal, config.runs, config.generations, weights);

@@ -24,7 +24,7 @@ struct ExperimentOptions {
   std::vector<int> run_indices;  // only these runs of each condition (empty: all)
   int parallel_runs = 0;         // runs in progress at once; 0: min(runs, 4 x threads)
   std::FILE* log = stdout;       // progress and summary
-  int progress = -1;             // 1: a terminal's updating line, 0: plain lines, -1: isatty(log)
+  int progress = -1;             // 1: a terminal's updating line, 0: plain lines, -1: progress_mode.h
   double mpi_timeout = 600.0;    // s: under MPI, the longest wait for one result before aborting
   double stop_after = 0.0;       // s: past this, every run stops at its next generation boundary
                                  // with its checkpoint written, and no run starts (0: no limit)

@@ -202,6 +202,30 @@ TEST(MpiEvolve, WorkersStopCleanlyWhenRank0HasNoWorkForThem) {
   EXPECT_FALSE(contains(r.out, "MPI ranks")) << r.out;
 }
 
+// A scheduler's time limit sends SIGTERM to every process of the job (slurmstepd does, under srun):
+// rank 0, of one rank too, says on its stderr that the checkpoints are intact, and removes its locks.
+TEST(MpiEvolve, ASingleRankEndedBySigtermSaysItsCheckpointsAreIntact) {
+  const test::TempDir dir;
+  const std::string out = dir.file("ended"), pid = dir.file("rank0.pid");
+  const std::string cp = out + "/ground/run-000/checkpoint.json";
+  // Far more generations than run before the first checkpoint is seen and the rank is ended.
+  const std::string args = tiny(100000, 1) + " --set experiment.conditions=ground --out " + out;
+  const std::string prefix = "sh -c 'echo $$ > " + pid + "; exec \"$0\" \"$@\"' ";
+  const std::string rank = "(" + std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                           "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none "
+                           "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 ") + EVOVOX_MPIEXEC + " -np 1 " + prefix;
+  const std::string watch = " & m=$!; i=0; while [ ! -f " + cp + " ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; "
+                            "kill -TERM $(cat " + pid + "); wait $m)";
+  const Result r = shell(dir, rank, args + " 2> " + dir.file("rank0.err") + watch);
+  EXPECT_NE(r.exit_code, 0);  // mpirun: its rank ended by a signal
+  const std::string err = test::read_file(dir.file("rank0.err"));
+  EXPECT_TRUE(fs::exists(cp)) << err;
+  EXPECT_TRUE(contains(err, "The last checkpoint of every run is intact")) << err;
+  EXPECT_NO_THROW(experiment::read_checkpoint(cp));
+  // The note chains to the handler that removes the lock files (io/temp_files.h).
+  EXPECT_FALSE(fs::exists(out + "/ground/run-000/.lock"));
+}
+
 }  // namespace
 }  // namespace evovox::exec
 #endif  // EVOVOX_MPIEXEC
