@@ -18,3 +18,5 @@ fi
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
 # The report's 3D replay in headless chromium (viewer/, node's test runner).
 EVOVOX_BINARY="$(cd "$build" && pwd)/evovox" npm --prefix viewer test
+# The sbatch scripts under a running Slurm (docs/cluster.md); once, with the plain build (Open MPI leaks to LeakSanitizer).
+grep -q "^EVOVOX_SANITIZE:BOOL=ON" "$build/CMakeCache.txt" || bash scripts/test_slurm.sh "$build"
