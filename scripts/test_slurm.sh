@@ -14,6 +14,8 @@ build=${1:-build}
 [[ $build == /* ]] || build="$repo/$build"
 evovox="$build/evovox"
 [ -x "$evovox" ] || { echo "test_slurm: no $evovox (build it first)" >&2; exit 1; }
+# The scripts find the checkout's build/evovox themselves; another build is named.
+[ "$build" = "$repo/build" ] || export EVOVOX="$evovox"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 if ! command -v slurmctld > /dev/null || ! command -v munged > /dev/null; then
