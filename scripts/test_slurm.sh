@@ -142,35 +142,48 @@ grep -q "2 MPI ranks" "$tmp"/jobs/evovox-mpi-"$mpi".log || fail "the MPI job did
 if grep -q $'\r' "$tmp"/jobs/*.log; then fail "a job log holds terminal progress lines (CR)"; fi
 echo "test_slurm: array job $array and MPI job $mpi COMPLETED, results equal the threaded run's"
 
-# 2. Stopped early and requeued, ending identical to a threaded run of a longer experiment: an
-# array task by Slurm's --signal (sent here by hand once its first checkpoint is written, instead
-# of 120 s before a time limit), and the MPI job (under mpirun this time) by --stop-after, set to a
-# third of the threaded run's time so that each segment completes some generations but not all.
+# 2. Stopped early and requeued, ending identical to a threaded run of a longer experiment: the
+# array script and the MPI script (srun) by Slurm's --signal, sent here by hand once the job's first
+# checkpoint is written (instead of 120 s before a time limit); then the MPI script under mpirun
+# by --stop-after, set to a quarter of the threaded run's time, so that each segment completes
+# some generations but not all.
 long=(--config "$repo/configs/quick.toml" --set experiment.conditions=ground --runs 1
       --set evolution.population=4 --set task.duration=0.05 --set evolution.generations=60)
+# Sends job $1 Slurm's USR1 once $2 holds a checkpoint.
+signal_when_checkpointed() {
+  local i
+  for i in $(seq 600); do
+    [ -f "$tmp/$2/ground/run-000/checkpoint.json" ] && break
+    [ "$i" = 600 ] && fail "job $1 wrote no checkpoint within 60 s"
+    sleep 0.1
+  done
+  scancel --batch --signal=USR1 "$1"
+}
 signalled=$(submit --array=0 --ntasks=1 --cpus-per-task=1 "$repo/scripts/slurm/evolve-array.sbatch" \
   "${long[@]}" --out signalled)
-for i in $(seq 600); do
-  [ -f "$tmp/signalled/ground/run-000/checkpoint.json" ] && break
-  [ "$i" = 600 ] && fail "job $signalled wrote no checkpoint within 60 s"
-  sleep 0.1
-done
-scancel --batch --signal=USR1 "$signalled"
+signal_when_checkpointed "$signalled" signalled
+signalled_mpi=$(submit --nodes=1 --ntasks-per-node=2 --cpus-per-task=1 "$repo/scripts/slurm/evolve-mpi.sbatch" \
+  "${long[@]}" --out signalled-mpi)
+signal_when_checkpointed "$signalled_mpi" signalled-mpi
+wait_job "$signalled" 60
+wait_job "$signalled_mpi" 60
 t0=$(date +%s%N)
 "$evovox" evolve "${long[@]}" --threads 1 --out "$tmp/threaded-long" > /dev/null
-third_ms=$((($(date +%s%N) - t0) / 3000000))
-stopped=$(STOP_AFTER=$((third_ms / 1000)).$(printf %03d $((third_ms % 1000)))s LAUNCHER=mpirun submit --nodes=1 \
+quarter_ms=$((($(date +%s%N) - t0) / 4000000))
+stopped=$(STOP_AFTER=$((quarter_ms / 1000)).$(printf %03d $((quarter_ms % 1000)))s LAUNCHER=mpirun submit --nodes=1 \
   --ntasks-per-node=2 --cpus-per-task=1 "$repo/scripts/slurm/evolve-mpi.sbatch" "${long[@]}" --out stopped)
-wait_job "$signalled" 60
 wait_job "$stopped" 90
-expect_completed "$signalled"
-expect_completed "$stopped"
-expect_same_results "$tmp/signalled" "$tmp/threaded-long"
-expect_same_results "$tmp/stopped" "$tmp/threaded-long"
-for job in "$stopped" "$signalled"; do
+for job in "$signalled" "$signalled_mpi" "$stopped"; do
+  expect_completed "$job"
   scontrol show job "$job" | grep -q "Restarts=[1-9]" || fail "job $job was not requeued"
 done
+expect_same_results "$tmp/signalled" "$tmp/threaded-long"
+expect_same_results "$tmp/signalled-mpi" "$tmp/threaded-long"
+expect_same_results "$tmp/stopped" "$tmp/threaded-long"
+grep -q "Slurm sent SIGUSR1" "$tmp/jobs/evovox-run-$signalled.log" || fail "job $signalled's log does not name the signal"
+grep -q "Slurm sent SIGUSR1" "$tmp/jobs/evovox-mpi-$signalled_mpi.log" || fail "job $signalled_mpi's log does not name the signal"
+grep -q "The last checkpoint of every run is intact" "$tmp/jobs/evovox-mpi-$signalled_mpi.log" ||
+  fail "job $signalled_mpi's log lacks rank 0's note on SIGTERM"
 grep -q "stopped by --stop-after at a generation boundary (exit status 6): requeueing" \
   "$tmp/jobs/evovox-mpi-$stopped.log" || fail "job $stopped's log does not say it was requeued"
-grep -q "Slurm sent SIGUSR1" "$tmp"/jobs/evovox-run-"$signalled".log || fail "job $signalled's log does not name the signal"
-echo "test_slurm: job $signalled (--signal) and job $stopped (--stop-after, $(scontrol show job "$stopped" | grep -o 'Restarts=[0-9]*')) requeued, COMPLETED, identical"
+echo "test_slurm: jobs $signalled (array) and $signalled_mpi (srun) by --signal, $stopped (mpirun) by --stop-after ($(scontrol show job "$stopped" | grep -o 'Restarts=[0-9]*')): requeued, COMPLETED, identical"

@@ -63,12 +63,20 @@ complete_args() {
   if [ -z "$evolve_out" ]; then evolve_out=${OUT:-results/$(basename "$config" .toml)}; evolve_args+=(--out "$evolve_out"); fi
 }
 
+# Ends the launched command ($1 its first word, $2 its PID) as Slurm's time limit would. SIGTERM
+# to srun would make it kill the tasks at once (SIGKILL), so Slurm signals the steps' tasks;
+# evovox itself or mpirun gets the signal directly.
+end_launched() {
+  if [ "$1" = srun ]; then scancel --signal=TERM "$SLURM_JOB_ID"; else kill -TERM "$2"; fi
+}
+
 # Runs COMMAND... (evovox, or its launcher) in the background so that the shell can take Slurm's
 # signal, then ends the job: done, requeued (stopped early), or failed with evovox's status.
 run_and_requeue() {
   local pid status=0 signalled=0 marker
   marker=$(mktemp)  # a checkpoint newer than this one: the segment made progress
-  trap 'signalled=1; echo "evovox-job: $(date -u +%FT%TZ) the time limit is near (Slurm sent SIGUSR1) and evovox is still running: ending it with SIGTERM (every run keeps the checkpoint of its last generation)"; kill -TERM "$pid" 2> /dev/null || true' USR1
+  local launcher=$1
+  trap 'signalled=1; echo "evovox-job: $(date -u +%FT%TZ) the time limit is near (Slurm sent SIGUSR1) and evovox is still running: ending it with SIGTERM (every run keeps the checkpoint of its last generation)"; end_launched "$launcher" "$pid" 2> /dev/null || true' USR1
   "$@" &
   pid=$!
   # wait returns early when the trap runs; wait again for evovox itself.
