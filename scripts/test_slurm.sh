@@ -26,12 +26,18 @@ fi
 tmp=$(mktemp -d /tmp/evovox-slurm.XXXXXX)
 pids=()
 stop_daemons() {
-  local p
+  local p i
+  # Jobs left by a failure first (their steps outlive slurmd), in this test's cluster only.
+  if [ "${SLURM_CONF:-}" = "$tmp/slurm.conf" ] && [ -n "$(squeue -h -o %i 2> /dev/null)" ]; then
+    scancel --full -u "$(id -un)" 2> /dev/null || true
+    for i in $(seq 20); do [ -z "$(squeue -h -o %i 2> /dev/null)" ] && break; sleep 0.5; done
+  fi
   for p in "${pids[@]}"; do kill "$p" 2> /dev/null || true; done
   for p in "${pids[@]}"; do wait "$p" 2> /dev/null || true; done
   if [ "${KEEP:-0}" = 1 ]; then echo "test_slurm: kept $tmp"; else rm -rf "$tmp"; fi
 }
 trap stop_daemons EXIT
+trap 'exit 1' INT TERM  # so that the EXIT trap runs when the test is interrupted too
 fail() {
   echo "test_slurm: FAILED: $*" >&2
   for f in "$tmp"/*.log "$tmp"/jobs/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -n 30 "$f" >&2; }; done
