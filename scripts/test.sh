@@ -20,3 +20,5 @@ if bash scripts/viewer_install.sh --installed viewer; then
 else
   echo "scripts/test.sh: the viewer's test skipped: viewer/node_modules is not installed (see scripts/setup.sh)"
 fi
+# The sbatch scripts under a running Slurm (docs/cluster.md); once, with the plain build (Open MPI leaks to LeakSanitizer).
+grep -q "^EVOVOX_SANITIZE:BOOL=ON" "$build/CMakeCache.txt" || bash scripts/test_slurm.sh "$build"
