@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "base/error.h"
+#include "base/nesting.h"
 #include "base/keys.h"
 #include "module.h"
 #include "task/scenario_toml.h"
@@ -11,36 +12,51 @@ namespace evovox::python {
 
 namespace {
 
-std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key);
+// `depth`: the levels of dicts and lists around a value (the settings' own dict is 1); past
+// kMaxNesting (base/nesting.h) it is refused, which also ends a dict or list that holds itself.
+std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key, int depth);
 
-toml::array array_of(const py::handle& items, const std::string& source, const std::string& key) {
+toml::array array_of(const py::handle& items, const std::string& source, const std::string& key, int depth) {
   toml::array a;
-  for (const py::handle& item : items) a.push_back(std::move(*node_of(item, source, key)));
+  for (const py::handle& item : items) a.push_back(std::move(*node_of(item, source, key, depth)));
   return a;
 }
 
-toml::table table_of(const py::dict& d, const std::string& source, const std::string& prefix) {
+toml::table table_of(const py::dict& d, const std::string& source, const std::string& prefix, int depth) {
+  if (depth > kMaxNesting) fail_nesting(source, prefix);
   toml::table t;
   for (const auto& [k, v] : d) {
     const std::string name = py::str(k);
-    t.insert_or_assign(name, std::move(*node_of(v, source, prefix.empty() ? name : prefix + "." + name)));
+    t.insert_or_assign(name, std::move(*node_of(v, source, prefix.empty() ? name : prefix + "." + name, depth)));
   }
   return t;
 }
 
+// A TOML integer is 64 bits: a larger Python int is refused, not an "Unable to cast" error.
+std::unique_ptr<toml::node> integer_of(const py::handle& v, const std::string& source, const std::string& key) {
+  const py::int_ i = py::int_(py::reinterpret_borrow<py::object>(v));
+  try {
+    return std::make_unique<toml::value<int64_t>>(i.cast<int64_t>());
+  } catch (const py::cast_error&) {
+    throw InputError(source + ": " + key + ": expected an integer from -9223372036854775808 to "
+                     "9223372036854775807, got " + std::string(py::repr(i)).substr(0, 40));
+  }
+}
+
 // bool before int: a Python bool is an int.
-std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key) {
+std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& source, const std::string& key, int depth) {
   if (py::isinstance<py::bool_>(v)) return std::make_unique<toml::value<bool>>(v.cast<bool>());
-  if (py::isinstance<py::int_>(v)) return std::make_unique<toml::value<int64_t>>(v.cast<int64_t>());
+  if (py::isinstance<py::int_>(v)) return integer_of(v, source, key);
   if (py::isinstance<py::float_>(v)) return std::make_unique<toml::value<double>>(v.cast<double>());
   if (py::isinstance<py::str>(v)) return std::make_unique<toml::value<std::string>>(v.cast<std::string>());
-  if (py::isinstance<py::dict>(v)) return std::make_unique<toml::table>(table_of(v.cast<py::dict>(), source, key));
+  if (py::isinstance<py::dict>(v)) return std::make_unique<toml::table>(table_of(v.cast<py::dict>(), source, key, depth + 1));
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v) || py::isinstance<py::array>(v)) {
+    if (depth + 1 > kMaxNesting) fail_nesting(source, key);
     const py::object items = py::isinstance<py::array>(v) ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
-    return std::make_unique<toml::array>(array_of(items, source, key));
+    return std::make_unique<toml::array>(array_of(items, source, key, depth + 1));
   }
   // numpy's scalars: integers have __index__, floats __float__.
-  if (py::hasattr(v, "__index__")) return std::make_unique<toml::value<int64_t>>(py::int_(py::reinterpret_borrow<py::object>(v)).cast<int64_t>());
+  if (py::hasattr(v, "__index__")) return integer_of(v, source, key);
   if (py::hasattr(v, "__float__")) return std::make_unique<toml::value<double>>(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
   throw InputError(source + ": " + key + ": expected a bool, int, float, str, list or dict, got a " +
                    std::string(py::str(v.get_type().attr("__name__"))));
@@ -49,11 +65,11 @@ std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& sour
 }  // namespace
 
 toml::table settings_table(const py::dict& settings, const std::string& source) {
-  return table_of(settings, source, "");
+  return table_of(settings, source, "", 1);
 }
 
 std::string settings_text(const py::handle& value, const std::string& source, const std::string& key) {
-  return node_text(*node_of(value, source, key));
+  return node_text(*node_of(value, source, key, 1));
 }
 
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source) {

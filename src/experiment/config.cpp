@@ -14,6 +14,7 @@
 #include "develop/materials.h"
 #include "base/text.h"
 #include "base/error.h"
+#include "base/toml_read.h"
 #include "io/text_file.h"
 #include "base/keys.h"
 #include "task/box_layout.h"
@@ -253,7 +254,7 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
   toml::table parsed;
   const toml::node* node = nullptr;
   try {
-    parsed = toml::parse(std::string_view("v = " + value), std::string_view("--set"));
+    parsed = parse_toml("v = " + value, "--set " + key);
     node = parsed.get("v");
   } catch (const toml::parse_error&) {
     node = nullptr;
@@ -338,7 +339,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
                                   const std::vector<std::string>& overrides, const ExperimentConfig& base) {
   toml::table root;
   try {
-    root = toml::parse(std::string_view(text), std::string_view(source));
+    root = parse_toml(text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source + ":" + std::to_string(e.source().begin.line) + ":" +
                          std::to_string(e.source().begin.column) + ": not valid TOML: " +

@@ -1,6 +1,7 @@
 #include "io/json_text.h"
 
 #include "base/error.h"
+#include "base/nesting.h"
 
 namespace evovox::io {
 
@@ -16,9 +17,7 @@ void check_json_depth(const std::string& text, const std::string& source) {
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth)
-        throw InputError(source + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (at byte " +
-                         std::to_string(i) + ")");
+      if (++depth > kMaxNesting) fail_nesting(source, "byte " + std::to_string(i));
     } else if (c == ']' || c == '}') {
       --depth;
     }

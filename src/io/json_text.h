@@ -11,9 +11,8 @@
 
 namespace evovox::io {
 
-inline constexpr int kMaxJsonDepth = 64;  // the project's files nest at most 4 levels
-
-// Throws InputError "SOURCE: nested deeper than 64 levels (at byte N)" if `text` nests deeper.
+// Throws InputError "SOURCE: nested deeper than 64 levels (at byte N)" if `text` nests deeper
+// than kMaxNesting (base/nesting.h).
 void check_json_depth(const std::string& text, const std::string& source);
 
 // check_json_depth, then nlohmann::json::parse; throws InputError "SOURCE: not valid JSON (...)".

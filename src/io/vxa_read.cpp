@@ -17,6 +17,7 @@
 #include <string_view>
 #include <utility>
 
+#include "base/nesting.h"
 #include "io/base64.h"
 #include "io/text_file.h"
 
@@ -225,6 +226,19 @@ class Reader {
 
 std::string read_file(const std::string& path) { return read_text_file(path, "the scene file"); }
 
+// pugixml parses without recursion, but the overlays and the check of unknown elements walk
+// the tree recursively: a document is refused past kMaxNesting elements deep (base/nesting.h).
+void check_xml_depth(const pugi::xml_document& doc, const std::string& name) {
+  std::vector<std::pair<pugi::xml_node, int>> todo{{doc.document_element(), 1}};
+  while (!todo.empty()) {
+    const auto [node, depth] = todo.back();
+    todo.pop_back();
+    if (depth > kMaxNesting) fail_nesting(name, "byte " + std::to_string(node.offset_debug()) + ", <" + node.name() + ">");
+    for (pugi::xml_node child : node.children())
+      if (child.type() == pugi::node_element) todo.emplace_back(child, depth + 1);
+  }
+}
+
 void parse_xml(pugi::xml_document& doc, const std::string& text, const std::string& name,
                const char* expected_root) {
   const pugi::xml_parse_result result = doc.load_buffer(text.data(), text.size());
@@ -238,6 +252,7 @@ void parse_xml(pugi::xml_document& doc, const std::string& text, const std::stri
                      std::to_string(line) + ", column " + std::to_string(column) +
                      "): " + result.description());
   }
+  check_xml_depth(doc, name);
   const pugi::xml_node root = doc.document_element();
   if (!root) throw InputError(name + ": no root element, expected <" + expected_root + ">");
   if (std::strcmp(root.name(), expected_root) != 0)

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "base/toml_read.h"
 #include "io/text_file.h"
 #include "task/task_keys.h"
 
@@ -45,7 +46,7 @@ TaskConfig task_config_from_toml(const toml::table& table, const std::string& so
 TaskConfig read_scenario(const std::string& path) {
   toml::table table;
   try {
-    table = toml::parse(io::read_text_file(path, "the scenario file"), path);
+    table = parse_toml(io::read_text_file(path, "the scenario file"), path);
   } catch (const toml::parse_error& e) {
     std::ostringstream where;
     where << e.source().begin;

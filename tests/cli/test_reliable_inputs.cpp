@@ -1,0 +1,69 @@
+// docs/reliability.md, "Input" and "Limits", as the user meets them (issue 33): every reader
+// refuses input nested past one limit instead of overflowing the stack.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "support/run_command.h"
+#include "support/text.h"
+
+namespace evovox::test::reliable_inputs {
+namespace {
+
+const std::string kScene = source_file("tests/data/vxa/ascii.vxa");
+const std::string kRobot = source_file("tests/data/task/pusher.json");
+constexpr int kDeep = 100000;  // 50,000 levels were read; 100,000 ended in SIGSEGV
+
+std::string repeated(const std::string& s, int n) {
+  std::string out;
+  out.reserve(s.size() * n);
+  for (int i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+std::string dotted_key(int parts) { return repeated("a.", parts - 1) + "a"; }
+
+void expect_nesting_refused(const std::string& args, const std::string& source) {
+  const CommandResult r = run_evovox(args);
+  EXPECT_EQ(r.exit_code, 1) << args.substr(0, 200) << "\n" << r.output.substr(0, 400);
+  EXPECT_TRUE(contains(r.output, source + ": nested deeper than 64 levels (at ")) << r.output.substr(0, 400);
+}
+
+TEST(ReliableInputs, DeeplyNestedXmlAndTomlAreRefusedNotACrash) {
+  ScratchDir dir("in-deep");
+  write_file(dir.file("d.vxd"), "<VXD>" + repeated("<a>", kDeep) + repeated("</a>", kDeep) + "</VXD>");
+  expect_nesting_refused("simulate " + kScene + " --vxd " + dir.file("d.vxd"), dir.file("d.vxd"));
+  std::string scene = read_text(kScene);
+  scene.insert(scene.find("</VXA>"), repeated("<b>", kDeep) + repeated("</b>", kDeep));
+  write_file(dir.file("s.vxa"), scene);
+  expect_nesting_refused("simulate " + dir.file("s.vxa"), dir.file("s.vxa"));
+  write_file(dir.file("config.toml"), dotted_key(kDeep) + " = 1\n");
+  expect_nesting_refused("evaluate " + kRobot + " --env ground --config " + dir.file("config.toml"), dir.file("config.toml"));
+  write_file(dir.file("header.toml"), "[" + dotted_key(kDeep) + "]\n");
+  expect_nesting_refused("develop --config " + dir.file("header.toml"), dir.file("header.toml"));
+  write_file(dir.file("scenario.toml"), dotted_key(kDeep) + " = 1\n");
+  expect_nesting_refused("evaluate " + kRobot + " --env ground --scenario " + dir.file("scenario.toml"),
+                         dir.file("scenario.toml"));
+  // One argument is at most 128 KiB (MAX_ARG_STRLEN): 60,000 parts.
+  write_file(dir.file("set.txt"), "task.duration={" + dotted_key(60000) + "=1}");
+  expect_nesting_refused("evaluate " + kRobot + " --env ground --set \"$(cat " + dir.file("set.txt") + ")\"",
+                         "--set task.duration");
+}
+
+TEST(ReliableInputs, NestingUpToTheLimitIsRead) {
+  ScratchDir dir("in-limit");
+  // 63 elements under <VXA> (64 levels) are ignored with a warning, not refused.
+  std::string scene = read_text(kScene);
+  scene.insert(scene.find("</VXA>"), repeated("<b>", 63) + repeated("</b>", 63));
+  write_file(dir.file("s.vxa"), scene);
+  const CommandResult r = run_evovox("simulate " + dir.file("s.vxa") + " --duration 0.001");
+  EXPECT_EQ(r.exit_code, 0) << r.output.substr(0, 400);
+  // A key of 64 parts is the root table and 63 tables, 64 levels: read (and refused as an unknown key).
+  write_file(dir.file("config.toml"), dotted_key(64) + " = 1\n");
+  const CommandResult c = run_evovox("develop --config " + dir.file("config.toml"));
+  EXPECT_EQ(c.exit_code, 1) << c.output.substr(0, 400);
+  EXPECT_FALSE(contains(c.output, "nested deeper")) << c.output.substr(0, 400);
+}
+
+}  // namespace
+}  // namespace evovox::test::reliable_inputs
