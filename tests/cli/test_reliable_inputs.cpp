@@ -1,8 +1,13 @@
 // docs/reliability.md, "Input" and "Limits", as the user meets them (issue 33): every reader
-// refuses input nested past one limit instead of overflowing the stack.
+// refuses input nested past one limit instead of overflowing the stack, and an input that is a
+// FIFO no process writes is an error after a bounded wait, not a hang.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "support/run_command.h"
 #include "support/text.h"
@@ -12,6 +17,8 @@ namespace {
 
 const std::string kScene = source_file("tests/data/vxa/ascii.vxa");
 const std::string kRobot = source_file("tests/data/task/pusher.json");
+namespace fs = std::filesystem;
+
 constexpr int kDeep = 100000;  // 50,000 levels were read; 100,000 ended in SIGSEGV
 
 std::string repeated(const std::string& s, int n) {
@@ -63,6 +70,51 @@ TEST(ReliableInputs, NestingUpToTheLimitIsRead) {
   const CommandResult c = run_evovox("develop --config " + dir.file("config.toml"));
   EXPECT_EQ(c.exit_code, 1) << c.output.substr(0, 400);
   EXPECT_FALSE(contains(c.output, "nested deeper")) << c.output.substr(0, 400);
+}
+
+// Runs every command line at once (each waits its 5 s at the same time) and returns their results.
+std::vector<CommandResult> run_together(const std::vector<std::string>& args, const ScratchDir& dir) {
+  std::string script;
+  for (std::size_t i = 0; i < args.size(); ++i)
+    script += "(" + std::string(EVOVOX_BINARY) + " " + args[i] + " >" + dir.file("out" + std::to_string(i)) +
+              " 2>&1; echo $? >" + dir.file("rc" + std::to_string(i)) + ") & ";
+  run_command(script + "wait");
+  std::vector<CommandResult> results;
+  for (std::size_t i = 0; i < args.size(); ++i)
+    results.push_back({std::stoi(read_text(dir.file("rc" + std::to_string(i)))), read_text(dir.file("out" + std::to_string(i)))});
+  return results;
+}
+
+TEST(ReliableInputs, AFifoNoOneWritesIsRefusedAfterAWaitAsEveryInput) {
+  ScratchDir dir("in-fifo");
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(dir.path / "res/ground/run-000");
+  ASSERT_EQ(::mkfifo(dir.file("res/ground/run-000/generations.csv").c_str(), 0600), 0);
+  const std::vector<std::string> args = {
+      "develop --genome " + fifo,                                  // genome
+      "develop --seed 1 --config " + fifo,                         // config
+      "evaluate " + kRobot + " --env ground --scenario " + fifo,   // scenario
+      "simulate " + fifo,                                          // scene
+      "simulate " + kScene + " --vxd " + fifo,                     // VXD
+      "evaluate " + fifo + " --env ground",                        // robot
+      "report " + dir.file("res") + " --no-replays",               // a report's CSV
+  };
+  const std::vector<CommandResult> results = run_together(args, dir);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    EXPECT_EQ(results[i].exit_code, 1) << args[i] << "\n" << results[i].output;
+    EXPECT_TRUE(contains(results[i].output, ": no data came in 5 s")) << args[i] << "\n" << results[i].output;
+  }
+}
+
+TEST(ReliableInputs, AFifoThatIsWrittenIsRead) {
+  ScratchDir dir("in-fifo-read");
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const CommandResult r = run_command("cat " + source_file("tests/data/develop/genome_plus_x.json") + " >" + fifo +
+                                      " & " + std::string(EVOVOX_BINARY) + " develop --genome " + fifo);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "voxels")) << r.output;
 }
 
 }  // namespace
