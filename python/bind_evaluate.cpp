@@ -9,6 +9,7 @@
 #include "module.h"
 #include "task/evaluate.h"
 #include "task/trajectory.h"
+#include "task/work_limits.h"
 
 namespace evovox::python {
 
@@ -57,6 +58,8 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
                     const std::string& scenario, const py::dict& environment_settings, const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate");
   const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate");
+  task::check_evaluation(robot, medium, config, task::WorkLimits{}, "evovox.evaluate");
+  if (record) task::check_samples(config.duration, frame_rate, task::WorkLimits{}, "evovox.evaluate: frame_rate");
   Frames frames;
   task::EvaluationResult r;
   {
@@ -73,6 +76,8 @@ std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, con
                                   const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
   const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate_many");
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    task::check_evaluation(robots[i], medium, config, task::WorkLimits{}, "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
   std::vector<task::EvaluationResult> results(robots.size());
   {
     py::gil_scoped_release release;

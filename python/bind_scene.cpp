@@ -1,16 +1,20 @@
 // Scenes and the engine (docs/python.md, "Scenes and simulations"): VXA files in and out, and a
 // simulation stepped from Python with its state as numpy arrays.
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include <pybind11/stl.h>
 
+#include "base/error.h"
+#include "base/text.h"
 #include "io/vxa_read.h"
 #include "io/vxa_write.h"
 #include "module.h"
 #include "physics/measure.h"
 #include "physics/model.h"
 #include "physics/step.h"
+#include "task/work_limits.h"
 
 namespace evovox::python {
 
@@ -20,10 +24,11 @@ namespace {
 class Simulation {
  public:
   explicit Simulation(const physics::SceneDef& scene)
-      : duration_(scene.settings.duration), model_(physics::compile_model(scene)), state_(physics::make_state(model_)) {}
+      : duration_(scene.settings.duration), model_(compiled(scene)), state_(physics::make_state(model_)) {}
 
   void step(long n) {
     if (n < 0) throw InputError("Simulation.step: n: expected a number >= 0, got " + std::to_string(n));
+    check_steps(static_cast<double>(n) * model_.dt, "Simulation.step");
     bool ok = !state_.divergence.diverged();
     {
       py::gil_scoped_release release;
@@ -34,6 +39,7 @@ class Simulation {
   void run(std::optional<double> seconds) {
     const double t_end = seconds ? state_.t + *seconds : duration_;
     if (seconds && !(*seconds >= 0)) throw InputError("Simulation.run: seconds: expected a number >= 0");
+    check_steps(t_end - state_.t, "Simulation.run");
     {
       py::gil_scoped_release release;
       if (!state_.divergence.diverged()) physics::run_until(model_, state_, t_end);
@@ -44,6 +50,20 @@ class Simulation {
   const physics::State& state() const { return state_; }
 
  private:
+  // The limits of `evovox simulate` (task/work_limits.h), before the engine's memory is taken
+  // and before every run of steps.
+  static physics::Model compiled(const physics::SceneDef& scene) {
+    task::WorkEstimate e;
+    e.voxels = static_cast<double>(scene.voxels.size());
+    task::check_memory(e, task::WorkLimits{}, "evovox.Simulation");
+    return physics::compile_model(scene);
+  }
+  void check_steps(double seconds, const std::string& what) const {
+    task::WorkEstimate e;
+    e.dt = model_.dt;
+    e.duration = seconds;
+    task::check_steps(e, task::WorkLimits{}, what);
+  }
   void check() const {
     if (state_.divergence.diverged()) throw DivergedError(physics::divergence_message(state_.divergence));
   }
@@ -87,7 +107,11 @@ void bind_scene_class(py::module_& m) {
           }, "The material names, in palette order.")
       .def_property(
           "duration", [](const physics::SceneDef& s) { return s.settings.duration; },
-          [](physics::SceneDef& s, double v) { s.settings.duration = v; },
+          [](physics::SceneDef& s, double v) {
+            if (!(std::isfinite(v) && v >= 0))
+              throw InputError("Scene.duration: expected a finite number >= 0, got " + format_double(v));
+            s.settings.duration = v;
+          },
           "Simulated seconds of the scene's stop condition: what Simulation.run() runs to.")
       .def_property(
           "dt_frac", [](const physics::SceneDef& s) { return s.settings.dt_frac; },

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct BenchOptions {
   double seconds = 1.0;  // simulated seconds per repetition
   int repeats = 3;
   double paper_seconds = 10.0;  // simulated seconds of the paper evaluation; 0 skips it
+  task::WorkLimits limits;
 };
 
 struct BenchResult {
@@ -55,11 +57,14 @@ BenchResult time_scene(const physics::SceneDef& scene, const BenchOptions& opt) 
 
 // One paper evaluation (docs/model.md §5): the developed robot of seed 77 (114 voxels, the first valid
 // genome of that seed's stream) pushing the box, on the ground and in water.
-void paper_evaluation(double seconds) {
+develop::Robot paper_robot() {
   develop::Grower grower;
   Rng rng(77);
   const develop::RandomRobot grown = develop::grow_random_valid(rng, grower);
-  const develop::Robot robot = develop::make_robot(grown.growth.body, &grown.genome);
+  return develop::make_robot(grown.growth.body, &grown.genome);
+}
+
+void paper_evaluation(const develop::Robot& robot, double seconds) {
   task::TaskConfig cfg;
   cfg.duration = seconds;
   std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);
@@ -104,6 +109,19 @@ void run_bench(const BenchOptions& opt) {
                           {"blob110-ground", blob110_in(physics::EnvironmentKind::Ground)},
                           {"blob110-water", blob110_in(physics::EnvironmentKind::Water)},
                           {"cube10", cube_scene(10)}};
+  // Every run checked before the first (docs/reliability.md, "Limits").
+  for (const auto& s : scenes) {
+    task::WorkEstimate e;
+    e.voxels = static_cast<double>(s.scene.voxels.size());
+    e.duration = opt.seconds;
+    e.dt = physics::compile_model(s.scene).dt;
+    task::check_steps(e, opt.limits, std::string("bench: ") + s.name);
+  }
+  const develop::Robot robot = paper_robot();
+  task::TaskConfig paper;
+  paper.duration = opt.paper_seconds;
+  for (const auto env : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water})
+    if (opt.paper_seconds > 0) task::check_evaluation(robot, physics::environment_preset(env), paper, opt.limits, "bench: the paper evaluation");
   std::printf("%-14s %8s %10s %14s %14s\n", "scene", "voxels", "steps", "best Mvox-st/s", "median");
   double ground = 0, water = 0;  // best rates of blob110 in the two presets
   for (const auto& s : scenes) {
@@ -118,7 +136,7 @@ void run_bench(const BenchOptions& opt) {
               "bench/results.md)\n",
               opt.seconds, opt.repeats);
   engine_memory(11);
-  if (opt.paper_seconds > 0) paper_evaluation(opt.paper_seconds);
+  if (opt.paper_seconds > 0) paper_evaluation(robot, opt.paper_seconds);
 }
 
 }  // namespace
@@ -132,6 +150,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--paper-seconds", opt->paper_seconds,
                   "Simulated seconds of the paper evaluation (robot + box, ground and water); 0 skips it")
       ->check(finite_non_negative());
+  add_work_limits(cmd, opt->limits);
   cmd->callback([opt] { run_bench(*opt); });
 }
 

@@ -25,7 +25,6 @@
 #include "report/video.h"
 #include "task/box_layout.h"
 #include "task/evaluate.h"
-#include "task/scene.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
 
@@ -94,31 +93,22 @@ struct TempTrajectory {
   }
 };
 
-// The scene's checks name the robot "robot"; here its file is known.
-task::TaskScene scene_of(const develop::Robot& robot, const std::string& path, const physics::Environment& env,
-                         const task::TaskConfig& config) {
-  try {
-    return task::build_scene(robot, env, config);
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    throw InputError(m.rfind("robot: ", 0) == 0 ? path + ": " + m.substr(7) : m);
-  }
-}
-
 // Everything that can be refused before the simulation (docs/reliability.md): the outputs, a box
-// in the robot's design space, the scene, and work past --max-steps or --max-memory.
+// in the robot's design space, the scene, and work past --max-steps or --max-memory. The scene's
+// checks name the robot "robot"; here its file is known.
 void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, const task::TaskConfig& config,
                        const physics::Environment& env) {
   if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
   if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
   check_boxes(o, robot, config);
-  const task::TaskScene scene = scene_of(robot, o.robot_path, env, config);
-  task::WorkEstimate estimate;
-  estimate.voxels = static_cast<double>(scene.def.voxels.size());
-  estimate.duration = config.duration;
-  task::check_work(estimate, o.limits, o.robot_path);  // the memory, before the compile takes it
-  estimate.dt = task::compile_task(scene).model.dt;
-  task::check_work(estimate, o.limits, o.robot_path);
+  try {
+    task::check_evaluation(robot, env, config, o.limits, o.robot_path);
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    throw InputError(m.rfind("robot: ", 0) == 0 ? o.robot_path + ": " + m.substr(7) : m);
+  }
+  if (!o.record_path.empty()) task::check_samples(config.duration, o.frame_rate, o.limits, "--frame-rate");
+  if (!o.video_path.empty()) task::check_samples(config.duration, o.video_fps, o.limits, "--video-fps");
 }
 
 int run_evaluate(const EvaluateOptions& o) {

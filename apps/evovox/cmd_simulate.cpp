@@ -66,10 +66,12 @@ physics::Model compile_within_limits(const physics::SceneDef& scene, const Simul
   task::WorkEstimate estimate;
   estimate.voxels = static_cast<double>(scene.voxels.size());
   estimate.duration = scene.settings.duration;
-  task::check_work(estimate, opt.limits, opt.scene);
+  task::check_memory(estimate, opt.limits, opt.scene);
+  if (!opt.record.empty() || !opt.record_voxels.empty())
+    task::check_samples(estimate.duration, 1.0 / opt.record_every, opt.limits, "--record-every");
   physics::Model model = physics::compile_model(scene, opt.scene);
   estimate.dt = model.dt;
-  task::check_work(estimate, opt.limits, opt.scene);
+  task::check_steps(estimate, opt.limits, opt.scene);
   return model;
 }
 

@@ -1,6 +1,7 @@
-"""Python's arguments checked as the program checks them (docs/reliability.md, "Input"; issue 33):
-settings nested past the one limit (or holding themselves) and integers beyond 64 bits raise
-ValueError, not a crash or a RuntimeError."""
+"""Python's arguments checked as the program checks them (docs/reliability.md, "Input" and
+"Limits"; issue 33): settings nested past the one limit (or holding themselves) and integers
+beyond 64 bits raise ValueError, not a crash or a RuntimeError; durations and loop bounds are
+refused with the CLI's limits before any work."""
 import math
 import random
 import re
@@ -87,6 +88,26 @@ def test_generated_settings_are_converted_or_refused_never_a_crash(robot):
             evovox.evaluate(robot, not_a_key=value)
         with pytest.raises(ValueError):
             evovox.evolve(out="unused", set={"not.a_key": value})
+
+
+def test_endless_work_is_refused_before_it_starts(robot):
+    with pytest.raises(ValueError, match=r"steps .*beyond the limit of 1e\+09 steps \(--max-steps\)"):
+        evovox.evaluate(robot, duration=1e9)
+    with pytest.raises(ValueError, match=r"steps .*beyond the limit"):
+        evovox.evaluate_many([robot], duration=1e9)
+    with pytest.raises(ValueError, match=r"samples .*beyond the limit"):
+        evovox.evaluate(robot, duration=1.0, record=True, frame_rate=1e300)
+    with pytest.raises(ValueError, match=r"steps .*beyond the limit"):
+        evovox.evaluate(robot, duration=0.5, physics={"dt_frac": 1e-320})
+    sim = evovox.Simulation(evovox.read_vxa(str(SCENE)))
+    with pytest.raises(ValueError, match=r"Simulation.run: would take inf steps"):
+        sim.run(math.inf)
+    with pytest.raises(ValueError, match=r"Simulation.step: would take .* steps"):
+        sim.step(10**15)
+    assert sim.steps == 0
+    scene = evovox.read_vxa(str(SCENE))
+    with pytest.raises(ValueError, match="Scene.duration: expected a finite number >= 0, got inf"):
+        scene.duration = math.inf
 
 
 def test_a_deeply_nested_vxd_raises_value_error(tmp_path):

@@ -14,6 +14,7 @@
 #include "io/robot_json.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
+#include "task/work_limits.h"
 
 namespace evovox::report {
 
@@ -178,6 +179,8 @@ std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& pla
 
 std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, const std::string& dir, int threads) {
   std::vector<task::EvaluationResult> results(plan.size());
+  for (const Recording& r : plan)  // every one before any work (docs/reliability.md, "Limits")
+    task::check_evaluation(r.robot, r.env, r.task, task::WorkLimits{}, "recording " + r.name);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // The longest first, so that the multi-target test does not start last.
   std::vector<std::size_t> order(plan.size());

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,33 @@ TEST(ReliableInputs, AFifoThatIsWrittenIsRead) {
                                       " & " + std::string(EVOVOX_BINARY) + " develop --genome " + fifo);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "voxels")) << r.output;
+}
+
+// ---- work limits (docs/reliability.md, "Limits") ------------------------------------------------
+
+void expect_refused(const std::string& args, const std::string& part) {
+  const CommandResult r = run_evovox(args);
+  EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output.substr(0, 600);
+  EXPECT_TRUE(contains(r.output, part)) << args << "\n" << r.output.substr(0, 600);
+}
+
+TEST(WorkLimits, DegenerateNumbersArePastTheLimitNotZeroWork) {
+  ScratchDir dir("in-limits");
+  const std::string steps = "simulated s), beyond the limit of 1e+09 steps (--max-steps)";
+  // A step that underflows to 0 was an estimate of 0 steps, and a loop without end.
+  expect_refused("simulate " + kScene + " --dt-frac 1e-320", "would take inf steps (dt 0 s");
+  const std::string quick = "evolve --config " + source_file("configs/quick.toml") + " --out " + dir.file("out");
+  expect_refused(quick + " --set materials.fat.density=1e-300", steps);
+  expect_refused(quick + " --set materials.bone.youngs_modulus=1.7e308", steps);
+  EXPECT_FALSE(fs::exists(dir.path / "out"));
+  expect_refused("simulate " + kScene + " --record " + dir.file("r.csv") + " --record-every 1e-300",
+                 "--record-every: would record 7.5e+299 samples");
+  expect_refused("evaluate " + kRobot + " --env ground --record " + dir.file("t.json") + " --frame-rate 1e300",
+                 "--frame-rate: would record 1e+301 samples");
+  expect_refused("bench --seconds 1e300", "bench: blob110: would take");
+  fs::copy(source_file("tests/data/report/experiment"), dir.path / "res", fs::copy_options::recursive);
+  expect_refused("report " + dir.file("res") + " --multi-target-duration 1e300", steps);
+  EXPECT_FALSE(fs::exists(dir.path / "t.json")) << "refused before any output";
 }
 
 }  // namespace
