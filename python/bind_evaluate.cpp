@@ -76,6 +76,7 @@ std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, con
                                   const py::kwargs& settings) {
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
   const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate_many");
+  check_threads(threads, "evovox.evaluate_many");
   for (std::size_t i = 0; i < robots.size(); ++i)
     task::check_evaluation(robots[i], medium, config, task::WorkLimits{}, "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
   std::vector<task::EvaluationResult> results(robots.size());

@@ -1,11 +1,13 @@
 // Experiments and reports (docs/python.md, "Experiments"): what `evovox evolve` and `evovox
 // report` run, from the same library calls, with the GIL released while they run.
+#include <cmath>
 #include <optional>
 #include <vector>
 
 #include <pybind11/stl.h>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "experiment/experiment.h"
 #include "experiment/launch.h"
 #include "module.h"
@@ -39,6 +41,7 @@ double stop_after_of(const py::object& v) {
 
 py::dict evolve(const std::optional<std::string>& config, const std::optional<std::string>& out, const py::dict& set,
                 int threads, bool resume, const py::object& stop_after) {
+  check_threads(threads, "evovox.evolve");
   const experiment::NamedConfig named = experiment::load_config_or_quick(config.value_or(""), overrides_of(set));
   experiment::check_evaluation_work(named.config, threads, task::WorkLimits{});
   experiment::ExperimentOptions options;
@@ -69,7 +72,12 @@ py::dict report(const std::string& folder, const std::vector<std::string>& repla
   report::ReportOptions options;
   options.replays = replays;
   options.record = record;
-  if (multi_target_duration) options.multi_target_duration = *multi_target_duration;
+  if (multi_target_duration) {
+    const double v = *multi_target_duration;
+    if (!(std::isfinite(v) && v >= 0))  // as the CLI's --multi-target-duration
+      throw InputError("evovox.report: multi_target_duration: expected a finite number >= 0, got " + format_double(v));
+    options.multi_target_duration = v;
+  }
   report::ReportFiles r;
   {
     py::gil_scoped_release release;

@@ -1,6 +1,8 @@
 // `import evovox` (docs/python.md): the module, its exceptions and its version. The library's error
 // types become Python's: InputError -> ValueError (the message the CLI prints), OutputError ->
 // OSError; divergence in Simulation -> evovox.DivergedError, a RuntimeError.
+#include <filesystem>
+
 #include "base/error.h"
 #include "module.h"
 
@@ -16,6 +18,8 @@ PYBIND11_MODULE(evovox, m) {
     } catch (const evovox::InputError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const evovox::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const std::filesystem::filesystem_error& e) {  // a path the file system refused, as the CLI's status 3
       PyErr_SetString(PyExc_OSError, e.what());
     }
   });

@@ -40,6 +40,10 @@ toml::table settings_table(const py::dict& settings, const std::string& source);
 // One value as TOML text, for a KEY=VALUE override (evolve's `set`).
 std::string settings_text(const py::handle& value, const std::string& source, const std::string& key);
 
+// A threads= argument: 0 (every hardware thread) or a count, as the CLI's --threads; else an
+// InputError naming `source`.
+void check_threads(int threads, const std::string& source);
+
 // The task config of keyword task settings over a scenario ("paper", "multi-target" or a .toml
 // file), read by the scenario file's key table (task/task_keys.h); `source` names the call.
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source);

@@ -72,6 +72,12 @@ std::string settings_text(const py::handle& value, const std::string& source, co
   return node_text(*node_of(value, source, key, 1));
 }
 
+void check_threads(int threads, const std::string& source) {
+  if (threads < 0)
+    throw InputError(source + ": threads: expected a whole number >= 1 (or 0: every hardware thread), got " +
+                     std::to_string(threads));
+}
+
 task::TaskConfig task_config(const py::dict& settings, const std::string& scenario, const std::string& source) {
   return task::task_config_from_toml(settings_table(settings, source), source, task::load_scenario(scenario));
 }

@@ -50,7 +50,7 @@ void print_stats(const DevelopOptions& o, const experiment::ExperimentConfig& co
 // The config of --config and --set; develop uses the growth, the materials and, to --evaluate,
 // the environments and the task.
 experiment::ExperimentConfig develop_config(const DevelopOptions& o) {
-  experiment::ExperimentConfig config = load_config(o.config);
+  experiment::ExperimentConfig config = load_config(o.config, {}, {}, !o.evaluate_envs.empty());
   std::vector<std::string> used = {"develop.", "materials."};
   if (!o.evaluate_envs.empty()) used.insert(used.end(), {"environment.", "task."});
   check_sets_used(o.config, used, "develop",

@@ -1,4 +1,5 @@
 // evovox simulate SCENE.vxa: run a VXA scene, optionally recording body and voxel trajectories.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,14 +39,17 @@ struct Recorders {
   void sample(const physics::Model& m, const physics::State& st) {
     if (bodies) {
       const auto com = physics::body_centres(m, st);
-      for (int b = 0; b < m.n_bodies; ++b)
-        std::fprintf(bodies->get(), "%.9f,%d,%.9e,%.9e,%.9e\n", st.t, m.body_label[b], com[b].x,
-                     com[b].y, com[b].z);
+      for (int b = 0; b < m.n_bodies; ++b) row(*bodies, st.t, m.body_label[b], com[b].x, com[b].y, com[b].z);
     }
     if (voxels)
       for (int i = 0; i < m.n_voxels; ++i)
-        std::fprintf(voxels->get(), "%.9f,%d,%.9e,%.9e,%.9e\n", st.t, m.lattice_index[i],
-                     st.position[i].x, st.position[i].y, st.position[i].z);
+        row(*voxels, st.t, m.lattice_index[i], st.position[i].x, st.position[i].y, st.position[i].z);
+  }
+  // Through AtomicFile::write, which keeps the reason of a failed write (a full disk).
+  static void row(io::AtomicFile& file, double t, int id, double x, double y, double z) {
+    char line[128];
+    const int n = std::snprintf(line, sizeof line, "%.9f,%d,%.9e,%.9e,%.9e\n", t, id, x, y, z);
+    file.write(line, static_cast<std::size_t>(std::min<int>(n, sizeof line - 1)));
   }
 };
 

@@ -13,11 +13,11 @@ void add_config_options(CLI::App* cmd, ConfigOptions& options, const std::string
 }
 
 experiment::ExperimentConfig load_config(const ConfigOptions& options, const std::vector<std::string>& extra,
-                                         const experiment::ExperimentConfig& base) {
+                                         const experiment::ExperimentConfig& base, bool task_used) {
   std::vector<std::string> overrides = options.sets;
   overrides.insert(overrides.end(), extra.begin(), extra.end());
-  if (options.config.empty()) return experiment::parse_experiment("", "(defaults)", overrides, base);
-  return experiment::load_experiment(options.config, overrides, base);
+  if (options.config.empty()) return experiment::parse_experiment("", "(defaults)", overrides, base, task_used);
+  return experiment::load_experiment(options.config, overrides, base, task_used);
 }
 
 void check_sets_used(const ConfigOptions& options, const std::vector<std::string>& used, const std::string& command,

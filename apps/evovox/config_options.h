@@ -20,9 +20,9 @@ void add_config_options(CLI::App* cmd, ConfigOptions& options, const std::string
 
 // The config of --config (or, without one, the defaults of docs/model.md) with the --set overrides
 // and then `extra` ("KEY=VALUE" each) applied; `base` holds the values before the file is read.
-// Errors name the file or the --set (InputError).
+// Errors name the file or the --set (InputError). `task_used`: as experiment::load_experiment.
 experiment::ExperimentConfig load_config(const ConfigOptions& options, const std::vector<std::string>& extra = {},
-                                         const experiment::ExperimentConfig& base = {});
+                                         const experiment::ExperimentConfig& base = {}, bool task_used = true);
 
 // Refuses a --set whose key lies outside the sections `used` ("develop.", "task.", ...), which the
 // command would ignore; `why` says what the command does instead.

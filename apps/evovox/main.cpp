@@ -1,8 +1,11 @@
 // evovox: evolves voxel soft robots. Subcommands live in cmd_*.cpp.
+#include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <exception>
 #include <new>
 #include <sstream>
+#include <system_error>
 
 #include "commands.h"
 #include "exec/mpi_backend.h"
@@ -33,6 +36,20 @@ int report(const char* what, const std::exception& e, bool quiet, int code) {
   return code;
 }
 
+// A file system that refuses an operation on a path (too long, read-only, full, no permission)
+// is an output that cannot be written, not a bug: the std::filesystem calls that throw are the
+// ones on the results folders and outputs (the readers report their files as InputError).
+bool refused_by_file_system(const std::filesystem::filesystem_error& e) {
+  static const std::errc refusals[] = {std::errc::filename_too_long, std::errc::permission_denied,
+                                       std::errc::operation_not_permitted, std::errc::read_only_file_system,
+                                       std::errc::no_space_on_device, std::errc::not_a_directory,
+                                       std::errc::too_many_symbolic_link_levels, std::errc::is_a_directory,
+                                       std::errc::file_exists, std::errc::io_error};
+  for (const std::errc r : refusals)
+    if (e.code() == r) return true;
+  return e.code().value() == EDQUOT;
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"evovox: co-evolve soft robot bodies and brains in a voxel physics engine"};
   app.require_subcommand(1);
@@ -55,6 +72,10 @@ int run(int argc, char** argv) {
     return report("error", e, quiet, kExitOutput);
   } catch (const evovox::InUseError& e) {
     return report("error", e, quiet, kExitInUse);
+  } catch (const std::filesystem::filesystem_error& e) {
+    if (!refused_by_file_system(e)) return report("internal error", e, quiet, kExitInternal);
+    const evovox::OutputError refused(e.path1().string() + ": " + e.code().message());
+    return report("error", refused, quiet, kExitOutput);
   } catch (const std::bad_alloc& e) {
     return report("error: out of memory", e, quiet, kExitInternal);
   } catch (const std::exception& e) {

@@ -1,7 +1,7 @@
 """Python's arguments checked as the program checks them (docs/reliability.md, "Input" and
 "Limits"; issue 33): settings nested past the one limit (or holding themselves) and integers
-beyond 64 bits raise ValueError, not a crash or a RuntimeError; durations and loop bounds are
-refused with the CLI's limits before any work."""
+beyond 64 bits raise ValueError, not a crash or a RuntimeError; threads, durations and loop bounds
+are refused with the CLI's limits before any work."""
 import math
 import random
 import re
@@ -88,6 +88,20 @@ def test_generated_settings_are_converted_or_refused_never_a_crash(robot):
             evovox.evaluate(robot, not_a_key=value)
         with pytest.raises(ValueError):
             evovox.evolve(out="unused", set={"not.a_key": value})
+
+
+def test_threads_are_refused_as_the_cli_refuses_them(robot, tmp_path):
+    with pytest.raises(ValueError, match="threads: expected a whole number >= 1"):
+        evovox.evaluate_many([robot], threads=-1)
+    with pytest.raises(ValueError, match="threads: expected a whole number >= 1"):
+        evovox.evolve(out=str(tmp_path / "out"), threads=-1)
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("duration", [math.nan, -1.0, math.inf])
+def test_report_multi_target_duration_is_finite_and_non_negative(tmp_path, duration):
+    with pytest.raises(ValueError, match="multi_target_duration: expected a finite number >= 0"):
+        evovox.report(str(tmp_path), multi_target_duration=duration)
 
 
 def test_endless_work_is_refused_before_it_starts(robot):

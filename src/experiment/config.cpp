@@ -200,6 +200,7 @@ struct Context {
   std::string source;
   std::set<std::string> overridden;  // keys set by --set
   std::map<std::string, std::string> assignments;  // key -> "KEY=VALUE" as given
+  bool task_used = true;  // false: the boxes are not checked against the design space
   std::string where(const std::string& key, const toml::node& n) const {
     if (const auto it = assignments.find(key); it != assignments.end()) return "--set " + it->second;
     const auto line = n.source().begin.line;
@@ -321,7 +322,7 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
   named_by_origin(ctx, [&] { develop::validate(c.develop); });
   named_by_origin(ctx, [&] { validate(effective_afp(c), "", "evolution."); });
   named_by_origin(ctx, [&] { task::validate(c.task, "", "task."); });
-  check_task_geometry(c, ctx);
+  if (ctx.task_used) check_task_geometry(c, ctx);
 }
 
 // The keys of `root` over `base` (the defaults unless given), every value and the whole checked.
@@ -336,7 +337,8 @@ ExperimentConfig configure(const toml::table& root, const Context& ctx, const Ex
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
-                                  const std::vector<std::string>& overrides, const ExperimentConfig& base) {
+                                  const std::vector<std::string>& overrides, const ExperimentConfig& base,
+                                  bool task_used) {
   toml::table root;
   try {
     root = parse_toml(text, source);
@@ -347,6 +349,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   }
   Context ctx;
   ctx.source = source;
+  ctx.task_used = task_used;
   for (const std::string& o : overrides) apply_override(root, o, ctx);
   ExperimentConfig c = configure(root, ctx, base);
   c.overrides = overrides;
@@ -360,8 +363,8 @@ ExperimentConfig experiment_from_toml(const toml::table& root, const std::string
 }
 
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides,
-                                 const ExperimentConfig& base) {
-  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base);
+                                 const ExperimentConfig& base, bool task_used) {
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base, task_used);
 }
 
 // ---- writing ------------------------------------------------------------------------------------

@@ -76,13 +76,14 @@ std::vector<physics::Environment> condition_environments(const ExperimentConfig&
 // Reads `path` and applies `overrides` ("KEY=VALUE" each; VALUE in TOML syntax, or a bare word
 // taken as a string, or for a list of strings a comma-separated list). Throws InputError. `base`
 // holds the value of every key the file and the overrides leave alone (evovox evaluate's
-// --scenario gives the [task] this way).
+// --scenario gives the [task] this way). Without `task_used` (evovox develop, which grows and
+// evaluates nothing) the task's boxes are not checked against develop.design_size.
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides = {},
-                                 const ExperimentConfig& base = ExperimentConfig());
+                                 const ExperimentConfig& base = ExperimentConfig(), bool task_used = true);
 // The same from TOML text; `source` names it in messages.
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
                                   const std::vector<std::string>& overrides = {},
-                                  const ExperimentConfig& base = ExperimentConfig());
+                                  const ExperimentConfig& base = ExperimentConfig(), bool task_used = true);
 
 // The same from a table laid out as a config file (built in code: the Python module's keyword
 // settings, docs/python.md); `source` names it in messages.

@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
+#include <limits.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -84,9 +85,19 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   }
 }
 
+// TARGET.tmp-PID-N, the target's name cut so that the whole stays within NAME_MAX (255 bytes): a
+// valid name of 250 bytes gets a temporary of its own too (the PID and counter keep it unique).
+std::string temp_name(const std::string& target) {
+  const std::string suffix = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
+  const fs::path p = target;
+  std::string name = p.filename().string();
+  if (name.size() + suffix.size() > NAME_MAX) name.resize(NAME_MAX - suffix.size());
+  return (p.parent_path() / (name + suffix)).string();
+}
+
 void AtomicFile::open_temporary() {
   check_folder(path_, target_);
-  temp_path_ = target_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(temp_counter++);
+  temp_path_ = temp_name(target_);
   const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) refuse_output(path_, std::string("cannot create file: ") + std::strerror(errno));
   temp_slot_ = remember_temp_file(temp_path_);
@@ -127,12 +138,19 @@ AtomicFile::~AtomicFile() {
   forget_temp_file(temp_slot_);
 }
 
-void AtomicFile::write(const std::string& text) { std::fwrite(text.data(), 1, text.size(), file_); }
+// The errno of the first failed write is kept: by commit() stdio knows only that one failed
+// (a full disk would read "Input/output error").
+void AtomicFile::write(const char* data, std::size_t size) {
+  if (std::fwrite(data, 1, size, file_) != size && write_errno_ == 0) write_errno_ = errno ? errno : EIO;
+}
+
+void AtomicFile::write(const std::string& text) { write(text.data(), text.size()); }
 
 void AtomicFile::commit() {
   const bool in_place = temp_path_.empty();
   // A device or FIFO has nothing to sync (fsync on /dev/null fails with EINVAL).
   int err = close_written(std::exchange(file_, nullptr), !in_place);
+  if (err != 0 && write_errno_ != 0) err = write_errno_;
   if (err == 0 && !in_place && std::rename(temp_path_.c_str(), target_.c_str()) != 0) err = errno;
   if (err != 0 && !in_place) std::remove(temp_path_.c_str());
   forget_temp_file(temp_slot_);

@@ -6,6 +6,7 @@
 // FIFO is written through, in place: nothing there can be replaced. A directory, a block device
 // or a socket is refused. Every failure is an OutputError naming the path.
 #pragma once
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
@@ -20,6 +21,7 @@ class AtomicFile {
 
   std::FILE* get() { return file_; }
   void write(const std::string& text);
+  void write(const char* data, std::size_t size);
   void commit();  // throws OutputError on a write, sync or rename failure
 
  private:
@@ -28,6 +30,7 @@ class AtomicFile {
   std::string path_, target_, temp_path_;  // target_: the link's final target; temp_path_ empty: in place
   std::FILE* file_ = nullptr;
   int temp_slot_ = -1;
+  int write_errno_ = 0;  // of the first failed write
 };
 
 // Writes `text` to `path` atomically.

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <unordered_map>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "fluid_model.h"
 
 namespace evovox::physics {
@@ -15,8 +17,43 @@ namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw InputError(what); }
 
+// A number the engine's arithmetic cannot hold (Lattice_Dim 1e300, GravAcc -1e308, a phase of
+// 1e308 radians) is bad input, refused here, not a divergence at step 0 (docs/reliability.md).
+bool holds(double v) { return std::isfinite(v) && std::isfinite(static_cast<Real>(v)); }
+
+void check_holds(double v, const std::string& what) {
+  if (!holds(v)) fail(what + " must be a finite number in the engine's precision, got " + format_double(v));
+}
+
+void check_settings_hold(const Settings& st) {
+  check_holds(st.voxel_size, "voxel size");
+  check_holds(st.dt_frac, "DtFrac");
+  check_holds(st.gravity_acc, "gravity");
+  check_holds(st.temp_period, "temperature period");
+  check_holds(st.temp_offset, "temperature offset");
+  check_holds(st.collision_margin, "collision margin");
+  for (const double zeta : {st.bond_damping, st.collision_damping, st.global_damping}) check_holds(zeta, "a damping ratio");
+  check_holds(st.fluid.density, "fluid density");
+  check_holds(st.fluid.drag_coefficient, "fluid drag coefficient");
+  check_holds(st.fluid.viscosity, "fluid viscosity");
+}
+
+// A voxel's mass, moment of inertia and stiffness, from the material and the voxel size, must be
+// positive numbers the engine can hold (a density of 1e-300 makes a mass of 0).
+void check_voxel_of(const Material& mat, double s, const std::string& where) {
+  const double mass = mat.density * s * s * s, inertia = mass * s * s / 6.0, stiffness = mat.youngs_modulus * s;
+  for (const auto& [v, name] : {std::pair{mass, "mass (density x voxel size^3)"},
+                                std::pair{inertia, "moment of inertia (mass x voxel size^2 / 6)"},
+                                std::pair{stiffness, "stiffness (Young's modulus x voxel size)"}}) {
+    if (!(holds(v) && static_cast<Real>(v) > 0))
+      fail(where + ": a voxel's " + name + " is " + format_double(v) + ", not a positive finite number");
+  }
+  check_holds(mat.cte, where + ": CTE");
+}
+
 void validate(const SceneDef& scene) {
   const Settings& st = scene.settings;
+  check_settings_hold(st);
   if (!(st.voxel_size > 0)) fail("voxel size must be > 0, got " + std::to_string(st.voxel_size));
   if (!(st.dt_frac > 0)) fail("DtFrac must be > 0, got " + std::to_string(st.dt_frac));
   if (st.bond_damping < 0 || st.collision_damping < 0 || st.global_damping < 0)
@@ -35,6 +72,12 @@ void validate(const SceneDef& scene) {
       fail(where + ": Poisson ratio must be 0 (volume effects are not modelled), got " +
            std::to_string(mat.poisson_ratio));
     if (mat.mu_static < 0 || mat.mu_kinetic < 0) fail(where + ": friction must be >= 0");
+    check_holds(mat.mu_static + mat.mu_kinetic, where + ": friction");
+    check_voxel_of(mat, st.voxel_size, where);
+  }
+  for (size_t i = 0; i < scene.voxels.size(); ++i) {
+    check_holds(scene.voxels[i].amplitude, "voxel " + std::to_string(i) + ": actuation amplitude");
+    check_holds(scene.voxels[i].phase, "voxel " + std::to_string(i) + ": actuation phase");
   }
   if (scene.voxels.empty()) fail("the scene has no voxels");
 }
@@ -261,6 +304,11 @@ Model compile(const SceneDef& scene) {
   if (scene.settings.collisions) find_hop_exceptions(m, scene.lattice);
 
   m.dt = scene.settings.dt_frac * recommended_dt(m);
+  // Gravity that would pass the speed of light within one step is no physics (GravAcc -1e308).
+  constexpr double kSpeedOfLight = 299792458.0;  // m/s
+  if (scene.settings.gravity && std::abs(scene.settings.gravity_acc) * m.dt > kSpeedOfLight)
+    fail("gravity " + format_double(scene.settings.gravity_acc) + " m/s^2 would pass the speed of light within one step of " +
+         format_double(m.dt) + " s");
   const double zeta_int = scene.settings.bond_damping;
   // Per link rather than per voxel, so that stage_links reads them in order.
   for (int l = 0; l < m.n_links(); ++l) {

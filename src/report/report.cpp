@@ -247,7 +247,7 @@ fs::path open_folder(const std::string& dir) {
   std::error_code ec;
   fs::remove_all(tmp, ec);
   if (!fs::create_directories(tmp, ec) || ec)
-    throw InputError(tmp.string() + ": cannot create the folder (" + ec.message() + ")");
+    throw OutputError(tmp.string() + ": cannot create the folder (" + ec.message() + ")");
   return tmp;
 }
 
@@ -313,7 +313,7 @@ void add_recordings(Report& r) {
   const fs::path traj_dir = r.tmp / "trajectories";
   std::error_code ec;
   fs::create_directories(traj_dir, ec);
-  if (ec) throw InputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
+  if (ec) throw OutputError(traj_dir.string() + ": cannot create the folder (" + ec.message() + ")");
   r.evaluated = record(r.plan, traj_dir.string(), r.options.threads);
   r.page.recordings = recordings_table(r.plan, r.evaluated);
   for (const Recording& rec : r.plan) {
@@ -418,13 +418,13 @@ void swap_into_place(const std::string& dir, TempDir& tmp, const fs::path& out) 
   fs::remove_all(old, ec);
   if (fs::exists(out)) {
     fs::rename(out, old, ec);
-    if (ec) throw InputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
+    if (ec) throw OutputError(out.string() + ": cannot replace the old report (" + ec.message() + ")");
   }
   fs::rename(tmp.path, out, ec);
   if (ec) {
     std::error_code ec2;
     if (fs::exists(old)) fs::rename(old, out, ec2);
-    throw InputError(out.string() + ": cannot write the report (" + ec.message() + ")");
+    throw OutputError(out.string() + ": cannot write the report (" + ec.message() + ")");
   }
   tmp.keep = true;
   fs::remove_all(old, ec);

@@ -1,15 +1,18 @@
 #include "report/video.h"
 
 #include <signal.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cstring>
 #include <sstream>
 
 #include "io/atomic_file.h"
@@ -127,6 +130,10 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
   if (!written || status != 0 || !fs::is_regular_file(tmp)) {
     std::string message = slurp(log);
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
+    // On a full disk ffmpeg's own message is lost with its log: an output that cannot be written.
+    struct statvfs space {};
+    if (message.empty() && ::statvfs(dir.c_str(), &space) == 0 && space.f_bavail == 0)
+      throw OutputError(path + ": ffmpeg failed: " + std::strerror(ENOSPC));
     throw InputError(path + ": ffmpeg failed" +
                          (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
                          (message.empty() ? std::string() : ": " + message));

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/run_command.h"
@@ -143,6 +144,70 @@ TEST(WorkLimits, DegenerateNumbersArePastTheLimitNotZeroWork) {
   fs::copy(source_file("tests/data/report/experiment"), dir.path / "res", fs::copy_options::recursive);
   expect_refused("report " + dir.file("res") + " --multi-target-duration 1e300", steps);
   EXPECT_FALSE(fs::exists(dir.path / "t.json")) << "refused before any output";
+}
+
+// ---- statuses and messages (docs/reliability.md, "Exit codes") ----------------------------------
+
+TEST(ExitCodes, APathTooLongIsAnOutputErrorAndALongValidNameWorks) {
+  ScratchDir dir("in-names");
+  const CommandResult r = run_evovox("evolve --config " + source_file("configs/quick.toml") + " --out " +
+                                     dir.file(std::string(300, 'a')));
+  EXPECT_EQ(r.exit_code, 3) << r.output.substr(0, 400);
+  EXPECT_TRUE(contains(r.output, "File name too long")) << r.output.substr(0, 400);
+  // 250 bytes is a valid name; its temporary PATH.tmp-PID-N would pass 255.
+  for (const std::string ext : {".json", ".vxa"}) {
+    const std::string name = dir.file(std::string(250 - ext.size(), 'b') + ext);
+    const CommandResult w = run_evovox("develop --seed 1 " + std::string(ext == ".json" ? "-o " : "--vxa ") + name);
+    EXPECT_EQ(w.exit_code, 0) << w.output.substr(0, 400);
+    EXPECT_TRUE(fs::is_regular_file(name)) << name;
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 2) << "no temporary left";
+}
+
+TEST(ExitCodes, AFailedWriteNamesItsReasonNotInputOutputError) {
+  ScratchDir dir("in-full");
+  // A file-size limit fails the write as a full disk does, with its own errno (EFBIG); SIGXFSZ
+  // ignored, so that the write returns the error. The reason used to be lost: "Input/output error".
+  const CommandResult r = run_command("bash -c 'trap \"\" XFSZ; ulimit -f 1; " + std::string(EVOVOX_BINARY) +
+                                      " develop --seed 1 --vxa " + dir.file("big.vxa") + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.output, "big.vxa: cannot write file: File too large")) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir.path)) << "the temporary is removed";
+  const CommandResult full = run_evovox("develop --seed 1 --vxa /dev/full");
+  EXPECT_EQ(full.exit_code, 3) << full.output;
+  EXPECT_TRUE(contains(full.output, "/dev/full: cannot write file: No space left on device")) << full.output;
+}
+
+std::string scene_with(const std::string& from, const std::string& to) {
+  std::string text = read_text(kScene);
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+TEST(ExitCodes, APhysicallyImpossibleSceneIsBadInputNotADivergence) {
+  ScratchDir dir("in-physics");
+  const std::pair<std::string, std::string> cases[] = {
+      {"<Lattice_Dim>0.02</Lattice_Dim>", "<Lattice_Dim>1e300</Lattice_Dim>"},
+      {"<GravAcc>-9.81</GravAcc>", "<GravAcc>-1e308</GravAcc>"},
+      {"0.0,0.25,0.0,0.0,0.5,-0.125", "0.0,1e308,0.0,0.0,0.5,-0.125"},
+      {"<Density>1100</Density>", "<Density>1e-300</Density>"},
+  };
+  for (const auto& [from, to] : cases) {
+    write_file(dir.file("s.vxa"), scene_with(from, to));
+    const CommandResult r = run_evovox("simulate " + dir.file("s.vxa"));
+    EXPECT_EQ(r.exit_code, 1) << to << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "evovox: error: " + dir.file("s.vxa") + ": ")) << to << "\n" << r.output;
+    EXPECT_FALSE(contains(r.output, "diverged")) << r.output;
+  }
+}
+
+TEST(ExitCodes, DevelopAloneIsNotRefusedForTheTasksBox) {
+  const CommandResult r = run_evovox("develop --seed 1 --set develop.design_size=31");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // With --evaluate the task is used, and its box checked.
+  const CommandResult e = run_evovox("develop --seed 1 --set develop.design_size=31 --evaluate ground");
+  EXPECT_EQ(e.exit_code, 1) << e.output;
+  EXPECT_TRUE(contains(e.output, "overlaps the design space")) << e.output;
 }
 
 }  // namespace
