@@ -1,8 +1,10 @@
 // A deterministic mutation fuzzer over evovox's readers (docs/reliability.md, "Input"): the VXA
-// reader, robot, genome and trajectory files, the experiment config and the scenario file. Each
-// reader gets mutated copies of the project's own files (tests/data, configs, bench): bytes
-// flipped, inserted, deleted, repeated, spliced, and tokens that broke readers before (deep
-// nesting, 1e400, 4294967299, nan). Every input must parse or throw InputError; any other
+// reader and its VXD overlays, robot, genome, trajectory and checkpoint files, the experiment
+// config, a --set value, the scenario file and a run's results CSV (Python's conversion of
+// settings has its generated inputs in python/tests/test_inputs.py). Each reader gets mutated
+// copies of the project's own files (tests/data, configs, bench): bytes flipped, inserted,
+// deleted, repeated, spliced, and tokens that broke readers before (deep nesting of brackets,
+// elements and dotted keys, 1e400, 4294967299, nan). Every input must parse or throw InputError; any other
 // exception fails the run (exit 1, the input saved as fuzz-failure-READER-N), and a crash or a
 // sanitizer report ends it. Fixed seed: the same inputs every run. Run by .ci/run under ASan+UBSan:
 //   evovox_fuzz SOURCE_DIR [--iterations N] [--max-seconds S]   (per reader; defaults 20000, 30)
@@ -21,11 +23,13 @@
 #include <vector>
 
 #include "develop/genome.h"
+#include "experiment/checkpoint.h"
 #include "experiment/config.h"
 #include "base/error.h"
 #include "io/genome_json.h"
 #include "io/robot_json.h"
 #include "io/vxa_read.h"
+#include "report/results_reader.h"
 #include "report/trajectory_file.h"
 #include "task/scenario_toml.h"
 
@@ -52,6 +56,16 @@ const std::vector<std::string> kTokens = {
     "<Voxel>", "</Voxel>", "<Layer><![CDATA[", "]]></Layer>", "[task]", "[[boxes]]", "centre = [0, 0]", "base = ",
     "\"cells\": [[", "\"weights\": [", "0.000000000000000000001", "1e308", "\xff\xfe", "'''", "\"\"\"", "#"};
 
+// What nests once per copy: JSON and TOML brackets, XML elements, TOML dotted keys.
+const std::vector<std::string> kNesting = {"[", "{", "<a>", "a.", "x = {"};
+
+std::string repeated(const std::string& unit, std::size_t n) {
+  std::string out;
+  out.reserve(unit.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += unit;
+  return out;
+}
+
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;
@@ -71,7 +85,7 @@ std::string mutate(std::string s, const std::string& other, Random& rng) {
       case 3: s.insert(at, s.substr(rng.below(s.size() + 1), rng.below(128))); break;
       case 4: s.insert(at, kTokens[rng.below(kTokens.size())]); break;
       case 5: s = s.substr(0, at) + other.substr(rng.below(other.size() + 1)); break;
-      default: s.insert(at, std::string(rng.below(4) ? 100 : 100000, "[{"[rng.below(2)])); break;
+      default: s.insert(at, repeated(kNesting[rng.below(kNesting.size())], rng.below(4) ? 70 : 100000)); break;
     }
     if (s.size() > (1u << 20)) s.resize(1u << 20);
   }
@@ -82,9 +96,20 @@ struct Reader {
   std::string name;
   std::vector<std::string> seeds;  // paths under the source folder
   std::function<void(const std::string& text, const std::string& file)> read;  // file: the text, on disk
+  std::vector<std::string> seed_texts = {};  // seeds made here (no such file in the tree)
 };
 
-std::vector<Reader> readers() {
+// A checkpoint as evolve writes it, of a run of two generations.
+std::string checkpoint_seed() {
+  experiment::Checkpoint c;
+  c.generation = 2;
+  c.files["generations.csv"] = {120, 0x1234};
+  c.population.emplace_back();
+  c.cache.emplace_back(0x42, exec::Evaluation{});
+  return experiment::checkpoint_text(c);
+}
+
+std::vector<Reader> readers(const fs::path& source) {
   return {
       {"vxa",
        {"tests/data/vxa/ascii.vxa", "tests/data/vxa/base64.vxa", "tests/data/vxa/zlib.vxa", "tests/data/vxa/fluid.vxa",
@@ -105,16 +130,36 @@ std::vector<Reader> readers() {
       {"scenario",
        {"configs/scenario-multi-target.toml"},
        [](const std::string&, const std::string& file) { task::read_scenario(file); }},
+      {"vxd",
+       {"tests/data/vxa/overlay_settings.vxd", "tests/data/vxa/overlay_structure.vxd", "tests/data/vxa/overlay_dtfrac.vxd"},
+       [source](const std::string&, const std::string& file) {
+         io::read_vxa((source / "tests/data/vxa/ascii.vxa").string(), {file});
+       }},
+      {"checkpoint",
+       {},
+       [](const std::string& text, const std::string&) { experiment::parse_checkpoint(text, "fuzz.json"); },
+       {checkpoint_seed()}},
+      {"set",
+       {},
+       [](const std::string& text, const std::string&) { experiment::parse_experiment("", "fuzz", {"task.duration=" + text}); },
+       {"1.5", "[1, 2.5]", "{a = 1}", "\"s\"", "[[1], [2, [3]]]"}},
+      {"results",
+       {"tests/data/report/experiment/ground/run-000/generations.csv"},
+       [](const std::string&, const std::string& file) {
+         report::read_run(fs::path(file).parent_path().string(), "ground", 0);
+       }},
   };
 }
 
 // Runs one reader over mutated inputs; false at the first input that ends in anything but
 // success or InputError.
 bool fuzz(const Reader& r, const fs::path& source, long iterations, double max_seconds, const fs::path& scratch) {
-  std::vector<std::string> seeds;
+  std::vector<std::string> seeds = r.seed_texts;
   for (const std::string& s : r.seeds) seeds.push_back(read_file(source / s));
   Random rng;
-  const std::string file = (scratch / ("input-" + r.name)).string();
+  // The results reader reads DIR/generations.csv of a run folder of its own.
+  fs::create_directories(scratch / r.name);
+  const std::string file = (scratch / r.name / (r.name == "results" ? "generations.csv" : "input")).string();
   const auto start = std::chrono::steady_clock::now();
   long done = 0, refused = 0;
   for (; done < iterations; ++done) {
@@ -154,9 +199,9 @@ int main(int argc, char** argv) {
   }
   const fs::path scratch = fs::temp_directory_path() / ("evovox-fuzz-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  std::printf("fuzz: inputs in %s (after a crash, input-READER there is the one that crashed it)\n", scratch.c_str());
+  std::printf("fuzz: inputs in %s (after a crash, READER/ there holds the one that crashed it)\n", scratch.c_str());
   bool ok = true;
-  for (const Reader& r : readers()) ok = ok && fuzz(r, argv[1], iterations, max_seconds, scratch);
+  for (const Reader& r : readers(argv[1])) ok = ok && fuzz(r, argv[1], iterations, max_seconds, scratch);
   fs::remove_all(scratch);
   return ok ? 0 : 1;
 }
