@@ -28,7 +28,7 @@ class Simulation {
 
   void step(long n) {
     if (n < 0) throw InputError("Simulation.step: n: expected a number >= 0, got " + std::to_string(n));
-    check_steps(static_cast<double>(n) * model_.dt, "Simulation.step");
+    task::check_step_count(static_cast<double>(n), task::WorkLimits{}, "Simulation.step");
     bool ok = !state_.divergence.diverged();
     {
       py::gil_scoped_release release;

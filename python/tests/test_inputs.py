@@ -119,6 +119,11 @@ def test_endless_work_is_refused_before_it_starts(robot):
     with pytest.raises(ValueError, match=r"Simulation.step: would take .* steps"):
         sim.step(10**15)
     assert sim.steps == 0
+    # A step of 0 s: n steps are n steps, whatever they simulate.
+    still = evovox.read_vxa(str(SCENE))
+    still.dt_frac = 1e-320
+    with pytest.raises(ValueError, match=r"Simulation.step: would take 1e\+15 steps"):
+        evovox.Simulation(still).step(10**15)
     scene = evovox.read_vxa(str(SCENE))
     with pytest.raises(ValueError, match="Scene.duration: expected a finite number >= 0, got inf"):
         scene.duration = math.inf

@@ -35,6 +35,13 @@ void check_steps(const WorkEstimate& e, const WorkLimits& limits, const std::str
   }
 }
 
+void check_step_count(double steps, const WorkLimits& limits, const std::string& what) {
+  if (!(steps <= limits.max_steps)) {
+    throw InputError(what + ": would take " + short_number(steps) + " steps, beyond the limit of " +
+                     short_number(limits.max_steps) + " steps (--max-steps)");
+  }
+}
+
 void check_memory(const WorkEstimate& e, const WorkLimits& limits, const std::string& what, int concurrent) {
   const double gib = e.bytes() * concurrent / double(1 << 30);
   if (!(gib <= limits.max_gib)) {

@@ -38,6 +38,8 @@ double smallest_dt(double max_youngs_modulus, double min_density, double voxel_s
 // Throws InputError "`what`: would take ... steps ..., beyond the limit of ... (--max-steps)";
 // every loop over steps is checked by it, with its dt known, before it starts.
 void check_steps(const WorkEstimate& estimate, const WorkLimits& limits, const std::string& what);
+// The same for a count of steps given as such (Python's Simulation.step(n)), whatever the dt.
+void check_step_count(double steps, const WorkLimits& limits, const std::string& what);
 // The same for memory ("... GiB ..., beyond the limit of ... (--max-memory)"), before the engine
 // takes it; `concurrent` evaluations at once multiply the memory.
 void check_memory(const WorkEstimate& estimate, const WorkLimits& limits, const std::string& what, int concurrent = 1);
