@@ -14,6 +14,7 @@
 #include "task/evaluate.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
+#include "task/work_limits.h"
 
 namespace evovox::python {
 
@@ -82,6 +83,8 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
   const Setting setting = setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate");
   const task::TaskConfig& config = setting.task;
   const physics::Environment& medium = setting.env;
+  task::check_evaluation(robot, medium, config, task::WorkLimits{}, "evovox.evaluate");
+  if (record) task::check_samples(config.duration, frame_rate, task::WorkLimits{}, "evovox.evaluate: frame_rate");
   Frames frames;
   task::EvaluationResult r;
   {
@@ -99,6 +102,9 @@ std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, con
   const Setting setting = setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate_many");
   const task::TaskConfig& config = setting.task;
   const physics::Environment& medium = setting.env;
+  check_threads(threads, "evovox.evaluate_many");
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    task::check_evaluation(robots[i], medium, config, task::WorkLimits{}, "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
   std::vector<task::EvaluationResult> results(robots.size());
   {
     py::gil_scoped_release release;

@@ -15,6 +15,7 @@
 #include "develop/materials.h"
 #include "base/text.h"
 #include "base/error.h"
+#include "base/toml_read.h"
 #include "io/text_file.h"
 #include "base/keys.h"
 #include "task/box_layout.h"
@@ -200,6 +201,7 @@ struct Context {
   std::string source;
   std::set<std::string> overridden;  // keys set by --set
   std::map<std::string, std::string> assignments;  // key -> "KEY=VALUE" as given
+  bool task_used = true;  // false: the boxes are not checked against the design space
   std::string where(const std::string& key, const toml::node& n) const {
     if (const auto it = assignments.find(key); it != assignments.end()) return "--set " + it->second;
     const auto line = n.source().begin.line;
@@ -254,7 +256,7 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
   toml::table parsed;
   const toml::node* node = nullptr;
   try {
-    parsed = toml::parse(std::string_view("v = " + value), std::string_view("--set"));
+    parsed = parse_toml("v = " + value, "--set " + key);
     node = parsed.get("v");
   } catch (const toml::parse_error&) {
     node = nullptr;
@@ -321,7 +323,7 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
   named_by_origin(ctx, [&] { develop::validate(c.develop); });
   named_by_origin(ctx, [&] { validate(effective_afp(c), "", "evolution."); });
   named_by_origin(ctx, [&] { task::validate(c.task, "", "task."); });
-  check_task_geometry(c, ctx);
+  if (ctx.task_used) check_task_geometry(c, ctx);
 }
 
 // The keys of `root` over `base` (the defaults unless given), every value and the whole checked.
@@ -336,10 +338,11 @@ ExperimentConfig configure(const toml::table& root, const Context& ctx, const Ex
 }  // namespace
 
 ExperimentConfig parse_experiment(const std::string& text, const std::string& source,
-                                  const std::vector<std::string>& overrides, const ExperimentConfig& base) {
+                                  const std::vector<std::string>& overrides, const ExperimentConfig& base,
+                                  bool task_used) {
   toml::table root;
   try {
-    root = toml::parse(std::string_view(text), std::string_view(source));
+    root = parse_toml(text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source + ":" + std::to_string(e.source().begin.line) + ":" +
                          std::to_string(e.source().begin.column) + ": not valid TOML: " +
@@ -347,6 +350,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
   }
   Context ctx;
   ctx.source = source;
+  ctx.task_used = task_used;
   for (const std::string& o : overrides) apply_override(root, o, ctx);
   ExperimentConfig c = configure(root, ctx, base);
   c.overrides = overrides;
@@ -360,8 +364,8 @@ ExperimentConfig experiment_from_toml(const toml::table& root, const std::string
 }
 
 ExperimentConfig load_experiment(const std::string& path, const std::vector<std::string>& overrides,
-                                 const ExperimentConfig& base) {
-  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base);
+                                 const ExperimentConfig& base, bool task_used) {
+  return parse_experiment(io::read_text_file(path, "the config file"), path, overrides, base, task_used);
 }
 
 // ---- writing ------------------------------------------------------------------------------------
