@@ -2,8 +2,6 @@
 // environments; optionally recording the trajectory for the viewer, or a video of it. --config and
 // --set choose the environments' and the task's keys, as for evolve (docs/evolve.md); the robot
 // file brings its own body, materials and voxel size.
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +17,7 @@
 #include "checks.h"
 #include "exit_codes.h"
 #include "io/atomic_file.h"
+#include "io/temp_folder.h"
 #include "io/robot_json.h"
 #include "experiment/config.h"
 #include "report/trajectory_file.h"
@@ -84,14 +83,12 @@ report::VideoOptions video_options(const EvaluateOptions& o) {
   return v;
 }
 
-// The trajectory that a video is made from when no --record file is asked for: removed at the end.
+// The trajectory that a video is made from when no --record file is asked for: in a private folder
+// of $TMPDIR (io/temp_folder.h), so that no file planted there is written through, removed at the
+// end and by SIGTERM, SIGINT or SIGHUP.
 struct TempTrajectory {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("evovox-video-" + std::to_string(::getpid()) + ".json")).string();
-  ~TempTrajectory() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
+  io::TempFolder folder{std::filesystem::temp_directory_path().string(), "evovox-video-", "--video"};
+  std::string path = folder.file("trajectory.json");
 };
 
 // The scene's checks name the robot "robot"; here its file is known.
@@ -147,10 +144,10 @@ int run_evaluate(const EvaluateOptions& o) {
     std::printf("robot: %s (%zu voxels, body hash %s)\n", o.robot_path.c_str(), robot.cells.size(),
                 hex64(develop::body_hash(robot.cells)).c_str());
   }
-  TempTrajectory temp;
+  const auto temp = video && o.record_path.empty() ? std::make_unique<TempTrajectory>() : nullptr;
   // The video is drawn from a recording: the --record file if asked for, else a temporary one at
   // the video's frame rate.
-  const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp.path : std::string();
+  const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp->path : std::string();
   const double frame_rate = !o.record_path.empty() ? o.frame_rate : vo.fps;
   bool diverged = false;
   for (const physics::Environment& env : envs) {

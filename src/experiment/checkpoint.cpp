@@ -182,6 +182,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   return parse_checkpoint(io::read_text_file(path, "the checkpoint"), path);
 }
 
-void write_checkpoint(const Checkpoint& c, const std::string& path) { io::write_file_atomic(path, checkpoint_text(c)); }
+// Inside a run folder: a link there is refused, not followed (docs/reliability.md, "Outputs").
+void write_checkpoint(const Checkpoint& c, const std::string& path) {
+  io::write_file_atomic(path, checkpoint_text(c), io::Links::Refuse);
+}
 
 }  // namespace evovox::experiment

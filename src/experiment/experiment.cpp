@@ -283,7 +283,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   lock_runs(run_dirs, true, locks);
   // Jobs of a job array (--run-index) write DIR/config.toml at the same time: each through a
   // temporary file of its own (io/atomic_file.h), renamed over the (identical) file.
-  io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved);
+  io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved, io::Links::Refuse);
 
   // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
   // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.

@@ -11,13 +11,18 @@
 
 #include "base/text.h"
 #include "base/error.h"
+#include "io/atomic_file.h"
 
 namespace evovox::experiment {
 
 namespace {
 [[noreturn]] void os_error(const std::string& path, const std::string& what) {
+  if (errno == ELOOP) io::refuse_link(path);  // O_NOFOLLOW: a link planted in the run folder
   throw InputError(path + ": cannot " + what + ": " + std::strerror(errno));
 }
+
+// Every file of a run folder is opened without following a link (docs/reliability.md, "Outputs").
+int open_here(const std::string& path, int flags) { return ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC, 0644); }
 }  // namespace
 
 ResultsFile::~ResultsFile() { close(); }
@@ -30,7 +35,7 @@ void ResultsFile::close() {
 void ResultsFile::create(const std::string& path, const std::string& header) {
   close();
   path_ = path;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd_ = open_here(path, O_WRONLY | O_CREAT | O_TRUNC);
   if (fd_ < 0) os_error(path, "create the file");
   mark_ = {0, kFnvOffset};
   append(header);
@@ -39,7 +44,7 @@ void ResultsFile::create(const std::string& path, const std::string& header) {
 void ResultsFile::resume(const std::string& path, const FileMark& mark) {
   close();
   path_ = path;
-  fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+  fd_ = open_here(path, O_RDWR);
   if (fd_ < 0) {
     if (errno == ENOENT) {
       throw InputError(path + ": missing, but the checkpoint says it holds " + std::to_string(mark.bytes) +
@@ -77,7 +82,7 @@ void ResultsFile::resume_rows(const std::string& path, int generation, const std
   path_ = path;
   std::string text;
   {
-    const int in = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    const int in = open_here(path, O_RDONLY);
     if (in < 0) {
       if (errno != ENOENT) os_error(path, "open the file");
       create(path, header);
@@ -107,7 +112,7 @@ void ResultsFile::resume_rows(const std::string& path, int generation, const std
     if (std::sscanf(text.c_str() + keep, "%ld", &g) != 1 || g > generation) break;
     keep = end + 1;
   }
-  fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
+  fd_ = open_here(path, O_RDWR);
   if (fd_ < 0) os_error(path, "open the file");
   if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0) os_error(path, "truncate the file");
   if (::lseek(fd_, static_cast<off_t>(keep), SEEK_SET) < 0) os_error(path, "seek in the file");

@@ -314,7 +314,7 @@ void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, c
           fs::create_directories(folder);
           char name[32];
           std::snprintf(name, sizeof name, "gen-%04d.json", g);
-          io::write_file_atomic((folder / name).string(), text);
+          io::write_file_atomic((folder / name).string(), text, io::Links::Refuse);
         }
       }
       last_best_[k] = static_cast<std::int64_t>(best.id);
@@ -381,7 +381,8 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
   }
   io::write_file_atomic(path("config.toml"),
                         spec_.config_text + "\n# this run: condition " + to_string(spec_.condition) + ", run " +
-                            std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n");
+                            std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n",
+                        io::Links::Refuse);
   out.first_generation = afp_.generation() + 1;
   if (out.first_generation <= spec_.generations && !(stop && stop->load())) record_segment(out.first_generation);
   if (observer_) observer_->on_start(spec_, out.first_generation);

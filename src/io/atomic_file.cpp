@@ -68,14 +68,38 @@ int close_written(std::FILE* file, bool sync) {
   return err;
 }
 
+// The permissions, owner and group of the file replaced, given to its replacement: a 0600 file
+// stays 0600. The owner first (chown may clear set-id bits); a process that may not give the file
+// to its owner (not root) leaves it its own.
+void keep_mode_and_owner(int fd, const std::string& target) {
+  struct stat old {};
+  if (::stat(target.c_str(), &old) != 0 || !S_ISREG(old.st_mode)) return;
+  if (::fchown(fd, old.st_uid, old.st_gid) != 0 && ::fchown(fd, static_cast<uid_t>(-1), old.st_gid) != 0) {
+    // Not permitted: the process's own owner and group, as for a new file.
+  }
+  if (::fchmod(fd, old.st_mode & 07777) != 0) {
+    // A file system without permissions (a FAT stick): the replacement has the default ones.
+  }
+}
+
+bool is_link(const std::string& path) {
+  struct stat info {};
+  return ::lstat(path.c_str(), &info) == 0 && S_ISLNK(info.st_mode);
+}
+
 }  // namespace
+
+void refuse_link(const std::string& path) {
+  refuse_output(path, "is a symbolic link; a file inside a results folder is not written through a link (remove it)");
+}
 
 void check_output_path(const std::string& path, const std::string& what) {
   if (path.empty()) throw OutputError(what + ": expected a file name");
   if (kind_of(path) == Kind::Replace) check_folder(path, link_target(path));
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, Links links) : path_(std::move(path)) {
+  if (links == Links::Refuse && is_link(path_)) refuse_link(path_);
   if (kind_of(path_) == Kind::InPlace) {
     open_in_place();
   } else {
@@ -90,6 +114,7 @@ void AtomicFile::open_temporary() {
   const int fd = ::open(temp_path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) refuse_output(path_, std::string("cannot create file: ") + std::strerror(errno));
   temp_slot_ = remember_temp_file(temp_path_);
+  keep_mode_and_owner(fd, target_);
   file_ = ::fdopen(fd, "wb");
   if (!file_) {
     ::close(fd);
@@ -139,8 +164,8 @@ void AtomicFile::commit() {
   if (err != 0) refuse_output(path_, std::string("cannot write file: ") + std::strerror(err));
 }
 
-void write_file_atomic(const std::string& path, const std::string& text) {
-  AtomicFile f(path);
+void write_file_atomic(const std::string& path, const std::string& text, Links links) {
+  AtomicFile f(path, links);
   f.write(text);
   f.commit();
 }

@@ -4,16 +4,23 @@
 // signal: io/temp_files.h), the temporary file is removed and PATH is untouched. A symbolic link
 // is followed: its final target is replaced, the link kept. A character device (/dev/null) or a
 // FIFO is written through, in place: nothing there can be replaced. A directory, a block device
-// or a socket is refused. Every failure is an OutputError naming the path.
+// or a socket is refused. Every failure is an OutputError naming the path. A file that is replaced
+// keeps its permissions and, where the process may set it, its owner and group.
+//
+// Links::Refuse is for the files inside a results folder, which the user did not name one by one
+// (checkpoints, configs, best robots): a symbolic link there is refused, never followed, so a link
+// planted in a shared folder cannot make evovox replace the file it points to.
 #pragma once
 #include <cstdio>
 #include <string>
 
 namespace evovox::io {
 
+enum class Links { Follow, Refuse };
+
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // throws OutputError if it cannot be created
+  explicit AtomicFile(std::string path, Links links = Links::Follow);  // throws OutputError if it cannot be created
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -31,7 +38,11 @@ class AtomicFile {
 };
 
 // Writes `text` to `path` atomically.
-void write_file_atomic(const std::string& path, const std::string& text);
+void write_file_atomic(const std::string& path, const std::string& text, Links links = Links::Follow);
+
+// The OutputError for a symbolic link where a results folder's file must be (Links::Refuse; the
+// results files and locks, opened with O_NOFOLLOW, give ELOOP).
+[[noreturn]] void refuse_link(const std::string& path);
 
 // Checks, before any work, that `path` can be written as above: throws OutputError if it names a
 // directory or a block device or socket, or if its folder is missing or not writable. `what`

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "base/error.h"
+#include "io/atomic_file.h"
 #include "io/temp_files.h"
 
 namespace evovox::io {
@@ -48,7 +49,9 @@ bool still_linked(int fd, const std::string& path) {
 FolderLock::FolderLock(std::string folder) : folder_(std::move(folder)) {
   const std::string path = lock_path(folder_);
   for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    // O_NOFOLLOW: a link planted as the lock would have its target truncated to our PID.
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd_ < 0 && errno == ELOOP) refuse_link(path);
     if (fd_ < 0) throw OutputError(path + ": cannot create the lock file: " + std::strerror(errno));
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) refuse_held();
     if (!still_linked(fd_, path)) fd_ = (::close(fd_), -1);
@@ -80,7 +83,7 @@ FolderLock::~FolderLock() {
 }
 
 long lock_holder(const std::string& folder) {
-  const int fd = ::open(lock_path(folder).c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(lock_path(folder).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return 0;
   long pid = 0;
   if (::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK) pid = read_pid(fd);

@@ -3,7 +3,8 @@
 // refused at once with an InUseError "FOLDER: in use by process N". The kernel drops the
 // lock when the process ends, however it ends, so a lock is never stale; the file is removed when
 // the lock is released normally or by SIGTERM, SIGINT or SIGHUP (io/temp_files.h), and one left by
-// a killed process (SIGKILL) is simply locked again.
+// a killed process (SIGKILL) is simply locked again. A symbolic link in the place of FOLDER/.lock
+// is refused (OutputError), never followed.
 #pragma once
 #include <string>
 

@@ -18,9 +18,13 @@ enum SlotState : int { kFree = 0, kFilling = 1, kHeld = 2 };
 char slot_paths[kSlots][PATH_MAX];
 std::atomic<int> slot_state[kSlots];
 
+// Files first, then folders (io/temp_folder.h), emptied by then: unlink fails on a folder and rmdir
+// on a file, so two passes need no record of which is which. Both are async-signal-safe.
 void remove_and_reraise(int signal_number) {
   for (int i = 0; i < kSlots; ++i)
-    if (slot_state[i].load() == kHeld) ::unlink(slot_paths[i]);  // unlink is async-signal-safe
+    if (slot_state[i].load() == kHeld) ::unlink(slot_paths[i]);
+  for (int i = 0; i < kSlots; ++i)
+    if (slot_state[i].load() == kHeld) ::rmdir(slot_paths[i]);
   ::signal(signal_number, SIG_DFL);
   ::raise(signal_number);
 }

@@ -1,6 +1,7 @@
-// Files that must not outlive the process (temporary outputs, lock files): each one is remembered
-// while it exists (up to 256 at once), and
-// SIGTERM, SIGINT or SIGHUP removes every remembered file before the process ends by the signal
+// Files that must not outlive the process (temporary outputs, lock files, private temporary folders:
+// io/temp_folder.h): each one is remembered while it exists (up to 256 at once), and SIGTERM,
+// SIGINT or SIGHUP removes every remembered file, then every remembered (by then empty) folder,
+// before the process ends by the signal
 // (docs/reliability.md, "Outputs"). SIGKILL cannot be caught; what it leaves is named
 // PATH.tmp-PID-N, and the PID says whose it was.
 #pragma once

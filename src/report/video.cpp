@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/temp_folder.h"
 #include "base/error.h"
 #include "report/frame_render.h"
 #include "report/gnuplot.h"
@@ -33,14 +34,6 @@ struct IgnoreSigpipe {
     sigaction(SIGPIPE, &ignore, &old);
   }
   ~IgnoreSigpipe() { sigaction(SIGPIPE, &old, nullptr); }
-};
-
-struct RemoveOnExit {
-  std::vector<fs::path> paths;
-  ~RemoveOnExit() {
-    std::error_code ec;
-    for (const fs::path& p : paths) fs::remove(p, ec);
-  }
 };
 
 std::string slurp(const fs::path& p) {
@@ -92,13 +85,11 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
   const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   if (!fs::is_directory(dir)) throw InputError(path + ": no such folder " + dir.string());
   const std::string ext = out.extension().string();
-  std::string base = ".";
-  base += out.stem().string();
-  base += ".tmp-";
-  base += std::to_string(::getpid());
-  const fs::path tmp = dir / fs::path(base).concat(ext);
-  const fs::path log = dir / fs::path(base).concat(".log");
-  RemoveOnExit cleanup{{tmp, log}};
+  // ffmpeg's video and log in a private folder beside the output (io/temp_folder.h): nothing
+  // planted can be written through, and a signal removes them as any temporary file.
+  io::TempFolder work(dir.string(), ".evovox-video-", path);
+  const fs::path tmp = work.file("video" + ext);
+  const fs::path log = work.file("ffmpeg.log");
 
   // The run's length, not the time of the last step, which overshoots it by up to one step.
   double t_end = trajectory.frames.back().t;

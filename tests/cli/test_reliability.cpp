@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "report/trajectory_file.h"
@@ -116,6 +119,46 @@ TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
                                       " --record-voxels " + dir.file("v.csv"));
   EXPECT_EQ(r.exit_code, 124) << r.output;  // ended by the signal
   EXPECT_TRUE(fs::is_empty(dir.path)) << fs::directory_iterator(dir.path)->path();
+}
+
+// The names in a folder, sorted.
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// evaluate --video's trajectory went to $TMPDIR/evovox-video-PID.json, through a link planted there
+// (exec keeps the shell's PID, $$, so the link has the name the process will use).
+TEST(ReliableOutputs, AVideoWritesNothingThroughALinkPlantedInTmpdir) {
+  ScratchDir dir("rel-video-link");
+  fs::create_directories(dir.path / "tmp");
+  write_file(dir.file("precious"), "precious");
+  const CommandResult r = run_command("TMPDIR=" + dir.file("tmp") + " sh -c 'ln -s " + dir.file("precious") + " " +
+                                      dir.file("tmp") + "/evovox-video-$$.json; exec " + EVOVOX_BINARY +
+                                      " evaluate " + kRobot + " --env ground --duration 0.2 --video-size 32x32 --video " +
+                                      dir.file("v.mp4") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(dir.file("precious")), "precious");
+  EXPECT_EQ(names_in(dir.path / "tmp").size(), 1u);  // the link only: the trajectory went with its folder
+  EXPECT_EQ(names_in(dir.path), (std::vector<std::string>{"precious", "tmp", "v.mp4"}));
+}
+
+// SIGTERM while ffmpeg encodes (its temporary folder, or before the fix its .v.tmp-PID.log, is
+// there): neither the video's temporaries nor the trajectory in $TMPDIR stay.
+TEST(ReliableOutputs, SigtermDuringAVideoLeavesNoTemporaryFile) {
+  ScratchDir dir("rel-video-term");
+  fs::create_directories(dir.path / "out");
+  fs::create_directories(dir.path / "tmp");
+  const std::string out = dir.file("out");
+  const CommandResult r = run_command(
+      "TMPDIR=" + dir.file("tmp") + " " + EVOVOX_BINARY + " evaluate " + kRobot + " --env ground --duration 10 " +
+      "--video-size 1280x720 --video " + out + "/v.mp4 > /dev/null & pid=$!; for i in $(seq 2400); do " +
+      "ls -A " + out + " | grep -q . && break; sleep 0.05; done; kill -TERM $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.output;
+  EXPECT_TRUE(names_in(dir.path / "out").empty()) << names_in(dir.path / "out")[0];
+  EXPECT_TRUE(names_in(dir.path / "tmp").empty()) << names_in(dir.path / "tmp")[0];
 }
 
 // ---- inputs (docs/reliability.md, "Input") -----------------------------------------------------

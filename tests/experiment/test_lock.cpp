@@ -51,6 +51,19 @@ TEST(FolderLock, ASecondHolderIsRefusedWithThePidAndTheFileGoesWithTheLock) {
   const io::FolderLock again(folder);
 }
 
+// A link planted as a run's .lock: its target was truncated to the PID (O_NOFOLLOW now).
+TEST(EvolveLock, ALinkPlantedAsTheLockIsRefusedAndItsTargetKept) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  fs::create_directories(out + "/ground/run-000");
+  std::ofstream(dir.file("precious")) << "precious";
+  fs::create_symlink(dir.file("precious"), out + "/ground/run-000/.lock");
+  const CommandResult r = evovox::test::run_evovox(tiny(1, out));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.output, out + "/ground/run-000/.lock: is a symbolic link")) << r.output;
+  EXPECT_EQ(evovox::test::read_text(dir.file("precious")), "precious");
+}
+
 TEST(EvolveLock, ALockedRunIsRefusedAndNothingIsTouched) {
   const test::TempDir dir;
   const std::string out = dir.file("out");

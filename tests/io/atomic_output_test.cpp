@@ -3,9 +3,18 @@
 // json_excerpt's short quotes (docs/reliability.md, "Input").
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
 
 #include "io/atomic_file.h"
+#include "io/folder_lock.h"
+#include "io/temp_files.h"
+#include "io/temp_folder.h"
 #include "base/error.h"
 #include "io/json_text.h"
 #include "support/results_files.h"
@@ -46,6 +55,88 @@ TEST(AtomicOutput, DirectoriesAndMissingFoldersAreRefusedByName) {
   }
   EXPECT_NO_THROW(check_output_path("/dev/null", "-o"));  // written through, never replaced
   EXPECT_NO_THROW(check_output_path((dir.path / "new.json").string(), "-o"));
+}
+
+unsigned mode_of(const fs::path& p) {
+  struct stat info {};
+  return ::stat(p.c_str(), &info) == 0 ? info.st_mode & 07777 : 0;
+}
+
+TEST(AtomicOutput, AReplacedFileKeepsItsMode) {
+  const Scratch dir;
+  const fs::path path = dir.path / "private.json";
+  std::ofstream(path) << "old";
+  ::chmod(path.c_str(), 0600);
+  write_file_atomic(path.string(), "new");
+  EXPECT_EQ(test::read_file(path.string()), "new");
+  EXPECT_EQ(mode_of(path), 0600u);  // was 0644 (0666 less the umask)
+  ::chmod(path.c_str(), 0640);
+  write_file_atomic(path.string(), "newer", Links::Refuse);
+  EXPECT_EQ(mode_of(path), 0640u);
+}
+
+// A link planted in a results folder: neither a file written there (Links::Refuse) nor a lock
+// (O_NOFOLLOW) touches its target.
+TEST(AtomicOutput, AResultsFolderFileOrLockIsNotWrittenThroughALink) {
+  const Scratch dir;
+  const fs::path target = dir.path / "precious";
+  std::ofstream(target) << "precious";
+  fs::create_symlink(target, dir.path / "checkpoint.json");
+  fs::create_symlink(target, dir.path / ".lock");
+  try {
+    write_file_atomic((dir.path / "checkpoint.json").string(), "x", Links::Refuse);
+    ADD_FAILURE() << "written through the link";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir.path / "checkpoint.json").string() +
+                                         ": is a symbolic link; a file inside a results folder is not written "
+                                         "through a link (remove it)");
+  }
+  EXPECT_THROW(FolderLock{dir.path.string()}, OutputError);
+  EXPECT_EQ(test::read_file(target.string()), "precious");  // the lock truncated it to the PID
+  EXPECT_TRUE(fs::is_symlink(dir.path / "checkpoint.json"));
+  write_file_atomic((dir.path / "named.json").string(), "x");  // an output the user names: followed
+  fs::create_symlink(target, dir.path / "named-link.json");
+  write_file_atomic((dir.path / "named-link.json").string(), "followed");
+  EXPECT_EQ(test::read_file(target.string()), "followed");
+}
+
+std::size_t entries(const fs::path& p) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(p), fs::directory_iterator()));
+}
+
+TEST(TempFolder, IsPrivateUnforeseeableAndGoesWithItsFiles) {
+  const Scratch dir;
+  {
+    TempFolder a(dir.path.string(), "work-", "--video"), b(dir.path.string(), "work-", "--video");
+    EXPECT_NE(a.path(), b.path());
+    EXPECT_EQ(mode_of(a.path()), 0700u);
+    std::ofstream(a.file("video.mp4")) << "v";
+    std::ofstream(a.file("ffmpeg.log")) << "l";
+    write_file_atomic(a.file("trajectory.json"), "{}");
+    EXPECT_EQ(entries(a.path()), 3u);
+  }
+  EXPECT_EQ(entries(dir.path), 0u);
+}
+
+// The process ends by SIGTERM while the folder holds files (evaluate --video killed mid-way): the
+// handler removes the files, then the folder.
+TEST(TempFolder, SigtermRemovesItAndItsFiles) {
+  const Scratch dir;
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    remove_temp_files_on_signals();
+    TempFolder work(dir.path.string(), ".evovox-video-", "--video");
+    std::ofstream(work.file("video.mp4")) << "partial";
+    std::ofstream(work.file("ffmpeg.log")) << "log";
+    AtomicFile in_flight((dir.path / "v.mp4").string());
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_EQ(entries(dir.path), 0u);
 }
 
 TEST(JsonText, NestingIsBoundedAndQuotesAreShort) {
