@@ -20,6 +20,9 @@ std::vector<std::string> overrides_of(const py::dict& set) {
   std::vector<std::string> out;
   for (const auto& [k, v] : set) {
     const std::string key = py::str(k);
+    // KEY=VALUE is split at its first '=': one in the key would move the split (docs/python.md).
+    if (key.find('=') != std::string::npos)
+      throw InputError("evovox.evolve: set: '" + key + "' is not a key ('=' is no part of a key name)");
     out.push_back(key + "=" + settings_text(v, "evovox.evolve: set", key));
   }
   return out;

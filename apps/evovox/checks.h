@@ -61,6 +61,20 @@ inline CLI::Validator seed_number() {
       "a whole number >= 0");
 }
 
+// An empty value of a number (`--duration ''`), which CLI11 takes as 0 or as the default: refused, on
+// every number option of every command (main calls it once all commands are added).
+inline void refuse_empty_numbers(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_empty_numbers(*sub);
+  const CLI::Validator non_empty(
+      [](std::string& input) -> std::string { return input.empty() ? "expected a number, got an empty value" : ""; },
+      "");
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    for (const char* number : {"FLOAT", "INT", "UINT", "NUMBER"})
+      if (type.rfind(number, 0) == 0) opt->check(non_empty);
+  }
+}
+
 // --max-steps and --max-memory (task/work_limits.h).
 inline void add_work_limits(CLI::App* cmd, task::WorkLimits& limits) {
   cmd->add_option("--max-steps", limits.max_steps,

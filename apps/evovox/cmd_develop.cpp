@@ -67,6 +67,7 @@ void run_develop(const DevelopOptions& o) {
   // Before any work (docs/reliability.md, "Outputs").
   if (!o.robot_path.empty()) io::check_output_path(o.robot_path, "-o");
   if (!o.vxa_path.empty()) io::check_output_path(o.vxa_path, "--vxa");
+  io::check_distinct_outputs({{"-o", o.robot_path}, {"--vxa", o.vxa_path}});
   develop::Grower grower(config.develop);
   develop::Genome genome;
   develop::GrowthResult growth;

@@ -108,6 +108,7 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
                        const physics::Environment& env) {
   if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
   if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
+  io::check_distinct_outputs({{"--record", o.record_path}, {"--video", o.video_path}});
   check_boxes(o, robot, config);
   const task::TaskScene scene = scene_of(robot, o.robot_path, env, config);
   task::WorkEstimate estimate;

@@ -53,6 +53,7 @@ struct Recorders {
 physics::SceneDef read_scene(const SimulateOptions& opt) {
   if (!opt.record.empty()) io::check_output_path(opt.record, "--record");
   if (!opt.record_voxels.empty()) io::check_output_path(opt.record_voxels, "--record-voxels");
+  io::check_distinct_outputs({{"--record", opt.record}, {"--record-voxels", opt.record_voxels}});
   std::vector<std::string> warnings;
   physics::SceneDef scene = io::read_vxa(opt.scene, opt.vxd, &warnings);
   for (const auto& w : warnings) std::fprintf(stderr, "evovox: warning: %s\n", w.c_str());

@@ -4,6 +4,7 @@
 #include <new>
 #include <sstream>
 
+#include "checks.h"
 #include "commands.h"
 #include "exec/mpi_backend.h"
 #include "exit_codes.h"
@@ -43,6 +44,7 @@ int run(int argc, char** argv) {
   add_evolve_command(app);
   add_evaluate_command(app);
   add_report_command(app);
+  refuse_empty_numbers(app);
   // Under mpirun every rank parses the same command line; only rank 0 speaks.
   const bool quiet = evovox::exec::mpi_world().rank != 0;
   try {

@@ -43,3 +43,13 @@ def test_a_bad_override_is_the_programs_message(tmp_path):
 def test_a_missing_results_folder_is_a_value_error(tmp_path):
     with pytest.raises(ValueError, match="nothing"):
         evovox.report(str(tmp_path / "nothing"))
+
+
+def test_a_set_that_would_corrupt_config_toml_is_refused_before_anything_is_written(tmp_path):
+    # A line break became more TOML than one value and was written raw into config.toml; a key
+    # with '=' moved the split of KEY=VALUE.
+    # Each was accepted as evolution.population = 4, the rest silently dropped.
+    for bad in ({"evolution.population=4\n[x]\ny": 1}, {"evolution.population=4 #": 5}):
+        with pytest.raises(ValueError):
+            evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=bad)
+    assert not (tmp_path / "x").exists()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <functional>
 #include <map>
@@ -43,6 +44,23 @@ std::vector<physics::Environment> condition_environments(const ExperimentConfig&
 }
 
 namespace {
+
+// Text for a comment line of config.toml: a control character (which TOML does not allow in a
+// comment, and a line break would end it) as \xNN, so the file always reads back.
+std::string comment_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", u);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 using C = ExperimentConfig;
 
@@ -236,7 +254,19 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// A line break or another control character in an assignment (`--set 'a=1\n[b]'`) would be parsed as
+// more TOML than one value and written raw into config.toml: refused before anything is read.
+void check_one_line(const std::string& assignment) {
+  for (const char c : assignment) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+      throw InputError("--set " + comment_text(assignment) +
+                       ": a control character (a line break?) in KEY=VALUE; give one key and one value per --set");
+    }
+  }
+}
+
 void apply_override(toml::table& root, const std::string& assignment, Context& ctx) {
+  check_one_line(assignment);
   const auto eq = assignment.find('=');
   const std::string key = eq == std::string::npos ? "" : trim(assignment.substr(0, eq));
   if (key.empty()) throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. evolution.population=10");
@@ -369,7 +399,7 @@ std::string resolved_toml(const ExperimentConfig& c) {
   std::ostringstream o;
   o << kResolvedHeader << ": every key with the value used (docs/evolve.md).\n";
   o << "# config: " << (c.source.empty() ? "(defaults)" : c.source) << "\n";
-  for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
+  for (const std::string& a : c.overrides) o << "# --set " << comment_text(a) << "\n";
   o << "\n" << keys().toml(c, true);
   return o.str();
 }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -25,6 +24,7 @@
 #include "io/atomic_file.h"
 #include "base/error.h"
 #include "io/folder_lock.h"
+#include "io/text_file.h"
 
 namespace evovox::experiment {
 
@@ -195,16 +195,37 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
 }
 
 // DIR/config.toml is evovox's own (the resolved config); a file of the user's there is not replaced.
-void check_config_not_foreign(const std::string& out) {
+void check_config_not_foreign(const fs::path& top, const std::string& text) {
+  if (text.rfind(kResolvedHeader, 0) != 0) {
+    throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
+                         std::string(kResolvedHeader) + "...\"); choose another --out, or move the file");
+  }
+}
+
+// One experiment per results folder: DIR/config.toml, if there, is this experiment's. Another seed,
+// condition or key would mix two experiments in one folder. --resume may extend it (more runs,
+// conditions or generations); without --resume only the same config (a job array's other jobs).
+void check_same_experiment(const std::string& out, const ExperimentConfig& config, const std::string& resolved,
+                           bool resume) {
   const fs::path top = fs::path(out) / "config.toml";
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(top, ec))) return;
-  std::ifstream in(top);
-  std::string first;
-  std::getline(in, first);
-  if (first.rfind(kResolvedHeader, 0) != 0) {
-    throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
-                         std::string(kResolvedHeader) + "...\"); choose another --out, or move the file");
+  const std::string text = io::read_text_file(top.string(), "the results folder's config");
+  check_config_not_foreign(top, text);
+  const std::vector<std::string> differ = incompatible_keys(text, resolved);
+  if (!differ.empty()) {
+    std::string keys;
+    for (std::size_t i = 0; i < differ.size() && i < 8; ++i) keys += (i ? ", " : "") + differ[i];
+    if (differ.size() > 8) keys += ", ...";
+    throw InputError(top.string() + ": was written with a different config (" + keys +
+                     "): another experiment; give its settings (only experiment.runs, experiment.conditions and "
+                     "evolution.generations may change, with --resume), or choose another --out");
+  }
+  const ExperimentConfig old = parse_experiment(text, top.string());
+  if (!resume && (old.runs != config.runs || old.conditions != config.conditions ||
+                  old.generations != config.generations)) {
+    throw InputError(top.string() + ": holds this experiment with other experiment.runs, experiment.conditions or "
+                     "evolution.generations; pass --resume to extend it, or choose another --out");
   }
 }
 
@@ -265,7 +286,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
   std::vector<io::FolderLock> locks;  // held until the runs end
   lock_runs(run_dirs, false, locks);
-  check_config_not_foreign(options.out);
+  check_same_experiment(options.out, config, resolved, options.resume);
   for (const Planned& p : plan) {
     const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
     if (fs::exists(cp)) {
@@ -273,7 +294,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
         throw InputError(p.spec.dir + ": already holds a run (checkpoint.json); pass --resume to continue "
                              "it, or choose another --out");
       }
-      check_checkpoint(p.spec, read_checkpoint(cp), p.problem->objective_names().size(), cp);
+      const Checkpoint checkpoint = read_checkpoint(cp);
+      check_checkpoint(p.spec, checkpoint, p.problem->objective_names().size(), cp);
+      check_best_robot_files(p.spec, *p.problem, checkpoint);
     } else if (!options.resume && fs::exists(fs::path(p.spec.dir) / "generations.csv")) {
       throw InputError(p.spec.dir + ": already holds results (generations.csv); pass --resume to continue "
                            "the run, or choose another --out");

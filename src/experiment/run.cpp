@@ -2,17 +2,21 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "experiment/checkpoint.h"
 #include "base/build_info.h"
 #include "base/text.h"
 #include "io/atomic_file.h"
+#include "io/text_file.h"
 #include "base/error.h"
 
 namespace evovox::experiment {
@@ -86,6 +90,66 @@ void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t ob
 
 namespace {
 
+// The generations whose best robot of objective k has a file (the rows of generations.csv the
+// checkpoint vouches for, its column best_<objective>_id): every one with a best, or with
+// output.best_robots = "changed" those where the best changed, as write_rows wrote them.
+std::vector<int> best_file_generations(const std::string& csv, const std::string& objective, BestRobots which,
+                                       int last_generation) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(csv);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> fields;
+    std::stringstream cells(line);
+    for (std::string f; std::getline(cells, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  std::vector<int> out;
+  if (rows.empty() || which == BestRobots::None) return out;
+  const auto column = std::find(rows[0].begin(), rows[0].end(), "best_" + objective + "_id") - rows[0].begin();
+  std::string previous;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& row = rows[r];
+    if (static_cast<std::size_t>(column) >= row.size() || row[static_cast<std::size_t>(column)].empty()) continue;
+    const int g = std::atoi(row[0].c_str());
+    const std::string& id = row[static_cast<std::size_t>(column)];
+    if (g <= last_generation && (which == BestRobots::Every || id != previous)) out.push_back(g);
+    previous = id;
+  }
+  return out;
+}
+
+}  // namespace
+
+void check_best_robot_files(const RunSpec& spec, const evolve::Problem& problem, const Checkpoint& cp) {
+  const auto mark = cp.files.find(kFileNames[0]);
+  if (mark == cp.files.end() || spec.best_robots == BestRobots::None) return;  // check_checkpoint's to refuse
+  // Only the bytes the checkpoint vouches for: rows written after it (a killed run) do not count.
+  std::string csv = io::read_text_file((fs::path(spec.dir) / kFileNames[0]).string(), "the run's generations.csv");
+  csv.resize(std::min<std::size_t>(csv.size(), mark->second.bytes));
+  const std::vector<std::string> objectives = problem.objective_names();
+  for (std::size_t k = 0; k < objectives.size() && k < cp.last_best.size(); ++k) {
+    const auto is_last_best = [&](const evolve::Individual& i) {
+      return static_cast<std::int64_t>(i.id) == cp.last_best[k];
+    };
+    const auto last = std::find_if(cp.population.begin(), cp.population.end(), is_last_best);
+    if (last == cp.population.end() || problem.phenotype_file(last->genes).empty()) continue;
+    for (const int g : best_file_generations(csv, objectives[k], spec.best_robots, cp.generation)) {
+      char name[32];
+      std::snprintf(name, sizeof name, "gen-%04d.json", g);
+      const fs::path file = fs::path(spec.dir) / "best" / objectives[k] / name;
+      try {
+        if (!fs::exists(file)) throw InputError(file.string() + ": missing, but generations.csv has its best robot");
+        problem.check_phenotype_file(file.string());
+      } catch (const InputError& error) {
+        throw InputError(std::string(error.what()) + " (the best robot of generation " + std::to_string(g) +
+                             "); cannot resume: restore the file, or delete the run folder to start the run again");
+      }
+    }
+  }
+}
+
+namespace {
+
 // "2026-12-24T16:42:05Z".
 std::string utc_now() {
   const std::time_t now = std::time(nullptr);
@@ -134,7 +198,6 @@ class Run {
   void write_rows(int g, const std::vector<evolve::Individual>& candidates, const evolve::GenerationCounts& counts,
                   double wall_s, GenerationReport& report);
   void write_checkpoint_now();
-  void check_best_files(int generation) const;
   void record_segment(int first) const;
 
   const RunSpec& spec_;
@@ -198,29 +261,11 @@ void Run::continue_from(const Checkpoint& cp) {
                            " has the wrong number of genes or fitnesses; cannot resume");
     }
   }
-  check_best_files(cp.generation);
+  check_best_robot_files(spec_, problem_, cp);
   afp_.restore(cp.generation, cp.next_id, cp.population);
   service_.cache().clear();
   for (const auto& [key, e] : cp.cache) service_.cache().insert(key, e);
   last_best_ = cp.last_best;
-}
-
-// The best-robot files of the generations the checkpoint vouches for, which it records no hash of:
-// each must read back, or the run's record is damaged (docs/reliability.md, "Input").
-void Run::check_best_files(int generation) const {
-  for (const std::string& objective : objectives_) {
-    std::error_code ec;
-    for (const fs::directory_entry& e : fs::directory_iterator(fs::path(spec_.dir) / "best" / objective, ec)) {
-      int g = -1;
-      if (std::sscanf(e.path().filename().c_str(), "gen-%d.json", &g) != 1 || g > generation) continue;
-      try {
-        problem_.check_phenotype_file(e.path().string());
-      } catch (const InputError& error) {
-        throw InputError(std::string(error.what()) + " (the best robot of generation " + std::to_string(g) +
-                             "); cannot resume: restore the file, or delete the run folder to start the run again");
-      }
-    }
-  }
 }
 
 // segments.csv, the run's log: a row each time the run is started or continued, naming the machine

@@ -81,6 +81,11 @@ struct Checkpoint;
 // generation not beyond spec.generations.
 void check_checkpoint(const RunSpec& spec, const Checkpoint& cp, std::size_t objectives, const std::string& path);
 
+// Resuming: every best-robot file the checkpoint's generations promise (output.best_robots and
+// generations.csv's best_<objective>_id say which) is there and reads back; throws InputError
+// naming the file. A problem that writes no robot files promises none.
+void check_best_robot_files(const RunSpec& spec, const evolve::Problem& problem, const Checkpoint& cp);
+
 // The name of run folder `index`: "run-000".
 std::string run_folder_name(int index);
 

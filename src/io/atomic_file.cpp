@@ -98,6 +98,19 @@ void check_output_path(const std::string& path, const std::string& what) {
   if (kind_of(path) == Kind::Replace) check_folder(path, link_target(path));
 }
 
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  std::vector<std::pair<std::string, fs::path>> files;  // (option, the file it replaces)
+  for (const auto& [what, path] : outputs) {
+    if (path.empty() || kind_of(path) != Kind::Replace) continue;
+    std::error_code ec;
+    const fs::path file = fs::weakly_canonical(fs::absolute(link_target(path)), ec);
+    if (ec) continue;  // check_output_path says what is wrong with it
+    for (const auto& [other, seen] : files)
+      if (seen == file) refuse_output(path, what + " names the same file as " + other + "; give each output its own");
+    files.emplace_back(what, file);
+  }
+}
+
 AtomicFile::AtomicFile(std::string path, Links links) : path_(std::move(path)) {
   if (links == Links::Refuse && is_link(path_)) refuse_link(path_);
   if (kind_of(path_) == Kind::InPlace) {

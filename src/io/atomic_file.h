@@ -13,6 +13,8 @@
 #pragma once
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace evovox::io {
 
@@ -39,6 +41,11 @@ class AtomicFile {
 
 // Writes `text` to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& text, Links links = Links::Follow);
+
+// Checks, before any work, that no two outputs of one command are the same file (`--record X
+// --video X`, or a link to X): throws OutputError naming both options. `outputs` holds (option, path)
+// pairs; empty paths (not asked for) and devices or FIFOs (written through, never replaced) pass.
+void check_distinct_outputs(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // The OutputError for a symbolic link where a results folder's file must be (Links::Refuse; the
 // results files and locks, opened with O_NOFOLLOW, give ELOOP).

@@ -41,6 +41,14 @@ std::string robot_with(const std::string& from, const std::string& to) {
   return text;
 }
 
+// The names in a folder, sorted.
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 // ---- outputs (docs/reliability.md, "Outputs") ---------------------------------------------------
 
 TEST(ReliableOutputs, AFifoIsWrittenThroughAndStaysAFifo) {
@@ -81,10 +89,10 @@ TEST(ReliableOutputs, ASymlinkIsFollowedAndKept) {
   fs::create_directories(dir.path / "real");
   write_file(dir.file("real/robot.json"), "old");
   fs::create_symlink("real/robot.json", dir.path / "link.json");
-  const CommandResult r = run_evovox("develop --seed 1 -o " + dir.file("link.json") + " --vxa " + dir.file("link.json"));
+  const CommandResult r = run_evovox("develop --seed 1 -o " + dir.file("link.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_symlink(dir.path / "link.json"));
-  EXPECT_TRUE(contains(read_text(dir.file("real/robot.json")), "<VXA")) << "the target holds the last output";
+  EXPECT_TRUE(contains(read_text(dir.file("real/robot.json")), "evovox-robot")) << "the target holds the output";
   for (const auto& e : fs::recursive_directory_iterator(dir.path))
     EXPECT_FALSE(contains(e.path().filename().string(), ".tmp")) << e.path();
 }
@@ -112,6 +120,40 @@ TEST(ReliableOutputs, EveryOutputPathIsCheckedBeforeTheSimulation) {
   EXPECT_FALSE(contains(develop.output, "voxels:")) << "refused before growing: " << develop.output;
 }
 
+// Two outputs of one command on one file overwrote each other; a link to it counts as it. Devices
+// are written through and may be shared.
+TEST(ReliableOutputs, TwoOutputsOnOneFileAreRefused) {
+  ScratchDir dir("rel-same");
+  fs::create_symlink(dir.file("x"), dir.path / "link");
+  const std::string x = dir.file("x");
+  const struct {
+    std::string args, later;
+  } cases[] = {
+      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + x, "--record-voxels"},
+      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + dir.file("link"), "--record-voxels"},
+      {"evaluate " + kRobot + " --env ground --duration 0.01 --record " + x + " --video " + dir.file("./x"), "--video"},
+      {"develop --seed 1 -o " + x + " --vxa " + x, "--vxa"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = run_evovox(c.args);
+    EXPECT_EQ(r.exit_code, 3) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.later + " names the same file as ")) << r.output;
+  }
+  EXPECT_EQ(names_in(dir.path), std::vector<std::string>{"link"});
+  EXPECT_EQ(run_evovox("develop --seed 1 -o /dev/null --vxa /dev/null").exit_code, 0);
+}
+
+// `--duration ''` was taken as the default (or 0): every number option of every command refuses it.
+TEST(ReliableInputs, AnEmptyNumberIsRefused) {
+  for (const std::string& args : std::vector<std::string>{"evaluate " + kRobot + " --env ground --duration ''",
+                                 "simulate " + kScene + " --duration ''", "simulate " + kScene + " --dt-frac ''",
+                                 "evolve --threads '' --out /nonexistent/o", "bench --seconds ''"}) {
+    const CommandResult r = run_evovox(args);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "got an empty value") || contains(r.output, "got ''")) << args << "\n" << r.output;
+  }
+}
+
 TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
   ScratchDir dir("rel-term");
   const CommandResult r = run_command("timeout -s TERM 1 " + std::string(EVOVOX_BINARY) + " simulate " +
@@ -119,14 +161,6 @@ TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
                                       " --record-voxels " + dir.file("v.csv"));
   EXPECT_EQ(r.exit_code, 124) << r.output;  // ended by the signal
   EXPECT_TRUE(fs::is_empty(dir.path)) << fs::directory_iterator(dir.path)->path();
-}
-
-// The names in a folder, sorted.
-std::vector<std::string> names_in(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 // evaluate --video's trajectory went to $TMPDIR/evovox-video-PID.json, through a link planted there

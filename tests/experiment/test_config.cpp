@@ -191,6 +191,23 @@ TEST(Config, SetErrorsNameTheOverride) {
   EXPECT_TRUE(contains(e, "duration")) << e;
 }
 
+// A line break in a --set (or a Python set= value) was parsed as more TOML ("v = 4\n[x]": half used)
+// and written raw into config.toml's "# --set" line, which then no longer read back.
+TEST(Config, ASetWithALineBreakIsRefusedAndCommentsAlwaysReadBack) {
+  for (const std::string set : {"evolution.population=4\n[x]", "evolution.population=4\r", "task.duration=1\n"}) {
+    const std::string e = error_of("", {set});
+    EXPECT_TRUE(contains(e, "a control character (a line break?) in KEY=VALUE")) << e;
+    EXPECT_FALSE(contains(e, "\n")) << e;  // quoted as \x0a, on one line
+  }
+  ExperimentConfig c = parse_experiment("", "c", {"evolution.population=6"});
+  c.overrides.push_back("evolution.population=6\n[experiment]\nruns = 2");  // not through --set
+  const std::string text = resolved_toml(c);
+  EXPECT_TRUE(contains(text, "# --set evolution.population=6\\x0a[experiment]\\x0aruns = 2\n")) << text;
+  const ExperimentConfig back = parse_experiment(text, "config.toml");
+  EXPECT_EQ(back.afp.population, 6);
+  EXPECT_EQ(back.runs, c.runs);
+}
+
 TEST(Config, MissingFile) {
   try {
     load_experiment("/nonexistent/experiment.toml");

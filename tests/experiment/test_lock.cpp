@@ -124,6 +124,53 @@ TEST(EvolveLock, ResumeRefusesADamagedBestRobotFile) {
   EXPECT_TRUE(contains(r.output, "(the best robot of generation 0); cannot resume")) << r.output;
 }
 
+// A best-robot file deleted after its generation: the resume exited 0 and the file stayed missing.
+// Refused before any run starts (another condition added by the same --resume is not begun).
+TEST(EvolveLock, ResumeRefusesAMissingBestRobotFile) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(2, out)).exit_code, 0);
+  const std::string best = out + "/ground/run-000/best/ground/gen-0001.json";
+  ASSERT_TRUE(fs::remove(best));
+  const CommandResult r =
+      evovox::test::run_evovox(tiny(3, out) + " --set experiment.conditions=ground,water --resume");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, best + ": missing, but generations.csv has its best robot (the best robot of "
+                                        "generation 1); cannot resume"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(out + "/water")) << r.output;
+  // With output.best_robots = "changed" the files of generations whose best is unchanged are not promised.
+  const std::string changed = dir.file("changed");
+  const std::string keep = tiny(2, changed) + " --set output.best_robots=changed";
+  ASSERT_EQ(evovox::test::run_evovox(keep).exit_code, 0);
+  EXPECT_EQ(evovox::test::run_evovox(keep + " --resume").exit_code, 0);
+}
+
+// One experiment per results folder: another seed, condition or key into the same --out mixed two
+// experiments and rewrote config.toml. The same config (a job array's jobs) and --resume's
+// extension of runs, conditions or generations are allowed.
+TEST(EvolveLock, AnotherExperimentIntoTheSameOutIsRefused) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(1, out)).exit_code, 0);
+  const std::string config = evovox::test::read_text(out + "/config.toml");
+  const CommandResult seed = evovox::test::run_evovox(tiny(1, out) + " --set experiment.seed=7 --resume");
+  EXPECT_EQ(seed.exit_code, 1) << seed.output;
+  EXPECT_TRUE(contains(seed.output, out + "/config.toml: was written with a different config (experiment.seed)"))
+      << seed.output;
+  const CommandResult water = evovox::test::run_evovox(tiny(1, out) + " --set experiment.conditions=water");
+  EXPECT_EQ(water.exit_code, 1) << water.output;
+  EXPECT_TRUE(contains(water.output, "pass --resume to extend it")) << water.output;
+  EXPECT_FALSE(fs::exists(out + "/water"));
+  EXPECT_EQ(evovox::test::read_text(out + "/config.toml"), config);
+  const CommandResult job = evovox::test::run_evovox(tiny(1, out) + " --run-index 0");  // the same config
+  EXPECT_EQ(job.exit_code, 1) << job.output;
+  EXPECT_TRUE(contains(job.output, "already holds a run (checkpoint.json); pass --resume")) << job.output;
+  const CommandResult more = evovox::test::run_evovox(tiny(2, out) + " --set experiment.conditions=ground,water --resume");
+  EXPECT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_TRUE(fs::exists(out + "/water/run-000/checkpoint.json"));
+}
+
 TEST(EvolveLock, ASummaryWithEveryRobotDivergedSaysSo) {
   const test::TempDir dir;
   const CommandResult r = evovox::test::run_evovox(tiny(1, dir.file("out")) + " --set task.physics.max_speed=1e-9");
