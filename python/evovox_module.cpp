@@ -1,7 +1,9 @@
 // `import evovox` (docs/python.md): the module, its exceptions and its version. The library's error
-// types become Python's: InputError -> ValueError (the message the CLI prints), OutputError ->
-// OSError; divergence in Simulation -> evovox.DivergedError, a RuntimeError.
+// types become Python's: InputError -> ValueError (the message the CLI prints), OutputError and
+// ResourceError (a thread the system refused) -> OSError; divergence in Simulation ->
+// evovox.DivergedError, a RuntimeError.
 #include "base/error.h"
+#include "io/temp_files.h"
 #include "module.h"
 
 PYBIND11_MODULE(evovox, m) {
@@ -17,8 +19,13 @@ PYBIND11_MODULE(evovox, m) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const evovox::OutputError& e) {
       PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const evovox::ResourceError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
     }
   });
+  // SIGTERM and SIGHUP, left at their default by Python, remove the locks and temporary files in
+  // flight as in the CLI; Python's own SIGINT (KeyboardInterrupt) is left to Python.
+  evovox::io::remove_temp_files_on_signals();
   bind_scene(m);
   bind_robot(m);
   bind_evaluate(m);

@@ -1,4 +1,6 @@
 // evovox: evolves voxel soft robots. Subcommands live in cmd_*.cpp.
+#include <signal.h>
+
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -57,6 +59,8 @@ int run(int argc, char** argv) {
     return report("error", e, quiet, kExitOutput);
   } catch (const evovox::InUseError& e) {
     return report("error", e, quiet, kExitInUse);
+  } catch (const evovox::ResourceError& e) {
+    return report("error", e, quiet, kExitInternal);
   } catch (const std::bad_alloc& e) {
     return report("error: out of memory", e, quiet, kExitInternal);
   } catch (const std::exception& e) {
@@ -71,6 +75,10 @@ int run(int argc, char** argv) {
 int main(int argc, char** argv) {
   evovox::exec::mpi_init(argc, argv);
   evovox::io::remove_temp_files_on_signals();
+  // A reader that goes away (`evovox evolve ... | head -1`) stops the printing, not the work: with
+  // SIGPIPE ignored a write to the pipe fails (EPIPE) and is dropped, and the command ends as it
+  // would have, its results and status its own (docs/reliability.md, "Signals").
+  ::signal(SIGPIPE, SIG_IGN);
   const int code = run(argc, argv);
   evovox::exec::mpi_finalize();
   return code;

@@ -1,4 +1,11 @@
 """Experiments and reports from Python, against `evovox evolve` and `evovox report`."""
+import os
+import resource
+import signal
+import subprocess
+import sys
+import time
+
 import pytest
 
 import evovox
@@ -53,3 +60,42 @@ def test_a_set_that_would_corrupt_config_toml_is_refused_before_anything_is_writ
         with pytest.raises(ValueError):
             evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=bad)
     assert not (tmp_path / "x").exists()
+
+
+def run_python(code, **kwargs):
+    """Runs `code` in another interpreter with this module (signals and limits of its own)."""
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    return subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, **kwargs)
+
+
+def test_sigterm_during_evolve_removes_the_locks(tmp_path):
+    # Python leaves SIGTERM at its default: it ended the process with the runs' .lock files left.
+    out = tmp_path / "out"
+    many = dict(TINY, **{"evolution.generations": 100000, "task.duration": 0.05})
+    p = run_python(f"import evovox; evovox.evolve({str(QUICK)!r}, out={str(out)!r}, set={many!r}, threads=1)")
+    checkpoint = out / "ground" / "run-000" / "checkpoint.json"
+    for _ in range(1200):  # up to 2 minutes, for a slow machine
+        if checkpoint.exists() or p.poll() is not None:
+            break
+        time.sleep(0.1)
+    assert checkpoint.exists(), p.stderr.read()
+    p.send_signal(signal.SIGTERM)
+    assert p.wait() == -signal.SIGTERM
+    assert [f for f in out.rglob("*") if f.name == ".lock" or ".tmp-" in f.name] == []
+
+
+def test_a_thread_the_system_refuses_is_an_os_error(robot_file):
+    # A stack limit of ~1 TB makes every thread's stack too big to map: the pool's first thread is
+    # refused, reported with the count, no pool left waiting for it.
+    def huge_stacks():
+        resource.setrlimit(resource.RLIMIT_STACK, (1 << 40, resource.RLIM_INFINITY))
+    code = ("import evovox\n"
+            f"robot = evovox.Robot.read({str(robot_file)!r})\n"
+            "try:\n"
+            "    evovox.evaluate_many([robot] * 4, threads=4, duration=0.05)\n"
+            "except OSError as e:\n"
+            "    raise SystemExit(str(e))\n")
+    p = run_python(code, preexec_fn=huge_stacks)
+    assert p.wait() == 1
+    assert "cannot start 4 evaluation threads: the system refused thread 1 of 4" in p.stderr.read()

@@ -22,4 +22,11 @@ struct InUseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The system would not give a resource the work needs: a thread (`--threads 3000` under `ulimit
+// -v`), file descriptors (`ulimit -n`). Exit status 5, as out of memory; the message says what was
+// asked, the system's reason, and what to lower or raise.
+struct ResourceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace evovox

@@ -1,7 +1,11 @@
 #include "exec/thread_pool.h"
 
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
+#include <system_error>
+
+#include "base/error.h"
 
 namespace evovox::exec {
 
@@ -10,18 +14,38 @@ int hardware_threads() {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
-ThreadPool::ThreadPool(int threads) {
-  if (threads < 1) throw std::invalid_argument("ThreadPool: threads must be >= 1");
-  workers_.reserve(static_cast<std::size_t>(threads));
-  for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
+void start_threads(std::vector<std::thread>& threads, int n, const std::function<void()>& body,
+                   const std::function<void()>& stop, const std::string& what) {
+  threads.reserve(threads.size() + static_cast<std::size_t>(std::max(n, 0)));
+  const std::size_t before = threads.size();
+  try {
+    for (int i = 0; i < n; ++i) threads.emplace_back(body);
+  } catch (const std::system_error& e) {
+    const std::size_t started = threads.size() - before;
+    stop();
+    for (std::size_t i = before; i < threads.size(); ++i) threads[i].join();
+    threads.resize(before);
+    throw ResourceError("cannot start " + what + ": the system refused thread " + std::to_string(started + 1) +
+                        " of " + std::to_string(n) + " (" + e.code().message() + "); ask for fewer threads");
+  }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::ThreadPool(int threads) {
+  if (threads < 1) throw std::invalid_argument("ThreadPool: threads must be >= 1");
+  start_threads(workers_, threads, [this] { worker_loop(); }, [this] { stop_workers(); },
+                std::to_string(threads) + " evaluation threads");
+}
+
+void ThreadPool::stop_workers() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
+}
+
+ThreadPool::~ThreadPool() {
+  stop_workers();
   for (auto& w : workers_) w.join();
 }
 

@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -20,6 +21,12 @@ namespace evovox::exec {
 
 // The number of hardware threads (at least 1): the default of --threads.
 int hardware_threads();
+
+// Starts `n` threads that run body() into `threads`. If the system refuses one (std::system_error),
+// stop() is called so that the started ones return, they are joined, and a ResourceError names
+// `what` and the count (no half-started pool is left waiting on workers that never came).
+void start_threads(std::vector<std::thread>& threads, int n, const std::function<void()>& body,
+                   const std::function<void()>& stop, const std::string& what);
 
 class ThreadPool {
  public:
@@ -54,6 +61,7 @@ class ThreadPool {
     std::condition_variable done;
   };
   void worker_loop();
+  void stop_workers();  // the workers return once the queue is empty
   static void run_posted(Loop* loop);
   void finish(Loop& loop, std::size_t i, std::exception_ptr error);
 

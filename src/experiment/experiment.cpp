@@ -1,5 +1,6 @@
 #include "experiment/experiment.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -229,6 +230,24 @@ void check_same_experiment(const std::string& out, const ExperimentConfig& confi
   }
 }
 
+// Every run holds its lock open until the experiment ends, and a run in progress its four results
+// files and one being written (a checkpoint, a best robot, segments.csv); stdio, MPI and the
+// libraries get a margin. More than RLIMIT_NOFILE (ulimit -n) failed after 1,020 run folders were
+// made: checked first, the soft limit raised up to the hard one if that is enough.
+void check_open_files(std::size_t runs, int parallel) {
+  const rlim_t need = static_cast<rlim_t>(runs) + 6 * static_cast<rlim_t>(parallel) + 64;
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= need) return;
+  if (limit.rlim_max == RLIM_INFINITY || limit.rlim_max >= need) {
+    const struct rlimit raised = {need, limit.rlim_max};
+    if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) return;
+  }
+  throw ResourceError(std::to_string(runs) + " runs need about " + std::to_string(need) +
+                      " open files (a lock per run, 6 per run in progress, " + std::to_string(parallel) +
+                      " at a time), more than the " + std::to_string(limit.rlim_max) +
+                      " that ulimit -n allows: raise it, or split the runs with --run-index (docs/cluster.md)");
+}
+
 // Locks the run folders (docs/reliability.md, "Locking"): those that exist (before anything in
 // them is read), or with `create`, the rest too, making them.
 void lock_runs(const std::vector<std::string>& dirs, bool create, std::vector<io::FolderLock>& locks) {
@@ -282,6 +301,15 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       plan.push_back(std::move(p));
     }
   }
+  // The resources, before any folder is made or locked: the descriptors the plan holds open, and
+  // the threads (a thread the system refuses is a ResourceError, not a half-started pool).
+  const exec::MpiWorld world = exec::mpi_world();
+  const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
+  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
+                                                                               ? options.parallel_runs
+                                                                               : 4 * threads * world.size));
+  check_open_files(plan.size(), parallel);
+  exec::ThreadPool pool(threads);
   std::vector<std::string> run_dirs;
   for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
   std::vector<io::FolderLock> locks;  // held until the runs end
@@ -310,12 +338,6 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
 
   // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
   // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.
-  const exec::MpiWorld world = exec::mpi_world();
-  const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
-  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
-                                                                               ? options.parallel_runs
-                                                                               : 4 * threads * world.size));
-  exec::ThreadPool pool(threads);
   std::unique_ptr<exec::MpiDispatcher> dispatcher;
   std::vector<exec::JobRunner*> job_runners(config.conditions.size(), nullptr);  // per condition
   if (world.size > 1) {
@@ -368,7 +390,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     ++finished;
   };
   std::vector<std::thread> threads_of_runs;
-  for (int t = 0; t < parallel; ++t) threads_of_runs.emplace_back(runner);
+  // A thread refused midway: the started runs stop at their generation boundary, checkpointed.
+  exec::start_threads(threads_of_runs, parallel, runner, [&] { stop = true; },
+                      std::to_string(parallel) + " runs side by side (--parallel-runs)");
   // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
   if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
   for (std::thread& t : threads_of_runs) t.join();

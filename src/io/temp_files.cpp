@@ -48,7 +48,14 @@ void forget_temp_file(int slot) {
 }
 
 void remove_temp_files_on_signals() {
-  for (const int s : {SIGTERM, SIGINT, SIGHUP}) ::signal(s, remove_and_reraise);
+  for (const int s : {SIGTERM, SIGINT, SIGHUP}) {
+    struct sigaction now {};
+    if (::sigaction(s, nullptr, &now) != 0 || now.sa_handler != SIG_DFL) continue;
+    struct sigaction removal {};
+    removal.sa_handler = remove_and_reraise;
+    sigemptyset(&removal.sa_mask);
+    ::sigaction(s, &removal, nullptr);
+  }
 }
 
 bool process_alive(long pid) {

@@ -14,7 +14,10 @@ namespace evovox::io {
 int remember_temp_file(const std::string& path);
 void forget_temp_file(int slot);
 
-// Installs the signal handlers; called once, from main.
+// Installs the signal handlers, once, from main and when the Python module is imported: on each of
+// SIGTERM, SIGINT and SIGHUP that is left at its default (it would end the process). One that is
+// ignored (nohup's SIGHUP, a background job's SIGINT) or handled (Python's SIGINT, which raises
+// KeyboardInterrupt and unwinds, removing the files on the way) is left as it is.
 void remove_temp_files_on_signals();
 
 // Whether the process `pid` still runs (kill(pid, 0)); stale temporaries are those whose writer is gone.

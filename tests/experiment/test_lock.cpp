@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,12 +27,16 @@ using evovox::test::CommandResult;
 
 using test::contains;
 
-// One ground run of population 4, 0.05 s simulations.
-std::string tiny(int generations, const std::string& out) {
+// `runs` ground runs of population 4, 0.05 s simulations, on `threads` threads.
+std::string tiny_at(int generations, const std::string& out, int runs, int threads) {
   return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --set task.duration=0.05 " +
-         "--set evolution.population=4 --set experiment.conditions=ground --runs 1 --set evolution.generations=" +
-         std::to_string(generations) + " --threads 1 --out " + out;
+         "--set evolution.population=4 --set experiment.conditions=ground --runs " + std::to_string(runs) +
+         " --set evolution.generations=" + std::to_string(generations) + " --threads " + std::to_string(threads) +
+         " --out " + out;
 }
+
+// One of them, on one thread.
+std::string tiny(int generations, const std::string& out) { return tiny_at(generations, out, 1, 1); }
 
 TEST(FolderLock, ASecondHolderIsRefusedWithThePidAndTheFileGoesWithTheLock) {
   const test::TempDir dir;
@@ -91,6 +97,64 @@ TEST(EvolveLock, SigtermLeavesNeitherLockNorTemporaryFiles) {
     const std::string name = e.path().filename().string();
     EXPECT_TRUE(name != ".lock" && !contains(name, ".tmp-")) << e.path();
   }
+}
+
+// `evolve ... | head -1`: SIGPIPE ended the process (status 141) without cleanup. Here the pipe's
+// reader is gone before the first line (deterministic), with SIGPIPE at its default for the child.
+TEST(EvolveLock, AReaderThatGoesAwayStopsThePrintingNotTheRun) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  ::close(fds[0]);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attributes, &pipe_signal);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  const std::string command = std::string(EVOVOX_BINARY) + " " + tiny(2, out);
+  char* argv[] = {const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(command.c_str()), nullptr};
+  pid_t child = 0;
+  ASSERT_EQ(posix_spawn(&child, "/bin/sh", &actions, &attributes, argv, environ), 0);
+  ::close(fds[1]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_TRUE(fs::exists(out + "/ground/run-000/best/ground/gen-0002.json"));  // the run went on to its end
+  EXPECT_FALSE(fs::exists(out + "/ground/run-000/.lock"));
+}
+
+// `evolve --threads 3000` under `ulimit -v`: a thread the system refused ended the process
+// (std::terminate) or left a pool waiting. A stack limit of ~1 TB makes every thread's stack too
+// big to map, so the first is refused: exit status 5 with the count, before any folder is made.
+TEST(EvolveLock, AThreadTheSystemRefusesIsAResourceErrorBeforeAnyFolder) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  const CommandResult r = evovox::test::run_command("ulimit -s 1000000000 && " + std::string(EVOVOX_BINARY) + " " +
+                                                    tiny_at(1, out, 1, 8));
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot start 8 evaluation threads: the system refused thread 1 of 8")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// More runs than `ulimit -n` can hold locks for failed after making ~1,020 run folders: counted
+// against the limit first (exit status 5), nothing made.
+TEST(EvolveLock, MoreRunsThanOpenFilesAllowIsRefusedBeforeAnyFolder) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  const CommandResult r =
+      evovox::test::run_command("ulimit -n 100 && " + std::string(EVOVOX_BINARY) + " " + tiny_at(1, out, 200, 1));
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_TRUE(contains(r.output, "200 runs need about")) << r.output;
+  EXPECT_TRUE(contains(r.output, "that ulimit -n allows")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(EvolveLock, ARunIndexGivenTwiceIsRefused) {
