@@ -59,12 +59,11 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
   const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate");
   Frames frames;
   task::EvaluationResult r;
-  {
-    py::gil_scoped_release release;
+  run_interruptibly([&] {
     r = record ? task::evaluate_frames(robot, medium, config, frame_rate,
                                        [&](const task::TaskSimulation& sim) { frames.add(sim); })
                : task::evaluate(robot, medium, config);
-  }
+  });
   return {r, record ? py::object(frames.arrays()) : py::none()};
 }
 
@@ -74,11 +73,10 @@ std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, con
   const task::TaskConfig config = task_config(settings, scenario, "evovox.evaluate_many");
   const physics::Environment medium = environment(env, environment_settings, "evovox.evaluate_many");
   std::vector<task::EvaluationResult> results(robots.size());
-  {
-    py::gil_scoped_release release;
+  run_interruptibly([&] {
     exec::ThreadPool pool(threads > 0 ? threads : exec::hardware_threads());
     pool.run(robots.size(), [&](std::size_t i) { results[i] = task::evaluate(robots[i], medium, config); });
-  }
+  });
   std::vector<Result> out;
   for (const task::EvaluationResult& r : results) out.push_back({r});
   return out;

@@ -51,10 +51,7 @@ py::dict evolve(const std::optional<std::string>& config, const std::optional<st
   options.progress = 0;  // plain lines: a notebook is no terminal
   options.stop_after = stop_after_of(stop_after);
   experiment::ExperimentSummary s;
-  {
-    py::gil_scoped_release release;
-    s = experiment::run_experiment(named.config, options);
-  }
+  run_interruptibly([&] { s = experiment::run_experiment(named.config, options); });
   py::dict d;
   d["out"] = options.out;
   d["runs_computed"] = s.runs_computed;
@@ -74,10 +71,7 @@ py::dict report(const std::string& folder, const std::vector<std::string>& repla
   options.record = record;
   if (multi_target_duration) options.multi_target_duration = *multi_target_duration;
   report::ReportFiles r;
-  {
-    py::gil_scoped_release release;
-    r = report::make_report(folder, options);
-  }
+  run_interruptibly([&] { r = report::make_report(folder, options); });
   py::dict d;
   d["dir"] = r.dir;
   d["files"] = r.files;

@@ -34,10 +34,7 @@ class Simulation {
   void run(std::optional<double> seconds) {
     const double t_end = seconds ? state_.t + *seconds : duration_;
     if (seconds && !(*seconds >= 0)) throw InputError("Simulation.run: seconds: expected a number >= 0");
-    {
-      py::gil_scoped_release release;
-      if (!state_.divergence.diverged()) physics::run_until(model_, state_, t_end);
-    }
+    if (!state_.divergence.diverged()) run_interruptibly([&] { physics::run_until(model_, state_, t_end); });
     check();
   }
   const physics::Model& model() const { return model_; }

@@ -2,6 +2,7 @@
 // Each bind_* adds its classes and functions to the module; none holds logic of its own beyond
 // converting between Python and the library's types.
 #pragma once
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +33,14 @@ void bind_scene(py::module_& m);       // Scene, read_vxa, Simulation (bind_scen
 void bind_robot(py::module_& m);       // Genome, random_genome, develop, Robot (bind_robot.cpp)
 void bind_evaluate(py::module_& m);    // Result, evaluate, evaluate_many (bind_evaluate.cpp)
 void bind_experiment(py::module_& m);  // evolve, report (bind_experiment.cpp)
+
+// Runs work() in the library, the GIL released, on a thread of its own, while the calling thread
+// takes the GIL every 50 ms to run Python's signal handlers (PyErr_CheckSignals): Ctrl-C raises
+// KeyboardInterrupt within about a second instead of at the end. The interrupt sets the library's
+// cancel flag (base/cancel.h), the work unwinds from its next check as from an error (locks
+// released, an evolution's generation in progress abandoned, its checkpoint the previous one), and
+// KeyboardInterrupt is raised once it has (interruptible.cpp). An error of work() is rethrown.
+void run_interruptibly(const std::function<void()>& work);
 
 // Keyword settings as the table a TOML file would give (settings.cpp): bool, int, float, str,
 // lists of them and dicts (a [section]) map to their TOML kinds, so the key tables read them with

@@ -99,3 +99,57 @@ def test_a_thread_the_system_refuses_is_an_os_error(robot_file):
     p = run_python(code, preexec_fn=huge_stacks)
     assert p.wait() == 1
     assert "cannot start 4 evaluation threads: the system refused thread 1 of 4" in p.stderr.read()
+
+
+def interrupt_when(p, ready):
+    """SIGINT to `p` once ready() (up to 2 minutes); returns its exit status and stderr."""
+    for _ in range(1200):
+        if ready() or p.poll() is not None:
+            break
+        time.sleep(0.1)
+    assert ready(), p.stderr.read()
+    p.send_signal(signal.SIGINT)
+    return p.wait(timeout=120), p.stderr.read()
+
+
+# Ctrl-C was ignored for the whole of a call (raised at its end, here after minutes of simulation,
+# past interrupt_when's wait); now it raises KeyboardInterrupt from the call.
+INTERRUPTED = ("import sys, evovox\n"
+               "{setup}\n"
+               "try:\n"
+               "    print('started', file=sys.stderr, flush=True)\n"
+               "    {call}\n"
+               "except KeyboardInterrupt:\n"
+               "    raise SystemExit(3)\n")
+
+
+@pytest.mark.parametrize("call", [
+    "evovox.evaluate_many([robot] * 4, threads=2, duration=2000)",
+    "evovox.evaluate(robot, duration=2000)",
+    "evovox.Simulation(evovox.read_vxa(scene)).run(2000.0)",
+])
+def test_ctrl_c_raises_keyboard_interrupt_from_a_long_call(robot_file, call):
+    setup = (f"robot = evovox.Robot.read({str(robot_file)!r})\n"
+             f"scene = {str(SOURCE_DIR / 'bench' / 'blob110.vxa')!r}")
+    p = run_python(INTERRUPTED.format(setup=setup, call=call))
+    assert p.stderr.readline() == "started\n"
+    time.sleep(1)  # into the call: the interrupt must come from inside it
+    code, err = interrupt_when(p, lambda: True)
+    assert code == 3, err
+
+
+def test_ctrl_c_during_evolve_abandons_the_generation_and_resumes_to_the_same_files(tmp_path):
+    out = tmp_path / "out"
+    slow = dict(TINY, **{"evolution.generations": 100000, "task.duration": 0.5})
+    p = run_python(INTERRUPTED.format(setup="", call=f"evovox.evolve({str(QUICK)!r}, out={str(out)!r}, "
+                                                     f"set={slow!r}, threads=1)"))
+    code, err = interrupt_when(p, lambda: (out / "ground" / "run-000" / "checkpoint.json").exists())
+    assert code == 3, err
+    assert [f for f in out.rglob("*") if f.name == ".lock" or ".tmp-" in f.name] == []
+    # Resumed to a few generations, the files are those of a run never interrupted.
+    done = max(int(line.split(",")[0]) for line in
+               (out / "ground" / "run-000" / "generations.csv").read_text().splitlines()[1:])
+    upto = dict(slow, **{"evolution.generations": done + 1})
+    evovox.evolve(str(QUICK), out=str(out), set=upto, threads=1, resume=True)
+    evovox.evolve(str(QUICK), out=str(tmp_path / "whole"), set=upto, threads=1)
+    assert results(out) == results(tmp_path / "whole")

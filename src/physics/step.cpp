@@ -3,6 +3,7 @@
 
 #include <chrono>
 
+#include "base/cancel.h"
 #include "stages.h"
 
 namespace evovox::physics {
@@ -55,8 +56,10 @@ bool step_timed(const Model& m, State& st, StageTimes& stage_ns) {
 }
 
 bool run_until(const Model& m, State& st, double t_end) {
-  while (st.t < t_end)
+  while (st.t < t_end) {
     if (!step(m, st)) return false;
+    if (st.step % kCancelCheckSteps == 0) throw_if_cancelled();  // by the state's count: short calls too
+  }
   return true;
 }
 

@@ -24,7 +24,8 @@ bool step(const Model& m, State& st);
 using StageTimes = std::array<double, kStageCount>;
 bool step_timed(const Model& m, State& st, StageTimes& stage_ns);
 
-// Steps until st.t >= t_end or divergence. Returns false if diverged.
+// Steps until st.t >= t_end or divergence. Returns false if diverged. Throws Cancelled when
+// asked to (base/cancel.h), checked every kCancelCheckSteps steps.
 bool run_until(const Model& m, State& st, double t_end);
 
 }  // namespace evovox::physics
