@@ -130,7 +130,8 @@ TEST(ReliableOutputs, TwoOutputsOnOneFileAreRefused) {
     std::string args, later;
   } cases[] = {
       {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + x, "--record-voxels"},
-      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + dir.file("link"), "--record-voxels"},
+      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + dir.file("link"),
+       "--record-voxels"},
       {"evaluate " + kRobot + " --env ground --duration 0.01 --record " + x + " --video " + dir.file("./x"), "--video"},
       {"develop --seed 1 -o " + x + " --vxa " + x, "--vxa"},
   };
@@ -171,8 +172,8 @@ TEST(ReliableOutputs, AVideoWritesNothingThroughALinkPlantedInTmpdir) {
   write_file(dir.file("precious"), "precious");
   const CommandResult r = run_command("TMPDIR=" + dir.file("tmp") + " sh -c 'ln -s " + dir.file("precious") + " " +
                                       dir.file("tmp") + "/evovox-video-$$.json; exec " + EVOVOX_BINARY +
-                                      " evaluate " + kRobot + " --env ground --duration 0.2 --video-size 32x32 --video " +
-                                      dir.file("v.mp4") + "'");
+                                      " evaluate " + kRobot + " --env ground --duration 0.2 --video-size 32x32" +
+                                      " --video " + dir.file("v.mp4") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_text(dir.file("precious")), "precious");
   EXPECT_EQ(names_in(dir.path / "tmp").size(), 1u);  // the link only: the trajectory went with its folder

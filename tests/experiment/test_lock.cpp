@@ -230,7 +230,8 @@ TEST(EvolveLock, AnotherExperimentIntoTheSameOutIsRefused) {
   const CommandResult job = evovox::test::run_evovox(tiny(1, out) + " --run-index 0");  // the same config
   EXPECT_EQ(job.exit_code, 1) << job.output;
   EXPECT_TRUE(contains(job.output, "already holds a run (checkpoint.json); pass --resume")) << job.output;
-  const CommandResult more = evovox::test::run_evovox(tiny(2, out) + " --set experiment.conditions=ground,water --resume");
+  const CommandResult more =
+      evovox::test::run_evovox(tiny(2, out) + " --set experiment.conditions=ground,water --resume");
   EXPECT_EQ(more.exit_code, 0) << more.output;
   EXPECT_TRUE(fs::exists(out + "/water/run-000/checkpoint.json"));
 }
