@@ -87,12 +87,11 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
   if (record) task::check_samples(config.duration, frame_rate, task::WorkLimits{}, "evovox.evaluate: frame_rate");
   Frames frames;
   task::EvaluationResult r;
-  {
-    py::gil_scoped_release release;
+  run_interruptibly([&] {
     r = record ? task::evaluate_frames(robot, medium, config, frame_rate,
                                        [&](const task::TaskSimulation& sim) { frames.add(sim); })
                : task::evaluate(robot, medium, config);
-  }
+  });
   return {r, record ? py::object(frames.arrays()) : py::none()};
 }
 
@@ -106,11 +105,10 @@ std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, con
   for (std::size_t i = 0; i < robots.size(); ++i)
     task::check_evaluation(robots[i], medium, config, task::WorkLimits{}, "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
   std::vector<task::EvaluationResult> results(robots.size());
-  {
-    py::gil_scoped_release release;
+  run_interruptibly([&] {
     exec::ThreadPool pool(threads > 0 ? threads : exec::hardware_threads());
     pool.run(robots.size(), [&](std::size_t i) { results[i] = task::evaluate(robots[i], medium, config); });
-  }
+  });
   std::vector<Result> out;
   for (const task::EvaluationResult& r : results) out.push_back({r});
   return out;

@@ -22,6 +22,9 @@ std::vector<std::string> overrides_of(const py::dict& set) {
   std::vector<std::string> out;
   for (const auto& [k, v] : set) {
     const std::string key = py::str(k);
+    // KEY=VALUE is split at its first '=': one in the key would move the split (docs/python.md).
+    if (key.find('=') != std::string::npos)
+      throw InputError("evovox.evolve: set: '" + key + "' is not a key ('=' is no part of a key name)");
     out.push_back(key + "=" + settings_text(v, "evovox.evolve: set", key));
   }
   return out;
@@ -52,10 +55,7 @@ py::dict evolve(const std::optional<std::string>& config, const std::optional<st
   options.stop_after = stop_after_of(stop_after);
   options.names = {"resume=True", "out=", "stop_after="};  // the messages name this function's arguments
   experiment::ExperimentSummary s;
-  {
-    py::gil_scoped_release release;
-    s = experiment::run_experiment(named.config, options);
-  }
+  run_interruptibly([&] { s = experiment::run_experiment(named.config, options); });
   py::dict d;
   d["out"] = options.out;
   d["runs_computed"] = s.runs_computed;
@@ -80,10 +80,7 @@ py::dict report(const std::string& folder, const std::vector<std::string>& repla
     options.multi_target_duration = v;
   }
   report::ReportFiles r;
-  {
-    py::gil_scoped_release release;
-    r = report::make_report(folder, options);
-  }
+  run_interruptibly([&] { r = report::make_report(folder, options); });
   py::dict d;
   d["dir"] = r.dir;
   d["files"] = r.files;

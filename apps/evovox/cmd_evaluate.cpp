@@ -4,8 +4,6 @@
 // file brings its own body, materials and voxel size. A robot file of a run (RUN/best/<env>/) is
 // scored under the run's RUN/config.toml unless --config or --scenario says otherwise, so that it
 // gets the fitness the run recorded (docs/task.md, "Re-scoring a run's robot").
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +19,7 @@
 #include "checks.h"
 #include "exit_codes.h"
 #include "io/atomic_file.h"
+#include "io/temp_folder.h"
 #include "io/robot_json.h"
 #include "experiment/config.h"
 #include "experiment/run_config_of.h"
@@ -112,14 +111,12 @@ report::VideoOptions video_options(const EvaluateOptions& o) {
   return v;
 }
 
-// The trajectory that a video is made from when no --record file is asked for: removed at the end.
+// The trajectory that a video is made from when no --record file is asked for: in a private folder
+// of $TMPDIR (io/temp_folder.h), so that no file planted there is written through, removed at the
+// end and by SIGTERM, SIGINT or SIGHUP.
 struct TempTrajectory {
-  std::string path = (std::filesystem::temp_directory_path() /
-                      ("evovox-video-" + std::to_string(::getpid()) + ".json")).string();
-  ~TempTrajectory() {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-  }
+  io::TempFolder folder{std::filesystem::temp_directory_path().string(), "evovox-video-", "--video"};
+  std::string path = folder.file("trajectory.json");
 };
 
 // Everything that can be refused before the simulation (docs/reliability.md): the outputs, a box
@@ -129,6 +126,7 @@ void check_before_work(const EvaluateOptions& o, const develop::Robot& robot, co
                        const physics::Environment& env) {
   if (!o.record_path.empty()) io::check_output_path(o.record_path, "--record");
   if (!o.video_path.empty()) io::check_output_path(o.video_path, "--video");
+  io::check_distinct_outputs({{"--record", o.record_path}, {"--video", o.video_path}});
   check_boxes(o, robot, config);
   try {
     task::check_evaluation(robot, env, config, o.limits, o.robot_path);
@@ -178,10 +176,10 @@ int run_evaluate(const EvaluateOptions& o) {
                 hex64(develop::body_hash(robot.cells)).c_str());
     std::printf("%s\n", settings_line(o).c_str());
   }
-  TempTrajectory temp;
+  const auto temp = video && o.record_path.empty() ? std::make_unique<TempTrajectory>() : nullptr;
   // The video is drawn from a recording: the --record file if asked for, else a temporary one at
   // the video's frame rate.
-  const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp.path : std::string();
+  const std::string record_path = !o.record_path.empty() ? o.record_path : video ? temp->path : std::string();
   const double frame_rate = !o.record_path.empty() ? o.frame_rate : vo.fps;
   bool diverged = false;
   for (const physics::Environment& env : envs) {

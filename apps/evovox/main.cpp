@@ -1,4 +1,6 @@
 // evovox: evolves voxel soft robots. Subcommands live in cmd_*.cpp.
+#include <signal.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "checks.h"
 #include "commands.h"
 #include "exec/mpi_backend.h"
 #include "exit_codes.h"
@@ -60,6 +63,7 @@ int run(int argc, char** argv) {
   add_evolve_command(app);
   add_evaluate_command(app);
   add_report_command(app);
+  refuse_empty_numbers(app);
   // Under mpirun every rank parses the same command line; only rank 0 speaks.
   const bool quiet = evovox::exec::mpi_world().rank != 0;
   try {
@@ -76,6 +80,8 @@ int run(int argc, char** argv) {
     if (!refused_by_file_system(e)) return report("internal error", e, quiet, kExitInternal);
     const evovox::OutputError refused(e.path1().string() + ": " + e.code().message());
     return report("error", refused, quiet, kExitOutput);
+  } catch (const evovox::ResourceError& e) {
+    return report("error", e, quiet, kExitInternal);
   } catch (const std::bad_alloc& e) {
     return report("error: out of memory", e, quiet, kExitInternal);
   } catch (const std::exception& e) {
@@ -90,6 +96,10 @@ int run(int argc, char** argv) {
 // The temporary files' signal handlers first: rank 0's SIGTERM note (mpi_init) chains to them.
 int main(int argc, char** argv) {
   evovox::io::remove_temp_files_on_signals();
+  // A reader that goes away (`evovox evolve ... | head -1`) stops the printing, not the work: with
+  // SIGPIPE ignored a write to the pipe fails (EPIPE) and is dropped, and the command ends as it
+  // would have, its results and status its own (docs/reliability.md, "Signals").
+  ::signal(SIGPIPE, SIG_IGN);
   evovox::exec::mpi_init(argc, argv);
   const int code = run(argc, argv);
   evovox::exec::mpi_finalize();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <functional>
@@ -45,6 +46,23 @@ std::vector<physics::Environment> condition_environments(const ExperimentConfig&
 }
 
 namespace {
+
+// Text for a comment line of config.toml: a control character (which TOML does not allow in a
+// comment, and a line break would end it) as \xNN, so the file always reads back.
+std::string comment_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", u);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
 
 using C = ExperimentConfig;
 
@@ -239,7 +257,19 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// A line break or another control character in an assignment (`--set 'a=1\n[b]'`) would be parsed as
+// more TOML than one value and written raw into config.toml: refused before anything is read.
+void check_one_line(const std::string& assignment) {
+  for (const char c : assignment) {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+      throw InputError("--set " + comment_text(assignment) +
+                       ": a control character (a line break?) in KEY=VALUE; give one key and one value per --set");
+    }
+  }
+}
+
 void apply_override(toml::table& root, const std::string& assignment, Context& ctx) {
+  check_one_line(assignment);
   const auto eq = assignment.find('=');
   const std::string key = eq == std::string::npos ? "" : trim(assignment.substr(0, eq));
   if (key.empty()) throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. evolution.population=10");
@@ -375,7 +405,7 @@ std::string resolved_toml(const ExperimentConfig& c) {
   o << kResolvedHeader << ": every key with the value used (docs/evolve.md).\n";
   // The file name only: the same file gives the same results files whichever folder or path named it.
   o << "# config: " << (c.source.empty() ? "(defaults)" : std::filesystem::path(c.source).filename().string()) << "\n";
-  for (const std::string& a : c.overrides) o << "# --set " << a << "\n";
+  for (const std::string& a : c.overrides) o << "# --set " << comment_text(a) << "\n";
   o << "\n" << keys().toml(c, true);
   return o.str();
 }
@@ -416,6 +446,13 @@ std::vector<std::string> incompatible_keys(const std::string& a, const std::stri
     if (ia == fa.end() || ib == fb.end() || ia->second != ib->second) differ.push_back(k);
   }
   return differ;
+}
+
+std::string key_list(const std::vector<std::string>& keys) {
+  std::string text;
+  for (std::size_t i = 0; i < keys.size() && i < 8; ++i) text += (i ? ", " : "") + keys[i];
+  if (keys.size() > 8) text += ", ...";
+  return text;
 }
 
 std::vector<KeyInfo> config_keys() {

@@ -100,6 +100,8 @@ inline constexpr const char* kResolvedHeader = "# evovox experiment, resolved";
 // two resolved configs (empty: compatible), each read with today's keys and defaults, so that a key
 // added after a checkpoint was written counts as its default there.
 std::vector<std::string> incompatible_keys(const std::string& resolved_a, const std::string& resolved_b);
+// Keys for a message: "a, b, c", the first 8 and then ", ...".
+std::string key_list(const std::vector<std::string>& keys);
 
 // Every key of the config with its kind, default and range, for docs and --help-config.
 struct KeyInfo {

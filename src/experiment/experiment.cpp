@@ -1,5 +1,6 @@
 #include "experiment/experiment.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -26,6 +26,7 @@
 #include "io/atomic_file.h"
 #include "base/error.h"
 #include "io/folder_lock.h"
+#include "io/text_file.h"
 
 namespace evovox::experiment {
 
@@ -204,17 +205,54 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
 }
 
 // DIR/config.toml is evovox's own (the resolved config); a file of the user's there is not replaced.
-void check_config_not_foreign(const std::string& out, const OptionNames& names) {
-  const fs::path top = fs::path(out) / "config.toml";
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(top, ec))) return;
-  std::ifstream in(top);
-  std::string first;
-  std::getline(in, first);
-  if (first.rfind(kResolvedHeader, 0) != 0) {
+void check_config_not_foreign(const fs::path& top, const std::string& text, const OptionNames& names) {
+  if (text.rfind(kResolvedHeader, 0) != 0) {
     throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
                          std::string(kResolvedHeader) + "...\"); choose another " + names.out + ", or move the file");
   }
+}
+
+// One experiment per results folder: DIR/config.toml, if there, is this experiment's. Another seed,
+// condition or key would mix two experiments in one folder. --resume may extend it (more runs,
+// conditions or generations); without --resume only the same config (a job array's other jobs).
+void check_same_experiment(const std::string& out, const ExperimentConfig& config, const std::string& resolved,
+                           bool resume, const OptionNames& names) {
+  const fs::path top = fs::path(out) / "config.toml";
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(top, ec))) return;
+  const std::string text = io::read_text_file(top.string(), "the results folder's config");
+  check_config_not_foreign(top, text, names);
+  const std::vector<std::string> differ = incompatible_keys(text, resolved);
+  if (!differ.empty()) {
+    throw InputError(top.string() + ": was written with a different config (" + key_list(differ) +
+                     "): another experiment; give its settings (only experiment.runs, experiment.conditions and "
+                     "evolution.generations may change, with " + names.resume + "), or choose another " +
+                     names.out);
+  }
+  const ExperimentConfig old = parse_experiment(text, top.string());
+  if (!resume && (old.runs != config.runs || old.conditions != config.conditions ||
+                  old.generations != config.generations)) {
+    throw InputError(top.string() + ": holds this experiment with other experiment.runs, experiment.conditions or "
+                     "evolution.generations; pass " + names.resume + " to extend it, or choose another " + names.out);
+  }
+}
+
+// Every run holds its lock open until the experiment ends, and a run in progress its four results
+// files and one being written (a checkpoint, a best robot, segments.csv); stdio, MPI and the
+// libraries get a margin. More than RLIMIT_NOFILE (ulimit -n) failed after 1,020 run folders were
+// made: checked first, the soft limit raised up to the hard one if that is enough.
+void check_open_files(std::size_t runs, int parallel) {
+  const rlim_t need = static_cast<rlim_t>(runs) + 6 * static_cast<rlim_t>(parallel) + 64;
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur >= need) return;
+  if (limit.rlim_max == RLIM_INFINITY || limit.rlim_max >= need) {
+    const struct rlimit raised = {need, limit.rlim_max};
+    if (::setrlimit(RLIMIT_NOFILE, &raised) == 0) return;
+  }
+  throw ResourceError(std::to_string(runs) + " runs need about " + std::to_string(need) +
+                      " open files (a lock per run, 6 per run in progress, " + std::to_string(parallel) +
+                      " at a time), more than the " + std::to_string(limit.rlim_max) +
+                      " that ulimit -n allows: raise it, or split the runs with --run-index (docs/cluster.md)");
 }
 
 // Locks the run folders (docs/reliability.md, "Locking"): those that exist (before anything in
@@ -271,18 +309,29 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       plan.push_back(std::move(p));
     }
   }
+  // The resources, before any folder is made or locked: the descriptors the plan holds open, and
+  // the threads (a thread the system refuses is a ResourceError, not a half-started pool).
+  const exec::MpiWorld world = exec::mpi_world();
+  const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
+  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
+                                                                               ? options.parallel_runs
+                                                                               : 4 * threads * world.size));
+  check_open_files(plan.size(), parallel);
+  exec::ThreadPool pool(threads);
   std::vector<std::string> run_dirs;
   for (const Planned& p : plan) run_dirs.push_back(p.spec.dir);
   std::vector<io::FolderLock> locks;  // held until the runs end
   lock_runs(run_dirs, false, locks);
-  check_config_not_foreign(options.out, options.names);
+  check_same_experiment(options.out, config, resolved, options.resume, options.names);
   for (const Planned& p : plan) {
     const std::string cp = (fs::path(p.spec.dir) / "checkpoint.json").string();
     if (fs::exists(cp)) {
       if (!options.resume) {
         throw InputError(already_holds(p.spec.dir, "a run (checkpoint.json)", options.names));
       }
-      check_checkpoint(p.spec, read_checkpoint(cp), p.problem->objective_names().size(), cp);
+      const Checkpoint checkpoint = read_checkpoint(cp);
+      check_checkpoint(p.spec, checkpoint, p.problem->objective_names().size(), cp);
+      check_best_robot_files(p.spec, *p.problem, checkpoint);
     } else if (!options.resume && fs::exists(fs::path(p.spec.dir) / "generations.csv")) {
       throw InputError(already_holds(p.spec.dir, "results (generations.csv)", options.names));
     }
@@ -291,16 +340,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   lock_runs(run_dirs, true, locks);
   // Jobs of a job array (--run-index) write DIR/config.toml at the same time: each through a
   // temporary file of its own (io/atomic_file.h), renamed over the (identical) file.
-  io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved);
+  io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved, io::Links::Refuse);
 
   // Under MPI, the jobs of every run go to one dispatcher: worker ranks and `threads` threads of
   // rank 0 take them from one queue, costliest first. The pool only develops phenotypes then.
-  const exec::MpiWorld world = exec::mpi_world();
-  const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
-  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
-                                                                               ? options.parallel_runs
-                                                                               : 4 * threads * world.size));
-  exec::ThreadPool pool(threads);
   std::unique_ptr<exec::MpiDispatcher> dispatcher;
   std::vector<exec::JobRunner*> job_runners(config.conditions.size(), nullptr);  // per condition
   if (world.size > 1) {
@@ -351,7 +394,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
     ++finished;
   };
   std::vector<std::thread> threads_of_runs;
-  for (int t = 0; t < parallel; ++t) threads_of_runs.emplace_back(runner);
+  // A thread refused midway: the started runs stop at their generation boundary, checkpointed.
+  exec::start_threads(threads_of_runs, parallel, runner, [&] { stop = true; },
+                      std::to_string(parallel) + " runs side by side (--parallel-runs)");
   // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
   if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
   for (std::thread& t : threads_of_runs) t.join();

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "report/trajectory_file.h"
@@ -36,6 +39,14 @@ std::string robot_with(const std::string& from, const std::string& to) {
   std::string text = read_text(kRobot);
   text.replace(text.find(from), from.size(), to);
   return text;
+}
+
+// The names in a folder, sorted.
+std::vector<std::string> names_in(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 // ---- outputs (docs/reliability.md, "Outputs") ---------------------------------------------------
@@ -78,10 +89,10 @@ TEST(ReliableOutputs, ASymlinkIsFollowedAndKept) {
   fs::create_directories(dir.path / "real");
   write_file(dir.file("real/robot.json"), "old");
   fs::create_symlink("real/robot.json", dir.path / "link.json");
-  const CommandResult r = run_evovox("develop --seed 1 -o " + dir.file("link.json") + " --vxa " + dir.file("link.json"));
+  const CommandResult r = run_evovox("develop --seed 1 -o " + dir.file("link.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::is_symlink(dir.path / "link.json"));
-  EXPECT_TRUE(contains(read_text(dir.file("real/robot.json")), "<VXA")) << "the target holds the last output";
+  EXPECT_TRUE(contains(read_text(dir.file("real/robot.json")), "evovox-robot")) << "the target holds the output";
   for (const auto& e : fs::recursive_directory_iterator(dir.path))
     EXPECT_FALSE(contains(e.path().filename().string(), ".tmp")) << e.path();
 }
@@ -109,6 +120,41 @@ TEST(ReliableOutputs, EveryOutputPathIsCheckedBeforeTheSimulation) {
   EXPECT_FALSE(contains(develop.output, "voxels:")) << "refused before growing: " << develop.output;
 }
 
+// Two outputs of one command on one file overwrote each other; a link to it counts as it. Devices
+// are written through and may be shared.
+TEST(ReliableOutputs, TwoOutputsOnOneFileAreRefused) {
+  ScratchDir dir("rel-same");
+  fs::create_symlink(dir.file("x"), dir.path / "link");
+  const std::string x = dir.file("x");
+  const struct {
+    std::string args, later;
+  } cases[] = {
+      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + x, "--record-voxels"},
+      {"simulate " + kScene + " --duration 0.01 --record " + x + " --record-voxels " + dir.file("link"),
+       "--record-voxels"},
+      {"evaluate " + kRobot + " --env ground --duration 0.01 --record " + x + " --video " + dir.file("./x"), "--video"},
+      {"develop --seed 1 -o " + x + " --vxa " + x, "--vxa"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = run_evovox(c.args);
+    EXPECT_EQ(r.exit_code, 3) << c.args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, c.later + " names the same file as ")) << r.output;
+  }
+  EXPECT_EQ(names_in(dir.path), std::vector<std::string>{"link"});
+  EXPECT_EQ(run_evovox("develop --seed 1 -o /dev/null --vxa /dev/null").exit_code, 0);
+}
+
+// `--duration ''` was taken as the default (or 0): every number option of every command refuses it.
+TEST(ReliableInputs, AnEmptyNumberIsRefused) {
+  for (const std::string& args : std::vector<std::string>{"evaluate " + kRobot + " --env ground --duration ''",
+                                 "simulate " + kScene + " --duration ''", "simulate " + kScene + " --dt-frac ''",
+                                 "evolve --threads '' --out /nonexistent/o", "bench --seconds ''"}) {
+    const CommandResult r = run_evovox(args);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "got an empty value") || contains(r.output, "got ''")) << args << "\n" << r.output;
+  }
+}
+
 TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
   ScratchDir dir("rel-term");
   const CommandResult r = run_command("timeout -s TERM 1 " + std::string(EVOVOX_BINARY) + " simulate " +
@@ -116,6 +162,38 @@ TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
                                       " --record-voxels " + dir.file("v.csv"));
   EXPECT_EQ(r.exit_code, 124) << r.output;  // ended by the signal
   EXPECT_TRUE(fs::is_empty(dir.path)) << fs::directory_iterator(dir.path)->path();
+}
+
+// evaluate --video's trajectory went to $TMPDIR/evovox-video-PID.json, through a link planted there
+// (exec keeps the shell's PID, $$, so the link has the name the process will use).
+TEST(ReliableOutputs, AVideoWritesNothingThroughALinkPlantedInTmpdir) {
+  ScratchDir dir("rel-video-link");
+  fs::create_directories(dir.path / "tmp");
+  write_file(dir.file("precious"), "precious");
+  const CommandResult r = run_command("TMPDIR=" + dir.file("tmp") + " sh -c 'ln -s " + dir.file("precious") + " " +
+                                      dir.file("tmp") + "/evovox-video-$$.json; exec " + EVOVOX_BINARY +
+                                      " evaluate " + kRobot + " --env ground --duration 0.2 --video-size 32x32" +
+                                      " --video " + dir.file("v.mp4") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(read_text(dir.file("precious")), "precious");
+  EXPECT_EQ(names_in(dir.path / "tmp").size(), 1u);  // the link only: the trajectory went with its folder
+  EXPECT_EQ(names_in(dir.path), (std::vector<std::string>{"precious", "tmp", "v.mp4"}));
+}
+
+// SIGTERM while ffmpeg encodes (its temporary folder, or before the fix its .v.tmp-PID.log, is
+// there): neither the video's temporaries nor the trajectory in $TMPDIR stay.
+TEST(ReliableOutputs, SigtermDuringAVideoLeavesNoTemporaryFile) {
+  ScratchDir dir("rel-video-term");
+  fs::create_directories(dir.path / "out");
+  fs::create_directories(dir.path / "tmp");
+  const std::string out = dir.file("out");
+  const CommandResult r = run_command(
+      "TMPDIR=" + dir.file("tmp") + " " + EVOVOX_BINARY + " evaluate " + kRobot + " --env ground --duration 10 " +
+      "--video-size 1280x720 --video " + out + "/v.mp4 > /dev/null & pid=$!; for i in $(seq 2400); do " +
+      "ls -A " + out + " | grep -q . && break; sleep 0.05; done; kill -TERM $pid; wait $pid");
+  EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.output;
+  EXPECT_TRUE(names_in(dir.path / "out").empty()) << names_in(dir.path / "out")[0];
+  EXPECT_TRUE(names_in(dir.path / "tmp").empty()) << names_in(dir.path / "tmp")[0];
 }
 
 // ---- inputs (docs/reliability.md, "Input") -----------------------------------------------------

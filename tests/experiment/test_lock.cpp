@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -25,12 +27,16 @@ using evovox::test::CommandResult;
 
 using test::contains;
 
-// One ground run of population 4, 0.05 s simulations.
-std::string tiny(int generations, const std::string& out) {
+// `runs` ground runs of population 4, 0.05 s simulations, on `threads` threads.
+std::string tiny_at(int generations, const std::string& out, int runs, int threads) {
   return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --set task.duration=0.05 " +
-         "--set evolution.population=4 --set experiment.conditions=ground --runs 1 --set evolution.generations=" +
-         std::to_string(generations) + " --threads 1 --out " + out;
+         "--set evolution.population=4 --set experiment.conditions=ground --runs " + std::to_string(runs) +
+         " --set evolution.generations=" + std::to_string(generations) + " --threads " + std::to_string(threads) +
+         " --out " + out;
 }
+
+// One of them, on one thread.
+std::string tiny(int generations, const std::string& out) { return tiny_at(generations, out, 1, 1); }
 
 TEST(FolderLock, ASecondHolderIsRefusedWithThePidAndTheFileGoesWithTheLock) {
   const test::TempDir dir;
@@ -49,6 +55,19 @@ TEST(FolderLock, ASecondHolderIsRefusedWithThePidAndTheFileGoesWithTheLock) {
   EXPECT_FALSE(fs::exists(fs::path(folder) / ".lock"));
   EXPECT_EQ(io::lock_holder(folder), 0);
   const io::FolderLock again(folder);
+}
+
+// A link planted as a run's .lock: its target was truncated to the PID (O_NOFOLLOW now).
+TEST(EvolveLock, ALinkPlantedAsTheLockIsRefusedAndItsTargetKept) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  fs::create_directories(out + "/ground/run-000");
+  std::ofstream(dir.file("precious")) << "precious";
+  fs::create_symlink(dir.file("precious"), out + "/ground/run-000/.lock");
+  const CommandResult r = evovox::test::run_evovox(tiny(1, out));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.output, out + "/ground/run-000/.lock: is a symbolic link")) << r.output;
+  EXPECT_EQ(evovox::test::read_text(dir.file("precious")), "precious");
 }
 
 TEST(EvolveLock, ALockedRunIsRefusedAndNothingIsTouched) {
@@ -80,6 +99,64 @@ TEST(EvolveLock, SigtermLeavesNeitherLockNorTemporaryFiles) {
   }
 }
 
+// `evolve ... | head -1`: SIGPIPE ended the process (status 141) without cleanup. Here the pipe's
+// reader is gone before the first line (deterministic), with SIGPIPE at its default for the child.
+TEST(EvolveLock, AReaderThatGoesAwayStopsThePrintingNotTheRun) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  ::close(fds[0]);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attributes, &pipe_signal);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+  const std::string command = std::string(EVOVOX_BINARY) + " " + tiny(2, out);
+  char* argv[] = {const_cast<char*>("sh"), const_cast<char*>("-c"), const_cast<char*>(command.c_str()), nullptr};
+  pid_t child = 0;
+  ASSERT_EQ(posix_spawn(&child, "/bin/sh", &actions, &attributes, argv, environ), 0);
+  ::close(fds[1]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+  EXPECT_TRUE(fs::exists(out + "/ground/run-000/best/ground/gen-0002.json"));  // the run went on to its end
+  EXPECT_FALSE(fs::exists(out + "/ground/run-000/.lock"));
+}
+
+// `evolve --threads 3000` under `ulimit -v`: a thread the system refused ended the process
+// (std::terminate) or left a pool waiting. A stack limit of ~1 TB makes every thread's stack too
+// big to map, so the first is refused: exit status 5 with the count, before any folder is made.
+TEST(EvolveLock, AThreadTheSystemRefusesIsAResourceErrorBeforeAnyFolder) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  const CommandResult r = evovox::test::run_command("ulimit -s 1000000000 && " + std::string(EVOVOX_BINARY) + " " +
+                                                    tiny_at(1, out, 1, 8));
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot start 8 evaluation threads: the system refused thread 1 of 8")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// More runs than `ulimit -n` can hold locks for failed after making ~1,020 run folders: counted
+// against the limit first (exit status 5), nothing made.
+TEST(EvolveLock, MoreRunsThanOpenFilesAllowIsRefusedBeforeAnyFolder) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  const CommandResult r =
+      evovox::test::run_command("ulimit -n 100 && " + std::string(EVOVOX_BINARY) + " " + tiny_at(1, out, 200, 1));
+  EXPECT_EQ(r.exit_code, 5) << r.output;
+  EXPECT_TRUE(contains(r.output, "200 runs need about")) << r.output;
+  EXPECT_TRUE(contains(r.output, "that ulimit -n allows")) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(EvolveLock, ARunIndexGivenTwiceIsRefused) {
   const test::TempDir dir;
   const CommandResult r = evovox::test::run_evovox(tiny(1, dir.file("out")) + " --run-index 0 --run-index 0");
@@ -109,6 +186,54 @@ TEST(EvolveLock, ResumeRefusesADamagedBestRobotFile) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, best + ": not valid JSON")) << r.output;
   EXPECT_TRUE(contains(r.output, "(the best robot of generation 0); cannot resume")) << r.output;
+}
+
+// A best-robot file deleted after its generation: the resume exited 0 and the file stayed missing.
+// Refused before any run starts (another condition added by the same --resume is not begun).
+TEST(EvolveLock, ResumeRefusesAMissingBestRobotFile) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(2, out)).exit_code, 0);
+  const std::string best = out + "/ground/run-000/best/ground/gen-0001.json";
+  ASSERT_TRUE(fs::remove(best));
+  const CommandResult r =
+      evovox::test::run_evovox(tiny(3, out) + " --set experiment.conditions=ground,water --resume");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, best + ": missing, but generations.csv has its best robot (the best robot of "
+                                        "generation 1); cannot resume"))
+      << r.output;
+  EXPECT_FALSE(fs::exists(out + "/water")) << r.output;
+  // With output.best_robots = "changed" the files of generations whose best is unchanged are not promised.
+  const std::string changed = dir.file("changed");
+  const std::string keep = tiny(2, changed) + " --set output.best_robots=changed";
+  ASSERT_EQ(evovox::test::run_evovox(keep).exit_code, 0);
+  EXPECT_EQ(evovox::test::run_evovox(keep + " --resume").exit_code, 0);
+}
+
+// One experiment per results folder: another seed, condition or key into the same --out mixed two
+// experiments and rewrote config.toml. The same config (a job array's jobs) and --resume's
+// extension of runs, conditions or generations are allowed.
+TEST(EvolveLock, AnotherExperimentIntoTheSameOutIsRefused) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  ASSERT_EQ(evovox::test::run_evovox(tiny(1, out)).exit_code, 0);
+  const std::string config = evovox::test::read_text(out + "/config.toml");
+  const CommandResult seed = evovox::test::run_evovox(tiny(1, out) + " --set experiment.seed=7 --resume");
+  EXPECT_EQ(seed.exit_code, 1) << seed.output;
+  EXPECT_TRUE(contains(seed.output, out + "/config.toml: was written with a different config (experiment.seed)"))
+      << seed.output;
+  const CommandResult water = evovox::test::run_evovox(tiny(1, out) + " --set experiment.conditions=water");
+  EXPECT_EQ(water.exit_code, 1) << water.output;
+  EXPECT_TRUE(contains(water.output, "pass --resume to extend it")) << water.output;
+  EXPECT_FALSE(fs::exists(out + "/water"));
+  EXPECT_EQ(evovox::test::read_text(out + "/config.toml"), config);
+  const CommandResult job = evovox::test::run_evovox(tiny(1, out) + " --run-index 0");  // the same config
+  EXPECT_EQ(job.exit_code, 1) << job.output;
+  EXPECT_TRUE(contains(job.output, "already holds a run (checkpoint.json); pass --resume")) << job.output;
+  const CommandResult more =
+      evovox::test::run_evovox(tiny(2, out) + " --set experiment.conditions=ground,water --resume");
+  EXPECT_EQ(more.exit_code, 0) << more.output;
+  EXPECT_TRUE(fs::exists(out + "/water/run-000/checkpoint.json"));
 }
 
 TEST(EvolveLock, ASummaryWithEveryRobotDivergedSaysSo) {
