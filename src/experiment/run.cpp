@@ -411,6 +411,8 @@ void Run::generation(int g) {
 
 RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
   fs::create_directories(spec_.dir);
+  // What a writer killed mid-write left (the run's lock is held: nothing else writes here).
+  io::remove_leftover_temporaries(spec_.dir);
   RunOutcome out;
   const std::string cp_path = path("checkpoint.json");
   if (fs::exists(cp_path)) {

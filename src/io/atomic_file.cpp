@@ -94,6 +94,33 @@ void refuse_link(const std::string& path) {
   refuse_output(path, "is a symbolic link; a file inside a results folder is not written through a link (remove it)");
 }
 
+namespace {
+
+// NAME.tmp-PID-N as temp_name() makes it.
+bool is_temporary_name(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0) return false;
+  const std::string rest = name.substr(at + 5);
+  const std::size_t dash = rest.find('-');
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  return dash != std::string::npos && digits(rest.substr(0, dash)) && digits(rest.substr(dash + 1));
+}
+
+}  // namespace
+
+int remove_leftover_temporaries(const std::string& folder) {
+  int removed = 0;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code entry;
+    if (it->is_symlink(entry) || !it->is_regular_file(entry)) continue;
+    if (is_temporary_name(it->path().filename().string()) && fs::remove(it->path(), entry)) ++removed;
+  }
+  return removed;
+}
+
 void check_output_path(const std::string& path, const std::string& what) {
   if (path.empty()) throw OutputError(what + ": expected a file name");
   if (kind_of(path) == Kind::Replace) check_folder(path, link_target(path));

@@ -45,6 +45,12 @@ class AtomicFile {
 // Writes `text` to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& text, Links links = Links::Follow);
 
+// Removes the temporary files (NAME.tmp-PID-N) that writers killed before they could remove them
+// left in `folder` and the folders below it (an MPI job aborted by a time-out ends rank 0 with its
+// other runs' writes in flight), and returns how many. Only for a folder whose writers this process
+// excludes (a run folder it holds the lock of): any such file there is a leftover.
+int remove_leftover_temporaries(const std::string& folder);
+
 // Checks, before any work, that no two outputs of one command are the same file (`--record X
 // --video X`, or a link to X): throws OutputError naming both options. `outputs` holds (option, path)
 // pairs; empty paths (not asked for) and devices or FIFOs (written through, never replaced) pass.

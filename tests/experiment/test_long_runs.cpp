@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -110,6 +111,19 @@ TEST(LongRuns, AResultsFolderMovedElsewhereResumesToTheSameFiles) {
   const test::CommandResult r = test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("there"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   test::expect_same_results(dir.file("whole"), dir.file("there"));
+}
+
+// The MPI time-out test's flake: rank 0 aborted while another run wrote, and the temporary file
+// it left stayed in the run folder through the resume (24 files against 23).
+TEST(LongRuns, TemporariesAKilledWriterLeftAreGoneAfterTheResume) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --out " + dir.file("whole")).exit_code, 0);
+  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("killed")).exit_code, 0);
+  const fs::path run = fs::path(dir.file("killed")) / "both" / "run-000";
+  std::ofstream(run / "checkpoint.json.tmp-999999-0") << "{";
+  std::ofstream(run / "best" / "water" / "gen-0003.json.tmp-999999-1") << "{";
+  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("killed")).exit_code, 0);
+  test::expect_same_results(dir.file("whole"), dir.file("killed"));
 }
 
 TEST(LongRuns, BadStopAfterValuesAreRefusedBeforeAnyWork) {

@@ -154,5 +154,26 @@ TEST(JsonText, NestingIsBoundedAndQuotesAreShort) {
   EXPECT_EQ(json_excerpt(nlohmann::json(std::string(500, 'a'))).size(), 63u);
 }
 
+// A writer killed mid-write (SIGKILL, or MPI_Abort ending rank 0 while other runs write) leaves
+// NAME.tmp-PID-N; in a folder whose writers are excluded, those and only those are removed.
+TEST(AtomicOutput, LeftoverTemporariesOfKilledWritersAreRemovedAndNothingElse) {
+  const fs::path dir = fs::temp_directory_path() / ("evovox-leftovers-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "best" / "ground");
+  for (const char* name : {"checkpoint.json.tmp-4242-0", "best/ground/gen-0003.json.tmp-17-12", "keep.tmp-12-x",
+                           "keep.tmp-", "keep.json", ".tmp-1-2", "tmp-1-2"}) {
+    std::ofstream(dir / name) << "x";
+  }
+  fs::create_symlink(dir / "keep.json", dir / "link.tmp-5-6");
+  EXPECT_EQ(remove_leftover_temporaries(dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.json.tmp-4242-0"));
+  EXPECT_FALSE(fs::exists(dir / "best/ground/gen-0003.json.tmp-17-12"));
+  for (const char* name : {"keep.tmp-12-x", "keep.tmp-", "keep.json", ".tmp-1-2", "tmp-1-2"}) {
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  }
+  EXPECT_TRUE(fs::is_symlink(dir / "link.tmp-5-6"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace evovox::io
