@@ -320,4 +320,28 @@ std::string claims_html(const std::vector<ClaimRow>& rows) {
   return h.str();
 }
 
+namespace {
+
+// A table cell: a '|' would end it early, a line break the row.
+std::string markdown_cell(std::string text) {
+  for (std::size_t at = 0; (at = text.find_first_of("|\n", at)) != std::string::npos; at += 2) {
+    text.replace(at, 1, text[at] == '|' ? "\\|" : " ");
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string claims_markdown(const std::vector<ClaimRow>& rows) {
+  std::ostringstream m;
+  m << "| claim (paper) | paper | evovox: mean [95 % interval] | runs | generation reached | test | verdict |\n"
+       "|---|---|---|---|---|---|---|\n";
+  for (const ClaimRow& r : rows) {
+    m << "| " << markdown_cell(r.claim) << " | " << markdown_cell(r.paper) << " | " << markdown_cell(r.measured)
+      << " | " << markdown_cell(r.runs) << " | " << (r.generation < 0 ? std::string() : std::to_string(r.generation))
+      << " | " << markdown_cell(r.test) << " | " << markdown_cell(r.verdict) << " |\n";
+  }
+  return m.str();
+}
+
 }  // namespace evovox::report

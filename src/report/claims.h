@@ -35,5 +35,7 @@ void compare_where_in_force(std::vector<ClaimRow>& rows, const Settings& setting
 
 // The table of claims as HTML (id "claims"), with the rule for "too early" above it.
 std::string claims_html(const std::vector<ClaimRow>& rows);
+// The same table as Markdown (report/claims.md), for a page such as docs/reproduction.md.
+std::string claims_markdown(const std::vector<ClaimRow>& rows);
 
 }  // namespace evovox::report

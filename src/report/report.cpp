@@ -314,6 +314,8 @@ void add_comparison(Report& r) {
   std::vector<ClaimRow> rows = check_claims(r.results);
   compare_where_in_force(rows, read_settings(r.results));
   r.page.comparison = "<h2>The paper's claims</h2>\n" + claims_html(rows);
+  io::write_file_atomic((r.tmp / "claims.md").string(), claims_markdown(rows));
+  r.files.files.push_back("claims.md");
 }
 
 // Figs. 4–7.

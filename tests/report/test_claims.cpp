@@ -196,6 +196,19 @@ TEST(Claims, ThePageShowsTheTableWithItsRules) {
                       "[82.5, 137.5], else differs</td>"),
             std::string::npos);
   EXPECT_NE(html.find("Mann\u2013Whitney U = 25, p = 0.00794 (exact)"), std::string::npos);
+  // The same rows as Markdown, for docs/reproduction.md: one line a claim under the header.
+  const std::string md = test::read_file(dir / "report" / "claims.md");
+  EXPECT_EQ(md.rfind("| claim (paper) | paper | evovox: mean [95 % interval] | runs | generation reached | test | "
+                     "verdict |\n|---|---|---|---|---|---|---|\n", 0), 0u) << md;
+  EXPECT_NE(md.find(" | \u2248 110 | 114.0 [110.1, 117.9] | 5 | 150 |  | consistent |\n"), std::string::npos) << md;
+  EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + static_cast<long>(check_claims(paper_like()).size()));
+}
+
+TEST(Claims, AMarkdownCellKeepsItsPipesAndLineBreaksInside) {
+  ClaimRow row;
+  row.claim = "a | b\nc";
+  const std::string md = claims_markdown({row});
+  EXPECT_NE(md.find("| a \\| b c |"), std::string::npos) << md;
 }
 
 TEST(Claims, OnlyClaimsWhoseEnvironmentsHaveThePapersSettingsAreCompared) {
