@@ -33,8 +33,13 @@ Environment environment_preset(std::string_view name, const std::string& source)
 
 void apply_environment(const Environment& env, Settings& settings) {
   settings.gravity = env.gravity;
+  settings.gravity_acc = -env.gravity_acc;  // Settings: along z, negative down
+  settings.floor_slope = env.floor_slope;
+  settings.floor_slope_direction = env.floor_slope_direction;
   settings.floor = env.floor;
   settings.friction = env.friction;
+  settings.friction_scale = env.friction_scale;
+  settings.fluid.current = env.current;
   settings.global_damping = env.global_damper == GlobalDamper::Ratio ? env.global_damping : 0.0;
   settings.fluid.viscosity = env.global_damper == GlobalDamper::Viscosity ? env.global_damping : 0.0;
   settings.fluid.enabled = env.fluid;

@@ -1,6 +1,7 @@
 // The two environments of the paper (docs/model.md §3) as named presets that fill a scene's Settings.
 // Both have gravity and a floor (under water it is the seabed); they differ in the medium.
 #pragma once
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,8 +36,13 @@ struct Environment {
   GlobalDamper global_damper = GlobalDamper::Ratio;
   bool fluid = true;               // buoyancy and drag on (negligible in air)
   bool gravity = true;             // [reading] the paper's water has gravity and a seabed
+  double gravity_acc = 9.80665;    // m/s^2, gravity's magnitude (docs/model.md §1), used when `gravity`
+  double floor_slope = 0.0;        // degrees, an inclined floor (gravity tilted in its frame)
+  double floor_slope_direction = 0.0;  // degrees, the uphill azimuth in x-y (0: uphill along +x)
   bool floor = true;
   bool friction = true;            // floor friction (the materials' mu_s, mu_k)
+  double friction_scale = 1.0;     // multiplies every material's mu_s and mu_k on the floor
+  std::array<double, 3> current = {0, 0, 0};  // m/s, the fluid's uniform flow
 };
 
 // Ground (air: 1.2 kg/m^3, zeta_g 1.8e-5) or water (995 kg/m^3, zeta_g 8.9e-4).
@@ -44,8 +50,8 @@ Environment environment_preset(EnvironmentKind kind);
 // The preset named `name` (parse_environment, then the preset).
 Environment environment_preset(std::string_view name, const std::string& source = "environment");
 
-// Sets the medium, the global damper (as a ratio or a viscosity), gravity, the floor and its
-// friction of `settings`.
+// Sets the medium and its current, the global damper (as a ratio or a viscosity), gravity, the
+// floor, its slope and its friction of `settings`.
 void apply_environment(const Environment& env, Settings& settings);
 
 }  // namespace evovox::physics

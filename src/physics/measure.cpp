@@ -36,7 +36,11 @@ double kinetic_energy(const Model& m, const State& st) {
 double gravity_energy(const Model& m, const State& st) {
   if (!m.settings.gravity) return 0.0;
   double e = 0;
-  for (int i = 0; i < m.n_voxels; ++i) e -= m.mass[i] * m.settings.gravity_acc * st.position[i].z;
+  const Vec3 g = m.gravity;  // on a slope, tilted: the height that counts is along -g
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const Vec3 x = st.position[i];
+    e -= m.mass[i] * g.z * x.z + (m.gravity_tilted ? m.mass[i] * (g.x * x.x + g.y * x.y) : 0.0);
+  }
   return e;
 }
 

@@ -24,6 +24,11 @@ void validate(const SceneDef& scene) {
   if (!(st.fluid.viscosity >= 0)) fail("fluid viscosity must be >= 0");
   if (!(st.temp_period > 0)) fail("temperature period must be > 0");
   if (!(st.collision_margin > 0)) fail("collision margin must be > 0");
+  if (!(st.floor_slope >= 0 && st.floor_slope < 90)) fail("floor slope must be in [0, 90) degrees");
+  if (!std::isfinite(st.floor_slope_direction)) fail("floor slope direction must be finite");
+  if (!(st.friction_scale >= 0 && std::isfinite(st.friction_scale))) fail("friction scale must be finite and >= 0");
+  for (double u : st.fluid.current)
+    if (!std::isfinite(u)) fail("fluid current must be finite");
   for (int a = 0; a < 3; ++a)
     if (scene.lattice[a] < 1) fail("lattice dimensions must be >= 1");
   for (size_t m = 0; m < scene.materials.size(); ++m) {
@@ -149,6 +154,8 @@ Model compile(const SceneDef& scene) {
   validate(scene);
   Model m;
   m.settings = scene.settings;
+  m.gravity = gravity_vector(scene.settings);
+  m.gravity_tilted = scene.settings.gravity && scene.settings.floor_slope != 0;
   m.s = scene.settings.voxel_size;
   const double s = m.s;
   const auto [X, Y, Z] = scene.lattice;
@@ -195,8 +202,9 @@ Model compile(const SceneDef& scene) {
     m.inv_inertia.push_back(1.0 / inertia);
     m.youngs.push_back(E);
     m.cte.push_back(mat.cte);
-    m.mu_static.push_back(scene.settings.friction ? mat.mu_static : 0.0);
-    m.mu_kinetic.push_back(scene.settings.friction ? mat.mu_kinetic : 0.0);
+    const double friction = scene.settings.friction ? scene.settings.friction_scale : 0.0;
+    m.mu_static.push_back(friction * mat.mu_static);
+    m.mu_kinetic.push_back(friction * mat.mu_kinetic);
     m.amplitude.push_back(v.amplitude);
     m.phase.push_back(v.phase);
     m.fixed.push_back(mat.fixed ? 1 : 0);
@@ -272,6 +280,13 @@ Model compile(const SceneDef& scene) {
 }
 
 }  // namespace
+
+Vec3 gravity_vector(const Settings& s) {
+  if (!s.gravity) return {};
+  const double slope = s.floor_slope * std::numbers::pi / 180, uphill = s.floor_slope_direction * std::numbers::pi / 180;
+  const double along = s.gravity_acc * std::sin(slope);  // gravity_acc < 0: downhill
+  return {along * std::cos(uphill), along * std::sin(uphill), s.gravity_acc * std::cos(slope)};
+}
 
 Model compile_model(const SceneDef& scene, const std::string& source) {
   try {

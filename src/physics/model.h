@@ -32,6 +32,10 @@ inline int pos_end(int link) { return 2 * link + 1; }
 
 struct Model {
   Settings settings;
+  // World-frame gravitational acceleration (m/s^2): settings.gravity_acc along z, tilted by the
+  // floor slope; zero without gravity (gravity_vector).
+  Vec3 gravity;
+  bool gravity_tilted = false;  // gravity has an x or y component (a sloped floor)
   double s = 0.01;   // voxel edge (m)
   double dt = 0.0;   // the fixed time step (s)
   int n_voxels = 0;
@@ -111,6 +115,10 @@ inline double link_modulus_of(const Model& m, int l) { return link_modulus_of(m.
 // Validates the scene and compiles it. Throws InputError naming `source` (the file) and what is
 // wrong.
 Model compile_model(const SceneDef& scene, const std::string& source = "scene");
+
+// Gravity in the floor's frame: gravity_acc along z, tilted by floor_slope towards the downhill
+// azimuth floor_slope_direction + 180 degrees; zero when gravity is off.
+Vec3 gravity_vector(const Settings& settings);
 
 // The recommended step 1/(2 pi omega_max) before DtFrac (docs/model.md §2.8).
 double recommended_dt(const Model& model);

@@ -43,6 +43,9 @@ struct Fluid {
   // Pa s, dynamic viscosity: a linear (Stokes-like) drag on every exposed face, folded into the
   // global damper's coefficients (docs/fluid.md, "Viscous drag"); 0: none.
   double viscosity = 0.0;
+  // m/s, the fluid's uniform velocity (world frame): face drag acts on the velocity relative to
+  // it (docs/fluid.md, "Current"); the global damper does not.
+  std::array<double, 3> current = {0, 0, 0};
 };
 
 struct Settings {
@@ -52,9 +55,15 @@ struct Settings {
   double collision_damping = 0.5;  // zeta_c (floor and voxel contacts)
   double global_damping = 0.0;     // zeta_g
   bool gravity = true;
-  double gravity_acc = -9.80665;   // m/s^2 along z
+  double gravity_acc = -9.80665;   // m/s^2 along z (negative: down); of the floor's normal on a slope
+  // An inclined floor, modelled as gravity tilted in the floor's frame (docs/model.md §2.4): the
+  // floor stays z = 0 and gravity gains a downhill component. Degrees: the slope in [0, 90), and
+  // the uphill azimuth in the x-y plane (0: uphill along +x).
+  double floor_slope = 0.0;
+  double floor_slope_direction = 0.0;
   bool floor = true;
   bool friction = true;            // false: floor friction off (mu_s = mu_k = 0 for every voxel)
+  double friction_scale = 1.0;     // multiplies every material's floor mu_s and mu_k
   bool collisions = false;         // voxel-voxel contacts
   double temp_period = 0.02;       // s, period of the actuation waveform
   double temp_offset = 0.0;        // degC added to every voxel's temperature

@@ -17,6 +17,7 @@
 // -c_g v, the same on every axis), so that drag and global damping together never reverse u
 // (Model::fluid_drag_cap = max(m/dt - c_g, 0), from compile_fluid).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "stages.h"
@@ -27,8 +28,11 @@ namespace {
 // The drag of every voxel, in one loop across the voxels in order that GCC vectorises: no gather
 // or scatter by index (a voxel without exposed faces has zero face counts and gets a zero drag).
 // (ivdep: the arrays never overlap, which GCC cannot always see through restrict pointers.)
-template <bool kTwoSided>
+// kCurrent: the drag acts on the velocity relative to the fluid's current (compiled out when the
+// fluid is at rest, so that still water costs nothing).
+template <bool kTwoSided, bool kCurrent>
 void face_drag(const Model& m, State& st, double k) {
+  const std::array<double, 3> flow = m.settings.fluid.current;
   const double *__restrict qw = st.orientation.w(), *__restrict qx = st.orientation.x();
   const double *__restrict qy = st.orientation.y(), *__restrict qz = st.orientation.z();
   const Vec3Pointers<const double> p = st.lin_mom.pointers();
@@ -47,7 +51,8 @@ void face_drag(const Model& m, State& st, double k) {
   for (int i = 0; i < m.n_voxels; ++i) {
     const double w = qw[i], x = qx[i], y = qy[i], z = qz[i];
     const double im = inv_mass[i];
-    const double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
+    double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
+    if constexpr (kCurrent) vx -= flow[0], vy -= flow[1], vz -= flow[2];
     // Rotation matrix of q (body -> world); the body-frame velocity is R^T v.
     const double x2 = x + x, y2 = y + y, z2 = z + z;
     const double xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2;
@@ -68,26 +73,33 @@ void face_drag(const Model& m, State& st, double k) {
   }
 }
 
+// One component of buoyancy, `lift` V per voxel, into the force column `f`.
+void buoyancy(const Model& m, const State& st, double* __restrict f, double lift) {
+  const double* __restrict b = st.rest_size.data();
+  for (int i = 0; i < m.n_voxels; ++i) f[i] += lift * (b[i] * b[i] * b[i]);
+}
+
 }  // namespace
 
 void stage_fluid(const Model& m, State& st) {
   const Fluid& fluid = m.settings.fluid;
   if (!fluid.enabled) return;
 
-  // Buoyancy: rho_f V g upward, V = b^3 the current (actuated) volume; fully submerged.
+  // Buoyancy: -rho_f V g (against gravity, tilted on a slope), V = b^3 the current (actuated)
+  // volume; fully submerged.
   if (m.settings.gravity) {
-    const double lift = -fluid.density * m.settings.gravity_acc;  // gravity_acc < 0: upward
-    const double* __restrict b = st.rest_size.data();
-    double* __restrict fz = st.force.z();
-    for (int i = 0; i < m.n_voxels; ++i) fz[i] += lift * (b[i] * b[i] * b[i]);
+    buoyancy(m, st, st.force.z(), -fluid.density * m.gravity.z);  // gravity.z < 0: upward
+    if (m.gravity_tilted) {
+      buoyancy(m, st, st.force.x(), -fluid.density * m.gravity.x);
+      buoyancy(m, st, st.force.y(), -fluid.density * m.gravity.y);
+    }
   }
 
   const double k = 0.5 * fluid.density * fluid.drag_coefficient * m.s * m.s;
   if (k == 0) return;
-  if (fluid.drag_mode == DragMode::TwoSided)
-    face_drag<true>(m, st, k);
-  else
-    face_drag<false>(m, st, k);
+  const bool two_sided = fluid.drag_mode == DragMode::TwoSided, still = fluid.current == std::array<double, 3>{};
+  if (still) return two_sided ? face_drag<true, false>(m, st, k) : face_drag<false, false>(m, st, k);
+  two_sided ? face_drag<true, true>(m, st, k) : face_drag<false, true>(m, st, k);
 }
 
 }  // namespace evovox::physics

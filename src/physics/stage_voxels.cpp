@@ -94,12 +94,14 @@ struct VoxelFlags {
 //
 // Translate: the face sums' force rotated to world, loads, gravity, global damping, the floor
 // and friction, semi-implicit Euler with the friction fix-up. Returns whether some voxel is too
-// fast or has a non-finite position or momentum.
+// fast or has a non-finite position or momentum. kTilted: gravity has x and y components (a
+// sloped floor); a level floor compiles them out, so that it costs nothing (and adds no -0).
+template <bool kTilted>
 bool translate(const Model& m, State& st) {
   const VoxelArrays a = voxel_arrays(m, st);  // built here: as a by-value parameter, the loop
                                              // no longer vectorised (GCC 12)
   const double dt = m.dt, max_speed2 = m.settings.max_speed * m.settings.max_speed;
-  const double g = m.settings.gravity ? m.settings.gravity_acc : 0.0;
+  const double g = m.gravity.z, gx = m.gravity.x, gy = m.gravity.y;
   const double floor_on = m.settings.floor ? 1.0 : 0.0;
   const int n = m.n_voxels;
   const double s = m.s;
@@ -115,6 +117,7 @@ bool translate(const Model& m, State& st) {
     double fz = fw.z + a.ext_f.z[i] + a.acc_f.z[i] - dl * p0.z;
     a.acc_f.x[i] = 0, a.acc_f.y[i] = 0, a.acc_f.z[i] = 0;
     fz += a.mass[i] * g;
+    if constexpr (kTilted) fx += a.mass[i] * gx, fy += a.mass[i] * gy;
 
     // Floor: penalty normal force with a dashpot; Coulomb friction with a stick/slip state. The
     // conditions are 0/1 doubles: GCC vectorises those, not bools mixed with 32-bit flags.
@@ -219,7 +222,7 @@ void hold_fixed_voxels(const Model& m, State& st) {  // at the initial pose
 
 void stage_voxels(const Model& m, State& st) {
   sum_link_forces(m, st);
-  const bool bad_translation = translate(m, st);
+  const bool bad_translation = m.gravity_tilted ? translate<true>(m, st) : translate<false>(m, st);
   const VoxelFlags flags = rotate_voxels(m, st);
   if (flags.turn) redo_big_turns(m, st);
   hold_fixed_voxels(m, st);
