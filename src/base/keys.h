@@ -61,7 +61,18 @@ struct Key {
   std::function<void(Config&, const toml::node&, const Site&)> set;
   std::function<std::string(const Config&)> get;  // the value as TOML text
   bool string_list = false;                       // a bare --set value is split at commas
+  // The value (as `get` writes it) at which the key changes nothing against the keys of before;
+  // empty: none. A key at its neutral value is left out of the cache hash's text (KeyTable::toml),
+  // so that adding a key does not change the cache key of configs that do not use it.
+  std::string neutral = {};
 };
+
+// `k`, declared neutral at the value `text` (Key::neutral).
+template <class Config>
+Key<Config> neutral_at(Key<Config> k, std::string text) {
+  k.neutral = std::move(text);
+  return k;
+}
 
 // The builders below take an accessor `ref(config) -> field&`; getters call it on a const config
 // through this cast, which never writes.
@@ -201,7 +212,7 @@ std::vector<Key<Outer>> nested_keys(const std::vector<Key<Inner>>& keys, const s
                                     std::function<Inner&(Outer&)> part) {
   std::vector<Key<Outer>> out;
   for (const Key<Inner>& k : keys) {
-    Key<Outer> o{prefix + "." + k.name, k.type, k.range, k.doc, {}, {}, k.string_list};
+    Key<Outer> o{prefix + "." + k.name, k.type, k.range, k.doc, {}, {}, k.string_list, k.neutral};
     o.set = [set = k.set, part](Outer& c, const toml::node& n, const Site& site) { set(part(c), n, site); };
     o.get = [get = k.get, part](const Outer& c) { return get(part(unconst(c))); };
     out.push_back(std::move(o));
@@ -252,10 +263,12 @@ class KeyTable {
   }
 
   // Every key as TOML, a [section] header before each section's keys; `docs`: each key's doc as a
-  // comment. Keys of a section are contiguous in the table, so no header repeats.
-  std::string toml(const Config& c, bool docs) const {
+  // comment. Keys of a section are contiguous in the table, so no header repeats. `hashed`: the
+  // text the cache key hashes, without the keys at their neutral value (Key::neutral).
+  std::string toml(const Config& c, bool docs, bool hashed = false) const {
     std::string out, section = "\x01";
     for (const Key<Config>& k : keys_) {
+      if (hashed && !k.neutral.empty() && k.get(c) == k.neutral) continue;
       const std::string sec = section_of(k.name);
       if (sec != section && !sec.empty()) out += (out.empty() ? "[" : "\n[") + sec + "]\n";
       section = sec;

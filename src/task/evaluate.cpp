@@ -61,10 +61,16 @@ struct Hasher {
 }  // namespace
 
 // The resolved value of every key of the environment and the task (task/task_keys.h): a key added
-// to those tables is part of the cache key with no edit here.
+// to those tables is part of the cache key with no edit here; one at its neutral value is left
+// out (base/keys.h, Key::neutral), so that old configs keep their keys.
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& c) {
+  return key_text_hash(physics::to_string(env.kind) + std::string("\n") + environment_keys().toml(env, false, true) +
+                       task_keys().toml(c, false, true));
+}
+
+std::uint64_t key_text_hash(const std::string& text) {
   Hasher h(kKeyVersion);
-  h.add(physics::to_string(env.kind) + std::string("\n") + environment_keys().toml(env, false) + task_keys().toml(c, false));
+  h.add(text);
   return h.h;
 }
 

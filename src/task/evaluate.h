@@ -57,6 +57,9 @@ EvaluationResult evaluate(const develop::Robot& robot, const physics::Environmen
 
 // Hash of every environment and task setting (every field, the names included).
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& config);
+// The hash task_hash takes of its text: "KIND\n", then the environment's and the task's keys as
+// KeyTable::toml(..., hashed = true) writes them.
+std::uint64_t key_text_hash(const std::string& text);
 // Hash of what a robot file holds besides its cells: voxel size, design-space size (it places the
 // robot) and the palette's physical properties (not names, colours or the genome).
 std::uint64_t robot_settings_hash(const develop::Robot& robot);

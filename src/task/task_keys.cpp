@@ -133,7 +133,15 @@ std::vector<Key<T>> build_task_keys() {
 
 using E = physics::Environment;
 
+// A key added after the paper's two environments, at its default value neutral (Key::neutral):
+// the default means the physics of before, so today's configs keep their cache keys.
+Key<E> neutral_at_default(Key<E> k) {
+  const std::string text = k.get(E{});
+  return neutral_at(std::move(k), text);
+}
+
 std::vector<Key<E>> build_environment_keys() {
+  const Bounds below_90{0, 90, false, true};
   return {
       num_key<E>("fluid_density", [](E& e) -> double& { return e.fluid_density; }, non_negative(),
                  "kg/m^3 of the medium (buoyancy, drag)"),
@@ -148,8 +156,19 @@ std::vector<Key<E>> build_environment_keys() {
                   [](E& e) -> physics::GlobalDamper& { return e.global_damper; },
                   "global_damping read as a damping ratio, ignored, or a viscosity in Pa s [reading] (docs/readings.md)"),
       bool_key<E>("gravity", [](E& e) -> bool& { return e.gravity; }, "gravity (and with it buoyancy) on [reading]"),
+      neutral_at_default(num_key<E>("gravity_acc", [](E& e) -> double& { return e.gravity_acc; }, non_negative(),
+                                    "m/s^2, gravity's magnitude when gravity is on")),
       bool_key<E>("floor", [](E& e) -> bool& { return e.floor; }, "the floor (in water the seabed) on [reading]"),
+      neutral_at_default(num_key<E>("floor_slope", [](E& e) -> double& { return e.floor_slope; }, below_90,
+                                    "degrees: the floor inclined (gravity tilted in its frame)")),
+      neutral_at_default(num_key<E>("floor_slope_direction", [](E& e) -> double& { return e.floor_slope_direction; },
+                                    closed(-360, 360), "degrees: the uphill azimuth in x-y, 0 = uphill along +x")),
       bool_key<E>("friction", [](E& e) -> bool& { return e.friction; }, "floor friction on [reading]"),
+      neutral_at_default(num_key<E>("friction_scale", [](E& e) -> double& { return e.friction_scale; }, non_negative(),
+                                    "multiplies every material's floor mu_s and mu_k (robot and box)")),
+      neutral_at_default(numbers_key<E, std::array<double, 3>>(
+          "current", [](E& e) -> std::array<double, 3>& { return e.current; }, finite(),
+          "m/s: the fluid's uniform flow; face drag acts on the velocity relative to it")),
   };
 }
 
