@@ -465,6 +465,8 @@ Actuation read_environment(Reader& reader, pugi::xml_node env, Settings& setting
   settings.gravity = reader.flag_or(gravity, "GravEnabled", settings.gravity);
   settings.gravity_acc = reader.number_or(gravity, "GravAcc", settings.gravity_acc);
   settings.floor = reader.flag_or(gravity, "FloorEnabled", settings.floor);
+  // Degrees, uphill along +x (compile_model checks < 90).
+  settings.floor_slope = reader.number_or(gravity, "FloorSlope", settings.floor_slope, Range::NonNegative);
   settings.fluid = read_fluid(reader, env);
   return read_thermal(reader, env.child("Thermal"), settings);
 }
@@ -729,6 +731,7 @@ constexpr std::string_view kInterpreted[] = {
     "VXA/Environment/Gravity/GravEnabled",
     "VXA/Environment/Gravity/GravAcc",
     "VXA/Environment/Gravity/FloorEnabled",
+    "VXA/Environment/Gravity/FloorSlope",
     "VXA/Environment/Thermal",
     "VXA/Environment/Thermal/TempEnabled",
     "VXA/Environment/Thermal/VaryTempEnabled",
@@ -797,7 +800,6 @@ constexpr Feature kFeatures[] = {
     {"VXA/Simulator/EnableSignals", "0"},
     {"VXA/Simulator/AttachDetach/EnableAttach", "0"},
     {"VXA/Simulator/AttachDetach/EnableDetach", "0"},
-    {"VXA/Environment/Gravity/FloorSlope", "0"},
     {"VXA/Environment/AggregateDragCoefficient", "0"},
     {"VXA/Environment/Boundary_Conditions/NumBCs", "0"},
     {"VXA/Environment/Fixed_Regions/NumFixed", "0"},

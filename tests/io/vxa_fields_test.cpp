@@ -290,6 +290,8 @@ const FieldCase kCases[] = {
     {"GravEnabled", {"<GravEnabled>1<", "<GravEnabled>0<"}, rise, kMore},
     {"GravAcc", {"<GravAcc>-9.81<", "<GravAcc>-20<"}, peak_height, kLess},
     {"FloorEnabled", {"<FloorEnabled>1<", "<FloorEnabled>0<"}, final_height, kLess},
+    // Degrees, uphill along +x: at 60 deg (tan 1.7 above uStatic 1) the block slides down, to -x.
+    {"FloorSlope", {"<FloorEnabled>1<", "<FloorSlope>60</FloorSlope><FloorEnabled>1<"}, com_x, kLess},
     // Temperature
     {"TempEnabled", {"<TempEnabled>1<", "<TempEnabled>0<"}, swing, kLess},
     {"VaryTempEnabledOffExpands", {"<VaryTempEnabled>1<", "<VaryTempEnabled>0<"}, mean_length, kMore},
