@@ -60,10 +60,12 @@ def test_bad_settings_raise_the_programs_message(robot_file, tmp_path, setting, 
     assert str(e.value).split(": ", 1)[1] == cli.split(": ", 1)[1]
 
 
-@pytest.mark.parametrize("env, key, value", [("water", "global_damper", "off"), ("water", "gravity", False),
-                                             ("ground", "friction", False)])
-def test_environment_settings_are_the_environment_keys(robot_file, env, key, value):
-    toml = {"off": "off", False: "false"}[value]
+@pytest.mark.parametrize("env, key, value, toml", [
+    ("water", "global_damper", "off", "off"), ("water", "gravity", False, "false"),
+    ("ground", "friction", False, "false"), ("ground", "gravity_acc", 1.62, "1.62"),
+    ("ground", "floor_slope", 10.0, "10"), ("ground", "friction_scale", 0.1, "0.1"),
+    ("water", "current", [0.05, 0, 0], "[0.05,0,0]")])
+def test_environment_settings_are_the_environment_keys(robot_file, env, key, value, toml):
     [cli] = cli_results(robot_file, "--env", env, "--duration", 0.3, "--set", f"environment.{env}.{key}={toml}")
     [default] = cli_results(robot_file, "--env", env, "--duration", 0.3)
     ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env=env, duration=0.3, environment={key: value})
