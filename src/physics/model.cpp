@@ -156,6 +156,7 @@ Model compile(const SceneDef& scene) {
   m.settings = scene.settings;
   m.gravity = gravity_vector(scene.settings);
   m.gravity_tilted = scene.settings.gravity && scene.settings.floor_slope != 0;
+  m.fluid_current = scene.settings.fluid.current != std::array<double, 3>{};
   m.s = scene.settings.voxel_size;
   const double s = m.s;
   const auto [X, Y, Z] = scene.lattice;

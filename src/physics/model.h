@@ -36,6 +36,7 @@ struct Model {
   // floor slope; zero without gravity (gravity_vector).
   Vec3 gravity;
   bool gravity_tilted = false;  // gravity has an x or y component (a sloped floor)
+  bool fluid_current = false;   // the fluid moves (Fluid::current is not zero)
   double s = 0.01;   // voxel edge (m)
   double dt = 0.0;   // the fixed time step (s)
   int n_voxels = 0;

@@ -17,7 +17,6 @@
 // -c_g v, the same on every axis), so that drag and global damping together never reverse u
 // (Model::fluid_drag_cap = max(m/dt - c_g, 0), from compile_fluid).
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "stages.h"
@@ -32,7 +31,7 @@ namespace {
 // fluid is at rest, so that still water costs nothing).
 template <bool kTwoSided, bool kCurrent>
 void face_drag(const Model& m, State& st, double k) {
-  const std::array<double, 3> flow = m.settings.fluid.current;
+  const double ux = m.settings.fluid.current[0], uy = m.settings.fluid.current[1], uz = m.settings.fluid.current[2];
   const double *__restrict qw = st.orientation.w(), *__restrict qx = st.orientation.x();
   const double *__restrict qy = st.orientation.y(), *__restrict qz = st.orientation.z();
   const Vec3Pointers<const double> p = st.lin_mom.pointers();
@@ -52,7 +51,7 @@ void face_drag(const Model& m, State& st, double k) {
     const double w = qw[i], x = qx[i], y = qy[i], z = qz[i];
     const double im = inv_mass[i];
     double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
-    if constexpr (kCurrent) vx -= flow[0], vy -= flow[1], vz -= flow[2];
+    if constexpr (kCurrent) vx -= ux, vy -= uy, vz -= uz;
     // Rotation matrix of q (body -> world); the body-frame velocity is R^T v.
     const double x2 = x + x, y2 = y + y, z2 = z + z;
     const double xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2;
@@ -73,10 +72,15 @@ void face_drag(const Model& m, State& st, double k) {
   }
 }
 
-// One component of buoyancy, `lift` V per voxel, into the force column `f`.
-void buoyancy(const Model& m, const State& st, double* __restrict f, double lift) {
+// Buoyancy's x and y components on a sloped floor, -rho_f V g_xy (`scale` = -rho_f).
+void tilted_buoyancy(const Model& m, State& st, double scale) {
+  const double lx = scale * m.gravity.x, ly = scale * m.gravity.y;
   const double* __restrict b = st.rest_size.data();
-  for (int i = 0; i < m.n_voxels; ++i) f[i] += lift * (b[i] * b[i] * b[i]);
+  double *__restrict fx = st.force.x(), *__restrict fy = st.force.y();
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const double volume = b[i] * b[i] * b[i];
+    fx[i] += lx * volume, fy[i] += ly * volume;
+  }
 }
 
 }  // namespace
@@ -88,17 +92,17 @@ void stage_fluid(const Model& m, State& st) {
   // Buoyancy: -rho_f V g (against gravity, tilted on a slope), V = b^3 the current (actuated)
   // volume; fully submerged.
   if (m.settings.gravity) {
-    buoyancy(m, st, st.force.z(), -fluid.density * m.gravity.z);  // gravity.z < 0: upward
-    if (m.gravity_tilted) {
-      buoyancy(m, st, st.force.x(), -fluid.density * m.gravity.x);
-      buoyancy(m, st, st.force.y(), -fluid.density * m.gravity.y);
-    }
+    const double lift = -fluid.density * m.gravity.z;  // gravity.z < 0: upward
+    const double* __restrict b = st.rest_size.data();
+    double* __restrict fz = st.force.z();
+    for (int i = 0; i < m.n_voxels; ++i) fz[i] += lift * (b[i] * b[i] * b[i]);
+    if (m.gravity_tilted) tilted_buoyancy(m, st, -fluid.density);
   }
 
   const double k = 0.5 * fluid.density * fluid.drag_coefficient * m.s * m.s;
   if (k == 0) return;
-  const bool two_sided = fluid.drag_mode == DragMode::TwoSided, still = fluid.current == std::array<double, 3>{};
-  if (still) return two_sided ? face_drag<true, false>(m, st, k) : face_drag<false, false>(m, st, k);
+  const bool two_sided = fluid.drag_mode == DragMode::TwoSided;
+  if (!m.fluid_current) return two_sided ? face_drag<true, false>(m, st, k) : face_drag<false, false>(m, st, k);
   two_sided ? face_drag<true, true>(m, st, k) : face_drag<false, true>(m, st, k);
 }
 
