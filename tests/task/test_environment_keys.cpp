@@ -50,6 +50,18 @@ TEST(EnvironmentKeys, TodaysGroundAndWaterKeepTheirCacheKeys) {
   }
 }
 
+TEST(EnvironmentKeys, AnEnvironmentSectionOfBeforeReadsAsTheSamePhysics) {
+  // What an older resolved config.toml (or checkpoint) says of water: the keys of before only,
+  // gravity as a boolean. Read now, it is the same environment, with the new keys at neutral.
+  const E water = physics::environment_preset("water");
+  std::vector<Key<E>> old;
+  for (const std::string& name : kKeysOfBefore) old.push_back(*environment_keys().find(name));
+  E read = with(physics::environment_preset("ground"), KeyTable<E>(old).toml(water, false));
+  read.kind = water.kind;
+  EXPECT_EQ(environment_keys().toml(read, false), environment_keys().toml(water, false));
+  EXPECT_EQ(task_hash(read, TaskConfig{}), task_hash(water, TaskConfig{}));
+}
+
 TEST(EnvironmentKeys, EachNewKeySetAwayFromNeutralChangesTheCacheKey) {
   const E water = physics::environment_preset("water");
   const std::uint64_t base = task_hash(water, TaskConfig{});
