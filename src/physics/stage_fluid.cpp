@@ -27,8 +27,11 @@ namespace {
 // The drag of every voxel, in one loop across the voxels in order that GCC vectorises: no gather
 // or scatter by index (a voxel without exposed faces has zero face counts and gets a zero drag).
 // (ivdep: the arrays never overlap, which GCC cannot always see through restrict pointers.)
-template <bool kTwoSided>
+// kCurrent: the drag acts on the velocity relative to the fluid's current (compiled out when the
+// fluid is at rest, so that still water costs nothing).
+template <bool kTwoSided, bool kCurrent>
 void face_drag(const Model& m, State& st, double k) {
+  const double ux = m.settings.fluid.current[0], uy = m.settings.fluid.current[1], uz = m.settings.fluid.current[2];
   const double *__restrict qw = st.orientation.w(), *__restrict qx = st.orientation.x();
   const double *__restrict qy = st.orientation.y(), *__restrict qz = st.orientation.z();
   const Vec3Pointers<const double> p = st.lin_mom.pointers();
@@ -47,7 +50,8 @@ void face_drag(const Model& m, State& st, double k) {
   for (int i = 0; i < m.n_voxels; ++i) {
     const double w = qw[i], x = qx[i], y = qy[i], z = qz[i];
     const double im = inv_mass[i];
-    const double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
+    double vx = im * p.x[i], vy = im * p.y[i], vz = im * p.z[i];
+    if constexpr (kCurrent) vx -= ux, vy -= uy, vz -= uz;
     // Rotation matrix of q (body -> world); the body-frame velocity is R^T v.
     const double x2 = x + x, y2 = y + y, z2 = z + z;
     const double xx = x * x2, yy = y * y2, zz = z * z2, xy = x * y2, xz = x * z2, yz = y * z2;
@@ -68,26 +72,38 @@ void face_drag(const Model& m, State& st, double k) {
   }
 }
 
+// Buoyancy's x and y components on a sloped floor, -rho_f V g_xy (`scale` = -rho_f).
+void tilted_buoyancy(const Model& m, State& st, double scale) {
+  const double lx = scale * m.gravity.x, ly = scale * m.gravity.y;
+  const double* __restrict b = st.rest_size.data();
+  double *__restrict fx = st.force.x(), *__restrict fy = st.force.y();
+  for (int i = 0; i < m.n_voxels; ++i) {
+    const double volume = b[i] * b[i] * b[i];
+    fx[i] += lx * volume, fy[i] += ly * volume;
+  }
+}
+
 }  // namespace
 
 void stage_fluid(const Model& m, State& st) {
   const Fluid& fluid = m.settings.fluid;
   if (!fluid.enabled) return;
 
-  // Buoyancy: rho_f V g upward, V = b^3 the current (actuated) volume; fully submerged.
+  // Buoyancy: -rho_f V g (against gravity, tilted on a slope), V = b^3 the current (actuated)
+  // volume; fully submerged.
   if (m.settings.gravity) {
-    const double lift = -fluid.density * m.settings.gravity_acc;  // gravity_acc < 0: upward
+    const double lift = -fluid.density * m.gravity.z;  // gravity.z < 0: upward
     const double* __restrict b = st.rest_size.data();
     double* __restrict fz = st.force.z();
     for (int i = 0; i < m.n_voxels; ++i) fz[i] += lift * (b[i] * b[i] * b[i]);
+    if (m.gravity_tilted) tilted_buoyancy(m, st, -fluid.density);
   }
 
   const double k = 0.5 * fluid.density * fluid.drag_coefficient * m.s * m.s;
   if (k == 0) return;
-  if (fluid.drag_mode == DragMode::TwoSided)
-    face_drag<true>(m, st, k);
-  else
-    face_drag<false>(m, st, k);
+  const bool two_sided = fluid.drag_mode == DragMode::TwoSided;
+  if (!m.fluid_current) return two_sided ? face_drag<true, false>(m, st, k) : face_drag<false, false>(m, st, k);
+  two_sided ? face_drag<true, true>(m, st, k) : face_drag<false, true>(m, st, k);
 }
 
 }  // namespace evovox::physics
