@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -103,27 +104,35 @@ TEST(LongRuns, AFinishedExperimentIsExtendedByItsGenerationsAndByNothingElse) {
   test::expect_same_results(dir.file("whole"), dir.file("grown"));
 }
 
-TEST(LongRuns, AResultsFolderMovedElsewhereResumesToTheSameFiles) {
+// Four generations computed as two segments, 2 then --resume to 4, with `between` done to the
+// folder in between (it returns the folder to resume), equal four computed in one go.
+void expect_two_segments_equal_one(const std::function<fs::path(const fs::path&)>& between) {
   const test::TempDir dir;
   ASSERT_EQ(test::run_evovox(long_tiny(4) + " --out " + dir.file("whole")).exit_code, 0);
-  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("here")).exit_code, 0);
-  fs::rename(dir.file("here"), dir.file("there"));
-  const test::CommandResult r = test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("there"));
+  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("first")).exit_code, 0);
+  const fs::path folder = between(dir.file("first"));
+  const test::CommandResult r = test::run_evovox(long_tiny(4) + " --resume --out " + folder.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  test::expect_same_results(dir.file("whole"), dir.file("there"));
+  test::expect_same_results(dir.file("whole"), folder);
+}
+
+TEST(LongRuns, AResultsFolderMovedElsewhereResumesToTheSameFiles) {
+  expect_two_segments_equal_one([](const fs::path& first) {
+    const fs::path there = first.parent_path() / "there";
+    fs::rename(first, there);
+    return there;
+  });
 }
 
 // The MPI time-out test's flake: rank 0 aborted while another run wrote, and the temporary file
 // it left stayed in the run folder through the resume (24 files against 23).
 TEST(LongRuns, TemporariesAKilledWriterLeftAreGoneAfterTheResume) {
-  const test::TempDir dir;
-  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --out " + dir.file("whole")).exit_code, 0);
-  ASSERT_EQ(test::run_evovox(long_tiny(2) + " --out " + dir.file("killed")).exit_code, 0);
-  const fs::path run = fs::path(dir.file("killed")) / "both" / "run-000";
-  std::ofstream(run / "checkpoint.json.tmp-999999-0") << "{";
-  std::ofstream(run / "best" / "water" / "gen-0003.json.tmp-999999-1") << "{";
-  ASSERT_EQ(test::run_evovox(long_tiny(4) + " --resume --out " + dir.file("killed")).exit_code, 0);
-  test::expect_same_results(dir.file("whole"), dir.file("killed"));
+  expect_two_segments_equal_one([](const fs::path& first) {
+    const fs::path run = first / "both" / "run-000";
+    std::ofstream(run / "checkpoint.json.tmp-999999-0") << "{";
+    std::ofstream(run / "best" / "water" / "gen-0003.json.tmp-999999-1") << "{";
+    return first;
+  });
 }
 
 TEST(LongRuns, BadStopAfterValuesAreRefusedBeforeAnyWork) {
