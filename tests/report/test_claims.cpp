@@ -35,7 +35,8 @@ const char* const kClaims[] = {
     "static-voxel counts are similar",
 };
 
-const ClaimRow& row(const std::vector<ClaimRow>& rows, const std::string& start) {
+// A copy of the row: callers pass check_claims' rows as a temporary (a reference into them dangled).
+ClaimRow row(const std::vector<ClaimRow>& rows, const std::string& start) {
   const auto it = std::find_if(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.claim.rfind(start, 0) == 0; });
   if (it == rows.end()) throw std::runtime_error("no claim " + start);
   return *it;
@@ -169,7 +170,7 @@ TEST(Claims, ValuesAreTakenAtTheLastGenerationEveryRunHas) {
   });
   EXPECT_EQ(generation_reached(r, "ground", "ground"), 150);
   EXPECT_EQ(generation_reached(r, "ground", "water"), -1);
-  const ClaimRow& voxels = row(check_claims(r), "voxels of the best ground robot");
+  const ClaimRow voxels = row(check_claims(r), "voxels of the best ground robot");
   EXPECT_EQ(voxels.generation, 150);
   EXPECT_EQ(voxels.runs, "6");
   EXPECT_EQ(voxels.verdict, "consistent");  // the 300 voxels of generation 160 are not used
