@@ -2,6 +2,8 @@
 // name the key and what was expected.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <fstream>
 #include <sstream>
 
@@ -127,7 +129,9 @@ TEST(Config, SetOverridesAndIsRecorded) {
 
 TEST(ExperimentConfig, TheResolvedConfigIsTheSameHoweverThePathToTheFileWasWritten) {
   const std::string relative = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "configs/x.toml"));
-  const std::string absolute = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "/home/u/evovox/configs/x.toml"));
+  // An absolute spelling made here, so that no path of any machine is written in the test.
+  const std::string path = std::filesystem::absolute("configs/x.toml").string();
+  const std::string absolute = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", path));
   const std::string dotted = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "./../evovox/configs/x.toml"));
   EXPECT_TRUE(contains(relative, "# config: x.toml\n")) << relative;
   EXPECT_EQ(relative, absolute);
