@@ -55,6 +55,13 @@ enum class PositionInput : int {
 };
 inline constexpr NameTable<PositionInput, 2> kPositionInputNames{"position input", {"centred", "unit"}};
 
+// How a genome becomes a body (docs/develop.md, "CPPN encoding").
+enum class Encoding : int {
+  Developmental,  // the paper's growth network (docs/model.md §4), 245 genes (default)
+  Cppn,           // a fixed-topology CPPN painted over the design space (develop/cppn.h)
+};
+inline constexpr NameTable<Encoding, 2> kEncodingNames{"encoding", {"developmental", "cppn"}};
+
 // The action table of docs/model.md §4.2, indexed by 4*xadd + 2*yadd + zadd.
 inline constexpr std::array<Action, 8> kPaperActions = {
     Action::None,     // 000
@@ -71,6 +78,8 @@ inline constexpr std::array<Action, 8> kPaperActions = {
 inline constexpr std::array<int, 4> kPaperMaterialBits = {kFat, kBone, kSoftMuscle, kHardMuscle};
 
 struct DevelopConfig {
+  Encoding encoding = Encoding::Developmental;  // the settings below but design_size and
+                                                // max_attempts are the growth's only
   int design_size = 11;   // cells per side of the cubic design space; odd, seed at the centre
   int steps = 100;        // N_dev: synchronous development steps; input t = n / steps, n = 0..steps-1
   int max_voxels = 1331;  // cap: additions beyond it are skipped

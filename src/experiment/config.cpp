@@ -119,6 +119,11 @@ std::vector<Key<C>> build_keys() {
   s.push_back(bool_key<C>("evolution.distinct_parents", [](C& c) -> bool& { return c.afp.distinct_parents; },
                        "the two parents of a child are different individuals [reading]"));
   // [develop]
+  s.push_back(neutral_at(enum_key<C>("develop.encoding", develop::kEncodingNames,
+                                     [](C& c) -> develop::Encoding& { return c.develop.encoding; },
+                                     "how a genome becomes a body: the paper's growth network (245 genes) or a "
+                                     "CPPN over the design space (157 genes; docs/develop.md)"),
+                          "\"developmental\""));
   s.push_back(int_key<C, int>("develop.design_size", [](C& c) -> int& { return c.develop.design_size; }, 3, 255,
                            "cells per side of the design space", "odd, from 3 to 255"));
   s.push_back(int_key<C, int>("develop.steps", [](C& c) -> int& { return c.develop.steps; }, 0, 100000,
