@@ -38,15 +38,21 @@ Validity check_validity(const Body& body) {
 
 std::uint64_t body_hash(const Body& body) { return develop::body_hash(body.cells); }
 
-develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size,
+develop::Robot make_robot(const Body& body, const std::vector<double>& genes, double voxel_size,
                           std::vector<RobotMaterial> palette) {
   develop::Robot robot;
   robot.voxel_size = voxel_size;
   robot.design_space = {body.design_size, body.design_size, body.design_size};
   robot.palette = std::move(palette);
   robot.cells = body.cells;
-  if (genome) robot.genome.assign(genome->begin(), genome->end());
+  robot.genome = genes;
   return robot;
+}
+
+develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size,
+                          std::vector<RobotMaterial> palette) {
+  const std::vector<double> genes = genome ? std::vector<double>(genome->begin(), genome->end()) : std::vector<double>{};
+  return make_robot(body, genes, voxel_size, std::move(palette));
 }
 
 Body body_of(const develop::Robot& robot) {

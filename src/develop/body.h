@@ -32,6 +32,9 @@ std::uint64_t body_hash(const Body& body);
 // The robot file of a body grown from `genome` (nullptr: none), with `palette` (the paper's).
 develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size = 0.01,
                           std::vector<RobotMaterial> palette = paper_palette());
+// The same with the genes of either encoding (develop/encoding.h) as the robot's genome.
+develop::Robot make_robot(const Body& body, const std::vector<double>& genes, double voxel_size,
+                          std::vector<RobotMaterial> palette);
 // The body of a robot file (design space must be a cube; materials must be 0..3).
 Body body_of(const develop::Robot& robot);
 

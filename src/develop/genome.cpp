@@ -1,5 +1,6 @@
 #include "develop/genome.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -27,20 +28,24 @@ Genome random_genome(std::uint64_t seed) {
   return random_genome(rng);
 }
 
-Genome genome_from_weights(const std::vector<double>& weights, const std::string& source) {
-  if (weights.size() != kGenomeSize) {
+void check_weights(const std::vector<double>& weights, int count, const std::string& source) {
+  if (weights.size() != static_cast<std::size_t>(count)) {
     throw InputError(source + ": \"weights\" has " + std::to_string(weights.size()) +
-                         " values, expected " + std::to_string(kGenomeSize));
+                         " values, expected " + std::to_string(count));
   }
-  Genome g;
-  for (int i = 0; i < kGenomeSize; ++i) {
+  for (int i = 0; i < count; ++i) {
     const double w = weights[i];
     if (!std::isfinite(w) || w < -1.0 || w > 1.0) {
       throw InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " +
                            format_weight(w) + ", expected a number in [-1, 1]");
     }
-    g[i] = w;
   }
+}
+
+Genome genome_from_weights(const std::vector<double>& weights, const std::string& source) {
+  check_weights(weights, kGenomeSize, source);
+  Genome g;
+  std::copy(weights.begin(), weights.end(), g.begin());
   return g;
 }
 

@@ -39,5 +39,7 @@ Genome random_genome(std::uint64_t seed);
 // 245 weights, each in [-1, 1], as a genome; errors name `source` (InputError). Genome files:
 // io/genome_json.h.
 Genome genome_from_weights(const std::vector<double>& weights, const std::string& source);
+// That `weights` holds `count` values, each in [-1, 1]; else an InputError naming `source`.
+void check_weights(const std::vector<double>& weights, int count, const std::string& source);
 
 }  // namespace evovox::develop
