@@ -1,5 +1,5 @@
-// The crossover units of the developmental network's genome (docs/model.md §6): the incoming
-// weights of one hidden or output unit each, and which of them a crossover picks from.
+// The crossover units of the developmental network's genome (docs/model.md §6) and of the CPPN's:
+// the incoming weights of one hidden or output unit each, and which of them a crossover picks from.
 #pragma once
 #include <string>
 #include <vector>
@@ -21,5 +21,8 @@ inline constexpr NameTable<UnitSet, 4> kUnitSetNames{"unit set", {"any", "hidden
 
 // The units of the 245-gene network genome (hidden units first, in gene order).
 std::vector<evolve::Unit> network_units(UnitSet set);
+// The units of the 157-gene CPPN genome (develop/cppn.h): one per node's incoming weights, the 16
+// hidden nodes (both layers) first, then the 5 outputs; `Genome`: one unit of every gene.
+std::vector<evolve::Unit> cppn_units(UnitSet set);
 
 }  // namespace evovox::experiment

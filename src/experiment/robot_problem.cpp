@@ -3,26 +3,12 @@
 #include <stdexcept>
 
 #include "develop/body.h"
-#include "develop/grow.h"
+#include "develop/encoding.h"
 #include "develop/materials.h"
 #include "io/robot_json.h"
 #include "task/evaluate.h"
 
 namespace evovox::experiment {
-
-namespace {
-
-develop::Genome genome_of(const evolve::Genes& genes) {
-  develop::Genome g{};
-  if (genes.size() != g.size()) {
-    throw std::invalid_argument("RobotProblem: a genome has " + std::to_string(genes.size()) + " genes, not " +
-                                std::to_string(g.size()));
-  }
-  std::copy(genes.begin(), genes.end(), g.begin());
-  return g;
-}
-
-}  // namespace
 
 RobotProblem::RobotProblem(const ExperimentConfig& config, Condition condition)
     : develop_(config.develop),
@@ -34,7 +20,11 @@ RobotProblem::RobotProblem(const ExperimentConfig& config, Condition condition)
   develop::validate(develop_);
 }
 
-int RobotProblem::genome_size() const { return develop::kGenomeSize; }
+int RobotProblem::genome_size() const { return develop::gene_count(develop_.encoding); }
+
+std::vector<evolve::Unit> RobotProblem::units() const {
+  return develop_.encoding == develop::Encoding::Cppn ? cppn_units(units_) : network_units(units_);
+}
 
 std::vector<std::string> RobotProblem::objective_names() const {
   std::vector<std::string> names;
@@ -47,23 +37,20 @@ std::vector<std::string> RobotProblem::trait_names() const {
 }
 
 develop::Robot RobotProblem::robot(const evolve::Genes& genes) const {
-  const develop::Genome g = genome_of(genes);
-  const develop::GrowthResult growth = develop::grow(g, develop_);
-  return develop::make_robot(growth.body, &g, voxel_size_, palette_);
+  return develop::make_robot(develop::develop_body(genes, develop_), genes, voxel_size_, palette_);
 }
 
 std::unique_ptr<evolve::Phenotype> RobotProblem::develop(const evolve::Genes& genes) const {
-  const develop::Genome g = genome_of(genes);
-  const develop::GrowthResult growth = develop::grow(g, develop_);
+  const develop::Body body = develop::develop_body(genes, develop_);
   auto p = std::make_unique<RobotPhenotype>();
-  const develop::Validity validity = develop::check_validity(growth.body);
+  const develop::Validity validity = develop::check_validity(body);
   p->valid = validity == develop::Validity::Valid;
   if (!p->valid) p->invalid_reason = develop::validity_name(validity);
-  p->hash = develop::body_hash(growth.body);
-  const std::array<int, 4> counts = develop::material_counts(growth.body);
-  p->traits = {static_cast<int>(growth.body.cells.size()), counts[develop::kHardMuscle],
+  p->hash = develop::body_hash(body);
+  const std::array<int, 4> counts = develop::material_counts(body);
+  p->traits = {static_cast<int>(body.cells.size()), counts[develop::kHardMuscle],
                counts[develop::kSoftMuscle], counts[develop::kBone], counts[develop::kFat]};
-  p->robot = develop::make_robot(growth.body, &g, voxel_size_, palette_);
+  p->robot = develop::make_robot(body, genes, voxel_size_, palette_);
   return p;
 }
 

@@ -1,5 +1,5 @@
 // The problem of the paper (docs/model.md §4–6): a genome is the 245 weights of the developmental
-// network; it grows a body (develop/), which is invalid without a muscle voxel or when split; a
+// network (or, with develop.encoding = cppn, the 157 genes of a CPPN); it grows a body (develop/), which is invalid without a muscle voxel or when split; a
 // valid body is simulated pushing the box in each environment of the condition (task::evaluate),
 // one objective per environment. The cache key of an objective is task::cache_key of the robot,
 // the environment and the task config.
@@ -24,7 +24,7 @@ class RobotProblem : public evolve::Problem {
   RobotProblem(const ExperimentConfig& config, Condition condition);
 
   int genome_size() const override;
-  std::vector<evolve::Unit> units() const override { return network_units(units_); }
+  std::vector<evolve::Unit> units() const override;
   std::vector<std::string> objective_names() const override;
   // voxels, hard_muscle, soft_muscle, bone, fat
   std::vector<std::string> trait_names() const override;
