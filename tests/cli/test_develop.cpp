@@ -8,6 +8,7 @@
 
 #include "base/text.h"
 #include "develop/body.h"
+#include "io/genome_json.h"
 #include "io/robot_json.h"
 #include "io/vxa_read.h"
 #include "support/temp_dir.h"
@@ -73,6 +74,30 @@ TEST(DevelopCommand, Errors) {
   EXPECT_TRUE(contains(r.output, "missing.json: cannot read the")) << r.output;
   r = run("develop --genome " + kData + "genome_plus_x.json --seed 3");
   EXPECT_NE(r.exit_code, 0);
+}
+
+TEST(DevelopCommand, CppnSeedWritesARobotWhoseGenomeFileRepaintsIt) {
+  const test::TempDir dir;
+  const CommandResult r = run("develop --encoding cppn --seed 1 -o " + dir.file("cppn.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "cppn genome")) << r.output;
+  EXPECT_TRUE(contains(r.output, "valid: yes")) << r.output;
+  const develop::Robot robot = io::read_robot(dir.file("cppn.json"));
+  ASSERT_EQ(robot.genome.size(), 157u);
+  EXPECT_TRUE(contains(r.output, hex64(develop::body_hash(robot.cells))));
+  // The genome file names its encoding: `develop --genome` paints it without --encoding.
+  io::write_genome_file({Encoding::Cppn, robot.genome}, dir.file("genome.json"));
+  const CommandResult again = run("develop --genome " + dir.file("genome.json") + " -o " + dir.file("again.json"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(io::read_robot(dir.file("again.json")), robot);
+  // A developmental genome under develop.encoding = cppn, and --trace with a CPPN, are refused.
+  const CommandResult mixed = run("develop --encoding cppn --genome " + kData + "genome_plus_x.json");
+  EXPECT_EQ(mixed.exit_code, 1);
+  EXPECT_TRUE(contains(mixed.output, "genome_plus_x.json: a \"developmental\" genome, but develop.encoding = cppn"))
+      << mixed.output;
+  const CommandResult trace = run("develop --encoding cppn --seed 1 --trace");
+  EXPECT_EQ(trace.exit_code, 1);
+  EXPECT_TRUE(contains(trace.output, "--trace: only with develop.encoding = developmental")) << trace.output;
 }
 
 TEST(DevelopCommand, Stats) {
