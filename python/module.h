@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <toml++/toml.h>
 
+#include "develop/cppn.h"
 #include "develop/genome.h"
 #include "physics/environment.h"
 #include "task/scenario.h"
@@ -28,9 +29,13 @@ struct DivergedError : std::runtime_error {
 struct Genome {
   develop::Genome weights;
 };
+// evovox.Cppn: the genes of the CPPN encoding (develop/cppn.h), likewise.
+struct Cppn {
+  develop::CppnGenome genes;
+};
 
 void bind_scene(py::module_& m);       // Scene, read_vxa, Simulation (bind_scene.cpp)
-void bind_robot(py::module_& m);       // Genome, random_genome, develop, Robot (bind_robot.cpp)
+void bind_robot(py::module_& m);       // Genome, Cppn, random_genome, develop, Robot (bind_robot.cpp)
 void bind_evaluate(py::module_& m);    // Result, evaluate, evaluate_many (bind_evaluate.cpp)
 void bind_experiment(py::module_& m);  // evolve, report (bind_experiment.cpp)
 

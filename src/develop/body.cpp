@@ -1,5 +1,6 @@
 #include "develop/body.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "develop/lattice.h"
@@ -34,6 +35,18 @@ Validity check_validity(const Body& body) {
   bool muscle = false;
   for (const develop::RobotCell& c : body.cells) muscle = muscle || is_muscle(c.material);
   return muscle ? Validity::Valid : Validity::NoMuscle;
+}
+
+Validity check_validity(const develop::Robot& robot) {
+  // The smallest cube that holds the design space has the same pieces; materials become a muscle
+  // (hard muscle) or not (fat) by the palette.
+  Body body{std::max({robot.design_space[0], robot.design_space[1], robot.design_space[2]}), {}};
+  for (RobotCell c : robot.cells) {
+    const std::size_t m = static_cast<std::size_t>(c.material);
+    c.material = m < robot.palette.size() && robot.palette[m].actuated ? kHardMuscle : kFat;
+    body.cells.push_back(c);
+  }
+  return check_validity(body);
 }
 
 std::uint64_t body_hash(const Body& body) { return develop::body_hash(body.cells); }

@@ -26,6 +26,10 @@ const char* validity_name(Validity v);  // "valid", "no muscle voxel", "more tha
 // Invalid if it has no voxel, no muscle voxel, or more than one face-connected body.
 Validity check_validity(const Body& body);
 
+// The same rules for a robot of any design-space shape and palette: a muscle voxel is one of an
+// actuated material.
+Validity check_validity(const develop::Robot& robot);
+
 // develop::body_hash of the cells: the evaluation cache key.
 std::uint64_t body_hash(const Body& body);
 
