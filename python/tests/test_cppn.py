@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import evovox
-from conftest import run_cli
+from conftest import SOURCE_DIR, run_cli
 
 
 def test_cppn_gene_count_and_round_trip():
@@ -79,3 +79,26 @@ def test_from_array_is_the_robot_of_its_cells(tmp_path):
 def test_from_array_refuses_what_a_robot_cannot_be(materials, message):
     with pytest.raises(ValueError, match=message):
         evovox.Robot.from_array(materials)
+
+
+def results(folder):
+    """Every results file but the machine-dependent ones (timings, segments), by path."""
+    return {p.relative_to(folder): p.read_bytes() for p in sorted(folder.rglob("*"))
+            if p.is_file() and p.name not in ("timing.csv", "segments.csv")}
+
+
+def test_evolve_with_the_cppn_encoding_writes_the_programs_results(tmp_path):
+    quick = SOURCE_DIR / "configs" / "quick.toml"
+    tiny = {"experiment.conditions": ["ground"], "experiment.runs": 1, "evolution.generations": 1,
+            "evolution.population": 4, "task.duration": 0.05, "develop.encoding": "cppn"}
+    evovox.evolve(str(quick), out=str(tmp_path / "python"), set=tiny, threads=1)
+    sets = ["--set", 'experiment.conditions=["ground"]', "--set", "experiment.runs=1", "--set",
+            "evolution.generations=1", "--set", "evolution.population=4", "--set", "task.duration=0.05",
+            "--set", 'develop.encoding="cppn"']
+    code, _, err = run_cli("evolve", "--config", quick, "--out", tmp_path / "cli", "--threads", 1, *sets)
+    assert code == 0, err
+    ours, theirs = results(tmp_path / "python"), results(tmp_path / "cli")
+    assert len(ours) > 3 and ours == theirs
+    best = next((tmp_path / "python" / "ground" / "run-000" / "best" / "ground").glob("*.json"))
+    robot = evovox.Robot.read(str(best))
+    assert evovox.develop(robot.genome) == robot
