@@ -156,7 +156,9 @@ Developed paint_genome(const DevelopOptions& o, const develop::DevelopConfig& co
 
 void run_develop(const DevelopOptions& o) {
   experiment::ExperimentConfig config = develop_config(o);
-  if (o.stats > 0 && config.develop.encoding == develop::Encoding::Cppn) throw InputError("develop: --stats: only with develop.encoding = developmental");
+  if (o.stats > 0 && config.develop.encoding == develop::Encoding::Cppn) {
+    throw InputError("develop: --stats: only with develop.encoding = developmental");
+  }
   if (o.stats > 0) return print_stats(o, config);
   if (o.genome_path.empty() == !o.seed.has_value()) {
     throw InputError("develop: give either --genome FILE.json or --seed N");
