@@ -27,7 +27,8 @@ std::array<double, N> cppn_layer(const CppnGenome& g, int layer, const std::arra
     const double* w = &g[cppn_weight_index(layer, static_cast<int>(node), 0)];
     double sum = w[M];  // bias
     for (std::size_t i = 0; i < M; ++i) sum += w[i] * in[i];
-    out[node] = layer == 2 ? sum : activate(cppn_activation(static_cast<int>(node)), sum);
+    const bool output = layer == kCppnLayers - 1;  // outputs are linear
+    out[node] = output ? sum : activate(cppn_activation(static_cast<int>(node)), sum);
   }
   return out;
 }
