@@ -48,11 +48,19 @@ struct Fluid {
   std::array<double, 3> current = {0, 0, 0};
 };
 
-struct Settings {
-  double voxel_size = 0.01;        // m, lattice pitch and nominal voxel edge
+// The engine settings a task sets too (task::TaskConfig derives from this): their defaults live
+// here only, so a task's and a scene's defaults cannot drift apart.
+struct SolverSettings {
   double dt_frac = 0.9;            // dt = dt_frac * recommended step
-  double bond_damping = 1.0;       // zeta_int
+  double bond_damping = 1.0;       // zeta_int [reading: Voxelyze default]
   double collision_damping = 0.5;  // zeta_c (floor and voxel contacts)
+  double max_speed = 100.0;        // m/s; faster means diverged
+  double max_strain = 100.0;       // |strain| beyond this means diverged
+  friend bool operator==(const SolverSettings&, const SolverSettings&) = default;
+};
+
+struct Settings : SolverSettings {
+  double voxel_size = 0.01;        // m, lattice pitch and nominal voxel edge
   double global_damping = 0.0;     // zeta_g
   bool gravity = true;
   double gravity_acc = -9.80665;   // m/s^2 along z (negative: down); of the floor's normal on a slope
@@ -68,8 +76,6 @@ struct Settings {
   double temp_period = 0.02;       // s, period of the actuation waveform
   double temp_offset = 0.0;        // degC added to every voxel's temperature
   bool expansion = true;           // false: temperatures are clamped to <= 0 (contraction only)
-  double max_speed = 100.0;        // m/s; faster means diverged
-  double max_strain = 100.0;       // |strain| beyond this means diverged
   double collision_margin = 0.5;   // voxel edges a voxel may move before contacts are re-found
   double duration = 1.0;           // s, the stop condition
   Fluid fluid;

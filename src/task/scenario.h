@@ -40,7 +40,10 @@ enum class FitnessUnit : int {
 };
 inline constexpr NameTable<FitnessUnit, 2> kFitnessUnitNames{"fitness unit", {"voxels", "metres"}};
 
-struct TaskConfig {
+// The engine settings of the evaluation (docs/model.md §2–3: dt_frac, dampings, limits) are the
+// physics::SolverSettings base, with the engine's defaults (physics/scene.h). The environment
+// (medium, global damping) comes separately, as a physics::Environment.
+struct TaskConfig : physics::SolverSettings {
   double duration = 10.0;  // s, the locomotion stage (docs/model.md §5)
   // s of simulated time between recomputations of the phases (docs/model.md §4.4); 0: every step.
   // A change of target recomputes them at once as well.
@@ -54,14 +57,6 @@ struct TaskConfig {
   // simulation (box 0 if there is none then) [reading: the paper scores its only box].
   int scored_box = -1;
   FitnessUnit fitness_unit = FitnessUnit::Voxels;  // D_box and D_robot in voxel lengths [reading]
-
-  // Engine settings of the evaluation (docs/model.md §2–3). The environment (medium, global damping)
-  // comes separately, as a physics::Environment.
-  double dt_frac = 0.9;
-  double bond_damping = 1.0;       // zeta_int [reading: Voxelyze default]
-  double collision_damping = 0.5;  // zeta_c
-  double max_speed = 100.0;        // m/s: faster means diverged
-  double max_strain = 100.0;       // |link strain| beyond this means diverged
 };
 
 // The paper's Fig. 12 scene: five boxes 15 voxels from the centre column, 72 degrees apart

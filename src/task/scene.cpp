@@ -83,11 +83,7 @@ TaskScene build_scene(const develop::Robot& robot, const physics::Environment& e
   (void)Z;
 
   physics::Settings& s = out.def.settings;
-  s.dt_frac = config.dt_frac;
-  s.bond_damping = config.bond_damping;
-  s.collision_damping = config.collision_damping;
-  s.max_speed = config.max_speed;
-  s.max_strain = config.max_strain;
+  static_cast<physics::SolverSettings&>(s) = config;  // every engine setting of the task at once
   s.duration = config.duration;
   s.collisions = true;  // the robot must be able to push the box
   physics::apply_environment(env, s);

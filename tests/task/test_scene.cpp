@@ -119,5 +119,26 @@ TEST(Placement, AnEmptyRobotIsAnError) {
   EXPECT_THROW(build_scene(robot, physics::environment_preset("ground"), TaskConfig{}), InputError);
 }
 
+// The task's engine settings are the engine's own record (physics::SolverSettings): one default each.
+TEST(EngineSettings, TheTaskDefaultsAreTheEngineDefaults) {
+  const physics::SolverSettings task = TaskConfig{};
+  const physics::SolverSettings engine = physics::Settings{};
+  EXPECT_EQ(task, engine);
+  EXPECT_EQ(task, physics::SolverSettings{});
+}
+
+TEST(EngineSettings, EverySettingOfTheTaskReachesTheScene) {
+  TaskConfig config;
+  config.dt_frac = 0.7;
+  config.bond_damping = 0.3;
+  config.collision_damping = 0.2;
+  config.max_speed = 42.0;
+  config.max_strain = 7.0;
+  const TaskScene scene =
+      build_scene(testing::centre_cube(develop::kBone), physics::environment_preset("ground"), config);
+  const physics::SolverSettings& in_scene = scene.def.settings;
+  EXPECT_EQ(in_scene, static_cast<const physics::SolverSettings&>(config));
+}
+
 }  // namespace
 }  // namespace evovox::task
