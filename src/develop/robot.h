@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "physics/scene.h"
+
 namespace evovox::develop {
 
 // One occupied design-space cell and the palette index of its material.
@@ -17,15 +19,9 @@ struct RobotCell {
   friend bool operator==(const RobotCell&, const RobotCell&) = default;
 };
 
-struct RobotMaterial {
-  std::string name;
-  std::array<float, 4> rgba = {0.5f, 0.5f, 0.5f, 1.0f};
-  double youngs_modulus = 1e6;  // Pa
-  double density = 1000.0;      // kg/m^3
-  double poisson_ratio = 0.0;   // must be 0 (docs/model.md §2.2)
-  double cte = 0.0;             // 1/degC
-  double mu_static = 0.0;
-  double mu_kinetic = 0.0;
+// A palette material: the engine's material record (name, colour, E, density, ...; physics/scene.h)
+// plus how the robot actuates it. Its fields' keys are one table (develop/material_keys.h).
+struct RobotMaterial : physics::Material {
   bool actuated = false;
   double amplitude = 0.0;       // degC, actuation amplitude (actuated materials)
   double period = 0.0;          // s, actuation period (actuated materials)

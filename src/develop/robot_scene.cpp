@@ -16,15 +16,8 @@ physics::SceneDef robot_scene(const develop::Robot& robot, const RobotSceneOptio
 
   double period = 0.0;
   for (const develop::RobotMaterial& m : robot.palette) {
-    physics::Material material;
-    material.name = m.name;
-    material.youngs_modulus = m.youngs_modulus;
-    material.density = m.density;
-    material.poisson_ratio = m.poisson_ratio;
-    material.cte = (options.zero_passive_cte && !m.actuated) ? 0.0 : m.cte;
-    material.mu_static = m.mu_static;
-    material.mu_kinetic = m.mu_kinetic;
-    material.rgba = m.rgba;
+    physics::Material material = m;  // the engine's part of the record, every field of it
+    if (options.zero_passive_cte && !m.actuated) material.cte = 0.0;
     scene.materials.push_back(material);
     if (!m.actuated) continue;
     if (period != 0.0 && m.period != period) {

@@ -13,6 +13,7 @@
 
 #include <toml++/toml.h>
 
+#include "develop/material_keys.h"
 #include "develop/materials.h"
 #include "base/text.h"
 #include "base/error.h"
@@ -66,7 +67,7 @@ std::string comment_text(const std::string& text) {
 
 using C = ExperimentConfig;
 
-const std::vector<std::string> kMaterialKeys = {"hard_muscle", "soft_muscle", "bone", "fat"};
+const std::vector<std::string> kMaterialKeys = develop::material_words();
 
 std::vector<std::string> material_names() {
   std::vector<std::string> names;
@@ -173,22 +174,14 @@ std::vector<Key<C>> build_keys() {
   // [materials]
   s.push_back(num_key<C>("materials.voxel_size", [](C& c) -> double& { return c.voxel_size; }, positive(),
                       "m, voxel edge"));
+  // Each palette entry's keys from the material table; a passive material has no actuation keys.
   for (int m = 0; m < develop::kMaterialCount; ++m) {
-    const std::string p = "materials." + kMaterialKeys[m] + ".";
-    const auto field = [m](double develop::RobotMaterial::*f) {
-      return [m, f](C& c) -> double& { return c.palette[static_cast<std::size_t>(m)].*f; };
-    };
-    s.push_back(num_key<C>(p + "youngs_modulus", field(&develop::RobotMaterial::youngs_modulus), positive(), "Pa"));
-    s.push_back(num_key<C>(p + "density", field(&develop::RobotMaterial::density), positive(), "kg/m^3"));
-    s.push_back(num_key<C>(p + "cte", field(&develop::RobotMaterial::cte), finite(), "1/degC, thermal expansion"));
-    s.push_back(num_key<C>(p + "mu_static", field(&develop::RobotMaterial::mu_static), non_negative(), "static friction"));
-    s.push_back(num_key<C>(p + "mu_kinetic", field(&develop::RobotMaterial::mu_kinetic), non_negative(), "kinetic friction"));
-    if (develop::is_muscle(m)) {
-      s.push_back(num_key<C>(p + "amplitude", field(&develop::RobotMaterial::amplitude), non_negative(),
-                          "degC, actuation amplitude"));
-      s.push_back(num_key<C>(p + "period", field(&develop::RobotMaterial::period), positive(),
-                          "s, actuation period (the same for every muscle)"));
-    }
+    std::vector<std::string> without = {"name", "rgba", "poisson_ratio", "actuated"};
+    if (!develop::is_muscle(m)) without.insert(without.end(), {"amplitude", "period"});
+    for (Key<C>& k : develop::record_keys<C, develop::RobotMaterial>(
+             develop::robot_material_keys(), "materials." + kMaterialKeys[m],
+             [m](C& c) -> develop::RobotMaterial& { return c.palette[static_cast<std::size_t>(m)]; }, without))
+      s.push_back(std::move(k));
   }
   // [environment.*]
   const auto append = [&s](std::vector<Key<C>> keys) {

@@ -43,7 +43,7 @@ std::vector<std::string> RobotProblem::objective_names() const {
 }
 
 std::vector<std::string> RobotProblem::trait_names() const {
-  return {"voxels", "hard_muscle", "soft_muscle", "bone", "fat"};
+  return develop::body_traits();
 }
 
 develop::Robot RobotProblem::robot(const evolve::Genes& genes) const {

@@ -9,6 +9,8 @@
 
 namespace evovox::physics {
 
+// One material record for the whole tree: a scene's materials, a robot's palette (develop::RobotMaterial
+// adds its actuation) and the task's box; its keys are one table (develop/material_keys.h).
 struct Material {
   std::string name = "material";
   double youngs_modulus = 1e6;  // Pa
@@ -19,6 +21,7 @@ struct Material {
   double mu_kinetic = 0.0;
   bool fixed = false;           // all 6 DOF held at the initial pose
   std::array<float, 4> rgba = {0.5f, 0.5f, 0.5f, 1.0f};
+  friend bool operator==(const Material&, const Material&) = default;
 };
 
 struct VoxelDef {

@@ -12,6 +12,7 @@
 
 #include "io/atomic_file.h"
 #include "base/error.h"
+#include "develop/materials.h"
 #include "io/robot_json.h"
 #include "report/cairo_handles.h"
 
@@ -70,11 +71,9 @@ void label(cairo_t* cr, const std::string& text, double x, double y, double size
 }  // namespace
 
 Rgb material_colour(const develop::RobotMaterial& m) {
-  if (m.name == "hard muscle") return {1.0, 0.0, 0.0};
-  if (m.name == "soft muscle") return {1.0, 0.5, 0.0};
-  if (m.name == "bone") return {0.0, 0.0, 1.0};
-  if (m.name == "fat") return {0.0, 1.0, 1.0};
-  return {m.rgba[0], m.rgba[1], m.rgba[2]};
+  const develop::PaperMaterial* paper = develop::find_paper_material(m.name);
+  const std::array<float, 4>& rgba = paper ? paper->rgba : m.rgba;
+  return {rgba[0], rgba[1], rgba[2]};
 }
 
 void IsoView::project(double x, double y, double z, double& u, double& v) const {
@@ -194,13 +193,11 @@ namespace {
 
 // The key of the materials' colours in a row from (x, y).
 void material_key(cairo_t* cr, double x, double y) {
-  static const std::pair<const char*, Rgb> kKey[] = {
-      {"hard muscle", {1, 0, 0}}, {"soft muscle", {1, 0.5, 0}}, {"bone", {0, 0, 1}}, {"fat", {0, 1, 1}}};
-  for (const auto& [name, c] : kKey) {
+  for (const develop::PaperMaterial& m : develop::kPaperMaterials) {
     cairo_rectangle(cr, x, y - 11, 14, 14);
-    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_source_rgb(cr, m.rgba[0], m.rgba[1], m.rgba[2]);
     cairo_fill(cr);
-    label(cr, name, x + 20, y, 13, false);
+    label(cr, m.name, x + 20, y, 13, false);
     x += 130;
   }
 }

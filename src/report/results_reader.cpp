@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "develop/materials.h"
 #include "experiment/condition.h"
 #include "io/text_file.h"
 
@@ -97,7 +98,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     int best, mean;
     std::array<int, 5> counts;
   };
-  static const char* kTraits[5] = {"voxels", "hard_muscle", "soft_muscle", "bone", "fat"};
+  static const std::vector<std::string> kTraits = develop::body_traits();
   std::vector<EnvCols> env_cols;
   for (const std::string& e : run.envs) {
     EnvCols c{};

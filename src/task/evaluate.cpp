@@ -9,6 +9,7 @@
 
 #include "base/rng.h"
 #include "develop/body.h"
+#include "develop/material_keys.h"
 #include "task/simulation.h"
 #include "task/task_keys.h"
 
@@ -74,21 +75,37 @@ std::uint64_t key_text_hash(const std::string& text) {
   return h.h;
 }
 
+namespace {
+
+// A key's resolved value (its TOML text) added as the value it reads back as: a number by its bits,
+// a boolean as 0 or 1, which is what this hash added field by field before it was driven by the table.
+void add_key_value(Hasher& h, const std::string& text) {
+  const toml::table t = toml::parse("v = " + text);
+  const toml::node& v = *t.get("v");
+  if (v.is_boolean()) {
+    h.add(v.as_boolean()->get());
+  } else if (v.is_number()) {
+    h.add(v.value<double>().value_or(0.0));
+  } else {
+    h.add(text);
+  }
+}
+
+}  // namespace
+
+// Every key of the palette's material table (develop/material_keys.h) but those that only name or
+// draw a material: a field added to the table is part of the cache key with no edit here.
 std::uint64_t robot_settings_hash(const develop::Robot& robot) {
   Hasher h(kKeyVersion);
   h.add(robot.voxel_size);
   for (int d : robot.design_space) h.add(d);
   h.add(static_cast<int>(robot.palette.size()));
   for (const develop::RobotMaterial& m : robot.palette) {
-    h.add(m.youngs_modulus);
-    h.add(m.density);
-    h.add(m.poisson_ratio);
-    h.add(m.cte);
-    h.add(m.mu_static);
-    h.add(m.mu_kinetic);
-    h.add(m.actuated);
-    h.add(m.amplitude);
-    h.add(m.period);
+    for (const Key<develop::RobotMaterial>& k : develop::robot_material_keys().keys()) {
+      const std::string value = k.get(m);
+      if (develop::is_appearance_key(k.name) || value == k.neutral) continue;
+      add_key_value(h, value);
+    }
   }
   return h.h;
 }

@@ -1,5 +1,7 @@
 #include "task/task_keys.h"
 
+#include "develop/material_keys.h"
+
 namespace evovox::task {
 
 namespace {
@@ -82,20 +84,19 @@ Key<T> targets_key() {
                                      target_text);
 }
 
+// box.size, then the material table's keys (develop/material_keys.h) as the box's.
 std::vector<Key<T>> box_material_keys() {
-  const auto field = [](double physics::Material::*f) { return [f](T& c) -> double& { return c.box_material.*f; }; };
-  return {
+  std::vector<Key<T>> k = {
       numbers_key<T, std::array<int, 3>>("box.size", [](T& c) -> std::array<int, 3>& { return c.box_size; },
                                          closed(1, 100), "voxels of every box along x, y, z", true),
-      string_key<T>("box.name", [](T& c) -> std::string& { return c.box_material.name; }, "the box material's name"),
-      num_key<T>("box.youngs_modulus", field(&physics::Material::youngs_modulus), positive(), "Pa"),
-      num_key<T>("box.density", field(&physics::Material::density), positive(), "kg/m^3 [reading]"),
-      num_key<T>("box.cte", field(&physics::Material::cte), finite(), "1/degC"),
-      num_key<T>("box.mu_static", field(&physics::Material::mu_static), non_negative(), "static friction"),
-      num_key<T>("box.mu_kinetic", field(&physics::Material::mu_kinetic), non_negative(), "kinetic friction"),
-      numbers_key<T, std::array<float, 4>>("box.rgba", [](T& c) -> std::array<float, 4>& { return c.box_material.rgba; },
-                                           closed(0, 1), "the box colour"),
   };
+  for (Key<T>& key : develop::record_keys<T, physics::Material>(
+           develop::material_keys(), "box", [](T& c) -> physics::Material& { return c.box_material; },
+           {"poisson_ratio"},
+           {{"name", "the box material's name"}, {"density", "kg/m^3 [reading]"}, {"cte", "1/degC"},
+            {"rgba", "the box colour"}}))
+    k.push_back(std::move(key));
+  return k;
 }
 
 std::vector<Key<T>> physics_keys() {

@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "base/text.h"
 #include "develop/body.h"
 #include "develop/grow.h"
+#include "develop/material_keys.h"
 #include "develop/materials.h"
 #include "base/error.h"
 #include "io/genome_json.h"
@@ -78,6 +80,16 @@ TEST(RobotJson, FileHoldsTheSummaries) {
   EXPECT_EQ(j["palette"][3]["name"], "fat");
   EXPECT_EQ(j["palette"][3]["density"], 900.0);
   EXPECT_EQ(j["palette"][3]["actuated"], false);
+}
+
+// The robot file lists a palette entry's fields by hand: this ties them to the material table, so a
+// field added there (develop/material_keys.cpp) fails here until the file writes and reads it.
+TEST(RobotJson, APaletteEntryHasExactlyTheFieldsOfTheMaterialTable) {
+  const json entry = robot_json(make_robot(Body{}, nullptr))["palette"][0];
+  std::set<std::string> written, table;
+  for (const auto& [name, value] : entry.items()) written.insert(name);
+  for (const Key<RobotMaterial>& k : robot_material_keys().keys()) table.insert(k.name);
+  EXPECT_EQ(written, table);
 }
 
 TEST(RobotJson, PaperPalette) {

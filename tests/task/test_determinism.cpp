@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "develop/body.h"
+#include "develop/material_keys.h"
 #include "helpers.h"
 #include "task/evaluate.h"
 
@@ -141,6 +142,73 @@ TEST(CacheKey, BodyAndPaletteMatterTheGenomeDoesNot) {
   other = robot;
   other.design_space = {13, 13, 13};
   EXPECT_NE(cache_key(other, env, config), base);
+}
+
+// Other values of the kind of `text` (a TOML value): a boolean flipped, a number moved, a string
+// renamed, an array with every element halved and moved.
+std::vector<std::string> variants(const std::string& text) {
+  const toml::table t = toml::parse("v = " + text);
+  const toml::node& v = *t.get("v");
+  if (v.is_boolean()) return {text == "true" ? "false" : "true"};
+  if (v.is_string()) return {"\"another\""};
+  if (const toml::array* a = v.as_array()) {
+    std::vector<std::string> half, moved;
+    for (const toml::node& e : *a) {
+      half.push_back(toml_double(e.value<double>().value_or(0.0) / 2));
+      moved.push_back(toml_double(e.value<double>().value_or(0.0) / 2 + 0.25));
+    }
+    return {bracketed(half), bracketed(moved)};
+  }
+  const double x = v.value<double>().value_or(0.0);
+  return {toml_double(x * 2 + 1), toml_double(x / 2), toml_double(0.0)};
+}
+
+// Another value `key` accepts for `m`, as TOML text, or "" if it accepts none but the one it has.
+std::string other_accepted_value(const Key<develop::RobotMaterial>& key, const develop::RobotMaterial& m) {
+  const std::string now = key.get(m);
+  for (const std::string& text : variants(now)) {
+    develop::RobotMaterial scratch = m;
+    const toml::table t = toml::parse("v = " + text);
+    try {
+      key.set(scratch, *t.get("v"), Site{"test", key.name});
+    } catch (const InputError&) {
+      continue;
+    }
+    if (key.get(scratch) != now) return text;
+  }
+  return "";
+}
+
+// The robot part of the cache key is driven by the palette's key table: every field that is not a
+// name or a colour changes it, so a field added to the table cannot be missing from the hash.
+TEST(CacheKey, EveryPhysicalFieldOfTheMaterialTableChangesTheRobotHash) {
+  const develop::Robot robot = testing::seed_robot(5);
+  const std::uint64_t base = robot_settings_hash(robot);
+  for (const Key<develop::RobotMaterial>& key : develop::robot_material_keys().keys()) {
+    for (std::size_t i = 0; i < robot.palette.size(); ++i) {
+      const std::string text = other_accepted_value(key, robot.palette[i]);
+      if (text.empty()) {
+        EXPECT_EQ(key.range, "in [0, 0]") << key.name << ": only a key fixed to one value cannot change";
+        continue;
+      }
+      develop::Robot other = robot;
+      const toml::table t = toml::parse("v = " + text);
+      key.set(other.palette[i], *t.get("v"), Site{"test", key.name});
+      if (develop::is_appearance_key(key.name)) {
+        EXPECT_EQ(robot_settings_hash(other), base) << key.name << " = " << text << " of material " << i;
+      } else {
+        EXPECT_NE(robot_settings_hash(other), base) << key.name << " = " << text << " of material " << i;
+      }
+    }
+  }
+}
+
+// A field set outside the keys' ranges still enters the hash (the hash reads every field's value).
+TEST(CacheKey, ThePoissonRatioEntersTheRobotHash) {
+  const develop::Robot robot = testing::seed_robot(5);
+  develop::Robot other = robot;
+  other.palette[2].poisson_ratio = 0.3;
+  EXPECT_NE(robot_settings_hash(other), robot_settings_hash(robot));
 }
 
 }  // namespace
