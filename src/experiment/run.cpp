@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "experiment/checkpoint.h"
+#include "experiment/results_columns.h"
 #include "base/build_info.h"
 #include "base/text.h"
 #include "io/atomic_file.h"
@@ -32,9 +33,12 @@ std::string run_folder_name(int index) {
 namespace {
 
 // The results files; the checkpoint vouches for the first three (kVouched), timing.csv is
-// machine-dependent and cut back by generation instead.
-const char* const kFileNames[] = {"generations.csv", "individuals.csv", "population.csv", "timing.csv"};
-constexpr int kVouched = 3;
+// machine-dependent and cut back by generation instead. Their columns: experiment/results_columns.h.
+constexpr const char* kGenerationsCsv = "generations.csv";
+constexpr const char* kIndividualsCsv = "individuals.csv";
+constexpr const char* kPopulationCsv = "population.csv";
+constexpr const char* kTimingCsv = "timing.csv";
+const char* const kVouched[] = {kGenerationsCsv, kIndividualsCsv, kPopulationCsv};
 
 std::string host_name() {
   char buf[256] = {};
@@ -123,10 +127,10 @@ std::vector<int> best_file_generations(const std::string& csv, const std::string
 }  // namespace
 
 void check_best_robot_files(const RunSpec& spec, const evolve::Problem& problem, const Checkpoint& cp) {
-  const auto mark = cp.files.find(kFileNames[0]);
+  const auto mark = cp.files.find(kGenerationsCsv);
   if (mark == cp.files.end() || spec.best_robots == BestRobots::None) return;  // check_checkpoint's to refuse
   // Only the bytes the checkpoint vouches for: rows written after it (a killed run) do not count.
-  std::string csv = io::read_text_file((fs::path(spec.dir) / kFileNames[0]).string(), "the run's generations.csv");
+  std::string csv = io::read_text_file((fs::path(spec.dir) / kGenerationsCsv).string(), "the run's generations.csv");
   csv.resize(std::min<std::size_t>(csv.size(), mark->second.bytes));
   const std::vector<std::string> objectives = problem.objective_names();
   for (std::size_t k = 0; k < objectives.size() && k < cp.last_best.size(); ++k) {
@@ -162,15 +166,6 @@ std::string utc_now() {
   return buf;
 }
 
-CsvRow timing_header() {
-  CsvRow timing;
-  for (const char* c : {"generation", "wall_s", "simulations", "simulations_per_s", "voxel_steps_per_s", "threads",
-                        "host"}) {
-    timing.add(c);
-  }
-  return timing;
-}
-
 class Run {
  public:
   Run(const RunSpec& spec, const evolve::Problem& problem, exec::EvaluationService& service, RunObserver* observer)
@@ -181,7 +176,10 @@ class Run {
         afp_(with_bounds(spec.afp, problem), problem.units(), problem.genome_size(), spec.seed),
         objectives_(problem.objective_names()),
         traits_(problem.trait_names()),
-        host_(host_name()) {
+        host_(host_name()),
+        generation_columns_(generation_columns(objectives_, traits_)),
+        individual_columns_(individual_columns(objectives_, traits_)),
+        population_columns_(population_columns(objectives_)) {
     last_best_.assign(objectives_.size(), -1);
   }
 
@@ -199,6 +197,9 @@ class Run {
   void generation(int g);
   void write_rows(int g, const std::vector<evolve::Individual>& candidates, const evolve::GenerationCounts& counts,
                   double wall_s, GenerationReport& report);
+  GenerationRow generation_row(int g, const evolve::GenerationCounts& counts, std::size_t front) const;
+  void write_best_robot(int g, std::size_t k, const evolve::Individual* best);
+  ResultsFile& file(const std::string& name);
   void write_checkpoint_now();
   void record_segment(int first) const;
 
@@ -209,52 +210,42 @@ class Run {
   evolve::Afp afp_;
   std::vector<std::string> objectives_, traits_;
   std::string host_;
-  ResultsFile files_[4];
+  ColumnTable<GenerationRow> generation_columns_;
+  ColumnTable<IndividualRow> individual_columns_;
+  ColumnTable<PopulationRow> population_columns_;
+  ResultsFile generations_, individuals_, population_, timing_;
   std::vector<std::int64_t> last_best_;
 };
 
+ResultsFile& Run::file(const std::string& name) {
+  if (name == kGenerationsCsv) return generations_;
+  if (name == kIndividualsCsv) return individuals_;
+  return name == kPopulationCsv ? population_ : timing_;
+}
+
 void Run::start_fresh(bool resume) {
   if (!resume) {
-    for (const char* name : kFileNames) {
+    for (const char* name : {kGenerationsCsv, kIndividualsCsv, kPopulationCsv, kTimingCsv}) {
       if (fs::exists(path(name))) {
         throw InputError(already_holds(spec_.dir, "results (" + std::string(name) + ")", spec_.names));
       }
     }
   }
-  CsvRow ind;
-  ind.add("id").add("birth").add("origin").add("parent1").add("parent2").add("age").add("invalid_before");
-  ind.add("body_hash").add_each("", traits_).add("cache_hits").add("diverged").add_each("fitness_", objectives_);
-  ind.add("reason");
-  CsvRow gen;
-  for (const char* c : {"generation", "population", "evaluated", "simulations", "cache_hits", "invalid", "diverged",
-                        "front"}) {
-    gen.add(c);
-  }
-  for (const std::string& o : objectives_) {
-    gen.add_each("best_", {o}).add_each("best_", {o}, "_id").add_each("best_" + o + "_", traits_);
-    gen.add_each("mean_", {o});
-  }
-  gen.add("voxel_steps");
-  CsvRow pop;
-  pop.add("generation").add("id").add("age").add_each("fitness_", objectives_).add("diverged").add("nondominated");
-  const CsvRow timing = timing_header();
-  files_[0].create(path(kFileNames[0]), gen.line());
-  files_[1].create(path(kFileNames[1]), ind.line());
-  files_[2].create(path(kFileNames[2]), pop.line());
-  files_[3].create(path(kFileNames[3]), timing.line());
+  generations_.create(path(kGenerationsCsv), generation_columns_.header());
+  individuals_.create(path(kIndividualsCsv), individual_columns_.header());
+  population_.create(path(kPopulationCsv), population_columns_.header());
+  timing_.create(path(kTimingCsv), timing_columns().header());
 }
 
 void Run::continue_from(const Checkpoint& cp) {
   const std::string cp_path = path("checkpoint.json");
   check_checkpoint(spec_, cp, objectives_.size(), cp_path);
-  for (int f = 0; f < kVouched; ++f) {
-    const auto it = cp.files.find(kFileNames[f]);
-    if (it == cp.files.end()) {
-      throw InputError(cp_path + ": does not record " + std::string(kFileNames[f]) + "; cannot resume");
-    }
-    files_[f].resume(path(kFileNames[f]), it->second);
+  for (const char* name : kVouched) {
+    const auto it = cp.files.find(name);
+    if (it == cp.files.end()) throw InputError(cp_path + ": does not record " + std::string(name) + "; cannot resume");
+    file(name).resume(path(name), it->second);
   }
-  files_[3].resume_rows(path(kFileNames[3]), cp.generation, timing_header().line());
+  timing_.resume_rows(path(kTimingCsv), cp.generation, timing_columns().header());
   for (const evolve::Individual& ind : cp.population) {
     if (static_cast<int>(ind.genes.size()) != problem_.genome_size() ||
         ind.fitness.size() != objectives_.size()) {
@@ -286,7 +277,7 @@ void Run::record_segment(int first) const {
 }
 
 void Run::write_checkpoint_now() {
-  for (ResultsFile& f : files_) f.sync();
+  for (ResultsFile* f : {&generations_, &individuals_, &population_, &timing_}) f->sync();
   Checkpoint cp;
   cp.condition = spec_.condition;
   cp.run = spec_.index;
@@ -296,9 +287,41 @@ void Run::write_checkpoint_now() {
   cp.next_id = afp_.next_id();
   cp.population = afp_.population();
   cp.cache = service_.cache().entries();
-  for (int f = 0; f < kVouched; ++f) cp.files[kFileNames[f]] = files_[f].mark();
+  for (const char* name : kVouched) cp.files[name] = file(name).mark();
   cp.last_best = last_best_;
   write_checkpoint(cp, path("checkpoint.json"));
+}
+
+// The generation's row: per objective the population's best (max fitness, ties: lowest id) and
+// the sum and count of its finite fitnesses.
+GenerationRow Run::generation_row(int g, const evolve::GenerationCounts& counts, std::size_t front) const {
+  const std::vector<evolve::Individual>& pop = afp_.population();
+  GenerationRow row{g, static_cast<std::uint64_t>(pop.size()), static_cast<std::uint64_t>(front), counts, {}};
+  for (std::size_t k = 0; k < objectives_.size(); ++k) {
+    ObjectiveSummary s;
+    const int b = best_index(pop, k);
+    if (b >= 0) s.best = &pop[static_cast<std::size_t>(b)];
+    for (const evolve::Individual& ind : pop) {
+      if (!ind.diverged && std::isfinite(ind.fitness[k])) s.sum += ind.fitness[k], ++s.finite;
+    }
+    row.objectives.push_back(s);
+  }
+  return row;
+}
+
+// The best robot file of objective k of generation g: every generation, or when the best changed.
+void Run::write_best_robot(int g, std::size_t k, const evolve::Individual* best) {
+  if (!best || spec_.best_robots == BestRobots::None) return;
+  const bool changed = last_best_[k] != static_cast<std::int64_t>(best->id);
+  last_best_[k] = static_cast<std::int64_t>(best->id);
+  if (spec_.best_robots != BestRobots::Every && !changed) return;
+  const std::string text = problem_.phenotype_file(best->genes);
+  if (text.empty()) return;
+  const fs::path folder = fs::path(spec_.dir) / "best" / objectives_[k];
+  fs::create_directories(folder);
+  char name[32];
+  std::snprintf(name, sizeof name, "gen-%04d.json", g);
+  io::write_file_atomic((folder / name).string(), text, io::Links::Refuse);
 }
 
 void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, const evolve::GenerationCounts& counts,
@@ -309,88 +332,24 @@ void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, c
   for (const std::size_t i : front) in_front[i] = 1;
 
   std::string rows;
-  for (const evolve::Individual& ind : candidates) {
-    CsvRow row;
-    row.add(ind.id).add(ind.birth).add(evolve::kOriginNames.name(ind.origin));
-    row.add(ind.parent1 == evolve::kNoParent ? std::string() : std::to_string(ind.parent1));
-    row.add(ind.parent2 == evolve::kNoParent ? std::string() : std::to_string(ind.parent2));
-    row.add(ind.birth_age).add(ind.invalid_before).add(hex64(ind.key));
-    for (std::size_t t = 0; t < traits_.size(); ++t) {
-      row.add(t < ind.traits.size() ? std::to_string(ind.traits[t]) : std::string());
-    }
-    row.add(ind.cache_hits).add(ind.diverged ? "1" : "0");
-    for (const double f : ind.fitness) row.add(csv_double(f));
-    row.add(csv_field(ind.reason));
-    rows += row.line();
-  }
-  files_[1].append(rows);
+  for (const evolve::Individual& ind : candidates) rows += individual_columns_.line(ind);
+  individuals_.append(rows);
 
-  CsvRow gen;
-  gen.add(g).add(static_cast<std::uint64_t>(pop.size())).add(counts.evaluated).add(counts.simulations);
-  gen.add(counts.cache_hits).add(counts.invalid).add(counts.diverged).add(static_cast<std::uint64_t>(front.size()));
+  const GenerationRow gen = generation_row(g, counts, front.size());
   report.best.assign(objectives_.size(), std::nan(""));
   for (std::size_t k = 0; k < objectives_.size(); ++k) {
-    const int b = best_index(pop, k);
-    double sum = 0.0;
-    int n = 0;
-    for (const evolve::Individual& ind : pop) {
-      if (!ind.diverged && std::isfinite(ind.fitness[k])) sum += ind.fitness[k], ++n;
-    }
-    if (b < 0) {
-      gen.add("").add("");
-      for (std::size_t t = 0; t < traits_.size(); ++t) gen.add("");
-    } else {
-      const evolve::Individual& best = pop[static_cast<std::size_t>(b)];
-      report.best[k] = best.fitness[k];
-      gen.add(format_double(best.fitness[k])).add(best.id);
-      for (std::size_t t = 0; t < traits_.size(); ++t) {
-        gen.add(t < best.traits.size() ? std::to_string(best.traits[t]) : std::string());
-      }
-    }
-    gen.add(n ? format_double(sum / n) : std::string());
-
-    // The best robot file of this generation.
-    if (b >= 0 && spec_.best_robots != BestRobots::None) {
-      const evolve::Individual& best = pop[static_cast<std::size_t>(b)];
-      const bool changed = last_best_[k] != static_cast<std::int64_t>(best.id);
-      if (spec_.best_robots == BestRobots::Every || changed) {
-        const std::string text = problem_.phenotype_file(best.genes);
-        if (!text.empty()) {
-          const fs::path folder = fs::path(spec_.dir) / "best" / objectives_[k];
-          fs::create_directories(folder);
-          char name[32];
-          std::snprintf(name, sizeof name, "gen-%04d.json", g);
-          io::write_file_atomic((folder / name).string(), text, io::Links::Refuse);
-        }
-      }
-      last_best_[k] = static_cast<std::int64_t>(best.id);
-    }
+    const evolve::Individual* best = gen.objectives[k].best;
+    if (best) report.best[k] = best->fitness[k];
+    write_best_robot(g, k, best);
   }
-  gen.add(counts.voxel_steps);
-  files_[0].append(gen.line());
+  generations_.append(generation_columns_.line(gen));
 
   if (spec_.population_csv) {
     std::string p;
-    for (std::size_t i = 0; i < pop.size(); ++i) {
-      const evolve::Individual& ind = pop[i];
-      CsvRow row;
-      row.add(g).add(ind.id).add(ind.age);
-      for (const double f : ind.fitness) row.add(csv_double(f));
-      row.add(ind.diverged ? "1" : "0").add(in_front[i] ? "1" : "0");
-      p += row.line();
-    }
-    files_[2].append(p);
+    for (std::size_t i = 0; i < pop.size(); ++i) p += population_columns_.line({g, &pop[i], in_front[i] != 0});
+    population_.append(p);
   }
-
-  char timing[256];
-  const double sims_per_s = wall_s > 0 ? counts.simulations / wall_s : 0.0;
-  const double vs_per_s = wall_s > 0 ? static_cast<double>(counts.voxel_steps) / wall_s : 0.0;
-  std::snprintf(timing, sizeof timing, "%d,%.3f,%d,%.3f,%.0f,%d", g, wall_s, counts.simulations, sims_per_s,
-                vs_per_s, service_.threads());
-  CsvRow trow;
-  trow.add(timing).add(csv_field(host_));
-  files_[3].append(trow.line());
-
+  timing_.append(timing_columns().line({g, wall_s, counts, service_.threads(), host_}));
   report.front = static_cast<int>(front.size());
 }
 
