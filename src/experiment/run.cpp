@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -32,13 +33,12 @@ std::string run_folder_name(int index) {
 
 namespace {
 
-// The results files; the checkpoint vouches for the first three (kVouched), timing.csv is
+// The results files; the checkpoint vouches for the first three (Run::vouched), timing.csv is
 // machine-dependent and cut back by generation instead. Their columns: experiment/results_columns.h.
 constexpr const char* kGenerationsCsv = "generations.csv";
 constexpr const char* kIndividualsCsv = "individuals.csv";
 constexpr const char* kPopulationCsv = "population.csv";
 constexpr const char* kTimingCsv = "timing.csv";
-const char* const kVouched[] = {kGenerationsCsv, kIndividualsCsv, kPopulationCsv};
 
 std::string host_name() {
   char buf[256] = {};
@@ -111,13 +111,16 @@ std::vector<int> best_file_generations(const std::string& csv, const std::string
   }
   std::vector<int> out;
   if (rows.empty() || which == BestRobots::None) return out;
-  const auto column = std::find(rows[0].begin(), rows[0].end(), "best_" + objective + "_id") - rows[0].begin();
+  const auto column_of = [&rows](const std::string& name) {
+    return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+  };
+  const std::size_t column = column_of("best_" + objective + "_id"), generation = column_of("generation");
   std::string previous;
   for (std::size_t r = 1; r < rows.size(); ++r) {
     const std::vector<std::string>& row = rows[r];
-    if (static_cast<std::size_t>(column) >= row.size() || row[static_cast<std::size_t>(column)].empty()) continue;
-    const int g = std::atoi(row[0].c_str());
-    const std::string& id = row[static_cast<std::size_t>(column)];
+    if (column >= row.size() || generation >= row.size() || row[column].empty()) continue;
+    const int g = std::atoi(row[generation].c_str());
+    const std::string& id = row[column];
     if (g <= last_generation && (which == BestRobots::Every || id != previous)) out.push_back(g);
     previous = id;
   }
@@ -199,7 +202,10 @@ class Run {
                   double wall_s, GenerationReport& report);
   GenerationRow generation_row(int g, const evolve::GenerationCounts& counts, std::size_t front) const;
   void write_best_robot(int g, std::size_t k, const evolve::Individual* best);
-  ResultsFile& file(const std::string& name);
+  // The files the checkpoint vouches for, with their names.
+  std::array<std::pair<const char*, ResultsFile*>, 3> vouched() {
+    return {{{kGenerationsCsv, &generations_}, {kIndividualsCsv, &individuals_}, {kPopulationCsv, &population_}}};
+  }
   void write_checkpoint_now();
   void record_segment(int first) const;
 
@@ -216,12 +222,6 @@ class Run {
   ResultsFile generations_, individuals_, population_, timing_;
   std::vector<std::int64_t> last_best_;
 };
-
-ResultsFile& Run::file(const std::string& name) {
-  if (name == kGenerationsCsv) return generations_;
-  if (name == kIndividualsCsv) return individuals_;
-  return name == kPopulationCsv ? population_ : timing_;
-}
 
 void Run::start_fresh(bool resume) {
   if (!resume) {
@@ -240,10 +240,10 @@ void Run::start_fresh(bool resume) {
 void Run::continue_from(const Checkpoint& cp) {
   const std::string cp_path = path("checkpoint.json");
   check_checkpoint(spec_, cp, objectives_.size(), cp_path);
-  for (const char* name : kVouched) {
+  for (const auto& [name, file] : vouched()) {
     const auto it = cp.files.find(name);
     if (it == cp.files.end()) throw InputError(cp_path + ": does not record " + std::string(name) + "; cannot resume");
-    file(name).resume(path(name), it->second);
+    file->resume(path(name), it->second);
   }
   timing_.resume_rows(path(kTimingCsv), cp.generation, timing_columns().header());
   for (const evolve::Individual& ind : cp.population) {
@@ -287,7 +287,7 @@ void Run::write_checkpoint_now() {
   cp.next_id = afp_.next_id();
   cp.population = afp_.population();
   cp.cache = service_.cache().entries();
-  for (const char* name : kVouched) cp.files[name] = file(name).mark();
+  for (const auto& [name, file] : vouched()) cp.files[name] = file->mark();
   cp.last_best = last_best_;
   write_checkpoint(cp, path("checkpoint.json"));
 }
