@@ -211,5 +211,14 @@ TEST(CacheKey, ThePoissonRatioEntersTheRobotHash) {
   EXPECT_NE(robot_settings_hash(other), robot_settings_hash(robot));
 }
 
+// The keys as the field-by-field hash of before computed them (checked against it when the material
+// table came to drive the hash): a running experiment resumes from checkpoints whose cache holds them.
+TEST(CacheKey, ThePaperRobotsKeysAreThoseOfBefore) {
+  const develop::Robot robot = testing::seed_robot(5);
+  EXPECT_EQ(hex64(robot_settings_hash(develop::make_robot(develop::Body{}, nullptr))), "62458e7e487392bc");
+  EXPECT_EQ(hex64(cache_key(robot, physics::environment_preset("ground"), TaskConfig{})), "c0fdb4f392d14a2a");
+  EXPECT_EQ(hex64(cache_key(robot, physics::environment_preset("water"), TaskConfig{})), "32aca3daa2e822fa");
+}
+
 }  // namespace
 }  // namespace evovox::task
