@@ -37,6 +37,7 @@ std::vector<Key<R>> build_robot_material_keys() {
   k.push_back(bool_key<R>("actuated", [](R& m) -> bool& { return m.actuated; }, "a muscle: its temperature oscillates"));
   k.push_back(num_key<R>("amplitude", [](R& m) -> double& { return m.amplitude; }, non_negative(),
                          "degC, actuation amplitude"));
+  // > 0 as a config sets it (muscles only); a passive material's period is 0 and only hashed.
   k.push_back(num_key<R>("period", [](R& m) -> double& { return m.period; }, positive(),
                          "s, actuation period (the same for every muscle)"));
   return k;
