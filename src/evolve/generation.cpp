@@ -7,7 +7,7 @@
 namespace evovox::evolve {
 
 GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation,
-                                     const Afp& afp, const Problem& problem,
+                                     const Algorithm& algorithm, const Problem& problem,
                                      exec::EvaluationService& service) {
   GenerationCounts counts;
   const std::size_t n = candidates.size();
@@ -19,7 +19,7 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
     Individual& ind = candidates[i];
     std::unique_ptr<Phenotype> p = problem.develop(ind.genes);
     if (!p->valid) {
-      Rng stream = afp.replacement_stream(generation, i);
+      Rng stream = algorithm.replacement_stream(generation, i);
       while (!p->valid) {
         if (ind.invalid_before + 1 >= limit) {
           throw NoValidPhenotype("no valid body after " + std::to_string(limit) +
@@ -27,7 +27,7 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
                                  p->invalid_reason);
         }
         ++ind.invalid_before;
-        ind.genes = afp.replacement_genes(stream);
+        ind.genes = algorithm.replacement_genes(stream);
         ind.origin = Origin::Random;
         ind.parent1 = ind.parent2 = kNoParent;
         ind.age = ind.birth_age = 0;

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "evolve/afp.h"
+#include "evolve/algorithm.h"
 #include "evolve/individual.h"
 #include "evolve/objectives.h"
 #include "exec/evaluation.h"
@@ -28,9 +28,9 @@ struct NoValidPhenotype : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Develops and evaluates `candidates` of generation `generation` (as bred by `afp`).
+// Develops and evaluates `candidates` of generation `generation` (as bred by `algorithm`).
 GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation,
-                                     const Afp& afp, const Problem& problem,
+                                     const Algorithm& algorithm, const Problem& problem,
                                      exec::EvaluationService& service);
 
 }  // namespace evovox::evolve

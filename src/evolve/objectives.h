@@ -1,9 +1,11 @@
-// What AFP optimises, behind one small interface: a problem develops a genome into a phenotype
+// What the algorithms (algorithm.h) optimise, behind one small interface: a problem develops a genome into a phenotype
 // (valid or not) and evaluates each objective of a valid phenotype. The robot problem
 // (robot_problem.h) grows a body and simulates it in each environment of the condition; tests use
 // cheap synthetic problems. Every method may be called from several threads at once and must be a
 // pure function of its arguments.
 #pragma once
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,6 +38,12 @@ class Problem {
   virtual std::vector<std::string> objective_names() const = 0;
   // Names of Phenotype::traits (CSV column names).
   virtual std::vector<std::string> trait_names() const { return {}; }
+  // The body descriptors MAP-Elites can grid on (map_elites.h): by default the traits themselves.
+  virtual std::vector<std::string> descriptor_names() const { return trait_names(); }
+  // Descriptor d (an index into descriptor_names()) of a phenotype with `traits`.
+  virtual double descriptor(const std::vector<int>& traits, std::size_t d) const {
+    return d < traits.size() ? static_cast<double>(traits[d]) : std::nan("");
+  }
   // The most genomes tried for one slot before giving up (the original and its replacements).
   virtual int max_attempts() const { return 1000; }
 

@@ -17,6 +17,7 @@
 #include "develop/config.h"
 #include "experiment/condition.h"
 #include "evolve/afp.h"
+#include "evolve/make_algorithm.h"
 #include "evolve/crossover.h"
 #include "experiment/network_units.h"
 #include "develop/robot.h"
@@ -37,6 +38,7 @@ struct ExperimentConfig {
 
   // [evolution]
   evolve::AfpConfig afp;  // afp.offspring 0 means: the population size (effective_afp)
+  evolve::AlgorithmConfig algorithm;  // evolution.algorithm and its keys (docs/algorithms.md)
   int generations = 200;  // generations after generation 0 (the initial population)
   UnitSet crossover_units = UnitSet::Any;
 

@@ -300,6 +300,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       p.spec.index = r;
       p.spec.seed = evolve::run_seed(static_cast<std::uint64_t>(config.seed), r);
       p.spec.afp = effective_afp(config);
+      p.spec.algorithm = config.algorithm;
       p.spec.generations = config.generations;
       p.spec.best_robots = config.best_robots;
       p.spec.population_csv = config.population_csv;

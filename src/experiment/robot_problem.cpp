@@ -1,5 +1,6 @@
 #include "experiment/robot_problem.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "develop/body.h"
@@ -44,6 +45,16 @@ std::vector<std::string> RobotProblem::objective_names() const {
 
 std::vector<std::string> RobotProblem::trait_names() const {
   return {"voxels", "hard_muscle", "soft_muscle", "bone", "fat"};
+}
+
+std::vector<std::string> robot_descriptor_names() {
+  return {"voxels", "hard_muscle", "soft_muscle", "bone", "fat", "muscle_share"};
+}
+
+double RobotProblem::descriptor(const std::vector<int>& traits, std::size_t d) const {
+  if (d + 1 < robot_descriptor_names().size()) return Problem::descriptor(traits, d);
+  if (traits.size() < 3 || traits[0] <= 0) return std::nan("");
+  return static_cast<double>(traits[1] + traits[2]) / traits[0];
 }
 
 develop::Robot RobotProblem::robot(const evolve::Genes& genes) const {

@@ -15,6 +15,9 @@
 
 namespace evovox::experiment {
 
+// The body descriptors MAP-Elites can grid on (evolution.map_elites_descriptors).
+std::vector<std::string> robot_descriptor_names();
+
 struct RobotPhenotype : evolve::Phenotype {
   develop::Robot robot;
 };
@@ -28,6 +31,9 @@ class RobotProblem : public evolve::Problem {
   std::vector<std::string> objective_names() const override;
   // voxels, hard_muscle, soft_muscle, bone, fat
   std::vector<std::string> trait_names() const override;
+  // The traits, then muscle_share: (hard_muscle + soft_muscle) / voxels, in [0, 1].
+  std::vector<std::string> descriptor_names() const override { return robot_descriptor_names(); }
+  double descriptor(const std::vector<int>& traits, std::size_t d) const override;
   int max_attempts() const override { return develop_.max_attempts; }
 
   std::unique_ptr<evolve::Phenotype> develop(const evolve::Genes& genes) const override;

@@ -10,8 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <sstream>
 
+#include "experiment/archive_file.h"
 #include "experiment/checkpoint.h"
 #include "base/build_info.h"
 #include "base/text.h"
@@ -178,7 +180,7 @@ class Run {
         problem_(problem),
         service_(service),
         observer_(observer),
-        afp_(with_bounds(spec.afp, problem), problem.units(), problem.genome_size(), spec.seed),
+        algorithm_(evolve::make_algorithm(spec.algorithm, spec.afp, problem, spec.seed)),
         objectives_(problem.objective_names()),
         traits_(problem.trait_names()),
         host_(host_name()) {
@@ -188,11 +190,6 @@ class Run {
   RunOutcome execute(bool resume, const std::atomic<bool>* stop);
 
  private:
-  static evolve::AfpConfig with_bounds(evolve::AfpConfig c, const evolve::Problem& p) {
-    c.gene_min = p.gene_min();
-    c.gene_max = p.gene_max();
-    return c;
-  }
   std::string path(const std::string& name) const { return (fs::path(spec_.dir) / name).string(); }
   void start_fresh(bool resume);
   void continue_from(const Checkpoint& cp);
@@ -206,7 +203,7 @@ class Run {
   const evolve::Problem& problem_;
   exec::EvaluationService& service_;
   RunObserver* observer_;
-  evolve::Afp afp_;
+  std::unique_ptr<evolve::Algorithm> algorithm_;
   std::vector<std::string> objectives_, traits_;
   std::string host_;
   ResultsFile files_[4];
@@ -263,7 +260,8 @@ void Run::continue_from(const Checkpoint& cp) {
     }
   }
   check_best_robot_files(spec_, problem_, cp);
-  afp_.restore(cp.generation, cp.next_id, cp.population);
+  algorithm_->restore(cp.generation, cp.next_id, cp.population);
+  write_archive_file(spec_.dir, *algorithm_, problem_);  // as of the checkpoint, should a kill have left a later one
   service_.cache().clear();
   for (const auto& [key, e] : cp.cache) service_.cache().insert(key, e);
   last_best_ = cp.last_best;
@@ -292,9 +290,9 @@ void Run::write_checkpoint_now() {
   cp.run = spec_.index;
   cp.seed = spec_.seed;
   cp.config = spec_.config_text;
-  cp.generation = afp_.generation();
-  cp.next_id = afp_.next_id();
-  cp.population = afp_.population();
+  cp.generation = algorithm_->generation();
+  cp.next_id = algorithm_->next_id();
+  cp.population = algorithm_->population();
   cp.cache = service_.cache().entries();
   for (int f = 0; f < kVouched; ++f) cp.files[kFileNames[f]] = files_[f].mark();
   cp.last_best = last_best_;
@@ -303,8 +301,8 @@ void Run::write_checkpoint_now() {
 
 void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, const evolve::GenerationCounts& counts,
                      double wall_s, GenerationReport& report) {
-  const std::vector<evolve::Individual>& pop = afp_.population();
-  const std::vector<std::size_t> front = evolve::non_dominated(pop);
+  const std::vector<evolve::Individual>& pop = algorithm_->population();
+  const std::vector<std::size_t> front = algorithm_->front();
   std::vector<char> in_front(pop.size(), 0);
   for (const std::size_t i : front) in_front[i] = 1;
 
@@ -396,15 +394,16 @@ void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, c
 
 void Run::generation(int g) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<evolve::Individual> candidates = g == 0 ? afp_.initial() : afp_.breed();
+  std::vector<evolve::Individual> candidates = g == 0 ? algorithm_->initial() : algorithm_->breed();
   GenerationReport report;
   report.spec = &spec_;
   report.generation = g;
   report.objectives = objectives_;
-  report.counts = evolve::evaluate_candidates(candidates, g, afp_, problem_, service_);
-  report.selection = afp_.select(candidates);
+  report.counts = evolve::evaluate_candidates(candidates, g, *algorithm_, problem_, service_);
+  report.selection = algorithm_->select(candidates);
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_rows(g, candidates, report.counts, report.wall_s, report);
+  write_archive_file(spec_.dir, *algorithm_, problem_);
   write_checkpoint_now();
   if (observer_) observer_->on_generation(report);
 }
@@ -420,7 +419,7 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
       throw InputError(already_holds(spec_.dir, "a run (checkpoint.json)", spec_.names));
     }
     continue_from(read_checkpoint(cp_path));
-    out.start = afp_.generation() >= spec_.generations ? RunStart::Complete : RunStart::Resumed;
+    out.start = algorithm_->generation() >= spec_.generations ? RunStart::Complete : RunStart::Resumed;
   } else {
     service_.cache().clear();
     start_fresh(resume);
@@ -433,7 +432,7 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
                               std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "\n",
                           io::Links::Refuse);
   }
-  out.first_generation = afp_.generation() + 1;
+  out.first_generation = algorithm_->generation() + 1;
   if (out.first_generation <= spec_.generations && !(stop && stop->load())) record_segment(out.first_generation);
   if (observer_) observer_->on_start(spec_, out.first_generation);
   for (int g = out.first_generation; g <= spec_.generations; ++g) {
@@ -446,8 +445,8 @@ RunOutcome Run::execute(bool resume, const std::atomic<bool>* stop) {
   }
   out.best.assign(objectives_.size(), std::nan(""));
   for (std::size_t k = 0; k < objectives_.size(); ++k) {
-    const int b = best_index(afp_.population(), k);
-    if (b >= 0) out.best[k] = afp_.population()[static_cast<std::size_t>(b)].fitness[k];
+    const int b = best_index(algorithm_->population(), k);
+    if (b >= 0) out.best[k] = algorithm_->population()[static_cast<std::size_t>(b)].fitness[k];
   }
   return out;
 }

@@ -5,6 +5,7 @@
 //   population.csv     the population after each generation, with its non-dominated set
 //   timing.csv         wall times and throughput: the only machine-dependent file
 //   best/<objective>/gen-NNNN.json   the best robot of each generation per environment
+//   archive.csv        MAP-Elites only: the archive after the last generation (archive_file.h)
 //   checkpoint.json    written atomically after every generation
 // A run continues from its checkpoint when asked to resume: the results files are checked against
 // the checkpoint and cut back to it, so a killed and resumed run leaves files byte-identical to an
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "evolve/afp.h"
+#include "evolve/make_algorithm.h"
 #include "experiment/config.h"
 #include "evolve/generation.h"
 #include "evolve/objectives.h"
@@ -37,7 +39,8 @@ struct RunSpec {
   Condition condition = Condition::Ground;  // recorded and checked on resume
   int index = 0;
   std::uint64_t seed = 0;  // the run seed (evolve::run_seed(experiment seed, index))
-  evolve::AfpConfig afp;
+  evolve::AfpConfig afp;              // the variation every algorithm shares
+  evolve::AlgorithmConfig algorithm;  // evolution.algorithm and its keys
   int generations = 0;     // generations after generation 0
   BestRobots best_robots = BestRobots::Every;
   bool population_csv = true;

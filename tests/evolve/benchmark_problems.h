@@ -1,7 +1,7 @@
 // The standard test problems of the AFP benchmarks: Rastrigin in 10 dimensions (one objective,
 // multimodal) and ZDT1 (two objectives), costs minimised by the textbook definitions and
 // handed to AFP as maximised fitness (the negated cost), plus the ZDT1 hypervolume. Shared by
-// tests/evolve/test_benchmarks.cpp and the NSGA-II comparison (bench/nsga2/).
+// tests/evolve/test_benchmarks.cpp, tests/evolve/test_nsga2.cpp and the NSGA-II comparison (bench/nsga2/).
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -57,24 +57,29 @@ inline double zdt1(const Genes& g, int k) {
   return h * (1.0 - std::sqrt(zdt1_x(g, 0) / h));
 }
 
-// The population after each generation 0..generations of AFP (population = offspring = N, the
-// other settings AFP's defaults) from `seed`.
-inline std::vector<std::vector<Individual>> run_afp(const Problem& problem, int population, int generations,
-                                                    std::uint64_t seed = 7) {
+// The population after each generation 0..generations of `algorithm` on `problem`.
+inline std::vector<std::vector<Individual>> run_algorithm(Algorithm& algorithm, const Problem& problem,
+                                                          int generations) {
   exec::ThreadPool pool(2);
   exec::EvaluationService service(pool);
+  std::vector<std::vector<Individual>> history;
+  for (int g = 0; g <= generations; ++g) {
+    std::vector<Individual> candidates = g == 0 ? algorithm.initial() : algorithm.breed();
+    evaluate_candidates(candidates, g, algorithm, problem, service);
+    algorithm.select(candidates);
+    history.push_back(algorithm.population());
+  }
+  return history;
+}
+
+// The same for AFP (population = offspring = N, the other settings AFP's defaults) from `seed`.
+inline std::vector<std::vector<Individual>> run_afp(const Problem& problem, int population, int generations,
+                                                    std::uint64_t seed = 7) {
   AfpConfig c;
   c.population = population;
   c.offspring = population;
   Afp afp(c, problem.units(), problem.genome_size(), seed);
-  std::vector<std::vector<Individual>> history;
-  for (int g = 0; g <= generations; ++g) {
-    std::vector<Individual> candidates = g == 0 ? afp.initial() : afp.breed();
-    evaluate_candidates(candidates, g, afp, problem, service);
-    afp.select(candidates);
-    history.push_back(afp.population());
-  }
-  return history;
+  return run_algorithm(afp, problem, generations);
 }
 
 // Hypervolume dominated by cost points (f1, f2) against the reference point (1, 11), by a sweep.
