@@ -15,7 +15,7 @@ namespace evovox::evolve {
 void validate(const MapElitesGrid& grid, const std::vector<std::string>& names, const std::string& prefix) {
   for (const std::string& d : grid.descriptors) {
     if (std::find(names.begin(), names.end(), d) == names.end()) {
-      throw InputError(prefix + "map_elites_descriptors: expected two of " + join_or(names) + ", got \"" + d + "\"");
+      throw InputError(prefix + "map_elites_descriptors: expected two descriptors, each " + join_or(names) + ", got \"" + d + "\"");
     }
   }
   if (grid.descriptors[0] == grid.descriptors[1]) {
