@@ -103,6 +103,18 @@ TEST(MpiEvolve, ResultsAreByteIdenticalToAThreadedRunForAnyRankCount) {
   test::expect_same_results(dir.file("threaded"), dir.file("np2"));
 }
 
+TEST(MpiEvolve, EachAlgorithmGivesTheThreadedResultsUnderMpi) {
+  const test::TempDir dir;
+  for (const std::string algorithm : {"nsga2", "map-elites"}) {
+    const std::string args = tiny(2, 1) + " --set evolution.algorithm=" + algorithm + " --out ";
+    const Result ref = threaded(dir, args + dir.file(algorithm + "-threaded"));
+    ASSERT_EQ(ref.exit_code, 0) << ref.err;
+    const Result two = mpirun(dir, 2, args + dir.file(algorithm + "-np2"));
+    ASSERT_EQ(two.exit_code, 0) << two.out << two.err;
+    test::expect_same_results(dir.file(algorithm + "-threaded"), dir.file(algorithm + "-np2"));
+  }
+}
+
 // Every checkpoint a killed job left behind reads back (written atomically), and at least one is
 // there.
 void expect_intact_checkpoints(const fs::path& out) {
