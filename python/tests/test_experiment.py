@@ -187,3 +187,19 @@ def test_ctrl_c_during_evolve_abandons_the_generation_and_resumes_to_the_same_fi
     evovox.evolve(str(QUICK), out=str(out), set=upto, threads=1, resume=True)
     evovox.evolve(str(QUICK), out=str(tmp_path / "whole"), set=upto, threads=1)
     assert results(out) == results(tmp_path / "whole")
+
+
+@pytest.mark.parametrize("algorithm", ["nsga2", "map-elites"])
+def test_evolve_runs_each_algorithm_as_the_program_does(tmp_path, algorithm):
+    settings = dict(TINY, **{"evolution.algorithm": algorithm, "evolution.mutation_rate": 0.1})
+    evovox.evolve(str(QUICK), out=str(tmp_path / "python"), set=settings, threads=2)
+    sets = ["--set", 'experiment.conditions=["ground"]', "--set", "experiment.runs=1", "--set",
+            "evolution.generations=1", "--set", "evolution.population=4", "--set", "task.duration=0.2",
+            "--set", f'evolution.algorithm="{algorithm}"', "--set", "evolution.mutation_rate=0.1"]
+    code, _, err = run_cli("evolve", "--config", QUICK, "--out", tmp_path / "cli", "--threads", 2, *sets)
+    assert code == 0, err
+    assert results(tmp_path / "python") == results(tmp_path / "cli")
+    archive = tmp_path / "python" / "ground" / "run-000" / "archive.csv"
+    assert archive.is_file() == (algorithm == "map-elites")
+    report = evovox.report(str(tmp_path / "python"), record=False)
+    assert ("map_elites_coverage.png" in report["files"]) == (algorithm == "map-elites")

@@ -21,8 +21,6 @@ namespace evovox::report {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // The paper's conditions in experiment/condition.h's order (ground, water, both), then others.
 std::string condition_colour(const std::string& condition) {
   static const char* kPaper[] = {"#a0522d", "#1f77b4", "#2ca02c"};
@@ -32,6 +30,8 @@ std::string condition_colour(const std::string& condition) {
   if (known != names.end()) return kPaper[known - names.begin()];
   return kOthers[std::hash<std::string>{}(condition) % 5];
 }
+
+namespace {
 
 // Statistics per generation of value(row) over the runs of `condition` in `env`.
 std::vector<Band> bands(const Results& results, const std::string& condition, const std::string& env,

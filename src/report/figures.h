@@ -71,6 +71,9 @@ struct LineStyle {
 };
 LineStyle line_style(int k, int n);
 
+// The colour of a condition's series: the paper's conditions (ground, water, both) first, then others.
+std::string condition_colour(const std::string& condition);
+
 // A number of one environment's columns of a generations.csv row.
 using Value = std::function<double(const EnvGeneration&)>;
 // Muscle voxels / voxels of the best robot, in %; NaN without a count.

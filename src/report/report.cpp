@@ -1,5 +1,6 @@
 #include "report/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,8 +13,10 @@
 #include "io/base64.h"
 #include "base/error.h"
 #include "io/temp_files.h"
+#include "report/archive_figures.h"
 #include "report/claims.h"
 #include "report/frame_render.h"
+#include "report/gnuplot.h"
 #include "report/html.h"
 #include "report/missing.h"
 #include "report/paths.h"
@@ -318,12 +321,34 @@ void add_comparison(Report& r) {
   r.files.files.push_back("claims.md");
 }
 
+// A MAP-Elites experiment's heat map of each condition's archive and its coverage (archive_figures.h).
+void add_archive_figures(Report& r) {
+  const std::optional<evolve::MapElitesGrid> grid = map_elites_grid(r.results);
+  if (!grid) return;
+  const int cells = grid->bins[0] * grid->bins[1];
+  for (const std::string& c : r.results.conditions) {
+    const std::string name = "archive_" + c;
+    const std::vector<double> best = best_per_cell(r.results, c, cells);
+    const bool filled = std::any_of(best.begin(), best.end(), [](double v) { return std::isfinite(v); });
+    draw_gnuplot(r.tmp.string(), name, heat_map_dat(best, *grid),
+                 heat_map_script(name, "MAP-Elites archive, condition " + c + ": best elite fitness per cell", *grid,
+                                 filled));
+    embed_plot(r, r.page.figures, name,
+               "The best elite fitness (the lowest over the environments) per cell over the runs' archive.csv; "
+               "white: no run filled the cell.");
+  }
+  const Figure coverage = coverage_figure(r.results, cells);
+  draw_figure(coverage, r.tmp.string());
+  embed_plot(r, r.page.figures, coverage.name, "MAP-Elites coverage. " + band_note(coverage));
+}
+
 // Figs. 4–7.
 void add_figures(Report& r) {
   for (const Figure& f : build_figures(r.results)) {
     draw_figure(f, r.tmp.string());
     embed_plot(r, r.page.figures, f.name, "Paper " + f.paper + ". " + band_note(f));
   }
+  add_archive_figures(r);
 }
 
 // Figs. 8–9.

@@ -89,6 +89,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     return it->second;
   };
   const int gen_col = need("generation");
+  const int population_col = col.count("population") ? col["population"] : -1;
   for (const std::string& h : header)
     if (h.rfind("mean_", 0) == 0) run.envs.push_back(h.substr(5));
   if (run.envs.empty()) throw InputError(file + ": no 'mean_<environment>' column");
@@ -119,6 +120,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     if (!std::isfinite(g) || g < 0 || g != std::floor(g))
       throw InputError(file + ":" + std::to_string(line_no) + ": column 'generation': expected a whole number >= 0");
     row.generation = static_cast<int>(g);
+    row.population = population_col < 0 ? std::nan("") : number(cells[population_col], file, line_no, "population");
     if (!run.rows.empty() && row.generation <= run.rows.back().generation)
       throw InputError(file + ":" + std::to_string(line_no) + ": generation " + std::to_string(row.generation) +
                            " after generation " + std::to_string(run.rows.back().generation) +

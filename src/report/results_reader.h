@@ -22,6 +22,7 @@ struct EnvGeneration {
 struct GenerationRow {
   int generation = 0;
   std::vector<EnvGeneration> env;  // indexed like RunData::envs
+  double population = 0.0;         // individuals kept (MAP-Elites: filled cells); NaN without the column
 };
 
 struct RunData {

@@ -111,7 +111,21 @@ TEST(MapElitesRun, ArchiveFileHoldsTheCheckpointsEliteOfEachCell) {
   std::string last = "4,";
   last += std::to_string(cp.population.size());
   EXPECT_EQ(gens.back().substr(0, gens.back().find(',', 2)), last);
-  EXPECT_FALSE(fs::exists(fs::path(dir.file("r")) / "ground" / "run-000" / "archive.csv.tmp"));
+  // The report draws each condition's archive and the coverage.
+  const test::CommandResult report = test::run_evovox("report " + dir.file("r") + " --no-replays");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  for (const char* figure : {"archive_ground.png", "archive_both.png", "map_elites_coverage.png"}) {
+    EXPECT_TRUE(fs::exists(fs::path(dir.file("r")) / "report" / figure)) << figure;
+  }
+}
+
+TEST(Nsga2Run, TheReportDrawsNoArchive) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(algorithm_tiny("nsga2", 2) + "--out " + dir.file("r")).exit_code, 0);
+  const test::CommandResult report = test::run_evovox("report " + dir.file("r") + " --no-replays");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_TRUE(fs::exists(fs::path(dir.file("r")) / "report" / "fitness_ground.png"));
+  EXPECT_FALSE(fs::exists(fs::path(dir.file("r")) / "report" / "map_elites_coverage.png"));
 }
 
 TEST(MapElitesRun, AfpWritesNoArchive) {
