@@ -220,6 +220,9 @@ if(EVOVOX_TESTS)
   # scripts/viewer_install.sh (scripts/setup.sh's npm step) against a stand-in npm: offline set-up.
   add_test(NAME scripts.viewer_install_runs_npm_only_when_needed
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/test_viewer_install.sh)
+  # scripts/compare_algorithms.sh (docs/algorithms.md) at a tiny scale.
+  add_test(NAME scripts.compare_algorithms_runs_every_pairing
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/test_compare_algorithms.sh ${CMAKE_BINARY_DIR})
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)
