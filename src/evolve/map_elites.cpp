@@ -88,22 +88,17 @@ SelectionStats MapElites::select(std::vector<Individual> candidates) {
   const int g = begin_selection(candidates, "MapElites::select");
   std::map<int, Individual> archive;
   for (Individual& elite : population_) archive.emplace(cell_of(elite), std::move(elite));
-  SelectionStats stats;
   for (Individual& c : candidates) {
     const double f = elite_fitness(c);
     const int cell = cell_of(c);
     const auto it = archive.find(cell);
-    if (cell < 0 || std::isnan(f) || (it != archive.end() && !(f > elite_fitness(it->second)))) {
-      ++stats.removed_by_tournament;  // not placed
-      continue;
-    }
-    if (it != archive.end()) ++stats.removed_by_tournament;  // the elite it replaces
+    if (cell < 0 || std::isnan(f) || (it != archive.end() && !(f > elite_fitness(it->second)))) continue;
     archive.insert_or_assign(cell, std::move(c));
   }
   population_.clear();
   for (auto& [cell, elite] : archive) population_.push_back(std::move(elite));
   generation_ = g;
-  return stats;
+  return {};  // no tournaments, no crowding
 }
 
 std::vector<ArchiveCell> MapElites::archive() const {

@@ -1,5 +1,6 @@
-// The checkpoint of a run (docs/evolve.md): everything needed to continue it exactly — the AFP
-// state (generation, next id, the population with genomes, ages and fitnesses), the evaluation
+// The checkpoint of a run (docs/evolve.md): everything needed to continue it exactly — the
+// algorithm's state (generation, next id, the population — MAP-Elites: the archive's elites — with
+// genomes, ages, traits and fitnesses), the evaluation
 // cache, the resolved config, and the length and hash of every results file at that generation.
 // JSON with a checksum over its content, written atomically (temp + fsync + rename) after every
 // generation. A file that does not parse, lacks a field, has another format or version, or whose

@@ -150,5 +150,14 @@ TEST(AlgorithmKeys, BadValuesAreRefusedBeforeAnyWorkNamingTheKey) {
   refused("--set evolution.mutation_sigma=0", "evolution.mutation_sigma");
 }
 
+TEST(AlgorithmKeys, ARunIsNotResumedWithAnotherAlgorithm) {
+  const test::TempDir dir;
+  ASSERT_EQ(test::run_evovox(algorithm_tiny("afp", 1) + "--out " + dir.file("r")).exit_code, 0);
+  const test::CommandResult r =
+      test::run_evovox(algorithm_tiny("map-elites", 2) + "--resume --out " + dir.file("r"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "was written with a different config (evolution.algorithm)")) << r.output;
+}
+
 }  // namespace
 }  // namespace evovox::experiment
