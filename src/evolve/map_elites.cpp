@@ -15,7 +15,8 @@ namespace evovox::evolve {
 void validate(const MapElitesGrid& grid, const std::vector<std::string>& names, const std::string& prefix) {
   for (const std::string& d : grid.descriptors) {
     if (std::find(names.begin(), names.end(), d) == names.end()) {
-      throw InputError(prefix + "map_elites_descriptors: expected two descriptors, each " + join_or(names) + ", got \"" + d + "\"");
+      throw InputError(prefix + "map_elites_descriptors: expected two descriptors, each " + join_or(names) +
+                       ", got \"" + d + "\"");
     }
   }
   if (grid.descriptors[0] == grid.descriptors[1]) {
@@ -48,7 +49,8 @@ MapElites::MapElites(const AfpConfig& config, std::vector<Unit> units, int genom
   const std::vector<std::string> names = problem.descriptor_names();
   validate(grid_, names, "evolution.");
   for (std::size_t d = 0; d < 2; ++d) {
-    descriptor_[d] = static_cast<std::size_t>(std::find(names.begin(), names.end(), grid_.descriptors[d]) - names.begin());
+    const auto at = std::find(names.begin(), names.end(), grid_.descriptors[d]);
+    descriptor_[d] = static_cast<std::size_t>(at - names.begin());
   }
 }
 

@@ -123,25 +123,31 @@ std::vector<Key<C>> build_keys() {
                           [](C& c) -> evolve::AlgorithmKind& { return c.algorithm.kind; },
                           "the algorithm: the paper's AFP, NSGA-II or MAP-Elites (docs/algorithms.md)"));
   s.push_back(num_key<C>("evolution.mutation_rate", [](C& c) -> double& { return c.afp.mutation_rate; },
-                         closed(0, 1), "per gene probability of a Gaussian step after crossover (0: none, the paper's)"));
+                         closed(0, 1),
+                         "per gene probability of a Gaussian step after crossover (0: none, the paper's)"));
   s.push_back(num_key<C>("evolution.mutation_sigma", [](C& c) -> double& { return c.afp.mutation_sigma; },
                          Bounds{0, 100, true, false}, "standard deviation of the Gaussian step, in gene units"));
   s.push_back(bool_key<C>("evolution.nsga2_age", [](C& c) -> bool& { return c.algorithm.nsga2_age; },
                           "NSGA-II: the age (minimised) is an objective besides the fitnesses"));
+  using Grid = evolve::MapElitesGrid;
+  const auto grid = [](C& c) -> Grid& { return c.algorithm.grid; };
   s.push_back(list_key<C>(
       "evolution.map_elites_descriptors", robot_descriptor_names(), 2,
-      [](C& c, const std::vector<std::string>& v) { std::copy(v.begin(), v.end(), c.algorithm.grid.descriptors.begin()); },
-      [](const C& c) { return std::vector<std::string>(c.algorithm.grid.descriptors.begin(), c.algorithm.grid.descriptors.end()); },
+      [grid](C& c, const std::vector<std::string>& v) { std::copy(v.begin(), v.end(), grid(c).descriptors.begin()); },
+      [grid](const C& c) {
+        const Grid& g = grid(unconst(c));
+        return std::vector<std::string>(g.descriptors.begin(), g.descriptors.end());
+      },
       "MAP-Elites: the two body descriptors of the archive's grid"));
-  s.push_back(numbers_key<C, std::array<int, 2>>("evolution.map_elites_bins",
-                                                  [](C& c) -> std::array<int, 2>& { return c.algorithm.grid.bins; },
-                                                  closed(1, 1000), "MAP-Elites: bins per descriptor", true));
-  s.push_back(numbers_key<C, std::array<double, 2>>("evolution.map_elites_min",
-                                                     [](C& c) -> std::array<double, 2>& { return c.algorithm.grid.min; },
-                                                     finite(), "MAP-Elites: each descriptor's low end (lower values: the first bin)"));
-  s.push_back(numbers_key<C, std::array<double, 2>>("evolution.map_elites_max",
-                                                     [](C& c) -> std::array<double, 2>& { return c.algorithm.grid.max; },
-                                                     finite(), "MAP-Elites: each descriptor's high end (higher values: the last bin)"));
+  s.push_back(numbers_key<C, std::array<int, 2>>(
+      "evolution.map_elites_bins", [grid](C& c) -> std::array<int, 2>& { return grid(c).bins; }, closed(1, 1000),
+      "MAP-Elites: bins per descriptor", true));
+  s.push_back(numbers_key<C, std::array<double, 2>>(
+      "evolution.map_elites_min", [grid](C& c) -> std::array<double, 2>& { return grid(c).min; }, finite(),
+      "MAP-Elites: each descriptor's low end (lower values: the first bin)"));
+  s.push_back(numbers_key<C, std::array<double, 2>>(
+      "evolution.map_elites_max", [grid](C& c) -> std::array<double, 2>& { return grid(c).max; }, finite(),
+      "MAP-Elites: each descriptor's high end (higher values: the last bin)"));
   // [develop]
   s.push_back(int_key<C, int>("develop.design_size", [](C& c) -> int& { return c.develop.design_size; }, 3, 255,
                            "cells per side of the design space", "odd, from 3 to 255"));
