@@ -293,7 +293,7 @@ void Run::write_checkpoint_now() {
 // The generation's row: per objective the population's best (max fitness, ties: lowest id) and
 // the sum and count of its finite fitnesses.
 GenerationRow Run::generation_row(int g, const evolve::GenerationCounts& counts, std::size_t front) const {
-  const std::vector<evolve::Individual>& pop = afp_.population();
+  const std::vector<evolve::Individual>& pop = algorithm_->population();
   GenerationRow row{g, static_cast<std::uint64_t>(pop.size()), static_cast<std::uint64_t>(front), counts, {}};
   for (std::size_t k = 0; k < objectives_.size(); ++k) {
     ObjectiveSummary s;
