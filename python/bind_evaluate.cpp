@@ -68,7 +68,7 @@ Setting setting_of(const std::string& env, const std::string& scenario, const st
   experiment::ExperimentConfig base;
   base.task = task::load_scenario(scenario);
   const experiment::ExperimentConfig file = experiment::load_experiment(*config, {}, base);
-  const physics::Environment& preset = experiment::config_environment(file, physics::parse_environment(env, "env"));
+  const physics::Environment& preset = experiment::config_environment(file, env, "env");
   return {task_config(settings, file.task, source), environment(preset, environment_settings, source)};
 }
 
@@ -133,7 +133,7 @@ void bind_result(py::module_& m) {
   py::class_<Result>(m, "Result",
                      "One evaluation: the fields of `evovox evaluate --json` (docs/task.md). A diverged run is a "
                      "result (diverged True, reason set, fitness NaN), not an exception.")
-      .def_property_readonly("env", [](const Result& x) { return std::string(physics::to_string(x.r.env)); })
+      .def_property_readonly("env", [](const Result& x) { return x.r.env; })
       .def_property_readonly("unit", [](const Result& x) { return x.r.unit; }, "of d_box and d_robot: voxels or metres")
       .def_property_readonly("fitness", [](const Result& x) { return x.r.fitness; }, "(1 + d_box) / (1 + d_robot)")
       .def_property_readonly("d_box", [](const Result& x) { return x.r.d_box; }, "in `unit`")
@@ -167,7 +167,8 @@ void bind_evaluate(py::module_& m) {
   m.def("evaluate", &evaluate_one, py::arg("robot"), py::arg("env") = "ground", py::arg("record") = false,
         py::arg("frame_rate") = task::kDefaultFrameRate, py::arg("scenario") = "paper",
         py::arg("environment") = py::dict(), py::arg("config") = py::none(),
-        "Score a Robot on the box-pushing task in `env` ('ground' or 'water'), as `evovox evaluate --env ENV`. "
+        "Score a Robot on the box-pushing task in `env` (a preset: 'ground', 'water', 'ice', 'slope', 'moon', "
+        "'river'; or with config= one of the file's [environment.NAME]), as `evovox evaluate --env ENV`. "
         "Keyword arguments are the task's keys over the scenario's (docs/task.md): duration=2.0, "
         "phase_update_interval=..., scored_box=..., boxes=[{'centre': [x, y]}], box={'size': [2, 2, 2]}, "
         "physics={'dt_frac': 0.5}; a bad key or value raises ValueError. environment={...} sets the keys of "

@@ -10,7 +10,7 @@ extern const char* const kBlob110Vxa;  // generated from bench/blob110.vxa at bu
 
 physics::SceneDef blob110_scene() { return io::read_vxa_string(kBlob110Vxa, "bench/blob110.vxa"); }
 
-physics::SceneDef blob110_in(physics::EnvironmentKind environment) {
+physics::SceneDef blob110_in(const std::string& environment) {
   physics::SceneDef scene = blob110_scene();
   physics::apply_environment(physics::environment_preset(environment), scene.settings);
   return scene;

@@ -10,6 +10,6 @@ physics::SceneDef blob110_scene();  // bench/blob110.vxa: 110 voxels, 50 Hz, col
 physics::SceneDef cube_scene(int n);  // n x n x n of blob110's active material, same settings
 // blob110 in an environment preset (docs/model.md §3): ground (air) or water. The pair measures
 // the fluid stage's cost on one scene (docs/fluid.md).
-physics::SceneDef blob110_in(physics::EnvironmentKind environment);
+physics::SceneDef blob110_in(const std::string& environment);
 
 }  // namespace evovox::app

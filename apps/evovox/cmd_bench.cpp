@@ -68,9 +68,9 @@ void paper_evaluation(const develop::Robot& robot, double seconds) {
   task::TaskConfig cfg;
   cfg.duration = seconds;
   std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);
-  for (const auto env : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water}) {
+  for (const char* env : {"ground", "water"}) {
     const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), cfg);
-    std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s)\n", physics::to_string(env), r.wall_s, r.steps, r.fitness,
+    std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s)\n", env, r.wall_s, r.steps, r.fitness,
                 r.diverged ? ", diverged" : "");
   }
 }
@@ -106,8 +106,8 @@ void run_bench(const BenchOptions& opt) {
     physics::SceneDef scene;
   };
   const Named scenes[] = {{"blob110", blob110_scene()},
-                          {"blob110-ground", blob110_in(physics::EnvironmentKind::Ground)},
-                          {"blob110-water", blob110_in(physics::EnvironmentKind::Water)},
+                          {"blob110-ground", blob110_in("ground")},
+                          {"blob110-water", blob110_in("water")},
                           {"cube10", cube_scene(10)}};
   // Every run checked before the first (docs/reliability.md, "Limits").
   for (const auto& s : scenes) {
@@ -120,7 +120,7 @@ void run_bench(const BenchOptions& opt) {
   const develop::Robot robot = paper_robot();
   task::TaskConfig paper;
   paper.duration = opt.paper_seconds;
-  for (const auto env : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water})
+  for (const char* env : {"ground", "water"})
     if (opt.paper_seconds > 0) task::check_evaluation(robot, physics::environment_preset(env), paper, opt.limits, "bench: the paper evaluation");
   std::printf("%-14s %8s %10s %14s %14s\n", "scene", "voxels", "steps", "best Mvox-st/s", "median");
   double ground = 0, water = 0;  // best rates of blob110 in the two presets

@@ -55,6 +55,7 @@ experiment::ExperimentConfig develop_config(const DevelopOptions& o) {
   if (!o.evaluate_envs.empty()) used.insert(used.end(), {"environment.", "task."});
   check_sets_used(o.config, used, "develop",
                   o.evaluate_envs.empty() ? "environment.* and task.* only with --evaluate" : "it evolves nothing");
+  for (const std::string& env : o.evaluate_envs) experiment::config_environment(config, env, "--evaluate");  // before any work
   return config;
 }
 
@@ -127,7 +128,7 @@ void run_develop(const DevelopOptions& o) {
   }
   for (const std::string& env : o.evaluate_envs) {
     const task::EvaluationResult r =
-        task::evaluate(robot, experiment::config_environment(config, physics::parse_environment(env, "--evaluate")),
+        task::evaluate(robot, experiment::config_environment(config, env, "--evaluate"),
                        config.task);
     std::printf("%s\n", task::result_text(r).c_str());
   }
@@ -149,9 +150,9 @@ void add_develop_command(CLI::App& app) {
   cmd->add_option("-o,--output", options->robot_path, "write the robot file (JSON)");
   cmd->add_option("--vxa", options->vxa_path, "write the robot as a VXA scene (VoxCAD, voxcraft-viz)");
   cmd->add_option("--evaluate", options->evaluate_envs,
-                  "then score the robot on the paper's task (evovox evaluate) in ground, water or ground,water")
-      ->delimiter(',')
-      ->check(CLI::IsMember(physics::environment_names()));
+                  "then score the robot on the paper's task (evovox evaluate) in these environments, e.g. "
+                  "ground,water (a preset, or with --config one of its)")
+      ->delimiter(',');
   cmd->add_flag("--trace", options->trace, "print the body size after every step");
   cmd->add_flag("--first", options->first,
                 "with --seed: grow the seed's first genome even if its body is invalid");

@@ -168,7 +168,7 @@ int run_evaluate(const EvaluateOptions& o) {
   }
   std::vector<physics::Environment> envs;
   for (const std::string& name : o.envs)
-    envs.push_back(experiment::config_environment(setup, physics::parse_environment(name, "--env")));
+    envs.push_back(experiment::config_environment(setup, name, "--env"));
   for (const physics::Environment& env : envs) check_before_work(o, robot, config, env);
 
   if (!o.json) {
@@ -208,10 +208,11 @@ void add_evaluate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "evaluate", "Score a robot file on the box-pushing task (docs/model.md §5): f = (1 + D_box) / (1 + D_robot)");
   cmd->add_option("robot", options->robot_path, "robot file (JSON, from evovox develop -o)")->required();
-  cmd->add_option("--env", options->envs, "environment: ground or water (ground,water: both in turn)")
+  cmd->add_option("--env", options->envs,
+                  "environment: a preset (" + join_or(physics::preset_names()) +
+                      ") or, with --config, one of its [environment.NAME]; ground,water: each in turn")
       ->required()
-      ->delimiter(',')
-      ->check(CLI::IsMember(physics::environment_names()));
+      ->delimiter(',');
   cmd->add_option("--duration", options->duration, "simulated seconds (default: the scenario's, 10 s)");
   cmd->add_option("--scenario", options->scenario,
                   "scenario: paper (default), multi-target (the paper's Fig. 12) or a .toml file; given, a run's "

@@ -33,7 +33,7 @@ void check_sets_used(const ConfigOptions& options, const std::vector<std::string
 }
 
 void print_config_keys() {
-  for (const experiment::KeyInfo& k : experiment::config_keys()) {
+  for (const experiment::KeyInfo& k : experiment::listed_keys()) {
     std::printf("%s = %s\n    %s; %s. %s\n", k.key.c_str(), k.fallback.c_str(), k.type.c_str(), k.range.c_str(),
                 k.doc.c_str());
   }

@@ -70,7 +70,7 @@ Json body_of(const Checkpoint& c) {
   Json j;
   j["format"] = kCheckpointFormat;
   j["version"] = kCheckpointVersion;
-  j["condition"] = to_string(c.condition);
+  j["condition"] = c.condition;
   j["run"] = c.run;
   j["seed"] = hex64(c.seed);
   j["generation"] = c.generation;
@@ -149,7 +149,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
   if (hex64(fnv1a(j.dump())) != checksum) throw corrupt("checksum mismatch: the file was changed or cut short");
   try {
     Checkpoint c;
-    c.condition = parse_condition(j.at("condition").get<std::string>(), "condition");
+    c.condition = j.at("condition").get<std::string>();
     c.run = j.at("run").get<int>();
     c.seed = parse_hex64(j.at("seed").get<std::string>());
     c.generation = j.at("generation").get<int>();

@@ -22,7 +22,7 @@ inline constexpr const char* kCheckpointFormat = "evovox-checkpoint";
 inline constexpr int kCheckpointVersion = 1;
 
 struct Checkpoint {
-  Condition condition = Condition::Ground;
+  std::string condition = "ground";  // the condition's name
   int run = 0;
   std::uint64_t seed = 0;
   std::string config;    // the resolved config of the run (TOML)

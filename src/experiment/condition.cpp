@@ -1,15 +1,18 @@
 #include "experiment/condition.h"
 
-#include "base/name_table.h"
-
 namespace evovox::experiment {
 
-namespace {
-constexpr NameTable<Condition, 3> kNames{"condition", {"ground", "water", "both"}};
-}  // namespace
+const std::string& to_string(const Condition& condition) { return condition.name; }
 
-const char* to_string(Condition condition) { return kNames.name(condition); }
-std::vector<std::string> condition_names() { return kNames.list(); }
-Condition parse_condition(std::string_view name, const std::string& source) { return kNames.parse(name, source); }
+Condition named_condition(const std::string& name) {
+  if (name == kBothCondition) return {name, {"ground", "water"}};
+  return {name, {name}};
+}
+
+bool is_named(const Condition& condition) { return condition == named_condition(condition.name); }
+
+std::vector<Condition> paper_conditions() {
+  return {named_condition("ground"), named_condition("water"), named_condition(kBothCondition)};
+}
 
 }  // namespace evovox::experiment

@@ -32,17 +32,25 @@ evolve::AfpConfig effective_afp(const ExperimentConfig& c) {
   return afp;
 }
 
-const physics::Environment& config_environment(const ExperimentConfig& c, physics::EnvironmentKind kind) {
-  return kind == physics::EnvironmentKind::Ground ? c.ground : c.water;
+const physics::Environment& config_environment(const ExperimentConfig& c, std::string_view name,
+                                               const std::string& source) {
+  return physics::find_environment(c.environments, name, source);
 }
 
-std::vector<physics::Environment> condition_environments(const ExperimentConfig& c, Condition condition) {
-  switch (condition) {
-    case Condition::Ground: return {c.ground};
-    case Condition::Water: return {c.water};
-    case Condition::Both: return {c.ground, c.water};
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& c, const Condition& condition) {
+  std::vector<physics::Environment> envs;
+  for (const std::string& name : condition.environments) envs.push_back(config_environment(c, name, condition.name));
+  return envs;
+}
+
+std::vector<std::string> written_environments(const ExperimentConfig& c) {
+  std::vector<std::string> names = {"ground", "water"};
+  for (const Condition& condition : c.conditions) {
+    for (const std::string& e : condition.environments) {
+      if (std::find(names.begin(), names.end(), e) == names.end()) names.push_back(e);
+    }
   }
-  throw std::logic_error("condition_environments: not a condition");
+  return names;
 }
 
 namespace {
@@ -78,21 +86,120 @@ int index_of(const std::vector<std::string>& names, const std::string& v) {
   return static_cast<int>(std::find(names.begin(), names.end(), v) - names.begin());
 }
 
-std::vector<Key<C>> build_keys() {
+// ---- conditions ---------------------------------------------------------------------------------
+
+// A name that can be a folder, a CSV column's suffix and a bare TOML key.
+bool plain_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+}
+const char* kPlainName = "a name of letters, digits, '_' and '-'";
+
+std::vector<std::string> names_of(const std::vector<physics::Environment>& envs) {
+  std::vector<std::string> names;
+  for (const physics::Environment& e : envs) names.push_back(e.name);
+  return names;
+}
+
+bool has_environment(const C& c, const std::string& name) {
+  const std::vector<std::string> names = names_of(c.environments);
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::string condition_choices(const C& c) {
+  return "an environment (" + join_or(names_of(c.environments)) + "), \"both\" or a table {name, environments}";
+}
+
+// A condition given as a string: an environment alone, or "both".
+Condition string_condition(const toml::node& n, const C& c, const Site& at) {
+  const std::string name = n.as_string()->get();
+  if (name != kBothCondition && !has_environment(c, name)) fail_key(at, condition_choices(c), toml_string(name));
+  return named_condition(name);
+}
+
+// environments = [...]: one or more distinct names of the config's environments.
+std::vector<std::string> condition_set(const toml::node& n, const C& c, const Site& at) {
+  const std::vector<std::string> envs = names_of(c.environments);
+  return read_string_list(n, envs, 0, at, "a list of one or more distinct of " + quoted_list(envs));
+}
+
+// {name = "all", environments = [...]}: any set, named; a name that is already an environment's or
+// "both" means what it means as a string.
+Condition table_condition(const toml::table& t, const C& c, const Site& at) {
+  for (auto&& [k, v] : t) {
+    if (k.str() != "name" && k.str() != "environments") {
+      fail_unknown_key(at.where, at.key + "." + std::string(k.str()), {at.key + ".name", at.key + ".environments"});
+    }
+  }
+  const toml::node* name = t.get("name");
+  const Site name_at{at.where, at.key + ".name"};
+  if (!name || !name->is_string()) fail_key(name_at, kPlainName, name ? describe(*name) : "nothing");
+  Condition out{name->as_string()->get(), {}};
+  if (!plain_name(out.name)) fail_key(name_at, kPlainName, toml_string(out.name));
+  const Site set_at{at.where, at.key + ".environments"};
+  const toml::node* set = t.get("environments");
+  if (!set) fail_key(set_at, "a list of environments", "nothing");
+  out.environments = condition_set(*set, c, set_at);
+  const bool reserved = out.name == kBothCondition || has_environment(c, out.name);
+  if (reserved && out != named_condition(out.name)) {
+    fail_key(set_at, list_text(named_condition(out.name).environments) + " (what condition \"" + out.name +
+                         "\" means), or another name", list_text(out.environments));
+  }
+  return out;
+}
+
+std::vector<Condition> read_conditions(const toml::node& n, const C& c, const Site& site) {
+  const toml::array* a = n.as_array();
+  if (!a || a->empty()) fail_key(site, "a list of one or more conditions", describe(n));
+  std::vector<Condition> out;
+  for (const toml::node& item : *a) {
+    const Site at{site.where, site.key + "[" + std::to_string(out.size()) + "]"};
+    if (item.is_string()) out.push_back(string_condition(item, c, at));
+    else if (item.is_table()) out.push_back(table_condition(*item.as_table(), c, at));
+    else fail_key(at, condition_choices(c), describe(item));
+    for (std::size_t i = 0; i + 1 < out.size(); ++i) {
+      if (out[i].name == out.back().name) fail_key(at, "distinct condition names", toml_string(out.back().name) + " twice");
+    }
+  }
+  return out;
+}
+
+std::string condition_text(const Condition& condition) {
+  if (is_named(condition)) return toml_string(condition.name);
+  return "{name = " + toml_string(condition.name) + ", environments = " + list_text(condition.environments) + "}";
+}
+
+Key<C> conditions_key() {
+  Key<C> k{"experiment.conditions", "list of conditions",
+           "each an environment's name, \"both\" or {name, environments = [...]}, names distinct",
+           "conditions to run: one environment, both (ground and water) or a named set (objectives: fitness per "
+           "environment and age)",
+           {}, {}, true};
+  k.set = [](C& c, const toml::node& n, const Site& site) { c.conditions = read_conditions(n, c, site); };
+  k.get = [](const C& c) {
+    std::vector<std::string> items;
+    for (const Condition& condition : c.conditions) items.push_back(condition_text(condition));
+    return bracketed(items);
+  };
+  return k;
+}
+
+// ---- the key table ------------------------------------------------------------------------------
+
+// The keys of [environment.NAME], reached by name in the config's environments.
+std::vector<Key<C>> environment_section(const std::string& name) {
+  return nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment." + name,
+                                              [name](C& c) -> physics::Environment& {
+                                                return const_cast<physics::Environment&>(config_environment(c, name));
+                                              });
+}
+
+// Every key, the environment sections those of `environments`.
+std::vector<Key<C>> build_keys(const std::vector<std::string>& environments) {
   std::vector<Key<C>> s;
   // [experiment]
-  s.push_back(list_key<C>(
-      "experiment.conditions", condition_names(), 0,
-      [](C& c, const std::vector<std::string>& names) {
-        c.conditions.clear();
-        for (const std::string& n : names) c.conditions.push_back(parse_condition(n));
-      },
-      [](const C& c) {
-        std::vector<std::string> names;
-        for (Condition k : c.conditions) names.push_back(to_string(k));
-        return names;
-      },
-      "conditions to run: ground only, water only, both (objectives: fitness per environment and age)"));
+  s.push_back(conditions_key());
   s.push_back(int_key<C, int>("experiment.runs", [](C& c) -> int& { return c.runs; }, 1, 100000,
                            "independent runs per condition"));
   s.push_back(int_key<C, std::int64_t>("experiment.seed", [](C& c) -> std::int64_t& { return c.seed; }, 0,
@@ -194,10 +301,7 @@ std::vector<Key<C>> build_keys() {
   const auto append = [&s](std::vector<Key<C>> keys) {
     for (Key<C>& k : keys) s.push_back(std::move(k));
   };
-  append(nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment.ground",
-                                              [](C& c) -> physics::Environment& { return c.ground; }));
-  append(nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment.water",
-                                              [](C& c) -> physics::Environment& { return c.water; }));
+  for (const std::string& name : environments) append(environment_section(name));
   // [output]
   s.push_back(enum_key<C>("output.best_robots", kBestRobotsNames, [](C& c) -> BestRobots& { return c.best_robots; },
                           "best robot file per environment: every generation, only when the best changes, or none"));
@@ -208,8 +312,9 @@ std::vector<Key<C>> build_keys() {
   return s;
 }
 
+// The table of today's default config (ground and water): --set's key kinds, the sections known.
 const KeyTable<C>& keys() {
-  static const KeyTable<C> table(build_keys());
+  static const KeyTable<C> table(build_keys({"ground", "water"}));
   return table;
 }
 
@@ -356,10 +461,113 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
   if (ctx.task_used) check_task_geometry(c, ctx);
 }
 
-// The keys of `root` over `base` (the defaults unless given), every value and the whole checked.
+// ---- [environment.NAME] -------------------------------------------------------------------------
+
+// Reads the sections of [environment], each over the environment it starts from: a preset (or
+// `base`'s) of its name, else `extends` (default "ground"), which is resolved first when it is
+// one of these sections too (chains; a cycle is refused).
+class EnvironmentReader {
+ public:
+  EnvironmentReader(const toml::table& sections, C& c, const Context& ctx) : sections_(sections), c_(c), ctx_(ctx) {}
+
+  void read_all() {
+    for (auto&& [name, node] : sections_) resolve(std::string(name.str()));
+  }
+
+ private:
+  std::string key(const std::string& name, const std::string& k = "") const {
+    return "environment." + name + (k.empty() ? "" : "." + k);
+  }
+
+  const toml::table& section(const std::string& name) const {
+    const toml::node& n = *sections_.get(name);
+    const Site at{ctx_.where(key(name), n), key(name)};
+    if (!plain_name(name) || name == kBothCondition) {
+      fail_key(at, std::string(kPlainName) + ", not \"both\"", toml_string(name));
+    }
+    if (!n.is_table()) fail_key(at, "a table ([" + key(name) + "])", describe(n));
+    return *n.as_table();
+  }
+
+  // The environment `name` starts from, resolved.
+  std::string base_of(const std::string& name, const toml::table& t) {
+    const toml::node* extends = t.get("extends");
+    if (!extends) return has_environment(c_, name) ? name : "ground";
+    const Site at{ctx_.where(key(name, "extends"), *extends), key(name, "extends")};
+    if (!extends->is_string()) fail_key(at, "an environment's name", describe(*extends));
+    const std::string base = extends->as_string()->get();
+    if (base == name || std::find(stack_.begin(), stack_.end(), base) != stack_.end()) {
+      std::vector<std::string> cycle = stack_;
+      cycle.insert(cycle.end(), {name, base});
+      fail_key(at, "an environment that does not extend " + name + " (a cycle: " + join(cycle, " -> ") + ")",
+               toml_string(base));
+    }
+    if (sections_.get(base)) {
+      stack_.push_back(name);
+      resolve(base);
+      stack_.pop_back();
+    }
+    if (!has_environment(c_, base)) {
+      fail_key(at, "a preset or an environment of this config (" + join_or(names_of(c_.environments)) + ")",
+               toml_string(base));
+    }
+    return base;
+  }
+
+  // Every key of the section is an environment key or `extends`.
+  void check_known(const std::string& name, const toml::table& t) const {
+    std::vector<std::string> names = {key(name, "extends")};
+    for (const Key<physics::Environment>& k : task::environment_keys().keys()) names.push_back(key(name, k.name));
+    for (auto&& [k, v] : t) {
+      const std::string full = key(name, std::string(k.str()));
+      if (std::find(names.begin(), names.end(), full) == names.end()) fail_unknown_key(ctx_.where(full, v), full, names);
+    }
+  }
+
+  void resolve(const std::string& name) {
+    if (std::find(done_.begin(), done_.end(), name) != done_.end()) return;
+    const toml::table& t = section(name);
+    check_known(name, t);
+    physics::Environment env = config_environment(c_, base_of(name, t));
+    env.name = name;
+    toml::table keys_only = t;
+    keys_only.erase("extends");
+    const KeyTable<C> table(environment_section(name));
+    store(env);
+    table.apply(keys_only, c_, [this](const std::string& k, const toml::node& n) { return ctx_.where(k, n); },
+                key(name));
+    done_.push_back(name);
+  }
+
+  void store(const physics::Environment& env) {
+    for (physics::Environment& e : c_.environments) {
+      if (e.name == env.name) {
+        e = env;
+        return;
+      }
+    }
+    c_.environments.push_back(env);
+  }
+
+  const toml::table& sections_;
+  C& c_;
+  const Context& ctx_;
+  std::vector<std::string> done_, stack_;
+};
+
+void read_environments(const toml::node& n, C& c, const Context& ctx) {
+  if (!n.is_table()) fail_key(Site{ctx.where("environment", n), "environment"}, "a table ([environment.NAME])", describe(n));
+  EnvironmentReader(*n.as_table(), c, ctx).read_all();
+}
+
+// The keys of `root` over `base` (the defaults unless given), every value and the whole checked:
+// the environments first, which the conditions name.
 ExperimentConfig configure(const toml::table& root, const Context& ctx, const ExperimentConfig& base = {}) {
   ExperimentConfig c = base;
-  keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
+  toml::table rest = root;
+  if (const toml::node* envs = root.get("environment")) read_environments(*envs, c, ctx);
+  rest.erase("environment");
+  keys().apply(rest, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
   check_whole(c, ctx);
   c.source = ctx.source;
   return c;
@@ -406,7 +614,7 @@ std::string resolved_toml(const ExperimentConfig& c) {
   // The file name only: the same file gives the same results files whichever folder or path named it.
   o << "# config: " << (c.source.empty() ? "(defaults)" : std::filesystem::path(c.source).filename().string()) << "\n";
   for (const std::string& a : c.overrides) o << "# --set " << comment_text(a) << "\n";
-  o << "\n" << keys().toml(c, true);
+  o << "\n" << KeyTable<C>(build_keys(written_environments(c))).toml(c, true);
   return o.str();
 }
 
@@ -443,6 +651,8 @@ std::vector<std::string> incompatible_keys(const std::string& a, const std::stri
   for (const std::string& k : keys) {
     if (kFree.count(k)) continue;
     const auto ia = fa.find(k), ib = fb.find(k);
+    // An environment only one of them uses (a condition added on resume) is no difference.
+    if ((ia == fa.end() || ib == fb.end()) && k.rfind("environment.", 0) == 0) continue;
     if (ia == fa.end() || ib == fb.end() || ia->second != ib->second) differ.push_back(k);
   }
   return differ;
@@ -459,6 +669,25 @@ std::vector<KeyInfo> config_keys() {
   const ExperimentConfig defaults;
   std::vector<KeyInfo> out;
   for (const Key<C>& k : keys().keys()) out.push_back({k.name, k.type, k.get(defaults), k.range, k.doc});
+  return out;
+}
+
+std::vector<KeyInfo> listed_keys() {
+  std::vector<KeyInfo> out;
+  for (KeyInfo& k : config_keys()) {
+    if (k.key.rfind("environment.water.", 0) == 0) continue;
+    if (k.key.rfind("environment.ground.", 0) == 0) {
+      if (out.back().key.rfind("environment.", 0) != 0) {
+        out.push_back({"environment.NAME.extends", "string", "\"ground\"",
+                       "a preset's name or another [environment.*] section's",
+                       "the environment a new NAME starts from; a preset's section edits the preset "
+                       "(docs/environments.md)"});
+      }
+      k.key = "environment.NAME." + k.key.substr(std::string("environment.ground.").size());
+      k.doc += " (default: NAME's preset or extends; ground's shown)";
+    }
+    out.push_back(std::move(k));
+  }
   return out;
 }
 

@@ -5,7 +5,8 @@
 // the file (or --set) and the key, and what was expected. docs/evolve.md lists every key.
 //
 // Sections: [experiment] [evolution] [develop] [materials] [materials.<material>]
-// [environment.ground] [environment.water] [output], and [task] — the task's own keys, those of a
+// [environment.NAME] (any name: a preset's edits it, a new one starts from `extends`, docs/
+// environments.md) [output], and [task] — the task's own keys, those of a
 // scenario file (task/scenario_toml.h, docs/task.md), read by the task's parser.
 #pragma once
 #include <cstdint>
@@ -31,7 +32,7 @@ inline constexpr NameTable<BestRobots, 3> kBestRobotsNames{"best robots", {"ever
 
 struct ExperimentConfig {
   // [experiment]
-  std::vector<Condition> conditions = {Condition::Ground, Condition::Water, Condition::Both};
+  std::vector<Condition> conditions = paper_conditions();
   int runs = 30;
   std::int64_t seed = 1;
 
@@ -47,9 +48,9 @@ struct ExperimentConfig {
   double voxel_size = 0.01;  // m
   std::vector<develop::RobotMaterial> palette;  // the paper's four materials (develop/materials.h)
 
-  // [environment.ground], [environment.water]
-  physics::Environment ground = physics::environment_preset(physics::EnvironmentKind::Ground);
-  physics::Environment water = physics::environment_preset(physics::EnvironmentKind::Water);
+  // [environment.NAME]: the presets (physics/environment.h) as the config edits them, then the
+  // environments it defines, each with its keys resolved (`extends` followed).
+  std::vector<physics::Environment> environments = physics::environment_presets();
 
   // [task]
   task::TaskConfig task;
@@ -68,10 +69,14 @@ struct ExperimentConfig {
 // The AFP settings with evolution.offspring = 0 resolved to the population size.
 evolve::AfpConfig effective_afp(const ExperimentConfig& config);
 
-// The config's settings of one environment ([environment.ground] or [environment.water]).
-const physics::Environment& config_environment(const ExperimentConfig& config, physics::EnvironmentKind kind);
-// The environments of a condition, in objective order (Both: ground, then water).
-std::vector<physics::Environment> condition_environments(const ExperimentConfig& config, Condition condition);
+// The config's environment named `name` (a preset or one it defines); InputError naming `source`.
+const physics::Environment& config_environment(const ExperimentConfig& config, std::string_view name,
+                                               const std::string& source = "environment");
+// The environments of a condition, in objective order (both: ground, then water).
+std::vector<physics::Environment> condition_environments(const ExperimentConfig& config, const Condition& condition);
+// The environments the resolved config writes: ground and water (always, as before), then every
+// other one the conditions use, in the order they are first used.
+std::vector<std::string> written_environments(const ExperimentConfig& config);
 
 // Reads `path` and applies `overrides` ("KEY=VALUE" each; VALUE in TOML syntax, or a bare word
 // taken as a string, or for a list of strings a comma-separated list). Throws InputError. `base`
@@ -112,5 +117,9 @@ struct KeyInfo {
   std::string doc;
 };
 std::vector<KeyInfo> config_keys();
+// The keys as --list-keys and docs/evolve.md show them: config_keys(), with the sections of the
+// environments written once, as environment.NAME.KEY (ground's default shown) and
+// environment.NAME.extends.
+std::vector<KeyInfo> listed_keys();
 
 }  // namespace evovox::experiment

@@ -187,7 +187,7 @@ class StopClock {
 
 ProblemFactory or_default(const ProblemFactory& factory) {
   if (factory) return factory;
-  return [](const ExperimentConfig& c, Condition condition) {
+  return [](const ExperimentConfig& c, const Condition& condition) {
     return std::unique_ptr<evolve::Problem>(std::make_unique<RobotProblem>(c, condition));
   };
 }
@@ -290,7 +290,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   };
   std::vector<Planned> plan;
   for (std::size_t c = 0; c < config.conditions.size(); ++c) {
-    const Condition condition = config.conditions[c];
+    const Condition& condition = config.conditions[c];
     std::shared_ptr<evolve::Problem> problem = make(config, condition);
     for (const int r : runs) {
       Planned p;
@@ -353,7 +353,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       objectives.push_back(plan[c * runs.size()].problem->objective_names());
     }
     std::vector<std::string> problems;  // the conditions, named in messages
-    for (Condition c : config.conditions) problems.push_back(to_string(c));
+    for (const Condition& c : config.conditions) problems.push_back(to_string(c));
     dispatcher->start(resolved, problems, objectives);
     for (std::size_t c = 0; c < job_runners.size(); ++c) job_runners[c] = &dispatcher->runner(static_cast<int>(c));
   }
@@ -423,7 +423,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
 
   // Mean final best per condition and objective.
   std::size_t i = 0;
-  for (const Condition condition : config.conditions) {
+  for (const Condition& condition : config.conditions) {
     const std::vector<std::string> names = plan[i].problem->objective_names();
     std::string text;
     for (std::size_t k = 0; k < names.size(); ++k) {
@@ -438,7 +438,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       else std::snprintf(buf, sizeof buf, "%s%s none (no run has a finite best)", k ? ", " : "", names[k].c_str());
       text += buf;
     }
-    std::fprintf(options.log, "%s: %s, mean of %zu run(s): %s\n", to_string(condition),
+    std::fprintf(options.log, "%s: %s, mean of %zu run(s): %s\n", to_string(condition).c_str(),
                  summary.stopped ? "best fitness so far" : "final best fitness", runs.size(), text.c_str());
     i += runs.size();
   }
@@ -462,7 +462,7 @@ void serve_experiment_worker(int threads, const ProblemFactory& factory) {
     // Rank 0's resolved config, not this rank's command line: the ranks cannot disagree.
     const ExperimentConfig config = parse_experiment(resolved, "(the resolved config of MPI rank 0)");
     auto problems = std::make_shared<std::vector<std::unique_ptr<evolve::Problem>>>();
-    for (const Condition condition : config.conditions) problems->push_back(make(config, condition));
+    for (const Condition& condition : config.conditions) problems->push_back(make(config, condition));
     return exec::RemoteEvaluator([problems](const exec::RemoteJob& job) {
       if (job.problem < 0 || static_cast<std::size_t>(job.problem) >= problems->size()) {
         throw std::runtime_error("no problem " + std::to_string(job.problem) + " on this rank");

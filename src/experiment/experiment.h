@@ -33,7 +33,7 @@ struct ExperimentOptions {
 };
 
 // Makes the problem of one condition (default: RobotProblem).
-using ProblemFactory = std::function<std::unique_ptr<evolve::Problem>(const ExperimentConfig&, Condition condition)>;
+using ProblemFactory = std::function<std::unique_ptr<evolve::Problem>(const ExperimentConfig&, const Condition& condition)>;
 
 struct ExperimentSummary {
   int runs_computed = 0, runs_resumed = 0, runs_complete = 0;  // complete: nothing left to do

@@ -24,7 +24,7 @@ develop::Genome genome_of(const evolve::Genes& genes) {
 
 }  // namespace
 
-RobotProblem::RobotProblem(const ExperimentConfig& config, Condition condition)
+RobotProblem::RobotProblem(const ExperimentConfig& config, const Condition& condition)
     : develop_(config.develop),
       palette_(config.palette),
       voxel_size_(config.voxel_size),
@@ -38,7 +38,7 @@ int RobotProblem::genome_size() const { return develop::kGenomeSize; }
 
 std::vector<std::string> RobotProblem::objective_names() const {
   std::vector<std::string> names;
-  for (const physics::Environment& e : envs_) names.push_back(physics::to_string(e.kind));
+  for (const physics::Environment& e : envs_) names.push_back(e.name);
   return names;
 }
 

@@ -21,7 +21,7 @@ struct RobotPhenotype : evolve::Phenotype {
 
 class RobotProblem : public evolve::Problem {
  public:
-  RobotProblem(const ExperimentConfig& config, Condition condition);
+  RobotProblem(const ExperimentConfig& config, const Condition& condition);
 
   int genome_size() const override;
   std::vector<evolve::Unit> units() const override { return network_units(units_); }

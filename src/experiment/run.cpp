@@ -63,8 +63,8 @@ int best_index(const std::vector<evolve::Individual>& population, std::size_t k)
 }  // namespace
 
 void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t objectives, const std::string& cp_path) {
-  if (cp.condition != spec_.condition || cp.run != spec_.index || cp.seed != spec_.seed) {
-    throw InputError(cp_path + ": belongs to condition " + to_string(cp.condition) + ", run " + std::to_string(cp.run) +
+  if (cp.condition != spec_.condition.name || cp.run != spec_.index || cp.seed != spec_.seed) {
+    throw InputError(cp_path + ": belongs to condition " + cp.condition + ", run " + std::to_string(cp.run) +
                          ", seed " + hex64(cp.seed) + ", not to condition " + to_string(spec_.condition) + ", run " +
                          std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "; cannot resume");
   }
@@ -288,7 +288,7 @@ void Run::record_segment(int first) const {
 void Run::write_checkpoint_now() {
   for (ResultsFile& f : files_) f.sync();
   Checkpoint cp;
-  cp.condition = spec_.condition;
+  cp.condition = spec_.condition.name;
   cp.run = spec_.index;
   cp.seed = spec_.seed;
   cp.config = spec_.config_text;

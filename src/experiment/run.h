@@ -34,7 +34,7 @@ std::string already_holds(const std::string& dir, const std::string& what, const
 
 struct RunSpec {
   std::string dir;        // the run folder
-  Condition condition = Condition::Ground;  // recorded and checked on resume
+  Condition condition = named_condition("ground");  // recorded (its name) and checked on resume
   int index = 0;
   std::uint64_t seed = 0;  // the run seed (evolve::run_seed(experiment seed, index))
   evolve::AfpConfig afp;

@@ -1,5 +1,7 @@
-// The two environments of the paper (docs/model.md §3) as named presets that fill a scene's Settings.
-// Both have gravity and a floor (under water it is the seabed); they differ in the medium.
+// Environments as data (docs/environments.md): a named record of the medium, gravity, the floor and
+// its friction, which fills a scene's Settings. The built-in presets are spelled in one table
+// (environment.cpp): the paper's two (docs/model.md §3), ground and water, and four more worlds.
+// A config defines others by name ([environment.NAME], experiment/config.h).
 #pragma once
 #include <array>
 #include <string>
@@ -10,15 +12,6 @@
 
 namespace evovox::physics {
 
-// The environments, named by one table (environment.cpp): "ground" and "water".
-enum class EnvironmentKind : int { Ground, Water };
-inline constexpr int kEnvironmentCount = 2;
-
-const char* to_string(EnvironmentKind kind);
-// The kind named `name`; throws InputError naming `source`, the name and the known names.
-EnvironmentKind parse_environment(std::string_view name, const std::string& source = "environment");
-// The names in kind order: {"ground", "water"}.
-std::vector<std::string> environment_names();
 // How the paper's "global damper" number (Table 1) is read (docs/readings.md).
 enum class GlobalDamper : int {
   Ratio,      // a damping ratio zeta_g, Voxelyze's global damping (default) [reading]
@@ -28,7 +21,7 @@ enum class GlobalDamper : int {
 inline constexpr NameTable<GlobalDamper, 3> kGlobalDamperNames{"global damper", {"ratio", "off", "viscosity"}};
 
 struct Environment {
-  EnvironmentKind kind = EnvironmentKind::Ground;
+  std::string name = "ground";     // what results, messages and the cache key call it
   double fluid_density = 0.0;      // kg/m^3 of the medium
   double drag_coefficient = 1.0;   // per face [reading]
   DragMode drag_mode = DragMode::TwoSided;
@@ -45,10 +38,16 @@ struct Environment {
   std::array<double, 3> current = {0, 0, 0};  // m/s, the fluid's uniform flow
 };
 
-// Ground (air: 1.2 kg/m^3, zeta_g 1.8e-5) or water (995 kg/m^3, zeta_g 8.9e-4).
-Environment environment_preset(EnvironmentKind kind);
-// The preset named `name` (parse_environment, then the preset).
+// The built-in presets in table order: ground (air: 1.2 kg/m^3, zeta_g 1.8e-5), water (995 kg/m^3,
+// zeta_g 8.9e-4), ice, slope, moon and river (docs/environments.md, "Presets").
+const std::vector<Environment>& environment_presets();
+// Their names, in the same order.
+std::vector<std::string> preset_names();
+// The preset named `name`; throws InputError naming `source`, the name and the known names.
 Environment environment_preset(std::string_view name, const std::string& source = "environment");
+// The environment named `name` among `envs`, or InputError as environment_preset's.
+const Environment& find_environment(const std::vector<Environment>& envs, std::string_view name,
+                                    const std::string& source);
 
 // Sets the medium and its current, the global damper (as a ratio or a viscosity), gravity, the
 // floor, its slope and its friction of `settings`.

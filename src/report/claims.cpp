@@ -26,15 +26,15 @@ std::string decimals(double v, int digits) {
 }
 
 const std::string& ground_name() {
-  static const std::string name = physics::to_string(physics::EnvironmentKind::Ground);
+  static const std::string name = "ground";
   return name;
 }
 const std::string& water_name() {
-  static const std::string name = physics::to_string(physics::EnvironmentKind::Water);
+  static const std::string name = "water";
   return name;
 }
 const std::string& both_name() {
-  static const std::string name = experiment::to_string(experiment::Condition::Both);
+  static const std::string name = experiment::kBothCondition;
   return name;
 }
 

@@ -11,8 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiment/condition.h"
-#include "physics/environment.h"
+#include "report/colours.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
 #include "report/statistics.h"
@@ -23,15 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The paper's conditions in experiment/condition.h's order (ground, water, both), then others.
-std::string condition_colour(const std::string& condition) {
-  static const char* kPaper[] = {"#a0522d", "#1f77b4", "#2ca02c"};
-  static const char* kOthers[] = {"#9467bd", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  const std::vector<std::string> names = experiment::condition_names();
-  const auto known = std::find(names.begin(), names.end(), condition);
-  if (known != names.end()) return kPaper[known - names.begin()];
-  return kOthers[std::hash<std::string>{}(condition) % 5];
-}
 
 // Statistics per generation of value(row) over the runs of `condition` in `env`.
 std::vector<Band> bands(const Results& results, const std::string& condition, const std::string& env,
@@ -81,7 +71,7 @@ Figure final_share_figure(const Results& results) {
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env)) {
       const Band b = final_band(results, c, env, muscle_share);
-      p.series.push_back({c, condition_colour(c), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}});
+      p.series.push_back({c, name_colour(c, results.conditions), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}});
     }
     f.panels.push_back(p);
   }
@@ -269,7 +259,7 @@ std::vector<Figure> build_figures(const Results& results) {
     f.ylabel = "best fitness";
     Panel p;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back({c, condition_colour(c), bands(results, c, env, [](const EnvGeneration& g) { return g.best; })});
+      p.series.push_back({c, name_colour(c, results.conditions), bands(results, c, env, [](const EnvGeneration& g) { return g.best; })});
     f.panels.push_back(p);
     if (!p.series.empty()) figures.push_back(f);
   }
@@ -277,7 +267,7 @@ std::vector<Figure> build_figures(const Results& results) {
     Figure f;
     f.name = "voxels_" + env;
     f.title = "Voxels of the best robot, " + env + " (mean over runs)";
-    f.paper = env == physics::to_string(physics::EnvironmentKind::Water) ? "Fig. 6" : "Fig. 5";
+    f.paper = env == "water" ? "Fig. 6" : env == "ground" ? "Fig. 5" : "Figs. 5-6";
     f.y_min = 0;  // counts
     f.xlabel = "generation";
     f.ylabel = "voxels";
@@ -303,7 +293,7 @@ std::vector<Figure> build_figures(const Results& results) {
     Panel p;
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back({c, condition_colour(c), bands(results, c, env, muscle_share)});
+      p.series.push_back({c, name_colour(c, results.conditions), bands(results, c, env, muscle_share)});
     share.panels.push_back(p);
   }
   if (!share.panels.empty()) {

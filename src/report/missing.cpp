@@ -51,7 +51,7 @@ void missing_in_config(const Results& results, std::vector<std::string>& out) {
     out.push_back(std::string(e.what()) + no_scale);
     return;
   }
-  for (const experiment::Condition c : config.conditions) {
+  for (const experiment::Condition& c : config.conditions) {
     const std::string condition = experiment::to_string(c);
     const auto started = std::count_if(results.runs.begin(), results.runs.end(),
                                        [&](const RunData& r) { return r.condition == condition; });
@@ -68,15 +68,15 @@ std::vector<std::string> missing_recordings(const Results& results, const std::v
                                             bool multi_target) {
   std::vector<std::string> out;
   if (same_robot_recordings(plan).empty())
-    out.push_back("Fig. 10 (one robot in both environments): no final best robot files of condition " +
-                  kMultiObjectiveCondition + " in two environments");
+    out.push_back("Fig. 10 (one robot in every environment): no final best robot files of condition " +
+                  kMultiObjectiveCondition + " (or another of several environments) in two environments");
   for (const std::string& env : results.environments()) {
     const bool tested = std::any_of(plan.begin(), plan.end(), [&](const Recording& r) {
-      return r.multi_target && physics::to_string(r.env.kind) == env;
+      return r.multi_target && r.env.name == env;
     });
     if (multi_target && !tested)
       out.push_back("Fig. 12 (multi-target test) in " + env + ": no final best " + env + " robot file of condition " +
-                    env + " or " + kMultiObjectiveCondition);
+                    env + ", " + kMultiObjectiveCondition + " or another that has " + env);
   }
   return out;
 }

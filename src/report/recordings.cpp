@@ -1,6 +1,7 @@
 #include "report/recordings.h"
 
 #include <algorithm>
+#include <map>
 #include <atomic>
 #include <cmath>
 #include <exception>
@@ -25,7 +26,7 @@ namespace {
 constexpr double kPaperDuration = 10.0;  // s, docs/model.md §5: the length the multi-target schedule is made for
 
 physics::Environment environment_of(const experiment::ExperimentConfig& c, const std::string& env, const std::string& source) {
-  return experiment::config_environment(c, physics::parse_environment(env, source));
+  return experiment::config_environment(c, env, source);
 }
 
 }  // namespace
@@ -112,14 +113,15 @@ Recording best_recording(const Results& results, const BestRobot& b) {
 void add_same_robot(const Results& results, std::vector<Recording>& plan) {
   std::vector<Recording> added;
   const Recording* first = nullptr;
+  const std::string shown = multi_objective_condition(plan);
   for (const Recording& r : plan) {
-    if (r.best.condition != kMultiObjectiveCondition) continue;
+    if (r.best.condition != shown) continue;
     if (!first) {
       first = &r;
       continue;
     }
     Recording s = *first;
-    const std::string env = physics::to_string(r.env.kind);
+    const std::string env = r.env.name;
     const RunTask t = run_task(results, s.best.run_dir, env);
     s.env = t.env;
     s.task = t.task;
@@ -134,9 +136,13 @@ void add_same_robot(const Results& results, std::vector<Recording>& plan) {
 }
 
 // Fig. 12 in `env`: the multi-target test of the best recording there of the condition named
-// `env` (the single-objective one), else of condition both; none if neither has one.
-void add_multi_target(std::vector<Recording>& plan, const std::string& env, double duration_option) {
-  for (const std::string& condition : {env, kMultiObjectiveCondition}) {
+// `env` (the single-objective one), else of condition both, else of the first other condition
+// that has one; none if none has.
+void add_multi_target(const Results& results, std::vector<Recording>& plan, const std::string& env,
+                      double duration_option) {
+  std::vector<std::string> conditions = {env, kMultiObjectiveCondition};
+  conditions.insert(conditions.end(), results.conditions.begin(), results.conditions.end());
+  for (const std::string& condition : conditions) {
     const auto it = std::find_if(plan.begin(), plan.end(), [&](const Recording& r) {
       return !r.multi_target && !r.same_robot && r.best.condition == condition && r.best.env == env;
     });
@@ -157,12 +163,25 @@ void add_multi_target(std::vector<Recording>& plan, const std::string& env, doub
 
 }  // namespace
 
+std::string multi_objective_condition(const std::vector<Recording>& plan) {
+  std::vector<std::string> order;
+  std::map<std::string, int> envs;  // recordings of the final best robots per condition
+  for (const Recording& r : plan) {
+    if (r.multi_target || r.same_robot) continue;
+    if (envs[r.best.condition]++ == 0) order.push_back(r.best.condition);
+  }
+  if (envs[kMultiObjectiveCondition] > 1) return kMultiObjectiveCondition;
+  for (const std::string& c : order)
+    if (envs[c] > 1) return c;
+  return "";
+}
+
 std::vector<Recording> plan_recordings(const Results& results, const RecordingOptions& options) {
   std::vector<Recording> plan;
   for (const BestRobot& b : final_best_robots(results)) plan.push_back(best_recording(results, b));
   add_same_robot(results, plan);
   if (options.multi_target_duration == 0.0) return plan;
-  for (const std::string& env : results.environments()) add_multi_target(plan, env, options.multi_target_duration);
+  for (const std::string& env : results.environments()) add_multi_target(results, plan, env, options.multi_target_duration);
   return plan;
 }
 
@@ -176,7 +195,7 @@ std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& pla
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const Recording& r = plan[i];
-    if (r.same_robot || (out.empty() && !r.multi_target && r.best.condition == kMultiObjectiveCondition))
+    if (r.same_robot || (out.empty() && !r.multi_target && r.best.condition == multi_objective_condition(plan)))
       out.push_back(i);
   }
   if (out.size() < 2) out.clear();

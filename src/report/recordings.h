@@ -67,7 +67,10 @@ struct RecordingOptions {
   double multi_target_duration = -1.0;
 };
 // The condition whose robots are evolved in every environment: the paper's "both".
-inline const std::string kMultiObjectiveCondition = experiment::to_string(experiment::Condition::Both);
+inline const std::string kMultiObjectiveCondition = experiment::kBothCondition;
+// The condition Fig. 10 shows: "both" where it has recordings in two environments, else the first
+// condition that has ("" if none).
+std::string multi_objective_condition(const std::vector<Recording>& plan);
 
 // One recording per final best robot; the final best robot of condition both in its first
 // environment (ground) recorded in each of its other ones (same_robot); and, per environment,

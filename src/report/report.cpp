@@ -183,7 +183,7 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     char run[16];
     std::snprintf(run, sizeof run, "%03d", r.best.run);
     h << "<tr><td class=\"l\">" << html_escape(r.name) << "</td><td class=\"l\">" << html_escape(r.best.condition)
-      << "</td><td class=\"l\">" << html_escape(physics::to_string(r.env.kind)) << (r.multi_target ? " (multi-target)" : "")
+      << "</td><td class=\"l\">" << html_escape(r.env.name) << (r.multi_target ? " (multi-target)" : "")
       << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>"
       << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(in_results(r.best.robot_path, dir))
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
@@ -369,7 +369,7 @@ void add_path_figures(Report& r) {
     f.name = "trajectories_" + env;
     f.title = "Paths of the final best robot (black) and the box, " + env + ", top view";
     for (std::size_t i = 0; i < r.plan.size(); ++i)
-      if (!r.plan[i].multi_target && !r.plan[i].same_robot && physics::to_string(r.plan[i].env.kind) == env)
+      if (!r.plan[i].multi_target && !r.plan[i].same_robot && r.plan[i].env.name == env)
         f.panels.push_back(path_panel("condition " + r.plan[i].best.condition + " (run " +
                                           std::to_string(r.plan[i].best.run) + ", gen " +
                                           std::to_string(r.plan[i].best.generation) + ")",
@@ -392,7 +392,7 @@ void add_same_robot_figure(Report& r) {
   f.title = "One robot in each environment: the final best " + b.env + " robot of condition " + b.condition + " (run " +
             std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
   for (std::size_t i : same)
-    f.panels.push_back(path_panel(physics::to_string(r.plan[i].env.kind), r.trajectories[i], r.plan[i].density()));
+    f.panels.push_back(path_panel(r.plan[i].env.name, r.trajectories[i], r.plan[i].density()));
   f.shared_axes = true;
   f.one_key = true;
   draw_path_figure(f, r.tmp.string());
@@ -406,7 +406,7 @@ void add_multi_target_figure(Report& r) {
   for (std::size_t i = 0; i < r.plan.size(); ++i) {
     if (!r.plan[i].multi_target) continue;
     char title[200];
-    std::snprintf(title, sizeof title, "%s (%.3g s): best %s robot of condition %s", physics::to_string(r.plan[i].env.kind),
+    std::snprintf(title, sizeof title, "%s (%.3g s): best %s robot of condition %s", r.plan[i].env.name.c_str(),
                   r.plan[i].task.duration, r.plan[i].best.env.c_str(), r.plan[i].best.condition.c_str());
     f.panels.push_back(path_panel(title, r.trajectories[i], r.plan[i].density(), true));
   }

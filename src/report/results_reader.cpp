@@ -42,8 +42,10 @@ double number(const std::string& text, const std::string& file, int line, const 
 
 // The paper's conditions in their order (experiment/condition.h), then any other name.
 int condition_rank(const std::string& c) {
-  const std::vector<std::string> names = experiment::condition_names();
-  return static_cast<int>(std::find(names.begin(), names.end(), c) - names.begin());
+  const std::vector<experiment::Condition> paper = experiment::paper_conditions();
+  return static_cast<int>(std::find_if(paper.begin(), paper.end(), [&c](const experiment::Condition& p) {
+                            return p.name == c;
+                          }) - paper.begin());
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ std::map<std::string, std::string> key_values(const experiment::ExperimentConfig
 
 std::string condition_list(const experiment::ExperimentConfig& config) {
   std::string out;
-  for (const experiment::Condition c : config.conditions) out += (out.empty() ? "" : ", ") + std::string(experiment::to_string(c));
+  for (const experiment::Condition& c : config.conditions) out += (out.empty() ? "" : ", ") + std::string(experiment::to_string(c));
   return out;
 }
 

@@ -64,7 +64,7 @@ struct Hasher {
 // to those tables is part of the cache key with no edit here; one at its neutral value is left
 // out (base/keys.h, Key::neutral), so that old configs keep their keys.
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& c) {
-  return key_text_hash(physics::to_string(env.kind) + std::string("\n") + environment_keys().toml(env, false, true) +
+  return key_text_hash(env.name + "\n" + environment_keys().toml(env, false, true) +
                        task_keys().toml(c, false, true));
 }
 
@@ -128,7 +128,7 @@ nlohmann::ordered_json vec(Vec3 v) { return {number(v.x), number(v.y), number(v.
 
 std::string result_json(const EvaluationResult& r) {
   nlohmann::ordered_json j;
-  j["env"] = physics::to_string(r.env);
+  j["env"] = r.env;
   j["fitness"] = number(r.fitness);
   j["d_box"] = number(r.d_box);
   j["d_robot"] = number(r.d_robot);
@@ -154,15 +154,15 @@ std::string result_text(const EvaluationResult& r) {
   char buf[512];
   if (r.diverged) {
     std::snprintf(buf, sizeof buf, "%s: diverged, no fitness (%s); %d voxels, %ld steps of %.4g s, wall %.2f s",
-                  physics::to_string(r.env), r.reason.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
+                  r.env.c_str(), r.reason.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
   } else if (!std::isfinite(r.fitness)) {
     std::snprintf(buf, sizeof buf, "%s: no box to score; %d voxels, %ld steps of %.4g s, wall %.2f s",
-                  physics::to_string(r.env), r.voxels, r.steps, r.dt, r.wall_s);
+                  r.env.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
   } else {
     std::snprintf(buf, sizeof buf,
                   "%s: fitness %.6f (D_box %.4f, D_robot %.4f %s); %d voxels, %.3f s simulated in "
                   "%ld steps of %.4g s, wall %.2f s",
-                  physics::to_string(r.env), r.fitness, r.d_box, r.d_robot, r.unit.c_str(), r.voxels, r.t_end, r.steps,
+                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.unit.c_str(), r.voxels, r.t_end, r.steps,
                   r.dt, r.wall_s);
   }
   return buf;

@@ -21,7 +21,7 @@ namespace evovox::task {
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 struct EvaluationResult {
-  physics::EnvironmentKind env = physics::EnvironmentKind::Ground;
+  std::string env = "ground";        // the environment's name
   bool diverged = false;           // then fitness, d_box and d_robot are NaN (no fitness)
   std::string reason;              // why it diverged: step, time and cause; empty otherwise
   double fitness = kNoValue;       // (1 + d_box) / (1 + d_robot); NaN if diverged or no box

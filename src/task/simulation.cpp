@@ -12,7 +12,7 @@ namespace evovox::task {
 using physics::Vec3;
 
 TaskSimulation::TaskSimulation(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config)
-    : config_(config), env_kind_(env.kind), task_(compile_task(build_scene(robot, env, config))) {
+    : config_(config), env_name_(env.name), task_(compile_task(build_scene(robot, env, config))) {
   state_ = physics::make_state(task_.model);
   for (const auto& box : task_.box_voxels) box_start_.push_back(centre_of(task_.model, state_, box) - task_.origin);
   robot_start_ = centre_of(task_.model, state_, task_.robot_voxels) - task_.origin;
@@ -69,7 +69,7 @@ Vec3 TaskSimulation::task_position(int voxel) const { return state_.position[vox
 EvaluationResult TaskSimulation::result() const {
   const physics::Model& m = task_.model;
   EvaluationResult r;
-  r.env = env_kind_;
+  r.env = env_name_;
   r.unit = kFitnessUnitNames.name(config_.fitness_unit);
   r.steps = state_.step;
   r.dt = m.dt;

@@ -44,7 +44,7 @@ class TaskSimulation {
   void sync();  // applies the target switch and phase update due at the current time
 
   TaskConfig config_;
-  physics::EnvironmentKind env_kind_;
+  std::string env_name_;
   TaskModel task_;
   physics::State state_;
   std::vector<physics::Vec3> box_start_;  // task frame

@@ -126,7 +126,7 @@ EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics:
   // The header needs the compiled simulation: it is written with the first frame.
   const EvaluationResult r = evaluate_frames(robot, env, config, frame_rate, [&](const TaskSimulation& sim) {
     if (first) {
-      std::string head = header_json(sim, scene, physics::to_string(env.kind), frame_rate);
+      std::string head = header_json(sim, scene, env.name, frame_rate);
       head.pop_back();  // the closing brace: frames and the result follow
       file.write(head + ",\n\"frames\":[\n");
     }
