@@ -246,10 +246,13 @@ class KeyTable {
     return nullptr;
   }
 
-  // Sets every key of `table` (a section's table under `prefix`) in `c`.
-  void apply(const toml::table& table, Config& c, const WhereFn& where, const std::string& prefix = "") const {
+  // Sets every key of `table` (a section's table under `prefix`) in `c`, but those named in `skip`
+  // (full names: keys or sections the caller reads itself).
+  void apply(const toml::table& table, Config& c, const WhereFn& where, const std::string& prefix = "",
+             const std::vector<std::string>& skip = {}) const {
     for (auto&& [k, node] : table) {
       const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (std::find(skip.begin(), skip.end(), key) != skip.end()) continue;
       if (const Key<Config>* spec = find(key)) {
         spec->set(c, node, Site{where(key, node), key});
       } else if (has_section(names_, key) && node.is_table()) {

@@ -530,12 +530,10 @@ class EnvironmentReader {
     check_known(name, t);
     physics::Environment env = config_environment(c_, base_of(name, t));
     env.name = name;
-    toml::table keys_only = t;
-    keys_only.erase("extends");
     const KeyTable<C> table(environment_section(name));
     store(env);
-    table.apply(keys_only, c_, [this](const std::string& k, const toml::node& n) { return ctx_.where(k, n); },
-                key(name));
+    table.apply(t, c_, [this](const std::string& k, const toml::node& n) { return ctx_.where(k, n); }, key(name),
+                {key(name, "extends")});
     done_.push_back(name);
   }
 
@@ -564,10 +562,9 @@ void read_environments(const toml::node& n, C& c, const Context& ctx) {
 // the environments first, which the conditions name.
 ExperimentConfig configure(const toml::table& root, const Context& ctx, const ExperimentConfig& base = {}) {
   ExperimentConfig c = base;
-  toml::table rest = root;
   if (const toml::node* envs = root.get("environment")) read_environments(*envs, c, ctx);
-  rest.erase("environment");
-  keys().apply(rest, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); });
+  keys().apply(root, c, [&ctx](const std::string& key, const toml::node& n) { return ctx.where(key, n); }, "",
+               {"environment"});
   check_whole(c, ctx);
   c.source = ctx.source;
   return c;
@@ -680,11 +677,10 @@ std::vector<KeyInfo> listed_keys() {
       if (out.back().key.rfind("environment.", 0) != 0) {
         out.push_back({"environment.NAME.extends", "string", "\"ground\"",
                        "a preset's name or another [environment.*] section's",
-                       "the environment a new NAME starts from; a preset's section edits the preset "
-                       "(docs/environments.md)"});
+                       "the environment a new NAME starts from; a preset's section edits the preset. The "
+                       "defaults shown for environment.NAME are ground's (the presets': docs/environments.md)"});
       }
       k.key = "environment.NAME." + k.key.substr(std::string("environment.ground.").size());
-      k.doc += " (default: NAME's preset or extends; ground's shown)";
     }
     out.push_back(std::move(k));
   }

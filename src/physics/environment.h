@@ -36,6 +36,7 @@ struct Environment {
   bool friction = true;            // floor friction (the materials' mu_s, mu_k)
   double friction_scale = 1.0;     // multiplies every material's mu_s and mu_k on the floor
   std::array<double, 3> current = {0, 0, 0};  // m/s, the fluid's uniform flow
+  bool operator==(const Environment&) const = default;
 };
 
 // The built-in presets in table order: ground (air: 1.2 kg/m^3, zeta_g 1.8e-5), water (995 kg/m^3,

@@ -24,7 +24,7 @@ void write(const std::string& path, const std::string& text) {
 
 Checkpoint sample() {
   Checkpoint c;
-  c.condition = Condition::Both;
+  c.condition = "both";
   c.run = 3;
   c.seed = 0xfedcba9876543210ULL;
   c.config = "[evolution]\npopulation = 2\n";
@@ -62,7 +62,7 @@ TEST(Checkpoint, RoundTripsExactly) {
   const Checkpoint c = sample();
   const std::string text = checkpoint_text(c);
   const Checkpoint d = parse_checkpoint(text, "cp.json");
-  EXPECT_EQ(d.condition, Condition::Both);
+  EXPECT_EQ(d.condition, "both");
   EXPECT_EQ(d.run, 3);
   EXPECT_EQ(d.seed, c.seed);
   EXPECT_EQ(d.config, c.config);

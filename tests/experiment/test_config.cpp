@@ -35,7 +35,7 @@ using test::contains;
 
 TEST(Config, DefaultsAreThePapers) {
   const ExperimentConfig c;
-  EXPECT_EQ(c.conditions, (std::vector<Condition>{Condition::Ground, Condition::Water, Condition::Both}));
+  EXPECT_EQ(c.conditions, (std::vector<Condition>{named_condition("ground"), named_condition("water"), named_condition("both")}));
   EXPECT_EQ(c.runs, 30);
   EXPECT_EQ(c.afp.population, 30);
   EXPECT_EQ(c.generations, 200);
@@ -47,26 +47,28 @@ TEST(Config, DefaultsAreThePapers) {
   EXPECT_EQ(c.task.duration, 10.0);
   EXPECT_EQ(c.develop.steps, 100);
   EXPECT_EQ(c.palette.size(), 4u);
-  EXPECT_EQ(c.ground.fluid_density, 1.2);
-  EXPECT_EQ(c.water.fluid_density, 995.0);
+  EXPECT_EQ(config_environment(c, "ground").fluid_density, 1.2);
+  EXPECT_EQ(config_environment(c, "water").fluid_density, 995.0);
 }
 
 TEST(Condition, NamesReadBackToTheirConditions) {
-  EXPECT_EQ(condition_names(), (std::vector<std::string>{"ground", "water", "both"}));
-  for (const Condition c : {Condition::Ground, Condition::Water, Condition::Both})
-    EXPECT_EQ(parse_condition(to_string(c)), c);
+  EXPECT_EQ(paper_conditions(), (std::vector<Condition>{{"ground", {"ground"}}, {"water", {"water"}},
+                                                         {"both", {"ground", "water"}}}));
+  for (const Condition& c : paper_conditions()) EXPECT_EQ(named_condition(to_string(c)), c);
   try {
-    parse_condition("lava", "--set experiment.conditions");
+    parse_experiment("", "x.toml", {"experiment.conditions=lava"});
     FAIL() << "lava is not a condition";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "--set experiment.conditions: unknown condition 'lava' (expected ground, water or both)");
+    EXPECT_STREQ(e.what(), "--set experiment.conditions=lava: experiment.conditions[0]: expected an environment "
+                           "(ground, water, ice, slope, moon or river), \"both\" or a table {name, environments}, "
+                           "got \"lava\"");
   }
 }
 
 TEST(Config, PaperConfigsAreThePaperExactly) {
-  const std::pair<const char*, std::vector<Condition>> files[] = {{"paper-ground.toml", {Condition::Ground}},
-                                                                  {"paper-water.toml", {Condition::Water}},
-                                                                  {"paper-both.toml", {Condition::Both}}};
+  const std::pair<const char*, std::vector<Condition>> files[] = {{"paper-ground.toml", {named_condition("ground")}},
+                                                                  {"paper-water.toml", {named_condition("water")}},
+                                                                  {"paper-both.toml", {named_condition("both")}}};
   const std::string defaults = resolved_toml(ExperimentConfig{});
   for (const auto& [file, conditions] : files) {
     const ExperimentConfig c = load_experiment(kConfigs + file);
@@ -98,13 +100,13 @@ TEST(Config, ResolvedConfigReadsBackToTheSameConfig) {
   EXPECT_EQ(back.afp.population, 7);
   EXPECT_EQ(back.task.duration, 0.25);
   EXPECT_EQ(back.palette[3].density, 950.0);
-  EXPECT_EQ(back.conditions, (std::vector<Condition>{Condition::Water, Condition::Both}));
-  EXPECT_EQ(back.water.drag_mode, physics::DragMode::OneSided);
-  EXPECT_EQ(task::task_hash(back.water, back.task), task::task_hash(c.water, c.task));
+  EXPECT_EQ(back.conditions, (std::vector<Condition>{named_condition("water"), named_condition("both")}));
+  EXPECT_EQ(config_environment(back, "water").drag_mode, physics::DragMode::OneSided);
+  EXPECT_EQ(task::task_hash(config_environment(back, "water"), back.task), task::task_hash(config_environment(c, "water"), c.task));
   // The defaults round-trip too, the task's keys included.
   const ExperimentConfig d;
   const ExperimentConfig d2 = parse_experiment(resolved_toml(d), "resolved.toml");
-  EXPECT_EQ(task::task_hash(d2.ground, d2.task), task::task_hash(d.ground, d.task));
+  EXPECT_EQ(task::task_hash(config_environment(d2, "ground"), d2.task), task::task_hash(config_environment(d, "ground"), d.task));
   EXPECT_EQ(incompatible_keys(resolved_toml(d), resolved_toml(d2)), std::vector<std::string>{});
 }
 
@@ -115,7 +117,7 @@ TEST(Config, SetOverridesAndIsRecorded) {
        "output.best_robots=changed", "task.box.size=[2, 2, 2]", "evolution.distinct_parents=false"});
   EXPECT_EQ(c.afp.population, 5);
   EXPECT_EQ(c.task.duration, 0.1);
-  EXPECT_EQ(c.conditions, std::vector<Condition>{Condition::Ground});
+  EXPECT_EQ(c.conditions, std::vector<Condition>{named_condition("ground")});
   EXPECT_EQ(c.crossover_units, UnitSet::Output);
   EXPECT_EQ(c.best_robots, BestRobots::Changed);
   EXPECT_EQ(c.task.box_size, (std::array<int, 3>{2, 2, 2}));
@@ -170,8 +172,8 @@ TEST(Config, ErrorsNameTheKeyAndWhatWasExpected) {
   e = error_of("[develop]\ndesign_size = 10\n");
   EXPECT_TRUE(contains(e, "develop.design_size")) << e;
 
-  e = error_of("[environment.mars]\nfluid_density = 0\n");
-  EXPECT_TRUE(contains(e, "unknown key 'environment.mars'")) << e;
+  e = error_of("[environment.mars]\nviscosity = 0\n");
+  EXPECT_TRUE(contains(e, "unknown key 'environment.mars.viscosity'")) << e;
 
   e = error_of("[output]\nbest_robots = \"all\"\n");
   EXPECT_TRUE(contains(e, "output.best_robots: expected one of \"every\", \"changed\", \"none\"")) << e;
@@ -242,7 +244,7 @@ TEST(Config, CompatibilityForResume) {
 TEST(Config, DocsListEveryKeyAsTheKeyTableDeclaresIt) {
   const std::string docs = test::read_file(std::string(EVOVOX_SOURCE_DIR) + "/docs/evolve.md");
   ASSERT_FALSE(docs.empty());
-  for (const KeyInfo& k : config_keys()) {
+  for (const KeyInfo& k : listed_keys()) {
     // One row per key in the docs' tables, with the table's default, type, range and meaning.
     const std::string row = "| `" + k.key + "` | `" + k.fallback + "` | " + k.type + ", " + k.range + " | " + k.doc + " |";
     EXPECT_TRUE(contains(docs, row)) << "docs/evolve.md lacks the row\n" << row;

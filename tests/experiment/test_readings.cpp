@@ -59,9 +59,9 @@ TEST(Readings, SetChoosesAReadingAndTheResolvedConfigSaysSo) {
   EXPECT_EQ(c.develop.morphogen_divisor, develop::MorphogenDivisor::Occupied);
   EXPECT_EQ(c.develop.bias_units, develop::BiasUnits::Input);
   EXPECT_EQ(c.task.fitness_unit, task::FitnessUnit::Metres);
-  EXPECT_EQ(c.water.global_damper, physics::GlobalDamper::Viscosity);
-  EXPECT_FALSE(c.water.gravity || c.water.floor || c.water.friction);
-  EXPECT_TRUE(c.ground.gravity && c.ground.floor && c.ground.friction);
+  EXPECT_EQ(config_environment(c, "water").global_damper, physics::GlobalDamper::Viscosity);
+  EXPECT_FALSE(config_environment(c, "water").gravity || config_environment(c, "water").floor || config_environment(c, "water").friction);
+  EXPECT_TRUE(config_environment(c, "ground").gravity && config_environment(c, "ground").floor && config_environment(c, "ground").friction);
   const std::string resolved = resolved_toml(c);
   for (const char* line : {"removals = \"together\"", "materials = \"when-added\"", "bias_units = \"input\"",
                            "global_damper = \"viscosity\"", "fitness_unit = \"metres\""}) {
@@ -69,7 +69,7 @@ TEST(Readings, SetChoosesAReadingAndTheResolvedConfigSaysSo) {
   }
   const ExperimentConfig back = parse_experiment(resolved, "resolved");
   EXPECT_EQ(back.develop.removals, develop::Removals::Together);
-  EXPECT_EQ(back.water.global_damper, physics::GlobalDamper::Viscosity);
+  EXPECT_EQ(config_environment(back, "water").global_damper, physics::GlobalDamper::Viscosity);
 }
 
 TEST(Readings, AnUnknownReadingIsRefusedWithTheChoices) {
@@ -86,8 +86,8 @@ TEST(Readings, AnUnknownReadingIsRefusedWithTheChoices) {
 
 TEST(Readings, ASplitBodyIsInvalidInTheProblemAndThusReplaced) {
   const ExperimentConfig together = parse_experiment("", "test.toml", {"develop.removals=together"});
-  const RobotProblem problem(together, Condition::Ground);
-  const RobotProblem paper(ExperimentConfig{}, Condition::Ground);
+  const RobotProblem problem(together, named_condition("ground"));
+  const RobotProblem paper(ExperimentConfig{}, named_condition("ground"));
   develop::Grower grower(together.develop);
   int splits = 0;
   for (std::uint64_t seed = 1; seed <= 300 && splits < 3; ++seed) {

@@ -28,7 +28,7 @@ using evolve::testing::SmoothProblem;
 RunSpec spec_for(const std::string& dir, int generations, const std::string& config = "") {
   RunSpec s;
   s.dir = dir;
-  s.condition = Condition::Water;  // any: recorded and checked on resume
+  s.condition = named_condition("water");  // any: recorded and checked on resume
   s.index = 0;
   s.seed = evolve::run_seed(5, 0);
   s.afp.population = 8;

@@ -69,18 +69,26 @@ TEST(Fluid, EnvironmentPresets) {
   EXPECT_THROW(physics::environment_preset("space"), InputError);
 }
 
-TEST(Fluid, EnvironmentNamesReadBackToTheirKinds) {
-  EXPECT_EQ(physics::environment_names(), (std::vector<std::string>{"ground", "water"}));
-  for (const auto kind : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water}) {
-    EXPECT_EQ(physics::parse_environment(physics::to_string(kind)), kind);
-    EXPECT_EQ(physics::environment_preset(physics::to_string(kind)).kind, kind);
-  }
+TEST(Fluid, PresetNamesReadBackToTheirPresets) {
+  EXPECT_EQ(physics::preset_names(), (std::vector<std::string>{"ground", "water", "ice", "slope", "moon", "river"}));
+  for (const std::string& name : physics::preset_names()) EXPECT_EQ(physics::environment_preset(name).name, name);
   try {
-    physics::parse_environment("space", "--env");
+    physics::environment_preset("space", "--env");
     FAIL() << "space is not an environment";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "--env: unknown environment 'space' (expected ground or water)");
+    EXPECT_STREQ(e.what(), "--env: unknown environment 'space' (expected ground, water, ice, slope, moon or river)");
   }
+}
+
+// Each new preset is its base with the one key that makes it (docs/environments.md, "Presets").
+TEST(Fluid, PresetsAreTheirBaseWithTheirKey) {
+  const physics::Environment ground = physics::environment_preset("ground"), water = physics::environment_preset("water");
+  physics::Environment ice = ground, slope = ground, moon = ground, river = water;
+  ice.name = "ice", ice.friction_scale = 0.1;
+  slope.name = "slope", slope.floor_slope = 10.0;
+  moon.name = "moon", moon.gravity_acc = 1.62, moon.fluid = false;
+  river.name = "river", river.current = {-0.05, 0.0, 0.0};
+  for (const physics::Environment& e : {ice, slope, moon, river}) EXPECT_TRUE(physics::environment_preset(e.name) == e) << e.name;
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -43,13 +43,13 @@ TEST(Recordings, TaskSettingsComeFromTheRunsResolvedConfig) {
   const Results results = read_results(dir.str());
   const RunTask t = run_task(results, (dir.path / "ground/run-000").string(), "ground");
   EXPECT_DOUBLE_EQ(t.task.duration, 0.1);
-  EXPECT_EQ(t.env.kind, physics::EnvironmentKind::Ground);
+  EXPECT_EQ(t.env.name, "ground");
   EXPECT_EQ(t.source, (dir.path / "ground/run-000/config.toml").string());
   // No config in the run: the experiment's; none at all: the paper's defaults.
   const RunTask none = run_task(results, (dir.path / "ground/run-001").string(), "water");
   EXPECT_EQ(none.source, "defaults");
   EXPECT_DOUBLE_EQ(none.task.duration, 10.0);
-  EXPECT_EQ(none.env.kind, physics::EnvironmentKind::Water);
+  EXPECT_EQ(none.env.name, "water");
   std::ofstream(dir.path / "config.toml") << "[task]\nduration = 0.5\n";
   EXPECT_DOUBLE_EQ(run_task(results, (dir.path / "ground/run-001").string(), "water").task.duration, 0.5);
   // A bad config names its file.
@@ -112,16 +112,16 @@ TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
   const Recording& in_water = plan[3];
   EXPECT_TRUE(in_water.same_robot);
   EXPECT_EQ(in_water.best.env, "ground");
-  EXPECT_EQ(in_water.env.kind, physics::EnvironmentKind::Water);
+  EXPECT_EQ(in_water.env.name, "water");
   EXPECT_EQ(in_water.best.robot_path, plan[1].best.robot_path);
   EXPECT_DOUBLE_EQ(in_water.task.duration, 0.2);
   EXPECT_EQ(same_robot_recordings(plan), (std::vector<std::size_t>{1, 3}));
   // Fig. 12: in ground the robot of condition ground, in water (no condition water) that of both.
   EXPECT_EQ(plan[4].best.condition, "ground");
-  EXPECT_EQ(plan[4].env.kind, physics::EnvironmentKind::Ground);
+  EXPECT_EQ(plan[4].env.name, "ground");
   EXPECT_EQ(plan[5].best.condition, "both");
   EXPECT_EQ(plan[5].best.env, "water");
-  EXPECT_EQ(plan[5].env.kind, physics::EnvironmentKind::Water);
+  EXPECT_EQ(plan[5].env.name, "water");
   EXPECT_NEAR(plan[5].task.duration, 1.8, 1e-12);  // 90 s × 0.2 s / 10 s
   EXPECT_EQ(plan[5].task.targets.size(), 5u);
 

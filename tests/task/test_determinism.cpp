@@ -56,7 +56,7 @@ TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
 
   using EnvEdit = std::function<void(physics::Environment&)>;
   const std::vector<EnvEdit> env_edits = {
-      [](auto& e) { e.kind = physics::EnvironmentKind::Water; },
+      [](auto& e) { e.name = "water"; },
       [](auto& e) { e.fluid_density = 1.3; },
       [](auto& e) { e.drag_coefficient = 1.1; },
       [](auto& e) { e.drag_mode = physics::DragMode::OneSided; },

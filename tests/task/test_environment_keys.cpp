@@ -23,13 +23,13 @@ const std::vector<std::string> kKeysOfBefore = {"fluid_density", "global_damping
                                                 "gravity",       "floor",          "friction"};
 
 // The text task_hash hashed before the new keys: the keys of before only.
-std::uint64_t hash_of_before(const E& env, const TaskConfig& c) {
+std::uint64_t hash_of_before(const std::string& name, const E& env, const TaskConfig& c) {
   std::vector<Key<E>> old;
   for (const Key<E>& k : environment_keys().keys()) {
     if (std::find(kKeysOfBefore.begin(), kKeysOfBefore.end(), k.name) != kKeysOfBefore.end()) old.push_back(k);
   }
   EXPECT_EQ(old.size(), kKeysOfBefore.size());
-  return key_text_hash(physics::to_string(env.kind) + std::string("\n") + KeyTable<E>(old).toml(env, false) +
+  return key_text_hash(name + "\n" + KeyTable<E>(old).toml(env, false) +
                        task_keys().toml(c, false));
 }
 
@@ -42,12 +42,22 @@ E with(E env, const std::string& text) {
 TEST(EnvironmentKeys, TodaysGroundAndWaterKeepTheirCacheKeys) {
   for (const char* name : {"ground", "water"}) {
     const E env = physics::environment_preset(name);
-    EXPECT_EQ(task_hash(env, TaskConfig{}), hash_of_before(env, TaskConfig{})) << name;
+    EXPECT_EQ(task_hash(env, TaskConfig{}), hash_of_before(name, env, TaskConfig{})) << name;
     // An old key set to a non-default value is hashed as before, too (old configs and checkpoints
     // that say gravity = false).
     const E off = with(env, "gravity = false\nfriction = false");
-    EXPECT_EQ(task_hash(off, TaskConfig{}), hash_of_before(off, TaskConfig{})) << name;
+    EXPECT_EQ(task_hash(off, TaskConfig{}), hash_of_before(name, off, TaskConfig{})) << name;
   }
+}
+
+// The paper's two environments as the code of before made them (a default record with the medium
+// set), not through the presets table: the preset's cache key is theirs.
+TEST(EnvironmentKeys, GroundAndWaterPresetsHashAsTheRecordsOfBefore) {
+  E ground, water;
+  ground.fluid_density = 1.2, ground.global_damping = 1.8e-5;
+  water.fluid_density = 995.0, water.global_damping = 8.9e-4;
+  EXPECT_EQ(task_hash(physics::environment_preset("ground"), TaskConfig{}), hash_of_before("ground", ground, TaskConfig{}));
+  EXPECT_EQ(task_hash(physics::environment_preset("water"), TaskConfig{}), hash_of_before("water", water, TaskConfig{}));
 }
 
 TEST(EnvironmentKeys, AnEnvironmentSectionOfBeforeReadsAsTheSamePhysics) {
@@ -57,7 +67,7 @@ TEST(EnvironmentKeys, AnEnvironmentSectionOfBeforeReadsAsTheSamePhysics) {
   std::vector<Key<E>> old;
   for (const std::string& name : kKeysOfBefore) old.push_back(*environment_keys().find(name));
   E read = with(physics::environment_preset("ground"), KeyTable<E>(old).toml(water, false));
-  read.kind = water.kind;
+  read.name = water.name;
   EXPECT_EQ(environment_keys().toml(read, false), environment_keys().toml(water, false));
   EXPECT_EQ(task_hash(read, TaskConfig{}), task_hash(water, TaskConfig{}));
 }

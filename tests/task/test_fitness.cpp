@@ -48,12 +48,12 @@ TEST(Fitness, PassiveBodyDoesNotMove) {
   // A bone cube centred on the centre column, its centre of mass at (0, 0, 1) voxels: 15 voxels
   // from the box's centre (15, 0, 1); nothing moves, so f = 1 / (1 + 15).
   const develop::Robot robot = testing::centre_cube(develop::kBone);
-  for (physics::EnvironmentKind env : {physics::EnvironmentKind::Ground, physics::EnvironmentKind::Water}) {
+  for (const std::string env : {"ground", "water"}) {
     const EvaluationResult r = evaluate(robot, physics::environment_preset(env), testing::short_config(0.3));
     ASSERT_FALSE(r.diverged) << r.reason;
-    EXPECT_NEAR(r.d_box, 0.0, 0.01) << physics::to_string(env);
-    EXPECT_NEAR(r.d_robot, 15.0, 0.01) << physics::to_string(env);
-    EXPECT_NEAR(r.fitness, 1.0 / 16.0, 1e-3) << physics::to_string(env);
+    EXPECT_NEAR(r.d_box, 0.0, 0.01) << env;
+    EXPECT_NEAR(r.d_robot, 15.0, 0.01) << env;
+    EXPECT_NEAR(r.fitness, 1.0 / 16.0, 1e-3) << env;
     EXPECT_LT(r.fitness, 1.0);
     EXPECT_EQ(r.voxels, 27);
     EXPECT_EQ(r.scene_voxels, 54);
