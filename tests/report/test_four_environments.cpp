@@ -33,12 +33,16 @@ TEST(FourEnvironments, AConditionOverFourRunsResumesToTheSameFilesAndReportsEach
   const test::TempDir dir;
   const test::CommandResult whole = test::run_evovox(four_args() + " --out " + dir.file("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  // A limit shorter than any generation: the run stops after its first.
-  const test::CommandResult cut = test::run_evovox(four_args() + " --stop-after 0.001s --out " + dir.file("cut"));
+  // To generation 1, then resumed under a limit shorter than any generation: it stops at once, at
+  // generation 1's checkpoint (exit status 6); resumed again, it ends as the uninterrupted run.
+  const std::string to_1 = four_args() + " --set evolution.generations=1 --out " + dir.file("cut");
+  ASSERT_EQ(test::run_evovox(to_1).exit_code, 0);
+  const test::CommandResult cut = test::run_evovox(four_args() + " --resume --stop-after 0.001s --out " + dir.file("cut"));
   ASSERT_EQ(cut.exit_code, 6) << cut.output;
+  EXPECT_TRUE(contains(cut.output, "stopped by --stop-after")) << cut.output;
   const test::CommandResult rest = test::run_evovox(four_args() + " --resume --out " + dir.file("cut"));
   ASSERT_EQ(rest.exit_code, 0) << rest.output;
-  EXPECT_TRUE(contains(rest.output, "resuming after generation")) << rest.output;
+  EXPECT_TRUE(contains(rest.output, "resuming after generation 1")) << rest.output;
   test::expect_same_results(dir.file("whole"), dir.file("cut"));
 
   const fs::path run = fs::path(dir.file("whole")) / "all" / "run-000";

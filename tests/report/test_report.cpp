@@ -381,10 +381,10 @@ TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   const Command r = run_evovox("report " + dir.str() + " --multi-target-duration 0.2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Only condition ground has robot files: no Fig. 10, and no robot for the test in water.
-  EXPECT_NE(r.output.find("missing: Fig. 10 (one robot in both environments): no final best robot files of condition "
-                          "both in two environments"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing: Fig. 10 (one robot in every environment): no final best robot files of condition "
+                          "both (or another of several environments) in two environments"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("missing: Fig. 12 (multi-target test) in water: no final best water robot file of "
-                          "condition water or both"), std::string::npos) << r.output;
+                          "condition water, both or another that has water"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("Fig. 12 (multi-target test) in ground"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("open " + dir.report("report.html")), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("report.html")));
