@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,38 @@ TEST(ConfigOptions, EvaluateScoresUnderTheReadingItIsGiven) {
   EXPECT_EQ(first_json(r.output)["fitness"].get<double>(), expected.fitness);
   const double ratio = first_json(run_evovox(base).output)["fitness"].get<double>();
   EXPECT_NE(ratio, expected.fitness);
+}
+
+// --env names any preset, or with --config one of the file's environments; each is scored as its
+// record says, under its name.
+TEST(ConfigOptions, EvaluateScoresAnyNamedEnvironment) {
+  const Robot robot;
+  const TempDir dir;
+  const std::string file = dir.file("murky.toml");
+  write_file(file, "[environment.murky]\nextends = \"water\"\ndrag_coefficient = 2\n");
+  const CommandResult r =
+      run_evovox("evaluate " + robot.path + " --env ice,murky --duration 0.2 --json --config " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::vector<nlohmann::json> results;
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line[0] == '{') results.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(results.size(), 2u);
+  task::TaskConfig config;
+  config.duration = 0.2;
+  physics::Environment murky = physics::environment_preset("water");
+  murky.name = "murky", murky.drag_coefficient = 2;
+  const develop::Robot grown = io::read_robot(robot.path);
+  EXPECT_EQ(results[0]["env"], "ice");
+  EXPECT_EQ(results[0]["fitness"].get<double>(), task::evaluate(grown, physics::environment_preset("ice"), config).fitness);
+  EXPECT_EQ(results[1]["env"], "murky");
+  EXPECT_EQ(results[1]["fitness"].get<double>(), task::evaluate(grown, murky, config).fitness);
+  // Without the file, murky is no environment: refused before any work, with the names known.
+  const CommandResult bad = run_evovox("evaluate " + robot.path + " --env murky --duration 0.2");
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "--env: unknown environment 'murky' (expected ground, water, ice, slope, moon or "
+                                   "river)")) << bad.output;
+  EXPECT_FALSE(contains(bad.output, "fitness")) << bad.output;
 }
 
 TEST(ConfigOptions, EvaluateInMetresScalesTheDistancesByTheVoxelSize) {

@@ -11,6 +11,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "support/run_command.h"
@@ -100,6 +101,24 @@ TEST(MpiEvolve, ResultsAreByteIdenticalToAThreadedRunForAnyRankCount) {
   // Two jobs in flight on the worker (--threads 2), two on rank 0.
   const Result two = mpirun(dir, 2, tiny(2, 2, 2) + " --out " + dir.file("np2"));
   ASSERT_EQ(two.exit_code, 0) << two.out << two.err;
+  test::expect_same_results(dir.file("threaded"), dir.file("np2"));
+}
+
+// A job names its environment by its index in the condition's list (RemoteJob::objective), over
+// rank 0's resolved config: a config's own environment (extends, a current) and a new preset reach
+// the workers as the threaded run has them.
+TEST(MpiEvolve, NamedEnvironmentsReachTheWorkersByIndexIntoTheResolvedConfig) {
+  const test::TempDir dir;
+  const std::string config = dir.file("envs.toml");
+  std::ofstream(config) << "[experiment]\nruns = 1\nconditions = [{name = \"wet\", environments = [\"ice\", \"murky\"]}]\n"
+                           "[evolution]\npopulation = 4\ngenerations = 1\n[task]\nduration = " + kDuration + "\n"
+                           "[environment.murky]\nextends = \"water\"\ncurrent = [0, 0.05, 0]\n";
+  const std::string args = "evolve --threads 1 --config " + config;
+  const Result ref = threaded(dir, args + " --out " + dir.file("threaded"));
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  const Result two = mpirun(dir, 2, args + " --out " + dir.file("np2"));
+  ASSERT_EQ(two.exit_code, 0) << two.out << two.err;
+  EXPECT_TRUE(contains(two.out, "[wet run 1/1] complete")) << two.out;
   test::expect_same_results(dir.file("threaded"), dir.file("np2"));
 }
 
