@@ -24,7 +24,7 @@ def cli_results(robot, *args):
     return [json.loads(line) for line in out.splitlines()]
 
 
-@pytest.mark.parametrize("env", ["ground", "water"])
+@pytest.mark.parametrize("env", ["ground", "water", "ice", "slope", "moon", "river"])
 def test_same_fitness_bits_as_the_program(robot_file, env):
     [cli] = cli_results(robot_file, "--env", env, "--duration", 0.5)
     ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env=env, duration=0.5)
@@ -88,6 +88,23 @@ def test_bad_environment_settings_name_the_key(robot_file):
 def test_a_bad_environment_is_refused(robot_file):
     with pytest.raises(ValueError, match="env.*ground.*water"):
         evovox.evaluate(evovox.Robot.read(str(robot_file)), env="lava")
+
+
+def test_a_presets_keys_set_from_python_are_the_programs(robot_file):
+    [cli] = cli_results(robot_file, "--env", "ice", "--duration", 0.3, "--set", "environment.ice.friction_scale=0.2")
+    ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env="ice", duration=0.3,
+                           environment={"friction_scale": 0.2})
+    assert ours.env == "ice" and ours.fitness.hex() == float(cli["fitness"]).hex()
+
+
+def test_a_configs_environment_is_evaluated_by_its_name(robot_file, tmp_path):
+    config = tmp_path / "murky.toml"
+    config.write_text('[environment.murky]\nextends = "water"\ndrag_coefficient = 2\n')
+    [cli] = cli_results(robot_file, "--env", "murky", "--duration", 0.3, "--config", config)
+    ours = evovox.evaluate(evovox.Robot.read(str(robot_file)), env="murky", duration=0.3, config=str(config))
+    assert ours.env == "murky" and ours.fitness.hex() == float(cli["fitness"]).hex()
+    with pytest.raises(ValueError, match="^env: unknown environment 'murky' \\(expected ground, water, ice, slope, moon or river\\)"):
+        evovox.evaluate(evovox.Robot.read(str(robot_file)), env="murky")
 
 
 def test_divergence_is_a_result_with_the_programs_reason(robot_file, tmp_path):

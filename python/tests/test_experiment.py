@@ -37,6 +37,27 @@ def test_evolve_writes_the_programs_results(tmp_path):
     assert "report.html" in report["files"] and (tmp_path / "python" / "report" / "report.html").is_file()
 
 
+def test_a_condition_over_named_environments_from_python_is_the_programs(tmp_path):
+    sets = dict(TINY)
+    sets["experiment.conditions"] = [{"name": "cold", "environments": ["ice", "river"]}]
+    sets["environment.ice.friction_scale"] = 0.2
+    evovox.evolve(str(QUICK), out=str(tmp_path / "python"), set=sets, threads=2)
+    cli_sets = ["--set", 'experiment.conditions=[{name = "cold", environments = ["ice", "river"]}]', "--set",
+                "experiment.runs=1", "--set", "evolution.generations=1", "--set", "evolution.population=4", "--set",
+                "task.duration=0.2", "--set", "environment.ice.friction_scale=0.2"]
+    code, _, err = run_cli("evolve", "--config", QUICK, "--out", tmp_path / "cli", "--threads", 2, *cli_sets)
+    assert code == 0, err
+    ours, theirs = results(tmp_path / "python"), results(tmp_path / "cli")
+    assert any(p.parts[0] == "cold" for p in ours)
+    # config.toml records the --set texts, which differ in spelling only (TOML's inline table).
+    strip = lambda files: {p: b for p, b in files.items() if p.name not in ("config.toml", "checkpoint.json")}
+    assert len(strip(ours)) > 3 and strip(ours) == strip(theirs)
+    with pytest.raises(ValueError) as e:
+        evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set={"experiment.conditions": [{"name": "a", "environments": []}]})
+    assert str(e.value) == cli_error("evolve", "--config", QUICK, "--print-config", "--set",
+                                     "experiment.conditions=[{environments = [], name = \"a\"}]")
+
+
 def test_a_bad_override_is_the_programs_message(tmp_path):
     with pytest.raises(ValueError) as e:
         evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set={"evolution.populashun": 3})
