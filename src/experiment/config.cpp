@@ -187,12 +187,17 @@ Key<C> conditions_key() {
 
 // ---- the key table ------------------------------------------------------------------------------
 
+// The config's environment `name` (one the config holds: the table's keys are built from its names).
+physics::Environment& environment_named(C& c, const std::string& name) {
+  for (physics::Environment& e : c.environments)
+    if (e.name == name) return e;
+  throw std::logic_error("no environment " + name + " in the config");
+}
+
 // The keys of [environment.NAME], reached by name in the config's environments.
 std::vector<Key<C>> environment_section(const std::string& name) {
   return nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment." + name,
-                                              [name](C& c) -> physics::Environment& {
-                                                return const_cast<physics::Environment&>(config_environment(c, name));
-                                              });
+                                              [name](C& c) -> physics::Environment& { return environment_named(c, name); });
 }
 
 // Every key, the environment sections those of `environments`.
