@@ -11,7 +11,7 @@
 
 namespace evovox::experiment {
 
-RobotProblem::RobotProblem(const ExperimentConfig& config, Condition condition)
+RobotProblem::RobotProblem(const ExperimentConfig& config, const Condition& condition)
     : develop_(config.develop),
       palette_(config.palette),
       voxel_size_(config.voxel_size),
@@ -29,7 +29,7 @@ std::vector<evolve::Unit> RobotProblem::units() const {
 
 std::vector<std::string> RobotProblem::objective_names() const {
   std::vector<std::string> names;
-  for (const physics::Environment& e : envs_) names.push_back(physics::to_string(e.kind));
+  for (const physics::Environment& e : envs_) names.push_back(e.name);
   return names;
 }
 
