@@ -49,6 +49,10 @@ double parse_duration(const std::string& text) {
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   char buf[64];
+  if (seconds > 0 && seconds < 0.5) {  // a limit such as 0.001s is not shown as "0s"
+    std::snprintf(buf, sizeof buf, "%.2gs", seconds);
+    return buf;
+  }
   const long long t = std::llround(seconds);
   if (t >= 3600) {
     std::snprintf(buf, sizeof buf, "%lldh%02lldm", t / 3600, (t / 60) % 60);

@@ -11,7 +11,8 @@ namespace evovox {
 // empty, has another unit, a part that is not a finite non-negative number, or adds up to no time.
 double parse_duration(const std::string& text);
 
-// "2h05m", "4m07s", "12s" (whole seconds, rounded); "?" for a negative or non-finite value.
+// "2h05m", "4m07s", "12s" (whole seconds, rounded), under half a second "0.001s" (2 digits); "?"
+// for a negative or non-finite value.
 std::string format_duration(double seconds);
 
 }  // namespace evovox

@@ -427,11 +427,14 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   for (const Condition& condition : config.conditions) {
     const std::vector<std::string> names = plan[i].problem->objective_names();
     std::string text;
+    // A run that --stop-after kept from starting has no best (an empty row): it is not counted.
+    std::size_t with_best = 0;
+    for (std::size_t j = i; j < i + runs.size(); ++j) with_best += !finals[j].empty();
     for (std::size_t k = 0; k < names.size(); ++k) {
       double sum = 0;
       int n = 0;
       for (std::size_t j = i; j < i + runs.size(); ++j) {
-        if (std::isfinite(finals[j][k])) sum += finals[j][k], ++n;
+        if (k < finals[j].size() && std::isfinite(finals[j][k])) sum += finals[j][k], ++n;
       }
       // No finite best in any run (every robot diverged or was invalid): said, not printed as nan.
       char buf[128];
@@ -440,7 +443,7 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
       text += buf;
     }
     std::fprintf(options.log, "%s: %s, mean of %zu run(s): %s\n", to_string(condition).c_str(),
-                 summary.stopped ? "best fitness so far" : "final best fitness", runs.size(), text.c_str());
+                 summary.stopped ? "best fitness so far" : "final best fitness", with_best, text.c_str());
     i += runs.size();
   }
   std::fprintf(options.log, "done in %s: %d generation(s) computed (%d run(s) new, %d resumed, %d already "

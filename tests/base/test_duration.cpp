@@ -36,6 +36,9 @@ TEST(Duration, AnythingElseIsRefusedWithWhatWasExpected) {
 
 TEST(Duration, IsPrintedInWholeSecondsMinutesOrHours) {
   EXPECT_EQ(format_duration(12.4), "12s");
+  EXPECT_EQ(format_duration(0.001), "0.001s");  // not "0s"
+  EXPECT_EQ(format_duration(0.25), "0.25s");
+  EXPECT_EQ(format_duration(0), "0s");
   EXPECT_EQ(format_duration(247), "4m07s");
   EXPECT_EQ(format_duration(7500), "2h05m");
   EXPECT_EQ(format_duration(-1), "?");

@@ -31,7 +31,7 @@ std::string cppn_tiny(int generations) {
 TEST(CppnEvolution, TheProblemHasTheCppnsGenesAndUnits) {
   ExperimentConfig config;
   config.develop.encoding = develop::Encoding::Cppn;
-  const RobotProblem problem(config, Condition::Ground);
+  const RobotProblem problem(config, named_condition("ground"));
   EXPECT_EQ(problem.genome_size(), 157);
   EXPECT_EQ(problem.units(), cppn_units(UnitSet::Any));
   const evolve::Genes genes(157, 0.25);  // every weight 0.25: presence is above 0 in every cell
@@ -42,7 +42,11 @@ TEST(CppnEvolution, StopAfterAndResumeGiveTheUninterruptedFiles) {
   const test::TempDir dir;
   const test::CommandResult whole = test::run_evovox(cppn_tiny(16) + " --out " + dir.file("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  const test::CommandResult stopped = test::run_evovox(cppn_tiny(16) + " --stop-after 1s --out " + dir.file("cut"));
+  // To generation 1, then resumed under a limit shorter than a generation: it stops at generation
+  // 2's boundary whatever the machine's speed (exit status 6).
+  ASSERT_EQ(test::run_evovox(cppn_tiny(1) + " --out " + dir.file("cut")).exit_code, 0);
+  const test::CommandResult stopped =
+      test::run_evovox(cppn_tiny(16) + " --resume --stop-after 0.001s --out " + dir.file("cut"));
   ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
   const fs::path run = fs::path(dir.file("cut")) / "ground" / "run-000";
   ASSERT_TRUE(fs::exists(run / "checkpoint.json"));

@@ -42,6 +42,25 @@ std::vector<std::string> lines_of(const std::string& text) {
   return out;
 }
 
+// Runs one at a time under a limit shorter than a generation: the first run stops at its first
+// boundary and the second never starts. Its missing best once crashed the summary (a read past
+// an empty row); now it is left out of the mean and resumed later like the first.
+TEST(LongRuns, ARunThatStopAfterKeptFromStartingIsLeftOutOfTheSummaryAndResumes) {
+  const test::TempDir dir;
+  const std::string args = "evolve --config " + kQuickToml + " --set task.duration=0.2 --set evolution.population=4 "
+                           "--set experiment.conditions=ground --runs 2 --parallel-runs 1 --threads 1 "
+                           "--set evolution.generations=2 --out ";
+  const test::CommandResult whole = test::run_evovox(args + dir.file("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const test::CommandResult stopped = test::run_evovox(args + dir.file("cut") + " --stop-after 0.001s");
+  ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
+  EXPECT_TRUE(contains(stopped.output, "of 2 run(s) incomplete")) << stopped.output;
+  EXPECT_FALSE(fs::exists(fs::path(dir.file("cut")) / "ground" / "run-001" / "checkpoint.json"));
+  const test::CommandResult rest = test::run_evovox(args + dir.file("cut") + " --resume");
+  ASSERT_EQ(rest.exit_code, 0) << rest.output;
+  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+}
+
 TEST(LongRuns, StopAfterEndsEveryRunAtAGenerationBoundaryAndResumeGivesTheUninterruptedFiles) {
   const test::TempDir dir;
   const test::CommandResult whole = test::run_evovox(long_tiny(60) + " --out " + dir.file("whole"));
