@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -33,22 +34,28 @@ std::string condition_colour(const std::string& condition) {
   return kOthers[std::hash<std::string>{}(condition) % 5];
 }
 
-// Statistics per generation of value(row) over the runs of `condition` in `env`.
-std::vector<Band> bands(const Results& results, const std::string& condition, const std::string& env,
-                        const Value& value) {
+// The series of value(row) per generation over the runs of `condition` in `env`, up to the last
+// generation every one of those runs has reached: past it the mean would be over fewer runs and
+// jump where a run stops, which reads as a change in the robots.
+Series curve(std::string title, std::string colour, const Results& results, const std::string& condition,
+             const std::string& env, const Value& value) {
+  Series s{std::move(title), std::move(colour), {}, {}};
   std::map<int, std::vector<double>> by_gen;
+  int shortest = std::numeric_limits<int>::max(), longest = -1;
   for (const RunData& run : results.runs) {
-    if (run.condition != condition) continue;
     const int e = run.env_index(env);
-    if (e < 0) continue;
+    if (run.condition != condition || e < 0 || run.rows.empty()) continue;
+    shortest = std::min(shortest, run.rows.back().generation);
+    longest = std::max(longest, run.rows.back().generation);
     for (const GenerationRow& row : run.rows) {
       const double v = value(row.env[e]);
       if (std::isfinite(v)) by_gen[row.generation].push_back(v);
     }
   }
-  std::vector<Band> out;
-  for (const auto& [g, values] : by_gen) out.push_back(band_of(g, values));
-  return out;
+  for (const auto& [g, values] : by_gen)
+    if (g <= shortest) s.points.push_back(band_of(g, values));
+  if (longest > shortest) s.cut = {shortest, longest};
+  return s;
 }
 
 std::vector<std::string> conditions_with(const Results& results, const std::string& env) {
@@ -81,7 +88,7 @@ Figure final_share_figure(const Results& results) {
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env)) {
       const Band b = final_band(results, c, env, muscle_share);
-      p.series.push_back({c, condition_colour(c), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}});
+      p.series.push_back({c, condition_colour(c), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}, {}});
     }
     f.panels.push_back(p);
   }
@@ -218,7 +225,10 @@ Axes figure_axes(const Figure& f) {
   return a;
 }
 
-std::string band_note(const Figure& figure) {
+namespace {
+
+// What the bands (or error bars) are: the confidence interval, the runs' range, or which where.
+std::string interval_note(const Figure& figure) {
   bool interval = false, range = false;
   for (const Panel& p : figure.panels)
     for (const Series& s : p.series)
@@ -234,6 +244,31 @@ std::string band_note(const Figure& figure) {
     return what + ": " + few + " (fewer than " + std::to_string(kMinRunsForInterval) +
            " runs: no confidence interval).";
   return interval ? what + ": " + ci + " over the runs." : "";
+}
+
+// Where curves end before their longest run: "Curves end at generation 8, the last all of their
+// runs reached (the longest reached 9)." ("" when all runs of every curve end together).
+std::string cut_note(const Figure& figure) {
+  int first = std::numeric_limits<int>::max(), last = -1, longest = -1;
+  for (const Panel& p : figure.panels)
+    for (const Series& s : p.series)
+      if (s.cut.at >= 0) {
+        first = std::min(first, s.cut.at);
+        last = std::max(last, s.cut.at);
+        longest = std::max(longest, s.cut.longest);
+      }
+  if (longest < 0) return "";
+  const std::string at = first == last ? "generation " + std::to_string(first)
+                                       : "generations " + std::to_string(first) + "–" + std::to_string(last);
+  return "Curves end at " + at + ", the last all of their runs reached (the longest reached " +
+         std::to_string(longest) + ").";
+}
+
+}  // namespace
+
+std::string band_note(const Figure& figure) {
+  const std::string a = interval_note(figure), b = cut_note(figure);
+  return a.empty() || b.empty() ? a + b : a + " " + b;
 }
 
 double muscle_share(const EnvGeneration& g) {
@@ -269,7 +304,7 @@ std::vector<Figure> build_figures(const Results& results) {
     f.ylabel = "best fitness";
     Panel p;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back({c, condition_colour(c), bands(results, c, env, [](const EnvGeneration& g) { return g.best; })});
+      p.series.push_back(curve(c, condition_colour(c), results, c, env, [](const EnvGeneration& g) { return g.best; }));
     f.panels.push_back(p);
     if (!p.series.empty()) figures.push_back(f);
   }
@@ -284,9 +319,9 @@ std::vector<Figure> build_figures(const Results& results) {
     for (const std::string& c : conditions_with(results, env)) {
       Panel p;
       p.title = "condition: " + c;
-      p.series.push_back({"total", "#000000", bands(results, c, env, [](const EnvGeneration& g) { return g.counts[0]; })});
-      p.series.push_back({"muscle", "#d62728", bands(results, c, env, [](const EnvGeneration& g) { return muscle(g.counts); })});
-      p.series.push_back({"passive", "#1f77b4", bands(results, c, env, [](const EnvGeneration& g) { return passive(g.counts); })});
+      p.series.push_back(curve("total", "#000000", results, c, env, [](const EnvGeneration& g) { return g.counts[0]; }));
+      p.series.push_back(curve("muscle", "#d62728", results, c, env, [](const EnvGeneration& g) { return muscle(g.counts); }));
+      p.series.push_back(curve("passive", "#1f77b4", results, c, env, [](const EnvGeneration& g) { return passive(g.counts); }));
       f.panels.push_back(p);
     }
     if (!f.panels.empty()) figures.push_back(f);
@@ -303,7 +338,7 @@ std::vector<Figure> build_figures(const Results& results) {
     Panel p;
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back({c, condition_colour(c), bands(results, c, env, muscle_share)});
+      p.series.push_back(curve(c, condition_colour(c), results, c, env, muscle_share));
     share.panels.push_back(p);
   }
   if (!share.panels.empty()) {

@@ -28,6 +28,11 @@ struct Series {
   std::string title;
   std::string colour;  // "#rrggbb"
   std::vector<Band> points;
+  // Where the runs of a curve stop at different generations: it ends at the first (`at`), the
+  // longest reached `longest`; {-1, -1}: all end together.
+  struct Cut {
+    int at = -1, longest = -1;
+  } cut;
 };
 
 struct Panel {

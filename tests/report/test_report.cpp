@@ -124,10 +124,39 @@ TEST(Figures, BandsAreTheConfidenceIntervalOfTheMeanFromThreeRuns) {
   EXPECT_NE(gnuplot_script(figures[0]).find("using 1:7:8 with filledcurves"), std::string::npos);
 }
 
+TEST(Figures, CurvesEndWhereTheShortestRunOfTheirConditionEnds) {
+  // Run 0 is at generation 5, run 1 at 3 with a far higher fitness: a mean past generation 3 would
+  // be over run 0 alone and drop from 6 to 1 as if the robots got worse.
+  Results results;
+  for (const int last : {5, 3})
+    test::add_run(results, "ground", {"ground"}, last, [last](int, const std::string&) {
+      return test::SyntheticBest{last == 5 ? 1.0 : 11.0, 1, 0, 0, 0};
+    });
+  const std::vector<Figure> figures = build_figures(results);
+  const Series& fitness = figures[0].panels[0].series[0];
+  ASSERT_EQ(fitness.points.size(), 4u);
+  EXPECT_EQ(fitness.points.back().generation, 3);
+  EXPECT_EQ(fitness.points.back().runs, 2);
+  EXPECT_DOUBLE_EQ(fitness.points.back().mean, 6.0);
+  EXPECT_EQ(fitness.cut.at, 3);
+  EXPECT_EQ(fitness.cut.longest, 5);
+  EXPECT_NE(band_note(figures[0]).find("Curves end at generation 3, the last all of their runs reached (the longest "
+                                       "reached 5)."),
+            std::string::npos)
+      << band_note(figures[0]);
+  // Runs that end together: no cut, no note.
+  Results together;
+  for (int i = 0; i < 2; ++i)
+    test::add_run(together, "ground", {"ground"}, 4, [](int, const std::string&) { return test::SyntheticBest{1, 1}; });
+  const std::vector<Figure> same = build_figures(together);
+  EXPECT_EQ(same[0].panels[0].series[0].cut.at, -1);
+  EXPECT_EQ(band_note(same[0]).find("Curves end"), std::string::npos);
+}
+
 // A figure of one series whose every point is `value` over generations 0..last.
 Figure constant_figure(double value, int last) {
   Figure f;
-  Series s{"c", "#000000", {}};
+  Series s{"c", "#000000", {}, {}};
   for (int g = 0; g <= last; ++g) s.points.push_back(band_of(g, {value}));
   f.panels.push_back({"", {s}});
   return f;
