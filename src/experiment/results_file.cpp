@@ -1,6 +1,7 @@
 #include "experiment/results_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -21,8 +22,24 @@ namespace {
   throw InputError(path + ": cannot " + what + ": " + std::strerror(errno));
 }
 
-// Every file of a run folder is opened without following a link (docs/reliability.md, "Outputs").
-int open_here(const std::string& path, int flags) { return ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC, 0644); }
+// Every file of a run folder is opened without following a link (docs/reliability.md, "Outputs"),
+// and must be a regular file: a FIFO planted in its place would block the first read or write for
+// good. O_NONBLOCK lets such a FIFO open at once, so it can be refused; it is cleared for the file.
+int open_here(const std::string& path, int flags) {
+  const auto refuse = [&] {
+    throw InputError(path + ": is not a regular file (a run's results file is one); move it away to resume");
+  };
+  const int fd = ::open(path.c_str(), flags | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
+  if (fd < 0 && errno == ENXIO) refuse();  // a FIFO opened for writing with no reader
+  if (fd < 0) return fd;
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd);
+    refuse();
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
 }  // namespace
 
 ResultsFile::~ResultsFile() { close(); }

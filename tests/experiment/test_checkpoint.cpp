@@ -1,9 +1,12 @@
 // Checkpoints round-trip exactly and are refused when corrupt; results files are checked against
 // the checkpoint and cut back to it.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "experiment/checkpoint.h"
@@ -146,6 +149,24 @@ TEST(ResultsFile, ResumeChecksAndCutsBackToTheMark) {
   write(path, "a,b\n");
   EXPECT_THROW(f.resume(path, mark), InputError);
   EXPECT_THROW(f.resume(dir.file("missing.csv"), mark), InputError);
+}
+
+TEST(ResultsFile, AFifoInPlaceOfAResultsFileIsRefusedAtOnce) {
+  // Opened as a file, a FIFO would block the resume's first read (or write) with no end.
+  const test::TempDir dir;
+  const std::string path = dir.file("g.csv");
+  ASSERT_EQ(::mkfifo(path.c_str(), 0644), 0);
+  ResultsFile f;
+  for (const auto& open : std::vector<std::function<void()>>{[&] { f.resume(path, FileMark{4, kFnvOffset}); },
+                                                            [&] { f.resume_rows(path, 1, "a,b\n"); },
+                                                            [&] { f.create(path, "a,b\n"); }}) {
+    try {
+      open();
+      ADD_FAILURE() << "a FIFO was opened as a results file";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": is not a regular file"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
