@@ -45,7 +45,7 @@ Figure coverage_figure(const Results& results, int cells) {
         if (std::isfinite(row.population)) by_generation[row.generation].push_back(100.0 * row.population / cells);
       }
     }
-    Series s{c, name_colour(c, results.conditions), {}};
+    Series s{c, name_colour(c, results.conditions), {}, {}};
     for (const auto& [g, values] : by_generation) s.points.push_back(band_of(g, values));
     p.series.push_back(s);
   }
