@@ -220,6 +220,9 @@ if(EVOVOX_TESTS)
   # scripts/viewer_install.sh (scripts/setup.sh's npm step) against a stand-in npm: offline set-up.
   add_test(NAME scripts.viewer_install_runs_npm_only_when_needed
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/test_viewer_install.sh)
+  # Every tracked C++ file is formatted as .clang-format says (scripts/check_format.sh; clang-format
+  # comes with scripts/setup.sh).
+  add_test(NAME scripts.sources_follow_clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)

@@ -129,6 +129,8 @@ py::array_t<double> vecs(const std::vector<physics::Vec3>& vs) {
   return out;
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_result(py::module_& m) {
   py::class_<Result>(m, "Result",
                      "One evaluation: the fields of `evovox evaluate --json` (docs/task.md). A diverged run is a "
@@ -159,9 +161,12 @@ void bind_result(py::module_& m) {
            "The line `evovox evaluate --json` prints.")
       .def("__repr__", [](const Result& x) { return "<evovox.Result " + task::result_text(x.r) + ">"; });
 }
+// clang-format on
 
 }  // namespace
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_evaluate(py::module_& m) {
   bind_result(m);
   m.def("evaluate", &evaluate_one, py::arg("robot"), py::arg("env") = "ground", py::arg("record") = false,
@@ -191,5 +196,6 @@ void bind_evaluate(py::module_& m) {
       "(the rule of evovox evaluate, docs/task.md), else None. evaluate(Robot.read(p), env, config=run_config(p)) "
       "gives the fitness the run recorded.");
 }
+// clang-format on
 
 }  // namespace evovox::python

@@ -91,6 +91,8 @@ py::dict report(const std::string& folder, const std::vector<std::string>& repla
 
 }  // namespace
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_experiment(py::module_& m) {
   m.def("evolve", &evolve, py::arg("config") = py::none(), py::arg("out") = py::none(), py::arg("set") = py::dict(),
         py::arg("threads") = 0, py::arg("resume") = false, py::arg("stop_after") = py::none(),
@@ -106,5 +108,6 @@ void bind_experiment(py::module_& m) {
         "Write the report of a results folder, as `evovox report FOLDER` (docs/report.md); record=False is "
         "--no-replays. Returns dir, files, missing and warnings.");
 }
+// clang-format on
 
 }  // namespace evovox::python

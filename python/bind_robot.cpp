@@ -63,6 +63,8 @@ py::dict counts_of(const develop::Robot& r) {
   return d;
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_genome(py::module_& m) {
   py::class_<Genome>(m, "Genome",
                               "The 245 weights of the growth network, each in [-1, 1] (docs/model.md §4.1).")
@@ -76,7 +78,10 @@ void bind_genome(py::module_& m) {
         "Grow a genome into a Robot with the paper's palette. Settings are the [develop] keys of an experiment "
         "config (docs/evolve.md), e.g. develop(g, steps=50); a bad key or value raises ValueError.");
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_robot_class(py::module_& m) {
   py::class_<develop::Robot>(m, "Robot", "A robot: a grown body, its palette and genome (docs/develop.md).")
       .def_static("read", &io::read_robot, py::arg("path"), "Read a robot file (evovox develop -o).")
@@ -108,12 +113,16 @@ void bind_robot_class(py::module_& m) {
       .def("__len__", [](const develop::Robot& r) { return r.cells.size(); }, "The number of voxels.")
       .def("__eq__", [](const develop::Robot& a, const develop::Robot& b) { return a == b; });
 }
+// clang-format on
 
 }  // namespace
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_robot(py::module_& m) {
   bind_genome(m);
   bind_robot_class(m);
 }
+// clang-format on
 
 }  // namespace evovox::python

@@ -88,6 +88,8 @@ physics::SceneDef read_scene(const std::string& path, const std::vector<std::str
   return scene;
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_scene_class(py::module_& m) {
   py::class_<physics::SceneDef>(m, "Scene",
                                 "A scene: voxels, materials and the engine's settings (docs/vxa.md). Made by "
@@ -118,7 +120,10 @@ void bind_scene_class(py::module_& m) {
         "Read a VXA scene, with VXD files overlaid in order (docs/vxa.md). Bad input raises ValueError naming "
         "the file and element; non-fatal findings are UserWarnings.");
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_simulation(py::module_& m) {
   py::class_<Simulation>(m, "Simulation",
                          "The engine on one scene (docs/engine.md): step it, read its state as numpy arrays. "
@@ -146,12 +151,16 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("body_labels", [](const Simulation& s) { return s.model().body_label; },
                              "Each body's name: its lowest global voxel index x + X*y + X*Y*z (as --record).");
 }
+// clang-format on
 
 }  // namespace
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 void bind_scene(py::module_& m) {
   bind_scene_class(m);
   bind_simulation(m);
 }
+// clang-format on
 
 }  // namespace evovox::python

@@ -8,6 +8,8 @@
 #include "io/temp_files.h"
 #include "module.h"
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 PYBIND11_MODULE(evovox, m) {
   namespace py = pybind11;
   using namespace evovox::python;
@@ -36,3 +38,4 @@ PYBIND11_MODULE(evovox, m) {
   bind_experiment(m);
   m.attr("__version__") = EVOVOX_VERSION;
 }
+// clang-format on

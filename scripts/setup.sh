@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential g++ cmake ninja-build pkg-config
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libpugixml-dev zlib1g-dev
-  libcairo2-dev libboost-dev gnuplot-nox ffmpeg nodejs chromium
+  libcairo2-dev libboost-dev gnuplot-nox ffmpeg nodejs chromium clang-format
   openmpi-bin libopenmpi-dev
   python3-dev pybind11-dev python3-numpy python3-pytest python3-deap python3-matplotlib
 )

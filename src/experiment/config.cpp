@@ -78,6 +78,8 @@ int index_of(const std::vector<std::string>& names, const std::string& v) {
   return static_cast<int>(std::find(names.begin(), names.end(), v) - names.begin());
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<C>> build_keys() {
   std::vector<Key<C>> s;
   // [experiment]
@@ -207,6 +209,7 @@ std::vector<Key<C>> build_keys() {
   append(nested_keys<C, task::TaskConfig>(task::task_keys().keys(), "task", [](C& c) -> task::TaskConfig& { return c.task; }));
   return s;
 }
+// clang-format on
 
 const KeyTable<C>& keys() {
   static const KeyTable<C> table(build_keys());

@@ -3,6 +3,8 @@
 // (docs/engine.md, "Shape"). The enum names the columns; its last member, the template argument
 // kCount, is their number, so a layout's width is declared once, beside its names.
 #pragma once
+// Laid out by hand: one-line operator templates and requires-clauses, which clang-format 14 would split.
+// clang-format off
 #include <cstddef>
 #include <type_traits>
 #include <vector>
@@ -98,3 +100,4 @@ class Columns {
 };
 
 }  // namespace evovox::physics
+// clang-format on

@@ -60,6 +60,8 @@ void sum_link_forces(const Model& m, State& st) {
 
 // The arrays of pass 2, as restrict pointers: no aliasing reloads; the vectors are SoA
 // (vec3_columns.h), so the loop loads and stores whole lanes.
+// Laid out by hand: clang-format 14 spaces "* __restrict" in declarator lists and lists one initialiser a line.
+// clang-format off
 struct VoxelArrays {
   Vec3Pointers<double> pos, mom, ang;
   QuatPointers<double> ori;
@@ -80,6 +82,7 @@ VoxelArrays voxel_arrays(const Model& m, State& st) {
           m.floor_stiffness.data(), m.contact_damping.data(), m.mu_static.data(), m.mu_kinetic.data(),
           st.voxel_work.view()};
 }
+// clang-format on
 
 // What pass 2 leaves to pass 3: some voxel too fast or non-finite; some voxel turned beyond the
 // series.

@@ -1,6 +1,8 @@
 // Small 3-vector and quaternion value types for the engine (header-only, inlined), of any
 // floating type: the integration state is double, the link stage is `Real` (real.h).
 #pragma once
+// Laid out by hand: one-line operator templates and requires-clauses, which clang-format 14 would split.
+// clang-format off
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -164,3 +166,4 @@ inline Quat from_rotation_vector(const Vec3& r) { return from_rotation_vector<do
 inline Vec3 rotation_vector(const Quat& q) { return rotation_vector<double>(q); }
 
 }  // namespace evovox::physics
+// clang-format on

@@ -4,6 +4,8 @@
 // a proxy with references to the components that assigns from one, so code that touches one
 // voxel reads as it would with std::vector<Vec3>.
 #pragma once
+// Laid out by hand: one-line operator templates and requires-clauses, which clang-format 14 would split.
+// clang-format off
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -128,3 +130,4 @@ class QuatColumns : public ComponentColumns<4> {
 };
 
 }  // namespace evovox::physics
+// clang-format on

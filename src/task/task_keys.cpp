@@ -82,6 +82,8 @@ Key<T> targets_key() {
                                      target_text);
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> box_material_keys() {
   const auto field = [](double physics::Material::*f) { return [f](T& c) -> double& { return c.box_material.*f; }; };
   return {
@@ -97,7 +99,10 @@ std::vector<Key<T>> box_material_keys() {
                                            closed(0, 1), "the box colour"),
   };
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> physics_keys() {
   return {
       num_key<T>("physics.dt_frac", [](T& c) -> double& { return c.dt_frac; }, positive(),
@@ -112,7 +117,10 @@ std::vector<Key<T>> physics_keys() {
                  "link strain beyond this (either sign) means diverged"),
   };
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> build_task_keys() {
   std::vector<Key<T>> k = {
       num_key<T>("duration", [](T& c) -> double& { return c.duration; }, positive(), "s of locomotion per environment"),
@@ -130,6 +138,7 @@ std::vector<Key<T>> build_task_keys() {
   }
   return k;
 }
+// clang-format on
 
 using E = physics::Environment;
 
@@ -140,6 +149,8 @@ Key<E> neutral_at_default(Key<E> k) {
   return neutral_at(std::move(k), text);
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<E>> build_environment_keys() {
   const Bounds below_90{0, 90, false, true};
   return {
@@ -171,6 +182,7 @@ std::vector<Key<E>> build_environment_keys() {
           "m/s: the fluid's uniform flow; face drag acts on the velocity relative to it")),
   };
 }
+// clang-format on
 
 }  // namespace
 
