@@ -223,6 +223,9 @@ if(EVOVOX_TESTS)
   # scripts/compare_algorithms.sh (docs/algorithms.md) at a tiny scale.
   add_test(NAME scripts.compare_algorithms_runs_every_pairing
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/scripts/test_compare_algorithms.sh ${CMAKE_BINARY_DIR})
+  # Every tracked C++ file is formatted as .clang-format says (scripts/check_format.sh; clang-format
+  # comes with scripts/setup.sh).
+  add_test(NAME scripts.sources_follow_clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
   # The MPI tests (tests/experiment/test_mpi.cpp) run the program under this mpirun; without MPI they
   # compile to nothing.
   if(EVOVOX_MPI AND TARGET test_experiment AND MPIEXEC_EXECUTABLE)

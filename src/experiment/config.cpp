@@ -197,12 +197,17 @@ physics::Environment& environment_named(C& c, const std::string& name) {
 }
 
 // The keys of [environment.NAME], reached by name in the config's environments.
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<C>> environment_section(const std::string& name) {
   return nested_keys<C, physics::Environment>(task::environment_keys().keys(), "environment." + name,
                                               [name](C& c) -> physics::Environment& { return environment_named(c, name); });
 }
+// clang-format on
 
 // Every key, the environment sections those of `environments`.
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<C>> build_keys(const std::vector<std::string>& environments) {
   std::vector<Key<C>> s;
   // [experiment]
@@ -344,6 +349,7 @@ std::vector<Key<C>> build_keys(const std::vector<std::string>& environments) {
   append(nested_keys<C, task::TaskConfig>(task::task_keys().keys(), "task", [](C& c) -> task::TaskConfig& { return c.task; }));
   return s;
 }
+// clang-format on
 
 // The table of today's default config (ground and water): --set's key kinds, the sections known.
 const KeyTable<C>& keys() {

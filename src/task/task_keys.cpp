@@ -85,6 +85,8 @@ Key<T> targets_key() {
 }
 
 // box.size, then the material table's keys (develop/material_keys.h) as the box's.
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> box_material_keys() {
   std::vector<Key<T>> k = {
       numbers_key<T, std::array<int, 3>>("box.size", [](T& c) -> std::array<int, 3>& { return c.box_size; },
@@ -98,7 +100,10 @@ std::vector<Key<T>> box_material_keys() {
     k.push_back(std::move(key));
   return k;
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> physics_keys() {
   return {
       num_key<T>("physics.dt_frac", [](T& c) -> double& { return c.dt_frac; }, positive(),
@@ -113,7 +118,10 @@ std::vector<Key<T>> physics_keys() {
                  "link strain beyond this (either sign) means diverged"),
   };
 }
+// clang-format on
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<T>> build_task_keys() {
   std::vector<Key<T>> k = {
       num_key<T>("duration", [](T& c) -> double& { return c.duration; }, positive(), "s of locomotion per environment"),
@@ -131,6 +139,7 @@ std::vector<Key<T>> build_task_keys() {
   }
   return k;
 }
+// clang-format on
 
 using E = physics::Environment;
 
@@ -141,6 +150,8 @@ Key<E> neutral_at_default(Key<E> k) {
   return neutral_at(std::move(k), text);
 }
 
+// Laid out by hand: clang-format 14 breaks calls with lambda arguments before their first argument.
+// clang-format off
 std::vector<Key<E>> build_environment_keys() {
   const Bounds below_90{0, 90, false, true};
   return {
@@ -172,6 +183,7 @@ std::vector<Key<E>> build_environment_keys() {
           "m/s: the fluid's uniform flow; face drag acts on the velocity relative to it")),
   };
 }
+// clang-format on
 
 }  // namespace
 
