@@ -37,8 +37,8 @@ void BM_PaperEvaluation(benchmark::State& state, const std::string& env_name) {
   state.counters["scene_voxels"] = r.scene_voxels;
   state.counters["steps"] = static_cast<double>(r.steps);
   state.counters["fitness"] = r.fitness;
-  state.counters["voxel_steps/s"] = benchmark::Counter(
-      static_cast<double>(r.steps) * r.scene_voxels, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["voxel_steps/s"] =
+      benchmark::Counter(static_cast<double>(r.steps) * r.scene_voxels, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK_CAPTURE(BM_PaperEvaluation, ground, std::string("ground"))->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PaperEvaluation, water, std::string("water"))->Unit(benchmark::kSecond)->Iterations(1);
@@ -48,8 +48,7 @@ BENCHMARK_CAPTURE(BM_PaperEvaluation, water, std::string("water"))->Unit(benchma
 void BM_PhaseUpdate(benchmark::State& state) {
   const develop::Robot robot = paper_sized_robot();
   task::TaskConfig config;
-  const task::TaskModel t =
-      task::compile_task(task::build_scene(robot, physics::environment_preset("ground"), config));
+  const task::TaskModel t = task::compile_task(task::build_scene(robot, physics::environment_preset("ground"), config));
   physics::State st = physics::make_state(t.model);
   const physics::Vec3 target = task::centre_of(t.model, st, t.box_voxels[0]);
   for (auto _ : state) {

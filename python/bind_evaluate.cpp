@@ -98,12 +98,14 @@ Result evaluate_one(const develop::Robot& robot, const std::string& env, bool re
 std::vector<Result> evaluate_many(const std::vector<develop::Robot>& robots, const std::string& env, int threads,
                                   const std::string& scenario, const py::dict& environment_settings,
                                   const std::optional<std::string>& config_file, const py::kwargs& settings) {
-  const Setting setting = setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate_many");
+  const Setting setting =
+      setting_of(env, scenario, config_file, environment_settings, settings, "evovox.evaluate_many");
   const task::TaskConfig& config = setting.task;
   const physics::Environment& medium = setting.env;
   check_threads(threads, "evovox.evaluate_many");
   for (std::size_t i = 0; i < robots.size(); ++i)
-    task::check_evaluation(robots[i], medium, config, task::WorkLimits{}, "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
+    task::check_evaluation(robots[i], medium, config, task::WorkLimits{},
+                           "evovox.evaluate_many: robots[" + std::to_string(i) + "]");
   std::vector<task::EvaluationResult> results(robots.size());
   run_interruptibly([&] {
     exec::ThreadPool pool(threads > 0 ? threads : exec::hardware_threads());

@@ -24,8 +24,7 @@ namespace {
 
 Genome genome_of(const py::array_t<double, py::array::c_style | py::array::forcecast>& weights) {
   if (weights.ndim() != 1) throw InputError("Genome: weights: expected a 1-D array of 245 numbers");
-  return {develop::genome_from_weights(std::vector<double>(weights.data(), weights.data() + weights.size()),
-                                       "Genome")};
+  return {develop::genome_from_weights(std::vector<double>(weights.data(), weights.data() + weights.size()), "Genome")};
 }
 
 py::array_t<double> weights_of(const Genome& g) {

@@ -38,8 +38,10 @@ std::unique_ptr<toml::node> integer_of(const py::handle& v, const std::string& s
   try {
     return std::make_unique<toml::value<int64_t>>(i.cast<int64_t>());
   } catch (const py::cast_error&) {
-    throw InputError(source + ": " + key + ": expected an integer from -9223372036854775808 to "
-                     "9223372036854775807, got " + std::string(py::repr(i)).substr(0, 40));
+    throw InputError(source + ": " + key +
+                     ": expected an integer from -9223372036854775808 to "
+                     "9223372036854775807, got " +
+                     std::string(py::repr(i)).substr(0, 40));
   }
 }
 
@@ -49,7 +51,8 @@ std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& sour
   if (py::isinstance<py::int_>(v)) return integer_of(v, source, key);
   if (py::isinstance<py::float_>(v)) return std::make_unique<toml::value<double>>(v.cast<double>());
   if (py::isinstance<py::str>(v)) return std::make_unique<toml::value<std::string>>(v.cast<std::string>());
-  if (py::isinstance<py::dict>(v)) return std::make_unique<toml::table>(table_of(v.cast<py::dict>(), source, key, depth + 1));
+  if (py::isinstance<py::dict>(v))
+    return std::make_unique<toml::table>(table_of(v.cast<py::dict>(), source, key, depth + 1));
   if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v) || py::isinstance<py::array>(v)) {
     if (depth + 1 > kMaxNesting) fail_nesting(source, key);
     const py::object items = py::isinstance<py::array>(v) ? v.attr("tolist")() : py::reinterpret_borrow<py::object>(v);
@@ -57,7 +60,8 @@ std::unique_ptr<toml::node> node_of(const py::handle& v, const std::string& sour
   }
   // numpy's scalars: integers have __index__, floats __float__.
   if (py::hasattr(v, "__index__")) return integer_of(v, source, key);
-  if (py::hasattr(v, "__float__")) return std::make_unique<toml::value<double>>(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
+  if (py::hasattr(v, "__float__"))
+    return std::make_unique<toml::value<double>>(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
   throw InputError(source + ": " + key + ": expected a bool, int, float, str, list or dict, got a " +
                    std::string(py::str(v.get_type().attr("__name__"))));
 }
@@ -90,7 +94,8 @@ physics::Environment environment(const std::string& name, const py::dict& settin
   return environment(physics::environment_preset(name, "env"), settings, source);
 }
 
-physics::Environment environment(const physics::Environment& base, const py::dict& settings, const std::string& source) {
+physics::Environment environment(const physics::Environment& base, const py::dict& settings,
+                                 const std::string& source) {
   physics::Environment env = base;
   const std::string where = source + ": environment";  // "evovox.evaluate: environment: gravity: ..."
   task::environment_keys().apply(settings_table(settings, where), env,

@@ -6,7 +6,7 @@
 
 namespace evovox::app {
 
-physics::SceneDef blob110_scene();  // bench/blob110.vxa: 110 voxels, 50 Hz, collisions on
+physics::SceneDef blob110_scene();    // bench/blob110.vxa: 110 voxels, 50 Hz, collisions on
 physics::SceneDef cube_scene(int n);  // n x n x n of blob110's active material, same settings
 // blob110 in an environment preset (docs/model.md §3): ground (air) or water. The pair measures
 // the fluid stage's cost on one scene (docs/fluid.md).

@@ -67,7 +67,8 @@ develop::Robot paper_robot() {
 void paper_evaluation(const develop::Robot& robot, double seconds) {
   task::TaskConfig cfg;
   cfg.duration = seconds;
-  std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(), seconds);
+  std::printf("\none paper evaluation: seed-77 robot (%zu voxels) + box, %.1f simulated s\n", robot.cells.size(),
+              seconds);
   for (const char* env : {"ground", "water"}) {
     const task::EvaluationResult r = task::evaluate(robot, physics::environment_preset(env), cfg);
     std::printf("  %-7s %8.2f s wall (%ld steps, fitness %.4f%s)\n", env, r.wall_s, r.steps, r.fitness,
@@ -94,10 +95,10 @@ void engine_memory(int n) {
     std::printf("\nengine memory: not measurable in this build (its allocator does not report to mallinfo2)\n");
     return;
   }
-  std::printf("\nengine memory, a %d^3 cube (%d voxels, %d links): Model %.0f KiB, State %.0f KiB, "
-              "%.0f bytes per voxel\n",
-              n, model->n_voxels, model->n_links(), model_b / 1024, state_b / 1024,
-              (model_b + state_b) / model->n_voxels);
+  std::printf(
+      "\nengine memory, a %d^3 cube (%d voxels, %d links): Model %.0f KiB, State %.0f KiB, "
+      "%.0f bytes per voxel\n",
+      n, model->n_voxels, model->n_links(), model_b / 1024, state_b / 1024, (model_b + state_b) / model->n_voxels);
 }
 
 void run_bench(const BenchOptions& opt) {
@@ -121,7 +122,8 @@ void run_bench(const BenchOptions& opt) {
   task::TaskConfig paper;
   paper.duration = opt.paper_seconds;
   for (const char* env : {"ground", "water"})
-    if (opt.paper_seconds > 0) task::check_evaluation(robot, physics::environment_preset(env), paper, opt.limits, "bench: the paper evaluation");
+    if (opt.paper_seconds > 0)
+      task::check_evaluation(robot, physics::environment_preset(env), paper, opt.limits, "bench: the paper evaluation");
   std::printf("%-14s %8s %10s %14s %14s\n", "scene", "voxels", "steps", "best Mvox-st/s", "median");
   double ground = 0, water = 0;  // best rates of blob110 in the two presets
   for (const auto& s : scenes) {
@@ -132,9 +134,10 @@ void run_bench(const BenchOptions& opt) {
     if (std::string_view(s.name) == "blob110-water") water = r.best;
   }
   std::printf("blob110 in water vs on ground: %+.1f %% time per voxel-step\n", (ground / water - 1) * 100);
-  std::printf("(one thread, %.2f simulated s per repetition, best of %d; against Voxelyze: measure side by side, "
-              "bench/results.md)\n",
-              opt.seconds, opt.repeats);
+  std::printf(
+      "(one thread, %.2f simulated s per repetition, best of %d; against Voxelyze: measure side by side, "
+      "bench/results.md)\n",
+      opt.seconds, opt.repeats);
   engine_memory(11);
   if (opt.paper_seconds > 0) paper_evaluation(robot, opt.paper_seconds);
 }
@@ -145,8 +148,7 @@ void add_bench_command(CLI::App& app) {
   auto opt = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the standard scenes on one thread");
   cmd->add_option("--seconds", opt->seconds, "Simulated seconds per repetition")->check(finite_positive());
-  cmd->add_option("--repeats", opt->repeats, "Repetitions per scene (the best is reported)")
-      ->check(CLI::Range(1, 100));
+  cmd->add_option("--repeats", opt->repeats, "Repetitions per scene (the best is reported)")->check(CLI::Range(1, 100));
   cmd->add_option("--paper-seconds", opt->paper_seconds,
                   "Simulated seconds of the paper evaluation (robot + box, ground and water); 0 skips it")
       ->check(finite_non_negative());

@@ -41,7 +41,7 @@ struct DevelopOptions {
   bool trace = false;
   bool first = false;
   int stats = 0;
-  std::string encoding;  // --encoding: develop.encoding
+  std::string encoding;                    // --encoding: develop.encoding
   std::vector<std::string> evaluate_envs;  // --evaluate: score the robot in these environments
   ConfigOptions config;
 };
@@ -61,7 +61,8 @@ experiment::ExperimentConfig develop_config(const DevelopOptions& o) {
   if (!o.evaluate_envs.empty()) used.insert(used.end(), {"environment.", "task."});
   check_sets_used(o.config, used, "develop",
                   o.evaluate_envs.empty() ? "environment.* and task.* only with --evaluate" : "it evolves nothing");
-  for (const std::string& env : o.evaluate_envs) experiment::config_environment(config, env, "--evaluate");  // before any work
+  for (const std::string& env : o.evaluate_envs)
+    experiment::config_environment(config, env, "--evaluate");  // before any work
   return config;
 }
 
@@ -146,8 +147,8 @@ Developed paint_genome(const DevelopOptions& o, const develop::DevelopConfig& co
     std::printf("genome: seed %llu, cppn genome %d of the seed's stream (%d invalid before it)\n",
                 static_cast<unsigned long long>(*o.seed), r.attempts, r.attempts - 1);
   }
-  const develop::Body painted = develop::paint_cppn(develop::cppn_genome_from_genes(d.genes, "genome"),
-                                                    config.design_size);
+  const develop::Body painted =
+      develop::paint_cppn(develop::cppn_genome_from_genes(d.genes, "genome"), config.design_size);
   d.body = develop::largest_component(painted);
   print_counts(d.body);
   std::printf("painted %zu of %d cells; kept the largest piece\n", painted.cells.size(),
@@ -197,8 +198,7 @@ void run_develop(const DevelopOptions& o) {
   }
   for (const std::string& env : o.evaluate_envs) {
     const task::EvaluationResult r =
-        task::evaluate(robot, experiment::config_environment(config, env, "--evaluate"),
-                       config.task);
+        task::evaluate(robot, experiment::config_environment(config, env, "--evaluate"), config.task);
     std::printf("%s\n", task::result_text(r).c_str());
   }
 }
@@ -207,8 +207,8 @@ void run_develop(const DevelopOptions& o) {
 
 void add_develop_command(CLI::App& app) {
   auto options = std::make_shared<DevelopOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "develop", "Grow the body of a genome (docs/model.md §4) and write it as a robot file or VXA");
+  CLI::App* cmd =
+      app.add_subcommand("develop", "Grow the body of a genome (docs/model.md §4) and write it as a robot file or VXA");
   auto* genome = cmd->add_option("--genome", options->genome_path,
                                  "genome file: {\"encoding\": \"developmental\" or \"cppn\", \"weights\": [245 or "
                                  "157 numbers in [-1, 1]]}");
@@ -228,8 +228,7 @@ void add_develop_command(CLI::App& app) {
                   "ground,water (a preset, or with --config one of its)")
       ->delimiter(',');
   cmd->add_flag("--trace", options->trace, "print the body size after every step");
-  cmd->add_flag("--first", options->first,
-                "with --seed: grow the seed's first genome even if its body is invalid");
+  cmd->add_flag("--first", options->first, "with --seed: grow the seed's first genome even if its body is invalid");
   cmd->add_option("--stats", options->stats,
                   "print size and material statistics of the first genomes of N seeds "
                   "(from --seed, default 1)")

@@ -167,8 +167,7 @@ int run_evaluate(const EvaluateOptions& o) {
     report::find_ffmpeg();  // before simulating: a missing ffmpeg is an error at once
   }
   std::vector<physics::Environment> envs;
-  for (const std::string& name : o.envs)
-    envs.push_back(experiment::config_environment(setup, name, "--env"));
+  for (const std::string& name : o.envs) envs.push_back(experiment::config_environment(setup, name, "--env"));
   for (const physics::Environment& env : envs) check_before_work(o, robot, config, env);
 
   if (!o.json) {
@@ -218,8 +217,7 @@ void add_evaluate_command(CLI::App& app) {
                   "scenario: paper (default), multi-target (the paper's Fig. 12) or a .toml file; given, a run's "
                   "robot file is not scored under its run's config");
   cmd->add_flag("--json", options->json, "print one JSON object per environment");
-  cmd->add_option("--record", options->record_path,
-                  "write the trajectory of every voxel (JSON, for the viewer)");
+  cmd->add_option("--record", options->record_path, "write the trajectory of every voxel (JSON, for the viewer)");
   cmd->add_option("--frame-rate", options->frame_rate, "frames per simulated second in --record (default 60)")
       ->check(finite_positive());
   cmd->add_option("--video", options->video_path,

@@ -81,8 +81,9 @@ void run_evolve(const EvolveOptions& o) {
 void add_evolve_command(CLI::App& app) {
   auto options = std::make_shared<EvolveOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evolve", "Evolve robots with Age-Fitness Pareto Optimization (docs/model.md §6); no arguments: the quick "
-                "experiment into results/quick");
+      "evolve",
+      "Evolve robots with Age-Fitness Pareto Optimization (docs/model.md §6); no arguments: the quick "
+      "experiment into results/quick");
   add_config_options(cmd, options->config, "experiment file (TOML); default configs/quick.toml");
   cmd->add_option("--runs", options->runs, "runs per condition (the same as --set experiment.runs=R)")
       ->check(positive_integer());

@@ -18,9 +18,11 @@ void add_report_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "Figures and a self-contained report.html for a results folder");
   cmd->add_option("DIR", *dir, "results folder written by `evovox evolve`")->required();
   cmd->add_option("--replay", options->replays,
-                  "trajectory file (evovox evaluate ROBOT --env E --record FILE) to replay in 3D in report.html as well; repeatable");
+                  "trajectory file (evovox evaluate ROBOT --env E --record FILE) to replay in 3D in report.html as "
+                  "well; repeatable");
   cmd->add_option("--three", options->three,
-                  "three.module.min.js to inline for the replay (default: viewer/node_modules/three/build/, after `npm ci` in viewer/)");
+                  "three.module.min.js to inline for the replay (default: viewer/node_modules/three/build/, after `npm "
+                  "ci` in viewer/)");
   cmd->add_flag("--no-replays", *no_replays,
                 "do not record the final best robots (no trajectories, path figures, frame renders or their replays)");
   cmd->add_option("--multi-target-duration", options->multi_target_duration,

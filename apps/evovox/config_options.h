@@ -11,8 +11,8 @@
 namespace evovox::app {
 
 struct ConfigOptions {
-  std::string config;              // --config; "" for none
-  std::vector<std::string> sets;   // --set, in order
+  std::string config;             // --config; "" for none
+  std::vector<std::string> sets;  // --set, in order
 };
 
 // Adds --config (described by `config_help`) and --set to `cmd`.

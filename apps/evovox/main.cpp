@@ -43,11 +43,16 @@ int report(const char* what, const std::exception& e, bool quiet, int code) {
 // is an output that cannot be written, not a bug: the std::filesystem calls that throw are the
 // ones on the results folders and outputs (the readers report their files as InputError).
 bool refused_by_file_system(const std::filesystem::filesystem_error& e) {
-  static const std::errc refusals[] = {std::errc::filename_too_long, std::errc::permission_denied,
-                                       std::errc::operation_not_permitted, std::errc::read_only_file_system,
-                                       std::errc::no_space_on_device, std::errc::not_a_directory,
-                                       std::errc::too_many_symbolic_link_levels, std::errc::is_a_directory,
-                                       std::errc::file_exists, std::errc::io_error};
+  static const std::errc refusals[] = {std::errc::filename_too_long,
+                                       std::errc::permission_denied,
+                                       std::errc::operation_not_permitted,
+                                       std::errc::read_only_file_system,
+                                       std::errc::no_space_on_device,
+                                       std::errc::not_a_directory,
+                                       std::errc::too_many_symbolic_link_levels,
+                                       std::errc::is_a_directory,
+                                       std::errc::file_exists,
+                                       std::errc::io_error};
   for (const std::errc r : refusals)
     if (e.code() == r) return true;
   return e.code().value() == EDQUOT;

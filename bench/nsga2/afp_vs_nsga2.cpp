@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
   std::vector<double> afp_hv, nsga_hv;
   for (int seed = 1; seed <= seeds; ++seed) {
     const BenchmarkProblem problem(kVariables, 2, zdt1);
-    const auto history = evovox::evolve::testing::run_afp(problem, kAfpPopulation, generations,
-                                                          static_cast<std::uint64_t>(seed));
+    const auto history =
+        evovox::evolve::testing::run_afp(problem, kAfpPopulation, generations, static_cast<std::uint64_t>(seed));
     const int afp_evals = problem.evaluations / 2;  // each evaluation computes both objectives
     afp_hv.push_back(zdt1_hypervolume(history.back()));
 

@@ -35,21 +35,22 @@ std::string isa_text() {
   // The extensions that change which instructions the engine's loops compile to.
   const char* const present[] = {
 #if defined(__SSE4_2__)
-      " sse4.2",
+    " sse4.2",
 #endif
 #if defined(__AVX2__)
-      " avx2",
+    " avx2",
 #endif
 #if defined(__FMA__)
-      " fma",
+    " fma",
 #endif
 #if defined(__AVX512F__)
-      " avx512f",
+    " avx512f",
 #endif
 #if defined(__ARM_NEON)
-      " neon",
+    " neon",
 #endif
-      ""};
+    ""
+  };
   for (const char* p : present) text += p;
   return text;
 }

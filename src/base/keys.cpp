@@ -45,7 +45,8 @@ std::string node_text(const toml::node& n) {
 }
 
 void fail_key(const Site& site, const std::string& expected, const std::string& got) {
-  throw InputError((site.where.empty() ? "" : site.where + ": ") + site.key + ": expected " + expected + ", got " + got);
+  throw InputError((site.where.empty() ? "" : site.where + ": ") + site.key + ": expected " + expected + ", got " +
+                   got);
 }
 
 std::string join(const std::vector<std::string>& items, const std::string& sep) {
@@ -99,8 +100,10 @@ std::vector<std::string> read_string_list(const toml::node& n, const std::vector
   for (const toml::node& e : *n.as_array()) {
     if (!e.is_string()) fail_key(site, expected, "an item that is " + describe(e));
     const std::string v = e.as_string()->get();
-    if (std::find(choices.begin(), choices.end(), v) == choices.end()) fail_key(site, expected, "the item " + toml_string(v));
-    if (!size && std::find(items.begin(), items.end(), v) != items.end()) fail_key(site, expected, toml_string(v) + " twice");
+    if (std::find(choices.begin(), choices.end(), v) == choices.end())
+      fail_key(site, expected, "the item " + toml_string(v));
+    if (!size && std::find(items.begin(), items.end(), v) != items.end())
+      fail_key(site, expected, toml_string(v) + " twice");
     items.push_back(v);
   }
   if (size ? items.size() != size : items.empty()) fail_key(site, expected, std::to_string(items.size()) + " items");
@@ -114,7 +117,8 @@ std::string section_of(const std::string& key) {
 
 bool has_section(const std::vector<std::string>& names, const std::string& section) {
   for (const std::string& n : names) {
-    if (n.size() > section.size() && n.compare(0, section.size(), section) == 0 && n[section.size()] == '.') return true;
+    if (n.size() > section.size() && n.compare(0, section.size(), section) == 0 && n[section.size()] == '.')
+      return true;
   }
   return false;
 }

@@ -82,11 +82,11 @@ Config& unconst(const Config& c) {
 }
 
 template <class Config, class T>
-Key<Config> int_key(std::string name, std::function<T&(Config&)> ref, long long lo, long long hi,
-                    std::string doc, std::string range = "") {
-  Key<Config> k{std::move(name), "integer",
-                range.empty() ? "from " + std::to_string(lo) + " to " + std::to_string(hi) : range,
-                std::move(doc), {}, {}};
+Key<Config> int_key(std::string name, std::function<T&(Config&)> ref, long long lo, long long hi, std::string doc,
+                    std::string range = "") {
+  Key<Config> k{
+      std::move(name), "integer", range.empty() ? "from " + std::to_string(lo) + " to " + std::to_string(hi) : range,
+      std::move(doc),  {},        {}};
   const std::string expected = "an integer " + k.range;
   k.set = [ref, lo, hi, expected](Config& c, const toml::node& n, const Site& site) {
     if (!n.is_integer()) fail_key(site, expected, describe(n));
@@ -116,8 +116,12 @@ template <class Config, class Array>
 Key<Config> numbers_key(std::string name, std::function<Array&(Config&)> ref, Bounds b, std::string doc,
                         bool integers = false) {
   const std::size_t size = std::tuple_size_v<Array>;
-  Key<Config> k{std::move(name), std::to_string(size) + (integers ? " integers" : " numbers"),
-                "each " + b.text(), std::move(doc), {}, {}};
+  Key<Config> k{std::move(name),
+                std::to_string(size) + (integers ? " integers" : " numbers"),
+                "each " + b.text(),
+                std::move(doc),
+                {},
+                {}};
   const std::string expected = "an array of " + k.type + ", " + k.range;
   k.set = [ref, b, expected, integers](Config& c, const toml::node& n, const Site& site) {
     const toml::array* a = n.as_array();
@@ -132,7 +136,8 @@ Key<Config> numbers_key(std::string name, std::function<Array&(Config&)> ref, Bo
   };
   k.get = [ref, integers](const Config& c) {
     std::vector<std::string> items;
-    for (auto v : ref(unconst(c))) items.push_back(integers ? std::to_string(static_cast<long long>(v)) : toml_double(v));
+    for (auto v : ref(unconst(c)))
+      items.push_back(integers ? std::to_string(static_cast<long long>(v)) : toml_double(v));
     return bracketed(items);
   };
   return k;
@@ -178,10 +183,10 @@ Key<Config> choice_key(std::string name, std::vector<std::string> choices,
 // One of an enum's names (base/name_table.h): the table reads, writes and lists them.
 template <class Config, class Enum, std::size_t N>
 Key<Config> enum_key(std::string name, const NameTable<Enum, N>& table,
-                     std::type_identity_t<std::function<Enum&(Config&)>> ref,
-                     std::string doc) {
+                     std::type_identity_t<std::function<Enum&(Config&)>> ref, std::string doc) {
   return choice_key<Config>(
-      std::move(name), table.list(), [table, ref](Config& c, const std::string& v) { ref(c) = table.parse(v, table.what); },
+      std::move(name), table.list(),
+      [table, ref](Config& c, const std::string& v) { ref(c) = table.parse(v, table.what); },
       [table, ref](const Config& c) { return std::string(table.name(ref(unconst(c)))); }, std::move(doc));
 }
 
@@ -194,11 +199,14 @@ template <class Config>
 Key<Config> list_key(std::string name, std::vector<std::string> choices, std::size_t size,
                      std::function<void(Config&, const std::vector<std::string>&)> assign,
                      std::function<std::vector<std::string>(const Config&)> read, std::string doc) {
-  Key<Config> k{std::move(name), "list of strings",
+  Key<Config> k{std::move(name),
+                "list of strings",
                 (size ? "exactly " + std::to_string(size) + " of " : "one or more distinct of ") + quoted_list(choices),
-                std::move(doc), {}, {}, true};
-  k.set = [choices, size, assign, expected = "a list of " + k.range](
-              Config& c, const toml::node& n, const Site& site) {
+                std::move(doc),
+                {},
+                {},
+                true};
+  k.set = [choices, size, assign, expected = "a list of " + k.range](Config& c, const toml::node& n, const Site& site) {
     assign(c, read_string_list(n, choices, size, site, expected));
   };
   k.get = [read](const Config& c) { return list_text(read(c)); };

@@ -64,22 +64,22 @@ develop::Robot make_robot(const Body& body, const std::vector<double>& genes, do
 
 develop::Robot make_robot(const Body& body, const Genome* genome, double voxel_size,
                           std::vector<RobotMaterial> palette) {
-  const std::vector<double> genes = genome ? std::vector<double>(genome->begin(), genome->end()) : std::vector<double>{};
+  const std::vector<double> genes =
+      genome ? std::vector<double>(genome->begin(), genome->end()) : std::vector<double>{};
   return make_robot(body, genes, voxel_size, std::move(palette));
 }
 
 Body body_of(const develop::Robot& robot) {
   const auto& d = robot.design_space;
   if (d[0] != d[1] || d[1] != d[2]) {
-    throw InputError("robot: \"design_space\" must be a cube for development, got [" +
-                         std::to_string(d[0]) + ", " + std::to_string(d[1]) + ", " +
-                         std::to_string(d[2]) + "]");
+    throw InputError("robot: \"design_space\" must be a cube for development, got [" + std::to_string(d[0]) + ", " +
+                     std::to_string(d[1]) + ", " + std::to_string(d[2]) + "]");
   }
   Body body{d[0], robot.cells};
   for (const develop::RobotCell& c : body.cells) {
     if (c.material < 0 || c.material >= kMaterialCount) {
       throw InputError("robot: material " + std::to_string(c.material) +
-                           " is not one of the four development materials (0..3)");
+                       " is not one of the four development materials (0..3)");
     }
   }
   develop::sort_cells(body.cells, robot.design_space);

@@ -29,8 +29,7 @@ void validate(const DevelopConfig& c) {
   }
   for (int i = 0; i < 4; ++i) {
     if (c.material_bits[i] < 0 || c.material_bits[i] >= kMaterialCount) {
-      bad("material_bits[" + std::to_string(i) + "]", "a material 0..3",
-          std::to_string(c.material_bits[i]));
+      bad("material_bits[" + std::to_string(i) + "]", "a material 0..3", std::to_string(c.material_bits[i]));
     }
   }
 }

@@ -80,23 +80,22 @@ inline constexpr std::array<int, 4> kPaperMaterialBits = {kFat, kBone, kSoftMusc
 struct DevelopConfig {
   Encoding encoding = Encoding::Developmental;  // the settings below but design_size and
                                                 // max_attempts are the growth's only
-  int design_size = 11;   // cells per side of the cubic design space; odd, seed at the centre
-  int steps = 100;        // N_dev: synchronous development steps; input t = n / steps, n = 0..steps-1
-  int max_voxels = 1331;  // cap: additions beyond it are skipped
+  int design_size = 11;                         // cells per side of the cubic design space; odd, seed at the centre
+  int steps = 100;         // N_dev: synchronous development steps; input t = n / steps, n = 0..steps-1
+  int max_voxels = 1331;   // cap: additions beyond it are skipped
   double threshold = 0.5;  // an output's bit is 1 if the output exceeds this [reading]
-  Neighbourhood neighbourhood = Neighbourhood::Moore26;  // morphogen neighbourhood [reading]
-  PositionInput position_input = PositionInput::Centred;  // x, y, z inputs [reading]
+  Neighbourhood neighbourhood = Neighbourhood::Moore26;          // morphogen neighbourhood [reading]
+  PositionInput position_input = PositionInput::Centred;         // x, y, z inputs [reading]
   MorphogenDivisor morphogen_divisor = MorphogenDivisor::Cells;  // [reading]
   MaterialUpdate materials = MaterialUpdate::EveryStep;          // [reading]
   Removals removals = Removals::OneByOne;                        // [reading]
   BiasUnits bias_units = BiasUnits::InputAndHidden;              // [reading]
-  std::array<Action, 8> actions = kPaperActions;          // action table [reading]
-  std::array<int, 4> material_bits = kPaperMaterialBits;  // (m1, m2) -> material [reading]
+  std::array<Action, 8> actions = kPaperActions;                 // action table [reading]
+  std::array<int, 4> material_bits = kPaperMaterialBits;         // (m1, m2) -> material [reading]
   int max_attempts = 1000;  // §4.5: random genomes tried for a valid body before giving up
 };
 
 // Throws InputError naming the setting ("develop.<name>") when a value is out of range.
 void validate(const DevelopConfig& config);
-
 
 }  // namespace evovox::develop

@@ -14,10 +14,10 @@
 
 namespace evovox::develop {
 
-inline constexpr int kCppnInputs = 4;  // x, y, z, d (without the bias)
-inline constexpr int kCppnHidden = 8;  // nodes per hidden layer
+inline constexpr int kCppnInputs = 4;                    // x, y, z, d (without the bias)
+inline constexpr int kCppnHidden = 8;                    // nodes per hidden layer
 inline constexpr int kCppnOutputs = 1 + kMaterialCount;  // presence, then one score per material
-inline constexpr int kCppnLayers = 3;  // hidden 1, hidden 2, outputs
+inline constexpr int kCppnLayers = 3;                    // hidden 1, hidden 2, outputs
 
 enum CppnInput : int { kCppnX = 0, kCppnY, kCppnZ, kCppnD, kCppnBias };
 inline constexpr int kCppnPresence = 0;  // output index; material m is output 1 + m

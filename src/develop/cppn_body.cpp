@@ -18,8 +18,6 @@ Body paint_cppn(const CppnGenome& genome, int design_size) {
   return body;
 }
 
-Body cppn_body(const CppnGenome& genome, int design_size) {
-  return largest_component(paint_cppn(genome, design_size));
-}
+Body cppn_body(const CppnGenome& genome, int design_size) { return largest_component(paint_cppn(genome, design_size)); }
 
 }  // namespace evovox::develop

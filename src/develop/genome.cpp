@@ -30,14 +30,14 @@ Genome random_genome(std::uint64_t seed) {
 
 void check_weights(const std::vector<double>& weights, int count, const std::string& source) {
   if (weights.size() != static_cast<std::size_t>(count)) {
-    throw InputError(source + ": \"weights\" has " + std::to_string(weights.size()) +
-                         " values, expected " + std::to_string(count));
+    throw InputError(source + ": \"weights\" has " + std::to_string(weights.size()) + " values, expected " +
+                     std::to_string(count));
   }
   for (int i = 0; i < count; ++i) {
     const double w = weights[i];
     if (!std::isfinite(w) || w < -1.0 || w > 1.0) {
-      throw InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " +
-                           format_weight(w) + ", expected a number in [-1, 1]");
+      throw InputError(source + ": \"weights\"[" + std::to_string(i) + "] is " + format_weight(w) +
+                       ", expected a number in [-1, 1]");
     }
   }
 }

@@ -14,8 +14,8 @@ namespace evovox::develop {
 inline constexpr int kInputs = 6;   // network inputs, without the bias
 inline constexpr int kHidden = 20;  // hidden ReLU units, without the bias
 inline constexpr int kOutputs = 5;
-inline constexpr int kHiddenFanIn = kInputs + 1;   // 7
-inline constexpr int kOutputFanIn = kHidden + 1;   // 21
+inline constexpr int kHiddenFanIn = kInputs + 1;                                      // 7
+inline constexpr int kOutputFanIn = kHidden + 1;                                      // 21
 inline constexpr int kGenomeSize = kHidden * kHiddenFanIn + kOutputs * kOutputFanIn;  // 245
 
 // Input and output positions, for readable hand-set genomes.

@@ -12,11 +12,9 @@ int checked_design_size(const DevelopConfig& config) {
 }
 }  // namespace
 
-Grower::Grower(const DevelopConfig& config)
-    : config_(config), lattice_(checked_design_size(config)) {
+Grower::Grower(const DevelopConfig& config) : config_(config), lattice_(checked_design_size(config)) {
   for (int i = 0; i < config_.design_size; ++i) position_.push_back(position_input(i, config_));
-  const std::size_t cells = static_cast<std::size_t>(config_.design_size) * config_.design_size *
-                            config_.design_size;
+  const std::size_t cells = static_cast<std::size_t>(config_.design_size) * config_.design_size * config_.design_size;
   voxels_.reserve(cells);
   decisions_.reserve(cells);
   removed_.reserve(cells);

@@ -95,8 +95,7 @@ int Lattice::flood(int start, int blocked, int targets) const {
 
 namespace {
 // Starts a fresh flood-fill generation; on the (rare) wrap of the counter, clears the marks.
-std::uint32_t next_stamp(std::uint32_t& stamp, std::vector<std::uint32_t>& seen,
-                         std::vector<std::uint32_t>& target) {
+std::uint32_t next_stamp(std::uint32_t& stamp, std::vector<std::uint32_t>& seen, std::vector<std::uint32_t>& target) {
   if (++stamp == 0) {
     std::fill(seen.begin(), seen.end(), 0);
     std::fill(target.begin(), target.end(), 0);

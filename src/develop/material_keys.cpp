@@ -10,7 +10,8 @@ using R = RobotMaterial;
 std::vector<Key<M>> build_material_keys() {
   const auto field = [](double M::*f) { return [f](M& m) -> double& { return m.*f; }; };
   return {
-      string_key<M>("name", [](M& m) -> std::string& { return m.name; }, "the material's name"),
+      string_key<M>(
+          "name", [](M& m) -> std::string& { return m.name; }, "the material's name"),
       num_key<M>("youngs_modulus", field(&M::youngs_modulus), positive(), "Pa"),
       num_key<M>("density", field(&M::density), positive(), "kg/m^3"),
       num_key<M>("poisson_ratio", field(&M::poisson_ratio), closed(0, 0),
@@ -18,8 +19,9 @@ std::vector<Key<M>> build_material_keys() {
       num_key<M>("cte", field(&M::cte), finite(), "1/degC, thermal expansion"),
       num_key<M>("mu_static", field(&M::mu_static), non_negative(), "static friction"),
       num_key<M>("mu_kinetic", field(&M::mu_kinetic), non_negative(), "kinetic friction"),
-      numbers_key<M, std::array<float, 4>>("rgba", [](M& m) -> std::array<float, 4>& { return m.rgba; },
-                                           closed(0, 1), "the colour, red, green, blue, alpha"),
+      numbers_key<M, std::array<float, 4>>(
+          "rgba", [](M& m) -> std::array<float, 4>& { return m.rgba; }, closed(0, 1),
+          "the colour, red, green, blue, alpha"),
   };
 }
 
@@ -34,12 +36,14 @@ Key<R> as_robot_key(const Key<M>& k) {
 std::vector<Key<R>> build_robot_material_keys() {
   std::vector<Key<R>> k;
   for (const Key<M>& key : material_keys().keys()) k.push_back(as_robot_key(key));
-  k.push_back(bool_key<R>("actuated", [](R& m) -> bool& { return m.actuated; }, "a muscle: its temperature oscillates"));
-  k.push_back(num_key<R>("amplitude", [](R& m) -> double& { return m.amplitude; }, non_negative(),
-                         "degC, actuation amplitude"));
+  k.push_back(bool_key<R>(
+      "actuated", [](R& m) -> bool& { return m.actuated; }, "a muscle: its temperature oscillates"));
+  k.push_back(num_key<R>(
+      "amplitude", [](R& m) -> double& { return m.amplitude; }, non_negative(), "degC, actuation amplitude"));
   // > 0 as a config sets it (muscles only); a passive material's period is 0 and only hashed.
-  k.push_back(num_key<R>("period", [](R& m) -> double& { return m.period; }, positive(),
-                         "s, actuation period (the same for every muscle)"));
+  k.push_back(num_key<R>(
+      "period", [](R& m) -> double& { return m.period; }, positive(),
+      "s, actuation period (the same for every muscle)"));
   return k;
 }
 

@@ -12,9 +12,7 @@ namespace evovox::develop {
 enum Material : int { kHardMuscle = 0, kSoftMuscle = 1, kBone = 2, kFat = 3 };
 inline constexpr int kMaterialCount = 4;
 
-inline constexpr bool is_muscle(int material) {
-  return material == kHardMuscle || material == kSoftMuscle;
-}
+inline constexpr bool is_muscle(int material) { return material == kHardMuscle || material == kSoftMuscle; }
 
 // Each of the four, spelled once: its name in robot files and figures, its config key and results
 // column word, its colour (the paper's) and its stiffness and density (docs/model.md §3).

@@ -25,8 +25,7 @@ std::uint64_t pack16(int value) { return static_cast<std::uint64_t>(value) & 0xf
 std::uint64_t body_hash(const std::vector<RobotCell>& sorted_cells) {
   std::uint64_t h = mix64(0xcbf29ce484222325ULL ^ sorted_cells.size());
   for (const RobotCell& c : sorted_cells) {
-    const std::uint64_t word =
-        pack16(c.x) | pack16(c.y) << 16 | pack16(c.z) << 32 | pack16(c.material) << 48;
+    const std::uint64_t word = pack16(c.x) | pack16(c.y) << 16 | pack16(c.z) << 32 | pack16(c.material) << 48;
     h = mix64(h ^ word);
   }
   return h;

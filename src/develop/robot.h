@@ -23,17 +23,17 @@ struct RobotCell {
 // plus how the robot actuates it. Its fields' keys are one table (develop/material_keys.h).
 struct RobotMaterial : physics::Material {
   bool actuated = false;
-  double amplitude = 0.0;       // degC, actuation amplitude (actuated materials)
-  double period = 0.0;          // s, actuation period (actuated materials)
+  double amplitude = 0.0;  // degC, actuation amplitude (actuated materials)
+  double period = 0.0;     // s, actuation period (actuated materials)
   friend bool operator==(const RobotMaterial&, const RobotMaterial&) = default;
 };
 
 struct Robot {
-  double voxel_size = 0.01;                    // m
+  double voxel_size = 0.01;  // m
   std::array<int, 3> design_space = {11, 11, 11};
   std::vector<RobotMaterial> palette;
-  std::vector<RobotCell> cells;                // sorted by cell_order()
-  std::vector<double> genome;                  // empty when the robot was not grown
+  std::vector<RobotCell> cells;  // sorted by cell_order()
+  std::vector<double> genome;    // empty when the robot was not grown
   friend bool operator==(const Robot&, const Robot&) = default;
 };
 

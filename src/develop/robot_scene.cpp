@@ -21,9 +21,8 @@ physics::SceneDef robot_scene(const develop::Robot& robot, const RobotSceneOptio
     scene.materials.push_back(material);
     if (!m.actuated) continue;
     if (period != 0.0 && m.period != period) {
-      throw InputError("robot: palette material \"" + m.name + "\" has period " +
-                           std::to_string(m.period) + " s; a scene has one actuation period (" +
-                           std::to_string(period) + " s)");
+      throw InputError("robot: palette material \"" + m.name + "\" has period " + std::to_string(m.period) +
+                       " s; a scene has one actuation period (" + std::to_string(period) + " s)");
     }
     period = m.period;
   }

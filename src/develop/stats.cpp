@@ -27,8 +27,7 @@ double RandomGenomeStats::mean_size() const {
   return std::accumulate(sizes.begin(), sizes.end(), 0.0) / genomes();
 }
 
-RandomGenomeStats random_genome_stats(std::uint64_t first_seed, int count,
-                                      const DevelopConfig& config) {
+RandomGenomeStats random_genome_stats(std::uint64_t first_seed, int count, const DevelopConfig& config) {
   RandomGenomeStats stats;
   stats.first_seed = first_seed;
   stats.steps = config.steps;
@@ -61,21 +60,20 @@ std::string format_stats(const RandomGenomeStats& s) {
   };
   const int n = s.genomes();
   const auto percent = [n](long k) { return n > 0 ? 100.0 * k / n : 0.0; };
-  add("Random genomes: %d (the first genome of seeds %llu..%llu)\n\n", n,
-      static_cast<unsigned long long>(s.first_seed),
+  add("Random genomes: %d (the first genome of seeds %llu..%llu)\n\n", n, static_cast<unsigned long long>(s.first_seed),
       static_cast<unsigned long long>(s.first_seed + n - 1));
 
   add("| voxels | min | p10 | p25 | median | p75 | p90 | max | mean |\n");
   add("|---|---|---|---|---|---|---|---|---|\n");
-  add("| per body | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.1f |\n\n",
-      s.size_quantile(0.0), s.size_quantile(0.1), s.size_quantile(0.25), s.size_quantile(0.5),
-      s.size_quantile(0.75), s.size_quantile(0.9), s.size_quantile(1.0), s.mean_size());
+  add("| per body | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.0f | %.1f |\n\n", s.size_quantile(0.0),
+      s.size_quantile(0.1), s.size_quantile(0.25), s.size_quantile(0.5), s.size_quantile(0.75), s.size_quantile(0.9),
+      s.size_quantile(1.0), s.mean_size());
 
   const int edges[] = {1, 2, 11, 51, 101, 201, 501, 1001, 1331, 1332};
   add("| body size | bodies | share |\n|---|---|---|\n");
   for (int b = 0; b + 1 < static_cast<int>(std::size(edges)); ++b) {
-    const long k = std::count_if(s.sizes.begin(), s.sizes.end(),
-                                 [&](int v) { return v >= edges[b] && v < edges[b + 1]; });
+    const long k =
+        std::count_if(s.sizes.begin(), s.sizes.end(), [&](int v) { return v >= edges[b] && v < edges[b + 1]; });
     if (edges[b + 1] - edges[b] == 1) {
       add("| %d | %ld | %.1f %% |\n", edges[b], k, percent(k));
     } else {
@@ -86,8 +84,8 @@ std::string format_stats(const RandomGenomeStats& s) {
   const long total = std::accumulate(s.voxels_per_material.begin(), s.voxels_per_material.end(), 0L);
   add("\n| material | share of all voxels | mean share per body |\n|---|---|---|\n");
   for (int m = 0; m < 4; ++m) {
-    add("| %s | %.1f %% | %.1f %% |\n", material_name(m),
-        total > 0 ? 100.0 * s.voxels_per_material[m] / total : 0.0, 100.0 * s.mean_share[m]);
+    add("| %s | %.1f %% | %.1f %% |\n", material_name(m), total > 0 ? 100.0 * s.voxels_per_material[m] / total : 0.0,
+        100.0 * s.mean_share[m]);
   }
 
   const long no_change = std::count(s.settled_at.begin(), s.settled_at.end(), 0);
@@ -102,11 +100,10 @@ std::string format_stats(const RandomGenomeStats& s) {
   if (!valid_sizes.empty()) {
     add("\nValid bodies only (%zu): voxels median %d, mean %.1f, max %d.\n", valid_sizes.size(),
         valid_sizes[valid_sizes.size() / 2],
-        std::accumulate(valid_sizes.begin(), valid_sizes.end(), 0.0) / valid_sizes.size(),
-        valid_sizes.back());
+        std::accumulate(valid_sizes.begin(), valid_sizes.end(), 0.0) / valid_sizes.size(), valid_sizes.back());
   }
-  add("Invalid bodies: %d of %d (%.1f %%): %d without a muscle voxel, %d split.\n",
-      s.no_muscle + s.disconnected, n, 100.0 * s.invalid_share(), s.no_muscle, s.disconnected);
+  add("Invalid bodies: %d of %d (%.1f %%): %d without a muscle voxel, %d split.\n", s.no_muscle + s.disconnected, n,
+      100.0 * s.invalid_share(), s.no_muscle, s.disconnected);
   add("Growth settled (last change) at step: median %d; %ld bodies never changed the seed, "
       "%ld still changed in the last step.\n",
       settled.empty() ? 0 : settled[settled.size() / 2], no_change, still);

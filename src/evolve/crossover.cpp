@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <stdexcept>
 
-
 namespace evovox::evolve {
 
 std::vector<Unit> uniform_units(int genes, int size) {
@@ -22,8 +21,8 @@ double blx_gene(double x1, double x2, double alpha, double min, double max, Rng&
   return std::clamp(a + (b - a) * u, a, b);  // the clamp only guards against rounding
 }
 
-Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha,
-               double min, double max, Rng& rng) {
+Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha, double min, double max,
+               Rng& rng) {
   if (parent1.size() != parent2.size() || unit.begin < 0 || unit.end > static_cast<int>(parent1.size()) ||
       unit.begin > unit.end) {
     throw std::invalid_argument("blx_unit: parents of different sizes or a unit outside the genome");

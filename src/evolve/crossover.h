@@ -24,7 +24,7 @@ std::vector<Unit> uniform_units(int genes, int size);
 double blx_gene(double x1, double x2, double alpha, double min, double max, Rng& rng);
 
 // Parent 1 with `unit` replaced by BLX-α blends of parents 1 and 2 (one draw per gene, in order).
-Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha,
-               double min, double max, Rng& rng);
+Genes blx_unit(const Genes& parent1, const Genes& parent2, const Unit& unit, double alpha, double min, double max,
+               Rng& rng);
 
 }  // namespace evovox::evolve

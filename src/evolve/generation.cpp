@@ -6,9 +6,8 @@
 
 namespace evovox::evolve {
 
-GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation,
-                                     const Algorithm& algorithm, const Problem& problem,
-                                     exec::EvaluationService& service) {
+GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation, const Algorithm& algorithm,
+                                     const Problem& problem, exec::EvaluationService& service) {
   GenerationCounts counts;
   const std::size_t n = candidates.size();
   std::vector<std::unique_ptr<Phenotype>> phenotypes(n);
@@ -23,8 +22,7 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
       while (!p->valid) {
         if (ind.invalid_before + 1 >= limit) {
           throw NoValidPhenotype("no valid body after " + std::to_string(limit) +
-                                 " genomes in a row (develop.max_attempts); the last one: " +
-                                 p->invalid_reason);
+                                 " genomes in a row (develop.max_attempts); the last one: " + p->invalid_reason);
         }
         ++ind.invalid_before;
         ind.genes = algorithm.replacement_genes(stream);
@@ -47,8 +45,8 @@ GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int ge
     for (int k = 0; k < objectives; ++k) {
       const Phenotype* p = phenotypes[i].get();
       // The genes too: a worker in another process (MPI) grows the same phenotype from them.
-      jobs.push_back({problem.cache_key(*p, k), [&problem, p, k] { return problem.evaluate(*p, k); },
-                      problem.cost(*p), k, candidates[i].genes});
+      jobs.push_back({problem.cache_key(*p, k), [&problem, p, k] { return problem.evaluate(*p, k); }, problem.cost(*p),
+                      k, candidates[i].genes});
     }
   }
   const exec::BatchResult batch = service.evaluate(jobs);

@@ -15,11 +15,11 @@
 namespace evovox::evolve {
 
 struct GenerationCounts {
-  int evaluated = 0;           // candidates evaluated (new individuals)
-  int invalid = 0;             // invalid genomes drawn and replaced
-  int simulations = 0;         // jobs run
-  int cache_hits = 0;          // jobs served from the cache
-  int diverged = 0;            // candidates with a diverged objective
+  int evaluated = 0;              // candidates evaluated (new individuals)
+  int invalid = 0;                // invalid genomes drawn and replaced
+  int simulations = 0;            // jobs run
+  int cache_hits = 0;             // jobs served from the cache
+  int diverged = 0;               // candidates with a diverged objective
   std::uint64_t voxel_steps = 0;  // of the jobs run
 };
 
@@ -29,8 +29,7 @@ struct NoValidPhenotype : std::runtime_error {
 };
 
 // Develops and evaluates `candidates` of generation `generation` (as bred by `algorithm`).
-GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation,
-                                     const Algorithm& algorithm, const Problem& problem,
-                                     exec::EvaluationService& service);
+GenerationCounts evaluate_candidates(std::vector<Individual>& candidates, int generation, const Algorithm& algorithm,
+                                     const Problem& problem, exec::EvaluationService& service);
 
 }  // namespace evovox::evolve

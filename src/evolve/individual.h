@@ -26,19 +26,19 @@ struct Individual {
   Genes genes;
   Origin origin = Origin::Random;
   std::int64_t parent1 = kNoParent, parent2 = kNoParent;  // ids (Copy: parent2 = the unused draw)
-  int birth = 0;  // the generation that created it
-  int age = 0;    // current age (at birth: the older parent's age, or 0)
+  int birth = 0;                                          // the generation that created it
+  int age = 0;                                            // current age (at birth: the older parent's age, or 0)
   int birth_age = 0;
   int invalid_before = 0;  // invalid genomes drawn for this slot before this one (§4.5)
 
   // Set by the evaluation.
   bool evaluated = false;
-  bool diverged = false;            // dominated by everyone (docs/model.md §6)
-  std::string reason;               // why it diverged
-  std::vector<double> fitness;      // one per objective; NaN for an objective that diverged
-  std::uint64_t key = 0;            // the phenotype's hash (cache key of its evaluation)
-  std::vector<int> traits;          // phenotype summary for the logs (voxels by material)
-  int cache_hits = 0;               // objectives served from the cache
+  bool diverged = false;        // dominated by everyone (docs/model.md §6)
+  std::string reason;           // why it diverged
+  std::vector<double> fitness;  // one per objective; NaN for an objective that diverged
+  std::uint64_t key = 0;        // the phenotype's hash (cache key of its evaluation)
+  std::vector<int> traits;      // phenotype summary for the logs (voxels by material)
+  int cache_hits = 0;           // objectives served from the cache
 };
 
 }  // namespace evovox::evolve

@@ -39,11 +39,11 @@ double elite_fitness(const Individual& individual);
 
 // One cell of the archive, for the archive file.
 struct ArchiveCell {
-  int cell = 0;                 // bin[0] * bins[1] + bin[1]
+  int cell = 0;  // bin[0] * bins[1] + bin[1]
   std::array<int, 2> bin{};
   std::array<double, 2> value{};  // the elite's descriptors
   const Individual* elite = nullptr;
-  double fitness = 0.0;         // its elite fitness
+  double fitness = 0.0;  // its elite fitness
 };
 
 class MapElites : public PopulationAlgorithm {

@@ -19,7 +19,7 @@ bool point_dominates(const Point& a, const Point& b) {
 std::vector<std::vector<std::size_t>> non_dominated_sort(const std::vector<Point>& points) {
   const std::size_t n = points.size();
   std::vector<std::vector<std::size_t>> dominated(n);  // whom each one dominates
-  std::vector<std::size_t> dominators(n, 0);          // how many dominate each one
+  std::vector<std::size_t> dominators(n, 0);           // how many dominate each one
   std::vector<std::vector<std::size_t>> fronts(1);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < n; ++j) {

@@ -82,8 +82,7 @@ std::vector<double> crowding_distance(const std::vector<Individual>& set) {
     distance[order.front()] = inf;
     distance[order.back()] = inf;
     for (std::size_t r = 1; r + 1 < n; ++r) {
-      const double gap = objective(set[order[r + 1]], k, fitnesses) -
-                         objective(set[order[r - 1]], k, fitnesses);
+      const double gap = objective(set[order[r + 1]], k, fitnesses) - objective(set[order[r - 1]], k, fitnesses);
       distance[order[r]] += gap / (hi - lo);
     }
   }
@@ -103,16 +102,14 @@ bool any_beaten(const std::vector<Individual>& pool) {
 
 }  // namespace
 
-SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config,
-                             Rng& rng) {
+SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config, Rng& rng) {
   SelectionStats stats;
   const std::size_t target = static_cast<std::size_t>(std::max(config.target, 0));
   std::vector<std::size_t> drawn;
   std::vector<char> remove;
   while (pool.size() > target && any_beaten(pool)) {
     // Draw k distinct members (a partial Fisher-Yates over the indices).
-    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(config.tournament_size),
-                                                pool.size());
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(config.tournament_size), pool.size());
     std::vector<std::size_t> indices(pool.size());
     std::iota(indices.begin(), indices.end(), std::size_t{0});
     drawn.clear();

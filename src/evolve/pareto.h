@@ -29,8 +29,8 @@ std::vector<std::size_t> non_dominated(const std::vector<Individual>& pool);
 std::vector<double> crowding_distance(const std::vector<Individual>& set);
 
 struct SelectionConfig {
-  int target = 30;           // N: the population size to select back to
-  int tournament_size = 2;   // individuals drawn per tournament
+  int target = 30;          // N: the population size to select back to
+  int tournament_size = 2;  // individuals drawn per tournament
 };
 
 struct SelectionStats {
@@ -44,7 +44,6 @@ struct SelectionStats {
 // stop at the target or when no individual beats another (only the non-dominated set is left);
 // then, if more than the target remain, keep the `target` with the largest crowding distance
 // (equal distances: the newer, higher id, is kept). The survivors keep their order in `pool`.
-SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config,
-                             Rng& rng);
+SelectionStats pareto_select(std::vector<Individual>& pool, const SelectionConfig& config, Rng& rng);
 
 }  // namespace evovox::evolve

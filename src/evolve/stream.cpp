@@ -5,8 +5,8 @@ namespace evovox::evolve {
 std::uint64_t stream_seed(std::uint64_t run_seed, int generation, Stream stream, std::uint64_t slot) {
   std::uint64_t state = run_seed;
   std::uint64_t h = splitmix64(state);
-  for (const std::uint64_t part : {static_cast<std::uint64_t>(static_cast<std::int64_t>(generation)),
-                                   static_cast<std::uint64_t>(stream), slot}) {
+  for (const std::uint64_t part :
+       {static_cast<std::uint64_t>(static_cast<std::int64_t>(generation)), static_cast<std::uint64_t>(stream), slot}) {
     state = h ^ part;
     h = splitmix64(state);
   }

@@ -28,7 +28,7 @@ BatchResult EvaluationService::evaluate(const std::vector<Job>& jobs) {
   // Decide, in job order, which jobs run: the first job of each key that is not cached.
   std::vector<std::size_t> to_run;
   std::unordered_map<std::uint64_t, std::size_t> first_of_key;  // key -> job that runs it
-  std::vector<std::size_t> served_by(jobs.size(), SIZE_MAX);     // hit within the batch
+  std::vector<std::size_t> served_by(jobs.size(), SIZE_MAX);    // hit within the batch
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (const Evaluation* cached = cache_.find(jobs[i].key)) {
       batch.results[i] = *cached;

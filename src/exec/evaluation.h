@@ -20,7 +20,7 @@ namespace evovox::exec {
 struct Evaluation {
   std::vector<double> values;  // the objective values (empty when diverged)
   bool diverged = false;
-  std::string reason;          // why it diverged (step, time, cause)
+  std::string reason;             // why it diverged (step, time, cause)
   std::uint64_t voxel_steps = 0;  // voxels × steps simulated
   friend bool operator==(const Evaluation&, const Evaluation&) = default;
 };
@@ -28,7 +28,7 @@ struct Evaluation {
 struct Job {
   std::uint64_t key = 0;
   std::function<Evaluation()> run;  // a pure function of key; called on some worker thread
-  double cost = 0.0;  // expected run time, any unit: the costliest jobs are started first
+  double cost = 0.0;                // expected run time, any unit: the costliest jobs are started first
   // The same job as plain data, for a worker in another process that holds the same problem (MPI):
   // objective `objective` of the phenotype grown from `genes`. Empty genes: it can only run here.
   int objective = 0;

@@ -58,7 +58,7 @@ void mpi_stop_workers();
 
 // A job as it crosses ranks.
 struct RemoteJob {
-  int problem = 0;      // index of the problem (the condition) in rank 0's setup
+  int problem = 0;  // index of the problem (the condition) in rank 0's setup
   int objective = 0;
   std::uint64_t key = 0;  // rank 0's cache key: the worker checks that its problem agrees
   std::vector<double> genes;

@@ -191,10 +191,10 @@ struct MpiDispatcher::State {
     const Job& job = f.item.batch->job(f.item.pos);
     const auto p = static_cast<std::size_t>(f.item.batch->problem);
     const auto k = static_cast<std::size_t>(job.objective);
-    const std::string objective = p < objectives.size() && k < objectives[p].size() ? objectives[p][k]
-                                                                                   : std::to_string(job.objective);
-    return "job (condition " + (p < problems.size() ? problems[p] : std::to_string(p)) + ", " + objective +
-           ", body " + hex64(job.key) + ")";
+    const std::string objective =
+        p < objectives.size() && k < objectives[p].size() ? objectives[p][k] : std::to_string(job.objective);
+    return "job (condition " + (p < problems.size() ? problems[p] : std::to_string(p)) + ", " + objective + ", body " +
+           hex64(job.key) + ")";
   }
 
   void handle(const MPI_Status& status, const wire::Bytes& bytes) {

@@ -18,8 +18,10 @@ void mpi_init(int&, char**&) {
     if (!v || std::atoi(v) <= 1) continue;
     const char* rank = std::getenv(std::strcmp(size, "PMI_SIZE") == 0 ? "PMI_RANK" : "OMPI_COMM_WORLD_RANK");
     if (!rank || std::atoi(rank) == 0) {
-      std::fprintf(stderr, "evovox: error: started by an MPI launcher with %s processes, but this evovox was built "
-                           "without MPI (install libopenmpi-dev and configure again with -DEVOVOX_MPI=ON)\n", v);
+      std::fprintf(stderr,
+                   "evovox: error: started by an MPI launcher with %s processes, but this evovox was built "
+                   "without MPI (install libopenmpi-dev and configure again with -DEVOVOX_MPI=ON)\n",
+                   v);
     }
     std::exit(1);
   }

@@ -25,15 +25,16 @@ void start_threads(std::vector<std::thread>& threads, int n, const std::function
     stop();
     for (std::size_t i = before; i < threads.size(); ++i) threads[i].join();
     threads.resize(before);
-    throw ResourceError("cannot start " + what + ": the system refused thread " + std::to_string(started + 1) +
-                        " of " + std::to_string(n) + " (" + e.code().message() + "); ask for fewer threads");
+    throw ResourceError("cannot start " + what + ": the system refused thread " + std::to_string(started + 1) + " of " +
+                        std::to_string(n) + " (" + e.code().message() + "); ask for fewer threads");
   }
 }
 
 ThreadPool::ThreadPool(int threads) {
   if (threads < 1) throw std::invalid_argument("ThreadPool: threads must be >= 1");
-  start_threads(workers_, threads, [this] { worker_loop(); }, [this] { stop_workers(); },
-                std::to_string(threads) + " evaluation threads");
+  start_threads(
+      workers_, threads, [this] { worker_loop(); }, [this] { stop_workers(); },
+      std::to_string(threads) + " evaluation threads");
 }
 
 void ThreadPool::stop_workers() {

@@ -19,9 +19,7 @@ namespace {
 
 Json number(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-double number_of(const Json& j) {
-  return j.is_null() ? std::nan("") : j.get<double>();
-}
+double number_of(const Json& j) { return j.is_null() ? std::nan("") : j.get<double>(); }
 
 Json individual_json(const evolve::Individual& ind) {
   Json j;
@@ -85,7 +83,10 @@ Json body_of(const Checkpoint& c) {
   for (const auto& [key, e] : c.cache) {
     Json v = Json::array();
     for (const double x : e.values) v.push_back(number(x));
-    j["cache"].push_back({{"key", hex64(key)}, {"values", v}, {"diverged", e.diverged}, {"reason", e.reason},
+    j["cache"].push_back({{"key", hex64(key)},
+                          {"values", v},
+                          {"diverged", e.diverged},
+                          {"reason", e.reason},
                           {"voxel_steps", e.voxel_steps}});
   }
   return j;
@@ -124,8 +125,9 @@ std::string checkpoint_text(const Checkpoint& c) {
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
   const auto corrupt = [&](const std::string& why) {
-    return InputError(path + ": corrupt checkpoint (" + why + "); it cannot be resumed — delete the run "
-                          "folder to start the run again");
+    return InputError(path + ": corrupt checkpoint (" + why +
+                      "); it cannot be resumed — delete the run "
+                      "folder to start the run again");
   };
   io::check_json_depth(text, path);
   Json j;
@@ -136,12 +138,12 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& path) {
   }
   if (!j.is_object()) throw corrupt("not a JSON object");
   if (!j.contains("format") || j["format"] != kCheckpointFormat) {
-    throw InputError(path + ": not an evovox checkpoint (expected \"format\": \"" +
-                         std::string(kCheckpointFormat) + "\")");
+    throw InputError(path + ": not an evovox checkpoint (expected \"format\": \"" + std::string(kCheckpointFormat) +
+                     "\")");
   }
   if (!j.contains("version") || j["version"] != kCheckpointVersion) {
     throw InputError(path + ": checkpoint version " + (j.contains("version") ? io::json_excerpt(j["version"]) : "?") +
-                         ", this evovox reads version " + std::to_string(kCheckpointVersion));
+                     ", this evovox reads version " + std::to_string(kCheckpointVersion));
   }
   if (!j.contains("checksum") || !j["checksum"].is_string()) throw corrupt("no checksum");
   const std::string checksum = j["checksum"].get<std::string>();

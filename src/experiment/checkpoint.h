@@ -26,13 +26,13 @@ struct Checkpoint {
   std::string condition = "ground";  // the condition's name
   int run = 0;
   std::uint64_t seed = 0;
-  std::string config;    // the resolved config of the run (TOML)
-  int generation = 0;    // the last completed generation
+  std::string config;  // the resolved config of the run (TOML)
+  int generation = 0;  // the last completed generation
   std::uint64_t next_id = 0;
   std::vector<evolve::Individual> population;
   std::vector<std::pair<std::uint64_t, exec::Evaluation>> cache;  // insertion order
-  std::map<std::string, FileMark> files;  // results file name -> mark
-  std::vector<std::int64_t> last_best;    // per objective: the id of the best robot last written
+  std::map<std::string, FileMark> files;                          // results file name -> mark
+  std::vector<std::int64_t> last_best;  // per objective: the id of the best robot last written
 };
 
 std::string checkpoint_text(const Checkpoint& checkpoint);

@@ -145,8 +145,10 @@ Condition table_condition(const toml::table& t, const C& c, const Site& at) {
   out.environments = condition_set(*set, c, set_at);
   const bool reserved = out.name == kBothCondition || has_environment(c, out.name);
   if (reserved && out != named_condition(out.name)) {
-    fail_key(set_at, list_text(named_condition(out.name).environments) + " (what condition \"" + out.name +
-                         "\" means), or another name", list_text(out.environments));
+    fail_key(set_at,
+             list_text(named_condition(out.name).environments) + " (what condition \"" + out.name +
+                 "\" means), or another name",
+             list_text(out.environments));
   }
   return out;
 }
@@ -161,7 +163,8 @@ std::vector<Condition> read_conditions(const toml::node& n, const C& c, const Si
     else if (item.is_table()) out.push_back(table_condition(*item.as_table(), c, at));
     else fail_key(at, condition_choices(c), describe(item));
     for (std::size_t i = 0; i + 1 < out.size(); ++i) {
-      if (out[i].name == out.back().name) fail_key(at, "distinct condition names", toml_string(out.back().name) + " twice");
+      if (out[i].name == out.back().name)
+        fail_key(at, "distinct condition names", toml_string(out.back().name) + " twice");
     }
   }
   return out;
@@ -173,11 +176,14 @@ std::string condition_text(const Condition& condition) {
 }
 
 Key<C> conditions_key() {
-  Key<C> k{"experiment.conditions", "list of conditions",
+  Key<C> k{"experiment.conditions",
+           "list of conditions",
            "each an environment's name, \"both\" or {name, environments = [...]}, names distinct",
            "conditions to run: one environment, both (ground and water) or a named set (objectives: fitness per "
            "environment and age)",
-           {}, {}, true};
+           {},
+           {},
+           true};
   k.set = [](C& c, const toml::node& n, const Site& site) { c.conditions = read_conditions(n, c, site); };
   k.get = [](const C& c) {
     std::vector<std::string> items;
@@ -361,9 +367,9 @@ const KeyTable<C>& keys() {
 
 struct Context {
   std::string source;
-  std::set<std::string> overridden;  // keys set by --set
+  std::set<std::string> overridden;                // keys set by --set
   std::map<std::string, std::string> assignments;  // key -> "KEY=VALUE" as given
-  bool task_used = true;  // false: the boxes are not checked against the design space
+  bool task_used = true;                           // false: the boxes are not checked against the design space
   std::string where(const std::string& key, const toml::node& n) const {
     if (const auto it = assignments.find(key); it != assignments.end()) return "--set " + it->second;
     const auto line = n.source().begin.line;
@@ -462,7 +468,7 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
     }
     if (!child->is_table()) {
       throw InputError("--set " + assignment + ": '" + parts[i] + "' in '" + key +
-                           "' is not a table (an array of tables is set as a whole, in TOML syntax)");
+                       "' is not a table (an array of tables is set as a whole, in TOML syntax)");
     }
     table = child->as_table();
   }
@@ -474,8 +480,8 @@ void apply_override(toml::table& root, const std::string& assignment, Context& c
 // A box where a robot may grow (task/box_layout.h): the boxes and the design size both count.
 void check_task_geometry(const ExperimentConfig& c, const Context& ctx) {
   const int d = c.develop.design_size;
-  const std::string from = origin_of(ctx, "task.boxes") != ctx.source ? origin_of(ctx, "task.boxes")
-                                                                      : origin_of(ctx, "develop.design_size");
+  const std::string from =
+      origin_of(ctx, "task.boxes") != ctx.source ? origin_of(ctx, "task.boxes") : origin_of(ctx, "develop.design_size");
   task::check_boxes_clear(c.task, {d, d, d}, from + ": task.", "develop.design_size = " + std::to_string(d));
 }
 
@@ -485,8 +491,8 @@ void check_whole(const ExperimentConfig& c, const Context& ctx) {
   if (c.palette[develop::kSoftMuscle].period != period) {
     throw InputError(origin_of(ctx, "materials.soft_muscle.period") +
                      ": materials.soft_muscle.period: expected the same period as "
-                     "materials.hard_muscle.period (" + format_double(period) +
-                     " s; one actuation waveform per scene), got " +
+                     "materials.hard_muscle.period (" +
+                     format_double(period) + " s; one actuation waveform per scene), got " +
                      format_double(c.palette[develop::kSoftMuscle].period));
   }
   if (c.develop.design_size % 2 == 0) {
@@ -560,7 +566,8 @@ class EnvironmentReader {
     for (const Key<physics::Environment>& k : task::environment_keys().keys()) names.push_back(key(name, k.name));
     for (auto&& [k, v] : t) {
       const std::string full = key(name, std::string(k.str()));
-      if (std::find(names.begin(), names.end(), full) == names.end()) fail_unknown_key(ctx_.where(full, v), full, names);
+      if (std::find(names.begin(), names.end(), full) == names.end())
+        fail_unknown_key(ctx_.where(full, v), full, names);
     }
   }
 
@@ -594,7 +601,8 @@ class EnvironmentReader {
 };
 
 void read_environments(const toml::node& n, C& c, const Context& ctx) {
-  if (!n.is_table()) fail_key(Site{ctx.where("environment", n), "environment"}, "a table ([environment.NAME])", describe(n));
+  if (!n.is_table())
+    fail_key(Site{ctx.where("environment", n), "environment"}, "a table ([environment.NAME])", describe(n));
   EnvironmentReader(*n.as_table(), c, ctx).read_all();
 }
 
@@ -620,8 +628,7 @@ ExperimentConfig parse_experiment(const std::string& text, const std::string& so
     root = parse_toml(text, source);
   } catch (const toml::parse_error& e) {
     throw InputError(source + ":" + std::to_string(e.source().begin.line) + ":" +
-                         std::to_string(e.source().begin.column) + ": not valid TOML: " +
-                         std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": not valid TOML: " + std::string(e.description()));
   }
   Context ctx;
   ctx.source = source;

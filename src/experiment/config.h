@@ -38,16 +38,16 @@ struct ExperimentConfig {
   std::int64_t seed = 1;
 
   // [evolution]
-  evolve::AfpConfig afp;  // afp.offspring 0 means: the population size (effective_afp)
+  evolve::AfpConfig afp;              // afp.offspring 0 means: the population size (effective_afp)
   evolve::AlgorithmConfig algorithm;  // evolution.algorithm and its keys (docs/algorithms.md)
-  int generations = 200;  // generations after generation 0 (the initial population)
+  int generations = 200;              // generations after generation 0 (the initial population)
   UnitSet crossover_units = UnitSet::Any;
 
   // [develop]
   develop::DevelopConfig develop;
 
   // [materials]
-  double voxel_size = 0.01;  // m
+  double voxel_size = 0.01;                     // m
   std::vector<develop::RobotMaterial> palette;  // the paper's four materials (develop/materials.h)
 
   // [environment.NAME]: the presets (physics/environment.h) as the config edits them, then the
@@ -113,9 +113,9 @@ std::string key_list(const std::vector<std::string>& keys);
 // Every key of the config with its kind, default and range, for docs and --help-config.
 struct KeyInfo {
   std::string key;
-  std::string type;     // "integer", "number", "boolean", "string", "list of strings", ...
-  std::string fallback; // the default, as TOML
-  std::string range;    // what is accepted
+  std::string type;      // "integer", "number", "boolean", "string", "list of strings", ...
+  std::string fallback;  // the default, as TOML
+  std::string range;     // what is accepted
   std::string doc;
 };
 std::vector<KeyInfo> config_keys();

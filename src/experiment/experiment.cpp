@@ -46,8 +46,12 @@ std::string fixed(double v, int digits) {
 class Progress : public RunObserver {
  public:
   Progress(std::FILE* out, bool terminal, int runs_per_condition, int generations, std::map<std::string, int> weights)
-      : out_(out), terminal_(terminal), runs_(runs_per_condition), generations_(generations),
-        weights_(std::move(weights)), start_(std::chrono::steady_clock::now()) {
+      : out_(out),
+        terminal_(terminal),
+        runs_(runs_per_condition),
+        generations_(generations),
+        weights_(std::move(weights)),
+        start_(std::chrono::steady_clock::now()) {
     for (const auto& [dir, w] : weights_) total_ += static_cast<double>(w) * (generations + 1);
   }
 
@@ -143,7 +147,7 @@ class Progress : public RunObserver {
   std::map<std::string, int> weights_;  // run folder -> evaluations per individual
   double total_ = 0, done_ = 0, computed_ = 0;
   double first_done_ = -1, first_work_ = 0;  // elapsed time and work at the first completion
-  int measured_ = 0;                          // generations completed since then
+  int measured_ = 0;                         // generations completed since then
   long simulations_ = 0;
   bool pending_ = false;
   std::chrono::steady_clock::time_point start_;
@@ -198,7 +202,7 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
   for (const int r : runs) {
     if (r < 0 || r >= config_runs) {
       throw InputError("--run-index " + std::to_string(r) + ": expected a run from 0 to " +
-                           std::to_string(config_runs - 1) + " (experiment.runs = " + std::to_string(config_runs) + ")");
+                       std::to_string(config_runs - 1) + " (experiment.runs = " + std::to_string(config_runs) + ")");
     }
     if (seen[static_cast<std::size_t>(r)]++) throw InputError("--run-index " + std::to_string(r) + ": given twice");
   }
@@ -208,7 +212,7 @@ void check_run_indices(const std::vector<int>& runs, int config_runs) {
 void check_config_not_foreign(const fs::path& top, const std::string& text, const OptionNames& names) {
   if (text.rfind(kResolvedHeader, 0) != 0) {
     throw InputError(top.string() + ": exists and was not written by evovox evolve (its first line is not \"" +
-                         std::string(kResolvedHeader) + "...\"); choose another " + names.out + ", or move the file");
+                     std::string(kResolvedHeader) + "...\"); choose another " + names.out + ", or move the file");
   }
 }
 
@@ -226,14 +230,16 @@ void check_same_experiment(const std::string& out, const ExperimentConfig& confi
   if (!differ.empty()) {
     throw InputError(top.string() + ": was written with a different config (" + key_list(differ) +
                      "): another experiment; give its settings (only experiment.runs, experiment.conditions and "
-                     "evolution.generations may change, with " + names.resume + "), or choose another " +
-                     names.out);
+                     "evolution.generations may change, with " +
+                     names.resume + "), or choose another " + names.out);
   }
   const ExperimentConfig old = parse_experiment(text, top.string());
-  if (!resume && (old.runs != config.runs || old.conditions != config.conditions ||
-                  old.generations != config.generations)) {
-    throw InputError(top.string() + ": holds this experiment with other experiment.runs, experiment.conditions or "
-                     "evolution.generations; pass " + names.resume + " to extend it, or choose another " + names.out);
+  if (!resume &&
+      (old.runs != config.runs || old.conditions != config.conditions || old.generations != config.generations)) {
+    throw InputError(top.string() +
+                     ": holds this experiment with other experiment.runs, experiment.conditions or "
+                     "evolution.generations; pass " +
+                     names.resume + " to extend it, or choose another " + names.out);
   }
 }
 
@@ -314,9 +320,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   // the threads (a thread the system refuses is a ResourceError, not a half-started pool).
   const exec::MpiWorld world = exec::mpi_world();
   const int threads = options.threads > 0 ? options.threads : exec::hardware_threads();
-  const int parallel = std::max(1, std::min(static_cast<int>(plan.size()), options.parallel_runs > 0
-                                                                               ? options.parallel_runs
-                                                                               : 4 * threads * world.size));
+  const int parallel =
+      std::max(1, std::min(static_cast<int>(plan.size()),
+                           options.parallel_runs > 0 ? options.parallel_runs : 4 * threads * world.size));
   check_open_files(plan.size(), parallel);
   exec::ThreadPool pool(threads);
   std::vector<std::string> run_dirs;
@@ -362,14 +368,14 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   std::map<std::string, int> weights;
   for (const Planned& p : plan) weights[p.spec.dir] = static_cast<int>(p.problem->objective_names().size());
   Progress progress(options.log, terminal, config.runs, config.generations, weights);
-  const std::string workers = world.size > 1 ? std::to_string(world.size) + " MPI ranks x " +
-                                                   std::to_string(threads) + " thread(s)"
-                                             : std::to_string(threads) + " thread(s)";
+  const std::string workers =
+      world.size > 1 ? std::to_string(world.size) + " MPI ranks x " + std::to_string(threads) + " thread(s)"
+                     : std::to_string(threads) + " thread(s)";
   std::fprintf(options.log,
                "evovox evolve: %zu condition(s) x %zu run(s), population %d, %d generations, %g s per evaluation; "
                "%s, %d run(s) at a time; results in %s\n",
-               config.conditions.size(), runs.size(), config.afp.population, config.generations,
-               config.task.duration, workers.c_str(), parallel, options.out.c_str());
+               config.conditions.size(), runs.size(), config.afp.population, config.generations, config.task.duration,
+               workers.c_str(), parallel, options.out.c_str());
   std::fflush(options.log);
 
   // Runs in plan order, `parallel` at a time; the first error stops the others after their
@@ -396,8 +402,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   };
   std::vector<std::thread> threads_of_runs;
   // A thread refused midway: the started runs stop at their generation boundary, checkpointed.
-  exec::start_threads(threads_of_runs, parallel, runner, [&] { stop = true; },
-                      std::to_string(parallel) + " runs side by side (--parallel-runs)");
+  exec::start_threads(
+      threads_of_runs, parallel, runner, [&] { stop = true; },
+      std::to_string(parallel) + " runs side by side (--parallel-runs)");
   // The main thread is the only one that calls MPI (MPI_THREAD_FUNNELED).
   if (dispatcher) dispatcher->serve([&] { return finished.load() == parallel; });
   for (std::thread& t : threads_of_runs) t.join();
@@ -446,15 +453,17 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
                  summary.stopped ? "best fitness so far" : "final best fitness", with_best, text.c_str());
     i += runs.size();
   }
-  std::fprintf(options.log, "done in %s: %d generation(s) computed (%d run(s) new, %d resumed, %d already "
+  std::fprintf(options.log,
+               "done in %s: %d generation(s) computed (%d run(s) new, %d resumed, %d already "
                "complete); results in %s\n",
                format_duration(summary.wall_s).c_str(), summary.generations_computed, summary.runs_computed,
                summary.runs_resumed, summary.runs_complete, options.out.c_str());
   if (summary.stopped) {
-    std::fprintf(options.log, "stopped by %s %s at a generation boundary: %d of %zu run(s) incomplete, "
-                 "each at its last checkpoint; continue with %s\n", options.names.stop_after.c_str(),
-                 format_duration(options.stop_after).c_str(), summary.runs_incomplete, plan.size(),
-                 options.names.resume.c_str());
+    std::fprintf(options.log,
+                 "stopped by %s %s at a generation boundary: %d of %zu run(s) incomplete, "
+                 "each at its last checkpoint; continue with %s\n",
+                 options.names.stop_after.c_str(), format_duration(options.stop_after).c_str(), summary.runs_incomplete,
+                 plan.size(), options.names.resume.c_str());
   }
   std::fflush(options.log);
   return summary;

@@ -20,7 +20,7 @@ namespace evovox::experiment {
 
 struct ExperimentOptions {
   std::string out = "results/quick";
-  int threads = 0;               // 0: every hardware thread
+  int threads = 0;  // 0: every hardware thread
   bool resume = false;
   std::vector<int> run_indices;  // only these runs of each condition (empty: all)
   int parallel_runs = 0;         // runs in progress at once; 0: min(runs, 4 x threads)
@@ -33,7 +33,8 @@ struct ExperimentOptions {
 };
 
 // Makes the problem of one condition (default: RobotProblem).
-using ProblemFactory = std::function<std::unique_ptr<evolve::Problem>(const ExperimentConfig&, const Condition& condition)>;
+using ProblemFactory =
+    std::function<std::unique_ptr<evolve::Problem>(const ExperimentConfig&, const Condition& condition)>;
 
 struct ExperimentSummary {
   int runs_computed = 0, runs_resumed = 0, runs_complete = 0;  // complete: nothing left to do

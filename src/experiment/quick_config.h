@@ -7,7 +7,8 @@ namespace evovox::experiment {
 
 inline constexpr const char* kQuickConfigPath = "configs/quick.toml";
 
-inline constexpr const char* kQuickConfig = R"toml(# The quick experiment: all three conditions of the paper, scaled down to finish in about five
+inline constexpr const char* kQuickConfig =
+    R"toml(# The quick experiment: all three conditions of the paper, scaled down to finish in about five
 # minutes on two cores (`evovox evolve` with no arguments runs it into results/quick). Every key not
 # given here keeps the paper's value (docs/evolve.md lists them; `evovox evolve --print-config`
 # prints them all). Scaled: runs, population, generations and the simulated time.

@@ -25,7 +25,7 @@ std::string decimals(double v, int digits) {
 // Columns PREFIX<name>SUFFIX, one per name, the k-th reading item k through `value`.
 template <class Row>
 void add_columns(std::vector<Column<Row>>& out, const std::string& prefix, const std::vector<std::string>& names,
-              const std::string& suffix, std::function<std::string(const Row&, std::size_t)> value) {
+                 const std::string& suffix, std::function<std::string(const Row&, std::size_t)> value) {
   for (std::size_t k = 0; k < names.size(); ++k) {
     out.push_back({prefix + names[k] + suffix, [value, k](const Row& r) { return value(r, k); }});
   }
@@ -101,7 +101,7 @@ ColumnTable<PopulationRow> population_columns(const std::vector<std::string>& ob
       {"age", [](const R& r) { return std::to_string(r.individual->age); }},
   };
   add_columns<R>(c, "fitness_", objectives, "",
-              [](const R& r, std::size_t k) { return fitness_text(r.individual->fitness, k); });
+                 [](const R& r, std::size_t k) { return fitness_text(r.individual->fitness, k); });
   c.push_back({"diverged", [](const R& r) { return bit_text(r.individual->diverged); }});
   c.push_back({"nondominated", [](const R& r) { return bit_text(r.nondominated); }});
   return ColumnTable<R>(std::move(c));

@@ -65,7 +65,7 @@ void ResultsFile::resume(const std::string& path, const FileMark& mark) {
   if (fd_ < 0) {
     if (errno == ENOENT) {
       throw InputError(path + ": missing, but the checkpoint says it holds " + std::to_string(mark.bytes) +
-                           " bytes; cannot resume");
+                       " bytes; cannot resume");
     }
     os_error(path, "open the file");
   }
@@ -81,13 +81,14 @@ void ResultsFile::resume(const std::string& path, const FileMark& mark) {
   }
   if (read_bytes < mark.bytes) {
     throw InputError(path + ": holds " + std::to_string(read_bytes) + " bytes, fewer than the " +
-                         std::to_string(mark.bytes) + " the checkpoint vouches for; it was changed after the "
-                         "checkpoint, cannot resume");
+                     std::to_string(mark.bytes) +
+                     " the checkpoint vouches for; it was changed after the "
+                     "checkpoint, cannot resume");
   }
   if (hash != mark.hash) {
     throw InputError(path + ": its first " + std::to_string(mark.bytes) +
-                         " bytes differ from what the checkpoint recorded (hash " + hex64(hash) + ", expected " +
-                         hex64(mark.hash) + "); it was changed after the checkpoint, cannot resume");
+                     " bytes differ from what the checkpoint recorded (hash " + hex64(hash) + ", expected " +
+                     hex64(mark.hash) + "); it was changed after the checkpoint, cannot resume");
   }
   if (::ftruncate(fd_, static_cast<off_t>(mark.bytes)) != 0) os_error(path, "truncate the file");
   if (::lseek(fd_, static_cast<off_t>(mark.bytes), SEEK_SET) < 0) os_error(path, "seek in the file");

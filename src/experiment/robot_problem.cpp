@@ -33,9 +33,7 @@ std::vector<std::string> RobotProblem::objective_names() const {
   return names;
 }
 
-std::vector<std::string> RobotProblem::trait_names() const {
-  return develop::body_traits();
-}
+std::vector<std::string> RobotProblem::trait_names() const { return develop::body_traits(); }
 
 std::vector<std::string> robot_descriptor_names() {
   return {"voxels", "hard_muscle", "soft_muscle", "bone", "fat", "muscle_share"};
@@ -59,8 +57,8 @@ std::unique_ptr<evolve::Phenotype> RobotProblem::develop(const evolve::Genes& ge
   if (!p->valid) p->invalid_reason = develop::validity_name(validity);
   p->hash = develop::body_hash(body);
   const std::array<int, 4> counts = develop::material_counts(body);
-  p->traits = {static_cast<int>(body.cells.size()), counts[develop::kHardMuscle],
-               counts[develop::kSoftMuscle], counts[develop::kBone], counts[develop::kFat]};
+  p->traits = {static_cast<int>(body.cells.size()), counts[develop::kHardMuscle], counts[develop::kSoftMuscle],
+               counts[develop::kBone], counts[develop::kFat]};
   p->robot = develop::make_robot(body, genes, voxel_size_, palette_);
   return p;
 }

@@ -71,23 +71,23 @@ int best_index(const std::vector<evolve::Individual>& population, std::size_t k)
 void check_checkpoint(const RunSpec& spec_, const Checkpoint& cp, std::size_t objectives, const std::string& cp_path) {
   if (cp.condition != spec_.condition.name || cp.run != spec_.index || cp.seed != spec_.seed) {
     throw InputError(cp_path + ": belongs to condition " + cp.condition + ", run " + std::to_string(cp.run) +
-                         ", seed " + hex64(cp.seed) + ", not to condition " + to_string(spec_.condition) + ", run " +
-                         std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "; cannot resume");
+                     ", seed " + hex64(cp.seed) + ", not to condition " + to_string(spec_.condition) + ", run " +
+                     std::to_string(spec_.index) + ", seed " + hex64(spec_.seed) + "; cannot resume");
   }
   const std::vector<std::string> differ = incompatible_keys(cp.config, spec_.config_text);
   if (!differ.empty()) {
     throw InputError(cp_path + ": was written with a different config (" + key_list(differ) +
-                         "); resume with the same settings (only experiment.runs, experiment.conditions and "
-                         "evolution.generations may change)");
+                     "); resume with the same settings (only experiment.runs, experiment.conditions and "
+                     "evolution.generations may change)");
   }
   if (cp.generation > spec_.generations) {
     throw InputError(cp_path + ": is at generation " + std::to_string(cp.generation) +
-                         ", beyond evolution.generations = " + std::to_string(spec_.generations) +
-                         "; cannot resume to fewer generations");
+                     ", beyond evolution.generations = " + std::to_string(spec_.generations) +
+                     "; cannot resume to fewer generations");
   }
   if (cp.last_best.size() != objectives) {
     throw InputError(cp_path + ": has " + std::to_string(cp.last_best.size()) + " objectives, the condition " +
-                         std::to_string(objectives) + "; cannot resume");
+                     std::to_string(objectives) + "; cannot resume");
   }
 }
 
@@ -153,7 +153,7 @@ void check_best_robot_files(const RunSpec& spec, const evolve::Problem& problem,
         problem.check_phenotype_file(file.string());
       } catch (const InputError& error) {
         throw InputError(std::string(error.what()) + " (the best robot of generation " + std::to_string(g) +
-                             "); cannot resume: restore the file, or delete the run folder to start the run again");
+                         "); cannot resume: restore the file, or delete the run folder to start the run again");
       }
     }
   }
@@ -244,10 +244,9 @@ void Run::continue_from(const Checkpoint& cp) {
   }
   timing_.resume_rows(path(kTimingCsv), cp.generation, timing_columns().header());
   for (const evolve::Individual& ind : cp.population) {
-    if (static_cast<int>(ind.genes.size()) != problem_.genome_size() ||
-        ind.fitness.size() != objectives_.size()) {
+    if (static_cast<int>(ind.genes.size()) != problem_.genome_size() || ind.fitness.size() != objectives_.size()) {
       throw InputError(cp_path + ": individual " + std::to_string(ind.id) +
-                           " has the wrong number of genes or fitnesses; cannot resume");
+                       " has the wrong number of genes or fitnesses; cannot resume");
     }
   }
   check_best_robot_files(spec_, problem_, cp);

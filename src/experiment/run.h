@@ -35,13 +35,13 @@ struct OptionNames {
 std::string already_holds(const std::string& dir, const std::string& what, const OptionNames& names);
 
 struct RunSpec {
-  std::string dir;        // the run folder
+  std::string dir;                                  // the run folder
   Condition condition = named_condition("ground");  // recorded (its name) and checked on resume
   int index = 0;
-  std::uint64_t seed = 0;  // the run seed (evolve::run_seed(experiment seed, index))
+  std::uint64_t seed = 0;             // the run seed (evolve::run_seed(experiment seed, index))
   evolve::AfpConfig afp;              // the variation every algorithm shares
   evolve::AlgorithmConfig algorithm;  // evolution.algorithm and its keys
-  int generations = 0;     // generations after generation 0
+  int generations = 0;                // generations after generation 0
   BestRobots best_robots = BestRobots::Every;
   bool population_csv = true;
   std::string config_text;  // the resolved config: compared with a checkpoint's on resume

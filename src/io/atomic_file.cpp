@@ -22,7 +22,9 @@ namespace {
 
 std::atomic<unsigned> temp_counter{0};
 
-[[noreturn]] void refuse_output(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
+[[noreturn]] void refuse_output(const std::string& path, const std::string& why) {
+  throw OutputError(path + ": " + why);
+}
 
 // The file a write to `path` lands in: symbolic links followed to their final target.
 std::string link_target(const std::string& path) {
@@ -56,7 +58,8 @@ void check_folder(const std::string& path, const std::string& target) {
   struct stat info {};
   if (::stat(folder.c_str(), &info) != 0) refuse_output(path, "the folder " + folder + " does not exist");
   if (!S_ISDIR(info.st_mode)) refuse_output(path, folder + " is not a folder");
-  if (::access(folder.c_str(), W_OK) != 0) refuse_output(path, "cannot write in the folder " + folder + ": " + std::strerror(errno));
+  if (::access(folder.c_str(), W_OK) != 0)
+    refuse_output(path, "cannot write in the folder " + folder + ": " + std::strerror(errno));
 }
 
 // Flushes, optionally syncs, and closes: 0, or the errno of the first failure.
@@ -180,13 +183,13 @@ constexpr int kFifoWaitMs = 5000;
 
 void AtomicFile::open_in_place() {
   int fd = -1;
-  for (int waited = 0; (fd = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO &&
-                       waited < kFifoWaitMs;
+  for (int waited = 0;
+       (fd = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC)) < 0 && errno == ENXIO && waited < kFifoWaitMs;
        waited += 50)
     ::usleep(50 * 1000);
   if (fd < 0) {
     refuse_output(path_, errno == ENXIO ? std::string("is a FIFO that no process reads (none came in 5 s)")
-                                 : std::string("cannot open for writing: ") + std::strerror(errno));
+                                        : std::string("cannot open for writing: ") + std::strerror(errno));
   }
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
   file_ = ::fdopen(fd, "wb");

@@ -6,8 +6,7 @@
 namespace evovox::io {
 namespace {
 
-constexpr std::string_view kAlphabet =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+constexpr std::string_view kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
 constexpr int kInvalid = -1;
 constexpr int kPadding = -2;
@@ -16,8 +15,7 @@ constexpr int kSpace = -3;
 constexpr std::array<int, 256> make_decode_table() {
   std::array<int, 256> table{};
   for (int& entry : table) entry = kInvalid;
-  for (int i = 0; i < static_cast<int>(kAlphabet.size()); ++i)
-    table[static_cast<unsigned char>(kAlphabet[i])] = i;
+  for (int i = 0; i < static_cast<int>(kAlphabet.size()); ++i) table[static_cast<unsigned char>(kAlphabet[i])] = i;
   table['='] = kPadding;
   for (unsigned char c : {' ', '\t', '\n', '\r', '\f', '\v'}) table[c] = kSpace;
   return table;

@@ -39,7 +39,8 @@ namespace {
 // Whether `fd` is still the file at `path`: a holder that ends unlinks the file, and a process that
 // opened it just before then holds a lock on a file nobody else sees; it must open the new one.
 bool still_linked(int fd, const std::string& path) {
-  struct stat opened {}, named {};
+  struct stat opened {
+  }, named{};
   return ::fstat(fd, &opened) == 0 && ::stat(path.c_str(), &named) == 0 && opened.st_ino == named.st_ino &&
          opened.st_dev == named.st_dev;
 }
@@ -67,8 +68,8 @@ void FolderLock::refuse_held() {
   ::close(fd_);
   fd_ = -1;
   if (err != EWOULDBLOCK) throw OutputError(lock_path(folder_) + ": cannot lock: " + std::strerror(err));
-  throw InUseError(folder_ + ": in use by process " + (pid > 0 ? std::to_string(pid) : "?") + " (its lock: " +
-                   lock_path(folder_) + "); wait for it to end");
+  throw InUseError(folder_ + ": in use by process " + (pid > 0 ? std::to_string(pid) : "?") +
+                   " (its lock: " + lock_path(folder_) + "); wait for it to end");
 }
 
 FolderLock::FolderLock(FolderLock&& other) noexcept

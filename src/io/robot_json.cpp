@@ -17,11 +17,11 @@
 
 namespace evovox::io {
 
-using nlohmann::json;
-using nlohmann::ordered_json;
 using develop::Robot;
 using develop::RobotCell;
 using develop::RobotMaterial;
+using nlohmann::json;
+using nlohmann::ordered_json;
 
 ordered_json robot_to_json(const Robot& robot) {
   ordered_json palette = ordered_json::array();
@@ -164,8 +164,8 @@ Robot robot_from_json(const json& j, const std::string& source) {
   }
   const int version = top.integer(top.field(j, "version"), "version");
   if (version != kRobotVersion) {
-    top.fail("version", "this program reads version " + std::to_string(kRobotVersion) + ", got " +
-                            std::to_string(version));
+    top.fail("version",
+             "this program reads version " + std::to_string(kRobotVersion) + ", got " + std::to_string(version));
   }
   Robot robot;
   robot.voxel_size = top.positive(j, "voxel_size");
@@ -195,8 +195,7 @@ Robot robot_from_json(const json& j, const std::string& source) {
     const std::string key = "cells[" + std::to_string(i) + "]";
     const json& row = cells[i];
     if (!row.is_array() || row.size() != 4) top.fail(key, "expected [x, y, z, material]");
-    RobotCell c{top.integer(row[0], key), top.integer(row[1], key), top.integer(row[2], key),
-                top.integer(row[3], key)};
+    RobotCell c{top.integer(row[0], key), top.integer(row[1], key), top.integer(row[2], key), top.integer(row[3], key)};
     const int xyz[3] = {c.x, c.y, c.z};
     for (int a = 0; a < 3; ++a) {
       if (xyz[a] < 0 || xyz[a] >= robot.design_space[a]) {
@@ -247,9 +246,7 @@ std::string robot_text(const Robot& robot) {
   return out.str();
 }
 
-void write_robot(const Robot& robot, const std::string& path) {
-  write_file_atomic(path, robot_text(robot));
-}
+void write_robot(const Robot& robot, const std::string& path) { write_file_atomic(path, robot_text(robot)); }
 
 Robot read_robot(const std::string& path) {
   return robot_from_json(parse_json(read_text_file(path, "the robot file"), path), path);

@@ -28,8 +28,8 @@ int open_input(const std::string& path, const std::string& what) {
   struct stat info {};
   if (::fstat(fd, &info) == 0 && !S_ISREG(info.st_mode) && !S_ISFIFO(info.st_mode) && !S_ISCHR(info.st_mode)) {
     ::close(fd);
-    refuse_input(path, S_ISDIR(info.st_mode) ? "is a directory, not " + what
-                                             : "is a block device or socket, not " + what);
+    refuse_input(path,
+                 S_ISDIR(info.st_mode) ? "is a directory, not " + what : "is a block device or socket, not " + what);
   }
   return fd;
 }
@@ -41,8 +41,9 @@ void wait_readable(int fd, const std::string& path, const std::string& what) {
   int n;
   while ((n = ::poll(&p, 1, kInputWaitMs)) < 0 && errno == EINTR) {
   }
-  if (n == 0) refuse_input(path, "no data came in " + std::to_string(kInputWaitMs / 1000) + " s (" + what +
-                                     " is a FIFO or device that no process writes)");
+  if (n == 0)
+    refuse_input(path, "no data came in " + std::to_string(kInputWaitMs / 1000) + " s (" + what +
+                           " is a FIFO or device that no process writes)");
 }
 
 }  // namespace

@@ -74,8 +74,7 @@ std::string format_number(double value) {
 std::string element_text(pugi::xml_node node) {
   std::string text;
   for (pugi::xml_node child : node.children()) {
-    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata)
-      text += child.value();
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) text += child.value();
   }
   return text;
 }
@@ -129,12 +128,9 @@ class Reader {
 
   // Provenance of overlaid subtrees. Entries inside a subtree that is about to be removed are
   // forgotten first, so that no stale node handle is ever compared.
-  void note_overlay(pugi::xml_node subtree, const std::string& file) {
-    overlays_.emplace_back(subtree, file);
-  }
+  void note_overlay(pugi::xml_node subtree, const std::string& file) { overlays_.emplace_back(subtree, file); }
   void forget_overlays_within(pugi::xml_node subtree) {
-    std::erase_if(overlays_,
-                  [&](const auto& entry) { return is_ancestor_or_self(subtree, entry.first); });
+    std::erase_if(overlays_, [&](const auto& entry) { return is_ancestor_or_self(subtree, entry.first); });
   }
 
   const std::string& file_of(pugi::xml_node node) const {
@@ -148,8 +144,7 @@ class Reader {
     throw InputError(file_of(at) + ": " + element_path(at) + ": " + std::string(what));
   }
   [[noreturn]] void fail_missing(pugi::xml_node parent, std::string_view child) const {
-    throw InputError(file_of(parent) + ": " + element_path(parent) + "/" + std::string(child) +
-                     ": missing");
+    throw InputError(file_of(parent) + ": " + element_path(parent) + "/" + std::string(child) + ": missing");
   }
 
   // One warning per file and element path (without indices).
@@ -166,10 +161,8 @@ class Reader {
     const std::string text = element_text(node);
     const auto value = parse_number<double>(text);
     if (!value) fail(node, "expected a number, got " + quoted(trim(text)));
-    if (range == Range::Positive && !(*value > 0))
-      fail(node, "must be > 0, got " + std::string(trim(text)));
-    if (range == Range::NonNegative && !(*value >= 0))
-      fail(node, "must be >= 0, got " + std::string(trim(text)));
+    if (range == Range::Positive && !(*value > 0)) fail(node, "must be > 0, got " + std::string(trim(text)));
+    if (range == Range::NonNegative && !(*value >= 0)) fail(node, "must be >= 0, got " + std::string(trim(text)));
     return *value;
   }
   float float_at(pugi::xml_node node) const {
@@ -196,13 +189,11 @@ class Reader {
   }
 
   // The same for an optional child of `parent` (which may itself be absent).
-  std::optional<double> number(pugi::xml_node parent, const char* name,
-                               Range range = Range::Any) const {
+  std::optional<double> number(pugi::xml_node parent, const char* name, Range range = Range::Any) const {
     if (pugi::xml_node node = parent.child(name)) return number_at(node, range);
     return std::nullopt;
   }
-  double number_or(pugi::xml_node parent, const char* name, double fallback,
-                   Range range = Range::Any) const {
+  double number_or(pugi::xml_node parent, const char* name, double fallback, Range range = Range::Any) const {
     return number(parent, name, range).value_or(fallback);
   }
   float float_or(pugi::xml_node parent, const char* name, float fallback) const {
@@ -233,14 +224,14 @@ void check_xml_depth(const pugi::xml_document& doc, const std::string& name) {
   while (!todo.empty()) {
     const auto [node, depth] = todo.back();
     todo.pop_back();
-    if (depth > kMaxNesting) fail_nesting(name, "byte " + std::to_string(node.offset_debug()) + ", <" + node.name() + ">");
+    if (depth > kMaxNesting)
+      fail_nesting(name, "byte " + std::to_string(node.offset_debug()) + ", <" + node.name() + ">");
     for (pugi::xml_node child : node.children())
       if (child.type() == pugi::node_element) todo.emplace_back(child, depth + 1);
   }
 }
 
-void parse_xml(pugi::xml_document& doc, const std::string& text, const std::string& name,
-               const char* expected_root) {
+void parse_xml(pugi::xml_document& doc, const std::string& text, const std::string& name, const char* expected_root) {
   const pugi::xml_parse_result result = doc.load_buffer(text.data(), text.size());
   if (!result) {
     const auto offset = static_cast<std::size_t>(std::max<std::ptrdiff_t>(result.offset, 0));
@@ -248,16 +239,14 @@ void parse_xml(pugi::xml_document& doc, const std::string& text, const std::stri
     const auto line = std::count(before.begin(), before.end(), '\n') + 1;
     const auto line_start = before.rfind('\n');
     const auto column = offset - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1;
-    throw InputError(name + ": malformed XML at offset " + std::to_string(offset) + " (line " +
-                     std::to_string(line) + ", column " + std::to_string(column) +
-                     "): " + result.description());
+    throw InputError(name + ": malformed XML at offset " + std::to_string(offset) + " (line " + std::to_string(line) +
+                     ", column " + std::to_string(column) + "): " + result.description());
   }
   check_xml_depth(doc, name);
   const pugi::xml_node root = doc.document_element();
   if (!root) throw InputError(name + ": no root element, expected <" + expected_root + ">");
   if (std::strcmp(root.name(), expected_root) != 0)
-    throw InputError(name + ": root element is <" + root.name() + ">, expected <" + expected_root +
-                     ">");
+    throw InputError(name + ": root element is <" + root.name() + ">, expected <" + expected_root + ">");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -276,13 +265,11 @@ std::vector<std::string> split_replace_path(std::string_view path) {
   return parts;
 }
 
-void apply_replacement(Reader& reader, pugi::xml_document& vxa, pugi::xml_node source,
-                       const std::string& vxd_name) {
+void apply_replacement(Reader& reader, pugi::xml_document& vxa, pugi::xml_node source, const std::string& vxd_name) {
   const std::string path = source.attribute("replace").value();
   const std::vector<std::string> parts = split_replace_path(path);
   const auto bad = [&](const std::string& why) {
-    throw InputError(vxd_name + ": " + element_path(source) + ": replace=" + quoted(path) + ": " +
-                     why);
+    throw InputError(vxd_name + ": " + element_path(source) + ": replace=" + quoted(path) + ": " + why);
   };
   if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
     bad("empty path component");
@@ -306,15 +293,13 @@ void apply_replacement(Reader& reader, pugi::xml_document& vxa, pugi::xml_node s
 }
 
 // Applies the replacements found in `node`'s subtree; returns how many.
-int apply_replacements_in(Reader& reader, pugi::xml_document& vxa, pugi::xml_node node,
-                          const std::string& vxd_name) {
+int apply_replacements_in(Reader& reader, pugi::xml_document& vxa, pugi::xml_node node, const std::string& vxd_name) {
   if (node.attribute("replace")) {
     apply_replacement(reader, vxa, node, vxd_name);
     return 1;
   }
   int count = 0;
-  for (pugi::xml_node child : element_children(node))
-    count += apply_replacements_in(reader, vxa, child, vxd_name);
+  for (pugi::xml_node child : element_children(node)) count += apply_replacements_in(reader, vxa, child, vxd_name);
   return count;
 }
 
@@ -335,8 +320,8 @@ std::optional<double> formula_stop_time(pugi::xml_node formula) {
   const auto top = element_children(formula);
   if (top.size() != 1 || std::strcmp(top[0].name(), "mtSUB") != 0) return std::nullopt;
   const auto terms = element_children(top[0]);
-  if (terms.size() != 2 || std::strcmp(terms[0].name(), "mtVAR") != 0 ||
-      std::strcmp(terms[1].name(), "mtCONST") != 0 || trim(element_text(terms[0])) != "t")
+  if (terms.size() != 2 || std::strcmp(terms[0].name(), "mtVAR") != 0 || std::strcmp(terms[1].name(), "mtCONST") != 0 ||
+      trim(element_text(terms[0])) != "t")
     return std::nullopt;
   return parse_number<double>(element_text(terms[1]));
 }
@@ -362,9 +347,8 @@ double read_stop_condition(Reader& reader, pugi::xml_node stop, double fallback)
     if (!stop_time) {
       reader.warn(formula, "formula not understood, using StopConditionValue");
     } else if (duration && *stop_time != *duration) {
-      reader.warn(formula, "stops at t = " + format_number(*stop_time) +
-                               " but StopConditionValue says " + format_number(*duration) +
-                               "; using StopConditionValue");
+      reader.warn(formula, "stops at t = " + format_number(*stop_time) + " but StopConditionValue says " +
+                               format_number(*duration) + "; using StopConditionValue");
     } else if (!duration) {
       if (!(*stop_time > 0)) reader.fail(formula, "the stop time must be > 0");
       duration = stop_time;
@@ -378,16 +362,12 @@ void read_simulator(Reader& reader, pugi::xml_node sim, Settings& settings) {
   settings.dt_frac = reader.number_or(integration, "DtFrac", settings.dt_frac, Range::Positive);
 
   const pugi::xml_node damping = sim.child("Damping");
-  settings.bond_damping =
-      reader.number_or(damping, "BondDampingZ", settings.bond_damping, Range::NonNegative);
-  settings.collision_damping =
-      reader.number_or(damping, "ColDampingZ", settings.collision_damping, Range::NonNegative);
-  settings.global_damping =
-      reader.number_or(damping, "SlowDampingZ", settings.global_damping, Range::NonNegative);
+  settings.bond_damping = reader.number_or(damping, "BondDampingZ", settings.bond_damping, Range::NonNegative);
+  settings.collision_damping = reader.number_or(damping, "ColDampingZ", settings.collision_damping, Range::NonNegative);
+  settings.global_damping = reader.number_or(damping, "SlowDampingZ", settings.global_damping, Range::NonNegative);
 
   // VoxCAD says Collisions/SelfColEnabled, voxcraft AttachDetach/EnableCollision.
-  const bool voxcraft_collisions =
-      reader.flag_or(sim.child("AttachDetach"), "EnableCollision", false);
+  const bool voxcraft_collisions = reader.flag_or(sim.child("AttachDetach"), "EnableCollision", false);
   const bool voxcad_collisions = reader.flag_or(sim.child("Collisions"), "SelfColEnabled", false);
   settings.collisions = voxcraft_collisions || voxcad_collisions;
 
@@ -398,8 +378,7 @@ void read_simulator(Reader& reader, pugi::xml_node sim, Settings& settings) {
   const pugi::xml_node own = sim.child("Evovox");
   settings.max_speed = reader.number_or(own, "MaxSpeed", settings.max_speed, Range::Positive);
   settings.max_strain = reader.number_or(own, "MaxStrain", settings.max_strain, Range::Positive);
-  settings.collision_margin =
-      reader.number_or(own, "CollisionMargin", settings.collision_margin, Range::Positive);
+  settings.collision_margin = reader.number_or(own, "CollisionMargin", settings.collision_margin, Range::Positive);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -412,8 +391,7 @@ struct Actuation {
 };
 
 Actuation read_thermal(Reader& reader, pugi::xml_node thermal, Settings& settings) {
-  if (auto period = reader.number(thermal, "TempPeriod", Range::Positive))
-    settings.temp_period = *period;
+  if (auto period = reader.number(thermal, "TempPeriod", Range::Positive)) settings.temp_period = *period;
   const double base = reader.number_or(thermal, "TempBase", kVoxcadTempBase);
   const double extra_offset = reader.number_or(thermal, "TempOffset", 0.0);  // evovox's own
   double amplitude = 0.0;
@@ -437,23 +415,19 @@ Actuation read_thermal(Reader& reader, pugi::xml_node thermal, Settings& setting
 
 physics::DragMode read_drag_mode(Reader& reader, pugi::xml_node node) {
   std::string word(trim(element_text(node)));
-  std::transform(word.begin(), word.end(), word.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
+  std::transform(word.begin(), word.end(), word.begin(), [](unsigned char c) { return std::tolower(c); });
   const std::vector<std::string> names = physics::kDragModeNames.list();
   for (std::size_t i = 0; i < names.size(); ++i)  // a name, or its number
     if (word == names[i] || word == std::to_string(i)) return static_cast<physics::DragMode>(i);
   reader.fail(node, "expected two-sided or one-sided (or 0 or 1), got " + quoted(word));
 }
 
-void read_fluid_fields(Reader& reader, pugi::xml_node node, double default_density,
-                       physics::Fluid& fluid) {
+void read_fluid_fields(Reader& reader, pugi::xml_node node, double default_density, physics::Fluid& fluid) {
   fluid.enabled = reader.flag_or(node, "Enabled", true);
   fluid.density = default_density;
   if (auto density = reader.number(node, "Density", Range::NonNegative)) fluid.density = *density;
-  if (auto density = reader.number(node, "FluidDensity", Range::NonNegative))
-    fluid.density = *density;
-  fluid.drag_coefficient =
-      reader.number_or(node, "DragCoefficient", fluid.drag_coefficient, Range::NonNegative);
+  if (auto density = reader.number(node, "FluidDensity", Range::NonNegative)) fluid.density = *density;
+  fluid.drag_coefficient = reader.number_or(node, "DragCoefficient", fluid.drag_coefficient, Range::NonNegative);
   if (pugi::xml_node mode = node.child("DragMode")) fluid.drag_mode = read_drag_mode(reader, mode);
 }
 
@@ -503,8 +477,7 @@ Material read_material(Reader& reader, pugi::xml_node node) {
   if (pugi::xml_node model = mech.child("MatModel")) {
     const long long kind = reader.integer_at(model);
     if (kind != 0)
-      reader.fail(model, "material model " + std::to_string(kind) +
-                             " is not supported (only 0, linear elastic)");
+      reader.fail(model, "material model " + std::to_string(kind) + " is not supported (only 0, linear elastic)");
   }
   m.youngs_modulus = reader.number_or(mech, "Elastic_Mod", m.youngs_modulus, Range::Positive);
   m.density = reader.number_or(mech, "Density", m.density, Range::Positive);
@@ -552,8 +525,7 @@ Compression read_compression(Reader& reader, pugi::xml_node structure) {
   if (value == "ASCII_READABLE") return Compression::Ascii;
   if (value == "BASE64") return Compression::Base64;
   if (value == "ZLIB") return Compression::Zlib;
-  reader.fail(structure, "Compression=" + quoted(value) +
-                             " is not supported (ASCII_READABLE, BASE64 or ZLIB)");
+  reader.fail(structure, "Compression=" + quoted(value) + " is not supported (ASCII_READABLE, BASE64 or ZLIB)");
 }
 
 int read_dimension(Reader& reader, pugi::xml_node structure, const char* name) {
@@ -561,14 +533,12 @@ int read_dimension(Reader& reader, pugi::xml_node structure, const char* name) {
   if (!node) reader.fail_missing(structure, name);
   const long long value = reader.integer_at(node);
   if (value < 1 || value > kMaxLatticeCells)
-    reader.fail(node, "must be between 1 and " + std::to_string(kMaxLatticeCells) + ", got " +
-                          std::to_string(value));
+    reader.fail(node, "must be between 1 and " + std::to_string(kMaxLatticeCells) + ", got " + std::to_string(value));
   return static_cast<int>(value);
 }
 
 std::string wrong_count(std::size_t expected, const std::string& what, std::size_t got) {
-  return "expected " + std::to_string(expected) + " values (" + what + "), got " +
-         std::to_string(got);
+  return "expected " + std::to_string(expected) + " values (" + what + "), got " + std::to_string(got);
 }
 
 // Inflates at most `limit` + 1 bytes (one more than a layer holds, to detect a too-long layer).
@@ -591,8 +561,7 @@ std::optional<std::string> inflate_layer(const std::vector<unsigned char>& in, s
 }
 
 // The material values of one Data/Layer, X*Y of them.
-std::vector<int> decode_layer(Reader& reader, pugi::xml_node layer, Compression compression,
-                              std::size_t cells) {
+std::vector<int> decode_layer(Reader& reader, pugi::xml_node layer, Compression compression, std::size_t cells) {
   const std::string text = element_text(layer);
   const std::string count_what = "X_Voxels*Y_Voxels";
   std::vector<int> values;
@@ -604,8 +573,7 @@ std::vector<int> decode_layer(Reader& reader, pugi::xml_node layer, Compression 
     for (std::size_t i = 0; i < chars.size(); ++i) {
       const int value = static_cast<unsigned char>(chars[i]) - '0';
       if (value < 0)
-        reader.fail(layer, "invalid character " + quoted(chars.substr(i, 1)) + " at position " +
-                               std::to_string(i + 1));
+        reader.fail(layer, "invalid character " + quoted(chars.substr(i, 1)) + " at position " + std::to_string(i + 1));
       values.push_back(value);
     }
     return values;
@@ -614,11 +582,9 @@ std::vector<int> decode_layer(Reader& reader, pugi::xml_node layer, Compression 
   if (!decoded) reader.fail(layer, "invalid base64 data");
   std::vector<unsigned char> bytes;
   if (compression == Compression::Zlib) {
-    if (auto error = inflate_layer(*decoded, cells, bytes))
-      reader.fail(layer, "invalid zlib data: " + *error);
+    if (auto error = inflate_layer(*decoded, cells, bytes)) reader.fail(layer, "invalid zlib data: " + *error);
     if (bytes.size() > cells)
-      reader.fail(layer,
-                  "expected " + std::to_string(cells) + " values (" + count_what + "), got more");
+      reader.fail(layer, "expected " + std::to_string(cells) + " values (" + count_what + "), got more");
   } else {
     bytes = *decoded;
   }
@@ -638,9 +604,7 @@ std::vector<double> parse_number_list(Reader& reader, pugi::xml_node layer) {
     const bool last = comma == std::string_view::npos;
     if (item.empty() && last && field > 1) break;  // trailing comma
     const auto value = parse_number<double>(item);
-    if (!value)
-      reader.fail(layer,
-                  "value " + std::to_string(field) + ": expected a number, got " + quoted(item));
+    if (!value) reader.fail(layer, "value " + std::to_string(field) + ": expected a number, got " + quoted(item));
     values.push_back(*value);
     if (last) break;
     rest.remove_prefix(comma + 1);
@@ -648,16 +612,14 @@ std::vector<double> parse_number_list(Reader& reader, pugi::xml_node layer) {
   return values;
 }
 
-void check_layer_count(Reader& reader, pugi::xml_node parent,
-                       const std::vector<pugi::xml_node>& layers, int expected) {
+void check_layer_count(Reader& reader, pugi::xml_node parent, const std::vector<pugi::xml_node>& layers, int expected) {
   if (static_cast<int>(layers.size()) != expected)
-    reader.fail(parent, "expected " + std::to_string(expected) +
-                            " Layer elements (Z_Voxels), got " + std::to_string(layers.size()));
+    reader.fail(parent, "expected " + std::to_string(expected) + " Layer elements (Z_Voxels), got " +
+                            std::to_string(layers.size()));
 }
 
 // PhaseOffset and Amplitude: Z layers of X*Y comma-separated numbers.
-std::vector<double> read_number_layers(Reader& reader, pugi::xml_node parent,
-                                       const Lattice& lattice) {
+std::vector<double> read_number_layers(Reader& reader, pugi::xml_node parent, const Lattice& lattice) {
   const auto layers = element_children(parent, "Layer");
   check_layer_count(reader, parent, layers, lattice.size[2]);
   std::vector<double> all;
@@ -678,15 +640,13 @@ Lattice read_structure(Reader& reader, pugi::xml_node vxa, std::size_t palette_s
   if (!structure) reader.fail_missing(vxc, "Structure");
 
   Lattice lattice;
-  lattice.size = {read_dimension(reader, structure, "X_Voxels"),
-                  read_dimension(reader, structure, "Y_Voxels"),
+  lattice.size = {read_dimension(reader, structure, "X_Voxels"), read_dimension(reader, structure, "Y_Voxels"),
                   read_dimension(reader, structure, "Z_Voxels")};
   // Each factor is at most kMaxLatticeCells, so checking after each product cannot overflow.
   const long long layer_cells = 1LL * lattice.size[0] * lattice.size[1];
   const long long cells = std::min(layer_cells, kMaxLatticeCells + 1) * lattice.size[2];
   if (cells > kMaxLatticeCells)
-    reader.fail(structure, "X_Voxels*Y_Voxels*Z_Voxels is more than " +
-                               std::to_string(kMaxLatticeCells) + " cells");
+    reader.fail(structure, "X_Voxels*Y_Voxels*Z_Voxels is more than " + std::to_string(kMaxLatticeCells) + " cells");
   const Compression compression = read_compression(reader, structure);
 
   const pugi::xml_node data = structure.child("Data");
@@ -695,14 +655,12 @@ Lattice read_structure(Reader& reader, pugi::xml_node vxa, std::size_t palette_s
   check_layer_count(reader, data, layers, lattice.size[2]);
   lattice.materials.reserve(static_cast<std::size_t>(cells));
   for (std::size_t z = 0; z < layers.size(); ++z) {
-    const std::vector<int> values =
-        decode_layer(reader, layers[z], compression, lattice.layer_cells());
+    const std::vector<int> values = decode_layer(reader, layers[z], compression, lattice.layer_cells());
     for (std::size_t i = 0; i < values.size(); ++i) {
       if (static_cast<std::size_t>(values[i]) > palette_size)
         reader.fail(layers[z], "material " + std::to_string(values[i]) + " at cell (" +
-                                   std::to_string(i % lattice.size[0]) + "," +
-                                   std::to_string(i / lattice.size[0]) + "," + std::to_string(z) +
-                                   ") but the palette has " + std::to_string(palette_size) +
+                                   std::to_string(i % lattice.size[0]) + "," + std::to_string(i / lattice.size[0]) +
+                                   "," + std::to_string(z) + ") but the palette has " + std::to_string(palette_size) +
                                    " materials");
     }
     lattice.materials.insert(lattice.materials.end(), values.begin(), values.end());
@@ -899,8 +857,7 @@ void warn_unrecognised(Reader& reader, pugi::xml_node node, const std::string& p
     reader.warn(node, "unknown element, ignored");
     return;
   }
-  for (pugi::xml_node child : element_children(node))
-    warn_unrecognised(reader, child, path + "/" + child.name());
+  for (pugi::xml_node child : element_children(node)) warn_unrecognised(reader, child, path + "/" + child.name());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -912,15 +869,13 @@ SceneDef interpret(Reader& reader, pugi::xml_node vxa) {
   read_simulator(reader, vxa.child("Simulator"), settings);
   const Actuation actuation = read_environment(reader, vxa.child("Environment"), settings);
   const pugi::xml_node vxc = vxa.child("VXC");
-  settings.voxel_size =
-      reader.number_or(vxc.child("Lattice"), "Lattice_Dim", settings.voxel_size, Range::Positive);
+  settings.voxel_size = reader.number_or(vxc.child("Lattice"), "Lattice_Dim", settings.voxel_size, Range::Positive);
   scene.materials = read_palette(reader, vxc);
 
   const Lattice lattice = read_structure(reader, vxa, scene.materials.size());
   if (!lattice.amplitudes.empty() && !actuation.varying)
-    reader.warn(
-        vxc.child("Structure").child("Amplitude"),
-        "ignored: the temperature does not vary (TempEnabled and VaryTempEnabled are not both 1)");
+    reader.warn(vxc.child("Structure").child("Amplitude"),
+                "ignored: the temperature does not vary (TempEnabled and VaryTempEnabled are not both 1)");
   scene.lattice = lattice.size;
   const int nx = lattice.size[0], ny = lattice.size[1];
   for (std::size_t index = 0; index < lattice.materials.size(); ++index) {
@@ -930,12 +885,9 @@ SceneDef interpret(Reader& reader, pugi::xml_node vxa) {
     voxel.cell = {i % nx, (i / nx) % ny, i / (nx * ny)};
     voxel.material = lattice.materials[index] - 1;
     if (actuation.varying)
-      voxel.amplitude =
-          lattice.amplitudes.empty() ? actuation.amplitude : lattice.amplitudes[index];
-    if (!lattice.phase_radians.empty())
-      voxel.phase = lattice.phase_radians[index];
-    else if (!lattice.phase_cycles.empty())
-      voxel.phase = kTwoPi * lattice.phase_cycles[index];
+      voxel.amplitude = lattice.amplitudes.empty() ? actuation.amplitude : lattice.amplitudes[index];
+    if (!lattice.phase_radians.empty()) voxel.phase = lattice.phase_radians[index];
+    else if (!lattice.phase_cycles.empty()) voxel.phase = kTwoPi * lattice.phase_cycles[index];
     scene.voxels.push_back(voxel);
   }
   warn_unrecognised(reader, vxa, "VXA");
@@ -944,8 +896,8 @@ SceneDef interpret(Reader& reader, pugi::xml_node vxa) {
 
 }  // namespace
 
-SceneDef read_vxa_string(const std::string& xml, const std::string& name_for_messages,
-                         const std::vector<XmlText>& vxds, std::vector<std::string>* warnings) {
+SceneDef read_vxa_string(const std::string& xml, const std::string& name_for_messages, const std::vector<XmlText>& vxds,
+                         std::vector<std::string>* warnings) {
   Reader reader(name_for_messages, warnings);
   pugi::xml_document doc;
   parse_xml(doc, xml, name_for_messages, "VXA");

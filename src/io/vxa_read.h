@@ -33,7 +33,6 @@ physics::SceneDef read_vxa(const std::string& path, const std::vector<std::strin
 
 // The same from memory (tests, fuzzing): `xml` is the VXA text, `name_for_messages` its name.
 physics::SceneDef read_vxa_string(const std::string& xml, const std::string& name_for_messages,
-                                  const std::vector<XmlText>& vxds = {},
-                                  std::vector<std::string>* warnings = nullptr);
+                                  const std::vector<XmlText>& vxds = {}, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace evovox::io

@@ -34,12 +34,8 @@ pugi::xml_node add(pugi::xml_node parent, const char* name) { return parent.appe
 void add_text(pugi::xml_node parent, const char* name, const std::string& text) {
   add(parent, name).text().set(text.c_str());
 }
-void add_number(pugi::xml_node parent, const char* name, double value) {
-  add_text(parent, name, format_double(value));
-}
-void add_flag(pugi::xml_node parent, const char* name, bool value) {
-  add_text(parent, name, value ? "1" : "0");
-}
+void add_number(pugi::xml_node parent, const char* name, double value) { add_text(parent, name, format_double(value)); }
+void add_flag(pugi::xml_node parent, const char* name, bool value) { add_text(parent, name, value ? "1" : "0"); }
 
 void add_cdata_layer(pugi::xml_node parent, const std::string& text) {
   add(parent, "Layer").append_child(pugi::node_cdata).set_value(text.c_str());
@@ -71,8 +67,7 @@ struct Grid {
 
   std::size_t layer_cells() const { return static_cast<std::size_t>(size[0]) * size[1]; }
   std::size_t index(const std::array<int, 3>& c) const {
-    return c[0] +
-           static_cast<std::size_t>(size[0]) * (c[1] + static_cast<std::size_t>(size[1]) * c[2]);
+    return c[0] + static_cast<std::size_t>(size[0]) * (c[1] + static_cast<std::size_t>(size[1]) * c[2]);
   }
 };
 
@@ -80,19 +75,18 @@ struct Grid {
 Grid make_grid(const SceneDef& scene, const std::string& name) {
   const auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
   if (scene.materials.size() > kMaxMaterials)
-    fail(std::to_string(scene.materials.size()) + " materials; VXA holds at most " +
-         std::to_string(kMaxMaterials));
+    fail(std::to_string(scene.materials.size()) + " materials; VXA holds at most " + std::to_string(kMaxMaterials));
   Grid grid;
   for (int axis = 0; axis < 3; ++axis) grid.size[axis] = std::max(scene.lattice[axis], 1);
   for (std::size_t i = 0; i < scene.voxels.size(); ++i) {
     const physics::VoxelDef& voxel = scene.voxels[i];
     if (voxel.material < 0 || static_cast<std::size_t>(voxel.material) >= scene.materials.size())
-      fail("voxel " + std::to_string(i) + " has material " + std::to_string(voxel.material) +
-           " but the scene has " + std::to_string(scene.materials.size()) + " materials");
+      fail("voxel " + std::to_string(i) + " has material " + std::to_string(voxel.material) + " but the scene has " +
+           std::to_string(scene.materials.size()) + " materials");
     for (int axis = 0; axis < 3; ++axis) {
       if (voxel.cell[axis] < 0 || voxel.cell[axis] >= kMaxLatticeCells)
-        fail("voxel " + std::to_string(i) + " has cell coordinate " +
-             std::to_string(voxel.cell[axis]) + " out of range");
+        fail("voxel " + std::to_string(i) + " has cell coordinate " + std::to_string(voxel.cell[axis]) +
+             " out of range");
       grid.size[axis] = std::max(grid.size[axis], voxel.cell[axis] + 1);
     }
   }
@@ -103,8 +97,7 @@ Grid make_grid(const SceneDef& scene, const std::string& name) {
   grid.voxel_at.assign(layer * grid.size[2], -1);
   for (std::size_t i = 0; i < scene.voxels.size(); ++i) {
     int& slot = grid.voxel_at[grid.index(scene.voxels[i].cell)];
-    if (slot >= 0)
-      fail("voxels " + std::to_string(slot) + " and " + std::to_string(i) + " share a cell");
+    if (slot >= 0) fail("voxels " + std::to_string(slot) + " and " + std::to_string(i) + " share a cell");
     slot = static_cast<int>(i);
   }
   return grid;
@@ -125,15 +118,14 @@ struct Thermal {
 Thermal plan_thermal(const SceneDef& scene) {
   Thermal thermal;
   const auto& voxels = scene.voxels;
-  const auto largest = std::max_element(
-      voxels.begin(), voxels.end(),
-      [](const auto& a, const auto& b) { return std::abs(a.amplitude) < std::abs(b.amplitude); });
+  const auto largest = std::max_element(voxels.begin(), voxels.end(), [](const auto& a, const auto& b) {
+    return std::abs(a.amplitude) < std::abs(b.amplitude);
+  });
   const double offset = scene.settings.temp_offset;
   if (largest != voxels.end() && largest->amplitude != 0) {
     thermal = {true, true, largest->amplitude, offset, false};
-    thermal.per_voxel_amplitude = std::any_of(voxels.begin(), voxels.end(), [&](const auto& v) {
-      return v.amplitude != largest->amplitude;
-    });
+    thermal.per_voxel_amplitude =
+        std::any_of(voxels.begin(), voxels.end(), [&](const auto& v) { return v.amplitude != largest->amplitude; });
   } else if (offset != 0) {
     thermal = {true, false, offset, 0.0, false};  // a constant temperature
   }
@@ -215,8 +207,7 @@ void add_material(pugi::xml_node palette, const physics::Material& m, std::size_
 
 // Z layers of X*Y comma-separated numbers, one per cell (0 for empty cells).
 template <typename ValueOf>
-void add_number_layers(pugi::xml_node parent, const SceneDef& scene, const Grid& grid,
-                       ValueOf value_of) {
+void add_number_layers(pugi::xml_node parent, const SceneDef& scene, const Grid& grid, ValueOf value_of) {
   const std::size_t per_layer = grid.layer_cells();
   for (int z = 0; z < grid.size[2]; ++z) {
     std::string text;
@@ -229,8 +220,7 @@ void add_number_layers(pugi::xml_node parent, const SceneDef& scene, const Grid&
   }
 }
 
-void add_structure(pugi::xml_node vxc, const SceneDef& scene, const Grid& grid,
-                   const Thermal& thermal) {
+void add_structure(pugi::xml_node vxc, const SceneDef& scene, const Grid& grid, const Thermal& thermal) {
   const bool ascii = scene.materials.size() <= kMaxAsciiMaterials;
   pugi::xml_node structure = add(vxc, "Structure");
   structure.append_attribute("Compression").set_value(ascii ? "ASCII_READABLE" : "BASE64");
@@ -255,19 +245,17 @@ void add_structure(pugi::xml_node vxc, const SceneDef& scene, const Grid& grid,
     }
   }
 
-  const bool any_phase = std::any_of(scene.voxels.begin(), scene.voxels.end(),
-                                     [](const auto& v) { return v.phase != 0; });
+  const bool any_phase =
+      std::any_of(scene.voxels.begin(), scene.voxels.end(), [](const auto& v) { return v.phase != 0; });
   if (any_phase)
     add_number_layers(add(structure, "PhaseOffset"), scene, grid,
                       [](const physics::VoxelDef& v) { return phase_to_cycles(v.phase); });
-  const bool inexact_phase = std::any_of(scene.voxels.begin(), scene.voxels.end(),
-                                         [](const auto& v) { return !exact_cycles(v.phase); });
+  const bool inexact_phase =
+      std::any_of(scene.voxels.begin(), scene.voxels.end(), [](const auto& v) { return !exact_cycles(v.phase); });
   if (inexact_phase)
-    add_number_layers(add(structure, "PhaseRadians"), scene, grid,
-                      [](const physics::VoxelDef& v) { return v.phase; });
+    add_number_layers(add(structure, "PhaseRadians"), scene, grid, [](const physics::VoxelDef& v) { return v.phase; });
   if (thermal.per_voxel_amplitude)
-    add_number_layers(add(structure, "Amplitude"), scene, grid,
-                      [](const physics::VoxelDef& v) { return v.amplitude; });
+    add_number_layers(add(structure, "Amplitude"), scene, grid, [](const physics::VoxelDef& v) { return v.amplitude; });
 }
 
 void add_vxc(pugi::xml_node vxa, const SceneDef& scene, const Grid& grid, const Thermal& thermal) {
@@ -282,8 +270,7 @@ void add_vxc(pugi::xml_node vxa, const SceneDef& scene, const Grid& grid, const 
   add_text(voxel, "Vox_Name", "BOX");
   for (const char* name : {"X_Squeeze", "Y_Squeeze", "Z_Squeeze"}) add_text(voxel, name, "1");
   pugi::xml_node palette = add(vxc, "Palette");
-  for (std::size_t i = 0; i < scene.materials.size(); ++i)
-    add_material(palette, scene.materials[i], i);
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) add_material(palette, scene.materials[i], i);
   add_structure(vxc, scene, grid, thermal);
 }
 

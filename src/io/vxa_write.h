@@ -11,8 +11,7 @@ namespace evovox::io {
 // The VXA text of `scene`. Throws InputError, naming `name_for_messages`, for a scene that VXA
 // cannot hold (a voxel with a negative cell or an unknown material, two voxels in one cell,
 // more than 255 materials, a lattice beyond kMaxLatticeCells).
-std::string write_vxa_string(const physics::SceneDef& scene,
-                             const std::string& name_for_messages = "scene");
+std::string write_vxa_string(const physics::SceneDef& scene, const std::string& name_for_messages = "scene");
 
 // Writes the VXA atomically (io/atomic_file.h: PATH.tmp, fsync, rename). On failure
 // (InputError) `path` is untouched and no temporary file is left.

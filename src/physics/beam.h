@@ -12,7 +12,7 @@ namespace evovox::physics {
 // multiplication per component.
 // In Real (real.h), computed in double.
 struct BeamConstants {
-  Real area, a2, b1, b2, b3;                      // s^2, s^3/12, s, s^2/2, s^3/6
+  Real area, a2, b1, b2, b3;  // s^2, s^3/12, s, s^2/2, s^3/6
   // 1/2 of sqrt(s), sqrt(s^3/4), sqrt(s^5/72), sqrt(s^5/36)
   Real half_sqrt_a1, half_sqrt_b2, half_sqrt_a2, half_sqrt_b3;
   explicit BeamConstants(double s);

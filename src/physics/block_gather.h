@@ -42,9 +42,8 @@ template <class View>
   static_assert(View::kRows % 4 == 0, "the last group of four must fit the block");
   double* const c[4] = {out[w], out[column_after(w, 1 + axis.to[0])], out[column_after(w, 1 + axis.to[1])],
                         out[column_after(w, 1 + axis.to[2])]};
-  lanes::for_groups_of_four(count, [&](int k, int a, int b, int e, int d) {
-    gather_detail::gather4(q, at[a], at[b], at[e], at[d], c, k);
-  });
+  lanes::for_groups_of_four(
+      count, [&](int k, int a, int b, int e, int d) { gather_detail::gather4(q, at[a], at[b], at[e], at[d], c, k); });
 }
 
 }  // namespace evovox::physics

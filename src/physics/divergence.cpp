@@ -8,8 +8,7 @@ namespace evovox::physics {
 std::string to_string(const Divergence& d) {
   char text[160] = {};  // the size of the reason field these texts were first written into
   switch (d.cause) {
-    case DivergenceCause::None:
-      return {};
+    case DivergenceCause::None: return {};
     case DivergenceCause::NonFiniteVoxel:
       std::snprintf(text, sizeof text, "voxel %d has a non-finite position or momentum", d.index);
       break;

@@ -16,7 +16,7 @@ enum class DivergenceCause {
 
 struct Divergence {
   DivergenceCause cause = DivergenceCause::None;
-  long step = 0;       // the step and time at which it was found
+  long step = 0;  // the step and time at which it was found
   double t = 0.0;
   int index = -1;      // the voxel (NonFiniteVoxel, Speed, ContactCandidates) or link (Strain)
   double value = 0.0;  // what broke the limit: speed (m/s), strain

@@ -43,7 +43,10 @@ std::vector<Environment> build_presets() {
       // The moon's surface gravity; no air, so no fluid.
       derived(ground(), "moon", [](Environment& e) { e.gravity_acc = 1.62, e.fluid = false; }),
       // A slow river flowing along -x, against the push: the box must be pushed upstream.
-      derived(water(), "river", [](Environment& e) { e.current = {-0.05, 0.0, 0.0}; }),
+      derived(water(), "river",
+              [](Environment& e) {
+                e.current = {-0.05, 0.0, 0.0};
+              }),
   };
 }
 

@@ -21,20 +21,20 @@ enum class GlobalDamper : int {
 inline constexpr NameTable<GlobalDamper, 3> kGlobalDamperNames{"global damper", {"ratio", "off", "viscosity"}};
 
 struct Environment {
-  std::string name = "ground";     // what results, messages and the cache key call it
-  double fluid_density = 0.0;      // kg/m^3 of the medium
-  double drag_coefficient = 1.0;   // per face [reading]
+  std::string name = "ground";    // what results, messages and the cache key call it
+  double fluid_density = 0.0;     // kg/m^3 of the medium
+  double drag_coefficient = 1.0;  // per face [reading]
   DragMode drag_mode = DragMode::TwoSided;
-  double global_damping = 0.0;     // the paper's global damper, read as `global_damper` says
+  double global_damping = 0.0;  // the paper's global damper, read as `global_damper` says
   GlobalDamper global_damper = GlobalDamper::Ratio;
-  bool fluid = true;               // buoyancy and drag on (negligible in air)
-  bool gravity = true;             // [reading] the paper's water has gravity and a seabed
-  double gravity_acc = 9.80665;    // m/s^2, gravity's magnitude (docs/model.md §1), used when `gravity`
-  double floor_slope = 0.0;        // degrees, an inclined floor (gravity tilted in its frame)
+  bool fluid = true;                   // buoyancy and drag on (negligible in air)
+  bool gravity = true;                 // [reading] the paper's water has gravity and a seabed
+  double gravity_acc = 9.80665;        // m/s^2, gravity's magnitude (docs/model.md §1), used when `gravity`
+  double floor_slope = 0.0;            // degrees, an inclined floor (gravity tilted in its frame)
   double floor_slope_direction = 0.0;  // degrees, the uphill azimuth in x-y (0: uphill along +x)
   bool floor = true;
-  bool friction = true;            // floor friction (the materials' mu_s, mu_k)
-  double friction_scale = 1.0;     // multiplies every material's mu_s and mu_k on the floor
+  bool friction = true;                       // floor friction (the materials' mu_s, mu_k)
+  double friction_scale = 1.0;                // multiplies every material's mu_s and mu_k on the floor
   std::array<double, 3> current = {0, 0, 0};  // m/s, the fluid's uniform flow
   bool operator==(const Environment&) const = default;
 };

@@ -46,8 +46,10 @@ template <class F>
 
 // A 4x4 transpose in place: r[j][k] becomes r[k][j].
 [[gnu::always_inline]] inline void transpose(Double4 (&r)[4]) {
-  const Double4 t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6), t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
-  const Double4 t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6), t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
+  const Double4 t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6),
+                t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);
+  const Double4 t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6),
+                t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);
   r[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), r[1] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
   r[2] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7), r[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
@@ -56,7 +58,8 @@ template <class F>
 // stride gets row k + j in fields 0..5, and in fields 6 and 7 copies of two others: the records'
 // pads, which nothing reads). An 8x8 transpose with two of its columns left as they fall: 20
 // shuffles, and one 256-bit store a record. Only the first n records are written.
-[[gnu::always_inline]] inline void columns_to_records(const std::array<const float*, 6>& col, int k, float* rec, int stride, int n) {
+[[gnu::always_inline]] inline void columns_to_records(const std::array<const float*, 6>& col, int k, float* rec,
+                                                      int stride, int n) {
   Float8 c[6];
   for (int j = 0; j < 6; ++j) c[j] = load<Float8>(col[j] + k);
   // Pairs of fields 0-1, 2-3, 4-5, interleaved: rows 0, 1, 4, 5 (lo), rows 2, 3, 6, 7 (hi).
@@ -87,8 +90,8 @@ template <class F>
 
 // The same for double columns: per four rows, a 4x4 transpose of fields 0..3 and one of 4..5
 // (the double build is for checking, not speed).
-[[gnu::always_inline]] inline void columns_to_records(const std::array<const double*, 6>& col, int k, double* rec, int stride,
-                                                      int n) {
+[[gnu::always_inline]] inline void columns_to_records(const std::array<const double*, 6>& col, int k, double* rec,
+                                                      int stride, int n) {
   using Double2 = double __attribute__((vector_size(16)));
   for (int g = 0; g < n; g += 4) {
     Double4 quad[4], pair[4] = {};

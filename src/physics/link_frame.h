@@ -15,17 +15,20 @@ namespace evovox::physics {
 // (Links.CyclicAxesGiveTheModelsLoads checks it). A cyclic map is a pure reordering, so the link
 // stage moves its columns by it without changing a sign. Both are proper rotations, so
 // quaternion vector parts map the same.
-template <class T> inline Vec3T<T> to_link_axis(int axis, Vec3T<T> v) {
+template <class T>
+inline Vec3T<T> to_link_axis(int axis, Vec3T<T> v) {
   if (axis == 1) return {v.y, v.z, v.x};
   if (axis == 2) return {v.z, v.x, v.y};
   return v;
 }
-template <class T> inline Vec3T<T> from_link_axis(int axis, Vec3T<T> v) {
+template <class T>
+inline Vec3T<T> from_link_axis(int axis, Vec3T<T> v) {
   if (axis == 1) return {v.z, v.x, v.y};
   if (axis == 2) return {v.y, v.z, v.x};
   return v;
 }
-template <class T> inline QuatT<T> to_link_axis(int axis, QuatT<T> q) {
+template <class T>
+inline QuatT<T> to_link_axis(int axis, QuatT<T> q) {
   const Vec3T<T> v = to_link_axis(axis, Vec3T<T>{q.x, q.y, q.z});
   return {q.w, v.x, v.y, v.z};
 }
@@ -90,7 +93,8 @@ template <class T>
 template <class T>
 [[gnu::always_inline]] inline LinkFrame<T> link_frame(int axis, Vec3T<T> offset, QuatT<T> q_neg, QuatT<T> q_pos,
                                                       T rest_length, Flag& small_angle) {
-  const auto [d, q_rel] = link_relative(to_link_axis(axis, offset), to_link_axis(axis, q_neg), to_link_axis(axis, q_pos));
+  const auto [d, q_rel] =
+      link_relative(to_link_axis(axis, offset), to_link_axis(axis, q_neg), to_link_axis(axis, q_pos));
   small_angle = next_link_mode(small_angle, d, rest_length);
   LinkFrame<T> f;
   if (small_angle) {

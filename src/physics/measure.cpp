@@ -28,8 +28,8 @@ Vec3 centre_of_mass(const Model& m, const State& st) {
 double kinetic_energy(const Model& m, const State& st) {
   double e = 0;
   for (int i = 0; i < m.n_voxels; ++i)
-    e += 0.5 * (dot(st.lin_mom[i], st.lin_mom[i]) * m.inv_mass[i] +
-                dot(st.ang_mom[i], st.ang_mom[i]) * m.inv_inertia[i]);
+    e += 0.5 *
+         (dot(st.lin_mom[i], st.lin_mom[i]) * m.inv_mass[i] + dot(st.ang_mom[i], st.ang_mom[i]) * m.inv_inertia[i]);
   return e;
 }
 

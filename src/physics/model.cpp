@@ -32,7 +32,8 @@ void check_settings_hold(const Settings& st) {
   check_holds(st.temp_period, "temperature period");
   check_holds(st.temp_offset, "temperature offset");
   check_holds(st.collision_margin, "collision margin");
-  for (const double zeta : {st.bond_damping, st.collision_damping, st.global_damping}) check_holds(zeta, "a damping ratio");
+  for (const double zeta : {st.bond_damping, st.collision_damping, st.global_damping})
+    check_holds(zeta, "a damping ratio");
   check_holds(st.fluid.density, "fluid density");
   check_holds(st.fluid.drag_coefficient, "fluid drag coefficient");
   check_holds(st.fluid.viscosity, "fluid viscosity");
@@ -56,8 +57,7 @@ void validate(const SceneDef& scene) {
   check_settings_hold(st);
   if (!(st.voxel_size > 0)) fail("voxel size must be > 0, got " + std::to_string(st.voxel_size));
   if (!(st.dt_frac > 0)) fail("DtFrac must be > 0, got " + std::to_string(st.dt_frac));
-  if (st.bond_damping < 0 || st.collision_damping < 0 || st.global_damping < 0)
-    fail("damping ratios must be >= 0");
+  if (st.bond_damping < 0 || st.collision_damping < 0 || st.global_damping < 0) fail("damping ratios must be >= 0");
   if (!(st.fluid.viscosity >= 0)) fail("fluid viscosity must be >= 0");
   if (!(st.temp_period > 0)) fail("temperature period must be > 0");
   if (!(st.collision_margin > 0)) fail("collision margin must be > 0");
@@ -212,9 +212,8 @@ Model compile(const SceneDef& scene) {
     const VoxelDef& v = scene.voxels[i];
     for (int a = 0; a < 3; ++a)
       if (v.cell[a] < 0 || v.cell[a] >= scene.lattice[a])
-        fail("voxel " + std::to_string(i) + ": cell (" + std::to_string(v.cell[0]) + "," +
-             std::to_string(v.cell[1]) + "," + std::to_string(v.cell[2]) +
-             ") is outside the lattice");
+        fail("voxel " + std::to_string(i) + ": cell (" + std::to_string(v.cell[0]) + "," + std::to_string(v.cell[1]) +
+             "," + std::to_string(v.cell[2]) + ") is outside the lattice");
     if (v.material < 0 || v.material >= static_cast<int>(scene.materials.size()))
       fail("voxel " + std::to_string(i) + ": material index " + std::to_string(v.material) +
            " is beyond the palette of " + std::to_string(scene.materials.size()));
@@ -223,8 +222,7 @@ Model compile(const SceneDef& scene) {
             [&](int a, int b) { return index_of(scene.voxels[a]) < index_of(scene.voxels[b]); });
   for (size_t i = 1; i < order.size(); ++i)
     if (index_of(scene.voxels[order[i]]) == index_of(scene.voxels[order[i - 1]]))
-      fail("two voxels share the cell with lattice index " +
-           std::to_string(index_of(scene.voxels[order[i]])));
+      fail("two voxels share the cell with lattice index " + std::to_string(index_of(scene.voxels[order[i]])));
 
   const int n = m.n_voxels = static_cast<int>(order.size());
   std::unordered_map<int, int> voxel_at;  // lattice index -> voxel
@@ -316,8 +314,8 @@ Model compile(const SceneDef& scene) {
   // Gravity that would pass the speed of light within one step is no physics (GravAcc -1e308).
   constexpr double kSpeedOfLight = 299792458.0;  // m/s
   if (scene.settings.gravity && std::abs(scene.settings.gravity_acc) * m.dt > kSpeedOfLight)
-    fail("gravity " + format_double(scene.settings.gravity_acc) + " m/s^2 would pass the speed of light within one step of " +
-         format_double(m.dt) + " s");
+    fail("gravity " + format_double(scene.settings.gravity_acc) +
+         " m/s^2 would pass the speed of light within one step of " + format_double(m.dt) + " s");
   const double zeta_int = scene.settings.bond_damping;
   // Per link rather than per voxel, so that stage_links reads them in order.
   for (int l = 0; l < m.n_links(); ++l) {
@@ -332,7 +330,8 @@ Model compile(const SceneDef& scene) {
 
 Vec3 gravity_vector(const Settings& s) {
   if (!s.gravity) return {};
-  const double slope = s.floor_slope * std::numbers::pi / 180, uphill = s.floor_slope_direction * std::numbers::pi / 180;
+  const double slope = s.floor_slope * std::numbers::pi / 180,
+               uphill = s.floor_slope_direction * std::numbers::pi / 180;
   const double along = s.gravity_acc * std::sin(slope);  // gravity_acc < 0: downhill
   return {along * std::cos(uphill), along * std::sin(uphill), s.gravity_acc * std::cos(slope)};
 }

@@ -37,22 +37,22 @@ struct Model {
   Vec3 gravity;
   bool gravity_tilted = false;  // gravity has an x or y component (a sloped floor)
   bool fluid_current = false;   // the fluid moves (Fluid::current is not zero)
-  double s = 0.01;   // voxel edge (m)
-  double dt = 0.0;   // the fixed time step (s)
+  double s = 0.01;              // voxel edge (m)
+  double dt = 0.0;              // the fixed time step (s)
   int n_voxels = 0;
 
   // Per voxel (index order = ascending global lattice index).
   std::vector<std::array<int, 3>> cell;
   std::vector<int> lattice_index;  // x + X*y + X*Y*z
   std::vector<int> material;
-  std::vector<int> body;           // connected component, numbered by lowest lattice index
+  std::vector<int> body;  // connected component, numbered by lowest lattice index
   int n_bodies = 0;
-  std::vector<int> body_label;     // per body: its lowest lattice index (its name in outputs)
+  std::vector<int> body_label;  // per body: its lowest lattice index (its name in outputs)
   std::vector<double> mass, inv_mass, inertia, inv_inertia, youngs, cte, mu_static, mu_kinetic;
-  std::vector<double> amplitude;        // actuation amplitude (degC)
-  std::vector<double> phase;            // initial actuation phase (rad); a task may change it in the State
+  std::vector<double> amplitude;  // actuation amplitude (degC)
+  std::vector<double> phase;      // initial actuation phase (rad); a task may change it in the State
   std::vector<uint8_t> fixed;
-  std::vector<int32_t> fixed_voxels;    // the voxels with fixed[i]
+  std::vector<int32_t> fixed_voxels;  // the voxels with fixed[i]
   std::vector<Vec3> initial_position, initial_velocity;
   Vec3Columns ext_force, ext_moment;  // SoA, read across voxels each step
   // zeta_g * 2 sqrt(m E s), plus the medium's viscous drag (fluid_model.cpp)
@@ -75,8 +75,8 @@ struct Model {
   // take the index as it is (an address scales by 8 at most).
   std::vector<int32_t> link_neg_at, link_pos_at;
   // Per-link constants of the link stage, in its precision (real.h).
-  std::vector<Real> link_modulus;         // E_L, springs in series (link_modulus_of)
-  std::vector<Real> link_modulus_sqrt;    // sqrt(E_L), for the bond dashpots
+  std::vector<Real> link_modulus;                  // E_L, springs in series (link_modulus_of)
+  std::vector<Real> link_modulus_sqrt;             // sqrt(E_L), for the bond dashpots
   std::vector<Real> link_damp_neg, link_damp_pos;  // 2 zeta_int sqrt(m) / dt of each end voxel
   int n_links() const { return static_cast<int>(link_neg.size()); }
 
@@ -111,7 +111,9 @@ inline constexpr int kNearHops = 5;
 // E_L of a link between voxels of moduli e1 and e2: the two half-voxels as springs in series.
 inline double link_modulus_of(double e1, double e2) { return 2.0 * e1 * e2 / (e1 + e2); }
 // The same for link l of a model, in double.
-inline double link_modulus_of(const Model& m, int l) { return link_modulus_of(m.youngs[m.link_neg[l]], m.youngs[m.link_pos[l]]); }
+inline double link_modulus_of(const Model& m, int l) {
+  return link_modulus_of(m.youngs[m.link_neg[l]], m.youngs[m.link_pos[l]]);
+}
 
 // Validates the scene and compiles it. Throws InputError naming `source` (the file) and what is
 // wrong.

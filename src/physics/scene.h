@@ -19,20 +19,20 @@ struct Material {
   double cte = 0.0;             // 1/degC
   double mu_static = 0.0;
   double mu_kinetic = 0.0;
-  bool fixed = false;           // all 6 DOF held at the initial pose
+  bool fixed = false;  // all 6 DOF held at the initial pose
   std::array<float, 4> rgba = {0.5f, 0.5f, 0.5f, 1.0f};
   friend bool operator==(const Material&, const Material&) = default;
 };
 
 struct VoxelDef {
-  std::array<int, 3> cell = {0, 0, 0};  // lattice coordinates, >= 0 and < SceneDef::lattice
-  int material = 0;                     // index into SceneDef::materials
-  int group = 0;        // links join face-adjacent voxels of the same group only (robot vs box)
-  double amplitude = 0.0;  // actuation amplitude in degC; 0 = not actuated
-  double phase = 0.0;      // actuation phase in radians
-  std::array<double, 3> velocity = {0, 0, 0};      // initial linear velocity, m/s
-  std::array<double, 3> ext_force = {0, 0, 0};     // constant world-frame force, N
-  std::array<double, 3> ext_moment = {0, 0, 0};    // constant world-frame moment, N m
+  std::array<int, 3> cell = {0, 0, 0};          // lattice coordinates, >= 0 and < SceneDef::lattice
+  int material = 0;                             // index into SceneDef::materials
+  int group = 0;                                // links join face-adjacent voxels of the same group only (robot vs box)
+  double amplitude = 0.0;                       // actuation amplitude in degC; 0 = not actuated
+  double phase = 0.0;                           // actuation phase in radians
+  std::array<double, 3> velocity = {0, 0, 0};   // initial linear velocity, m/s
+  std::array<double, 3> ext_force = {0, 0, 0};  // constant world-frame force, N
+  std::array<double, 3> ext_moment = {0, 0, 0};  // constant world-frame moment, N m
 };
 
 enum class DragMode : int { TwoSided, OneSided };
@@ -63,24 +63,24 @@ struct SolverSettings {
 };
 
 struct Settings : SolverSettings {
-  double voxel_size = 0.01;        // m, lattice pitch and nominal voxel edge
-  double global_damping = 0.0;     // zeta_g
+  double voxel_size = 0.01;     // m, lattice pitch and nominal voxel edge
+  double global_damping = 0.0;  // zeta_g
   bool gravity = true;
-  double gravity_acc = -9.80665;   // m/s^2 along z (negative: down); of the floor's normal on a slope
+  double gravity_acc = -9.80665;  // m/s^2 along z (negative: down); of the floor's normal on a slope
   // An inclined floor, modelled as gravity tilted in the floor's frame (docs/model.md §2.4): the
   // floor stays z = 0 and gravity gains a downhill component. Degrees: the slope in [0, 90), and
   // the uphill azimuth in the x-y plane (0: uphill along +x).
   double floor_slope = 0.0;
   double floor_slope_direction = 0.0;
   bool floor = true;
-  bool friction = true;            // false: floor friction off (mu_s = mu_k = 0 for every voxel)
-  double friction_scale = 1.0;     // multiplies every material's floor mu_s and mu_k
-  bool collisions = false;         // voxel-voxel contacts
-  double temp_period = 0.02;       // s, period of the actuation waveform
-  double temp_offset = 0.0;        // degC added to every voxel's temperature
-  bool expansion = true;           // false: temperatures are clamped to <= 0 (contraction only)
-  double collision_margin = 0.5;   // voxel edges a voxel may move before contacts are re-found
-  double duration = 1.0;           // s, the stop condition
+  bool friction = true;           // false: floor friction off (mu_s = mu_k = 0 for every voxel)
+  double friction_scale = 1.0;    // multiplies every material's floor mu_s and mu_k
+  bool collisions = false;        // voxel-voxel contacts
+  double temp_period = 0.02;      // s, period of the actuation waveform
+  double temp_offset = 0.0;       // degC added to every voxel's temperature
+  bool expansion = true;          // false: temperatures are clamped to <= 0 (contraction only)
+  double collision_margin = 0.5;  // voxel edges a voxel may move before contacts are re-found
+  double duration = 1.0;          // s, the stop condition
   Fluid fluid;
 };
 

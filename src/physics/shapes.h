@@ -5,7 +5,6 @@
 namespace evovox::physics {
 
 // An nx*ny*nz block of `material` at lattice cells (0..nx-1, 0..ny-1, z0..z0+nz-1).
-SceneDef block_scene(int nx, int ny, int nz, const Material& material, const Settings& settings,
-                     int z0 = 0);
+SceneDef block_scene(int nx, int ny, int nz, const Material& material, const Settings& settings, int z0 = 0);
 
 }  // namespace evovox::physics

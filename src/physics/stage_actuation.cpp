@@ -7,8 +7,8 @@
 
 namespace evovox::physics {
 
-void stage_actuation(const Model& m, State& st) {
-  const Settings& cfg = m.settings;
+void stage_actuation(const Model &m, State &st) {
+  const Settings &cfg = m.settings;
   const double wt = 2.0 * std::numbers::pi * st.t / cfg.temp_period;
   // sin(wt + phase) = sin(wt) cos(phase) + cos(wt) sin(phase): two sines per step, not per voxel.
   const double sin_wt = std::sin(wt), cos_wt = std::cos(wt);

@@ -24,9 +24,9 @@ uint64_t cell_key(int64_t cx, int64_t cy, int64_t cz) {
 bool needs_rebuild(const Model& m, const State& st) {
   if (!st.contacts_valid) return true;
   const double margin = m.settings.collision_margin * m.s, margin2 = margin * margin;
-  const double *__restrict x = st.position.x(), *__restrict y = st.position.y(), *__restrict z = st.position.z();
+  const double* __restrict x = st.position.x(), * __restrict y = st.position.y(), * __restrict z = st.position.z();
   const Vec3Columns& ref = st.position_at_rebuild;
-  const double *__restrict rx = ref.x(), *__restrict ry = ref.y(), *__restrict rz = ref.z();
+  const double* __restrict rx = ref.x(), * __restrict ry = ref.y(), * __restrict rz = ref.z();
   uint64_t moved = 0;  // flag_bits ORed
   for (int i = 0; i < m.n_voxels; ++i) {
     const double dx = x[i] - rx[i], dy = y[i] - ry[i], dz = z[i] - rz[i];

@@ -32,14 +32,14 @@ namespace {
 template <bool kTwoSided, bool kCurrent>
 void face_drag(const Model& m, State& st, double k) {
   const double ux = m.settings.fluid.current[0], uy = m.settings.fluid.current[1], uz = m.settings.fluid.current[2];
-  const double *__restrict qw = st.orientation.w(), *__restrict qx = st.orientation.x();
-  const double *__restrict qy = st.orientation.y(), *__restrict qz = st.orientation.z();
+  const double* __restrict qw = st.orientation.w(), * __restrict qx = st.orientation.x();
+  const double* __restrict qy = st.orientation.y(), * __restrict qz = st.orientation.z();
   const Vec3Pointers<const double> p = st.lin_mom.pointers();
   const Vec3Pointers<double> out = st.force.pointers();
   const double* __restrict inv_mass = m.inv_mass.data();
-  const double *__restrict px = m.fluid_faces_pos[0].data(), *__restrict nx = m.fluid_faces_neg[0].data();
-  const double *__restrict py = m.fluid_faces_pos[1].data(), *__restrict ny = m.fluid_faces_neg[1].data();
-  const double *__restrict pz = m.fluid_faces_pos[2].data(), *__restrict nz = m.fluid_faces_neg[2].data();
+  const double* __restrict px = m.fluid_faces_pos[0].data(), * __restrict nx = m.fluid_faces_neg[0].data();
+  const double* __restrict py = m.fluid_faces_pos[1].data(), * __restrict ny = m.fluid_faces_neg[1].data();
+  const double* __restrict pz = m.fluid_faces_pos[2].data(), * __restrict nz = m.fluid_faces_neg[2].data();
   const double* __restrict cap = m.fluid_drag_cap.data();
   // f_a = -min(k c |u_a|, cap) u_a, c the resisting faces on axis a.
   const auto axis = [k](double u, double pos, double neg, double limit) {
@@ -76,7 +76,7 @@ void face_drag(const Model& m, State& st, double k) {
 void tilted_buoyancy(const Model& m, State& st, double scale) {
   const double lx = scale * m.gravity.x, ly = scale * m.gravity.y;
   const double* __restrict b = st.rest_size.data();
-  double *__restrict fx = st.force.x(), *__restrict fy = st.force.y();
+  double* __restrict fx = st.force.x(), * __restrict fy = st.force.y();
   for (int i = 0; i < m.n_voxels; ++i) {
     const double volume = b[i] * b[i] * b[i];
     fx[i] += lx * volume, fy[i] += ly * volume;

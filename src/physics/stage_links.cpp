@@ -95,7 +95,8 @@ Real link_scalar(const Model& m, State& st, const BeamConstants& k, int l, LinkF
   const Vec3R d1 = t1 - prev_t1, d2 = t2 - load3(hist, kT2x, l);
   const Real cn = damp ? m.link_damp_neg[l] : Real(0), cp = damp ? m.link_damp_pos[l] : Real(0);
   const Real inv_rest = static_cast<Real>(1.0 / rest_length);
-  const BeamForces b = beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
+  const BeamForces b =
+      beam_forces(k, m.link_modulus[l], m.link_modulus_sqrt[l], inv_rest, u, t1, t2, du, d1, d2, cn, cp);
   store_forces(out, row, b, cast<Real>(fd.to_neg_frame), cast<Real>(fd.to_pos_frame), !small);
   store3(hist, kUx, l, u);
   store3(hist, kT1x, l, t1);
@@ -198,7 +199,7 @@ void small_angle_kinematics(LinkGatheredColumns::ConstView g, LinkLocalColumns::
 
 // The Model's per-link constants of one block.
 struct BlockConstants {
-  const Real *__restrict modulus, *__restrict modulus_sqrt, *__restrict damp_neg, *__restrict damp_pos;
+  const Real* __restrict modulus, * __restrict modulus_sqrt, * __restrict damp_neg, * __restrict damp_pos;
 };
 
 // What the vectorised pass leaves to the caller: links for the scalar path, a broken strain limit.
@@ -223,9 +224,8 @@ BlockFlags small_angle_forces(const BlockConstants& link, const BeamConstants& k
     const auto [t2, r2] = rotation_vector_series(q_rel);
     const Vec3R pu{o.hist[kUx][k], o.hist[kUy][k], o.hist[kUz][k]};
     const Vec3R pt2{o.hist[kT2x][k], o.hist[kT2y][k], o.hist[kT2z][k]};
-    const BeamForces b =
-        beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, u - pu, Vec3R{}, t2 - pt2,
-                    valid * link.damp_neg[k], valid * link.damp_pos[k]);
+    const BeamForces b = beam_forces(kc, link.modulus[k], link.modulus_sqrt[k], inv_rest, u, Vec3R{}, t2, u - pu,
+                                     Vec3R{}, t2 - pt2, valid * link.damp_neg[k], valid * link.damp_pos[k]);
     store_row(o.f, k, b.f1, b.m1, rotate_inv(q_rel, b.f2), rotate_inv(q_rel, b.m2));
     // Beyond the series, a row that was done goes to the scalar path.
     const Real path = c[kScalar][k], beyond = path == kDone ? kToScalar : path;
@@ -246,7 +246,8 @@ void add_to_large_batch(const Model& m, State& st, LinkGatheredColumns::ConstVie
                         int first, int k) {
   const int n = st.n_large++, l = first + k;
   st.large_link[n] = l;
-  for (int x = 0; x < kGatheredColumns; ++x) st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
+  for (int x = 0; x < kGatheredColumns; ++x)
+    st.large_gathered[static_cast<LinkGathered>(x)][n] = g[static_cast<LinkGathered>(x)][k];
   for (int x = 0; x <= kT2z - kUx; ++x) st.large_in[column_after(kInUx, x)][n] = hist[column_after(kUx, x)][k];
   st.large_in[kInModulus][n] = m.link_modulus[l], st.large_in[kInModulusSqrt][n] = m.link_modulus_sqrt[l];
   st.large_in[kInDampNeg][n] = m.link_damp_neg[l], st.large_in[kInDampPos][n] = m.link_damp_pos[l];
@@ -316,8 +317,7 @@ void large_angle_forces(const BeamConstants& kc, LinkLargeColumns::ConstView c, 
     const Vec3R pt1{in[kInT1x][j], in[kInT1y][j], in[kInT1z][j]};
     const Vec3R pt2{in[kInT2x][j], in[kInT2y][j], in[kInT2z][j]};
     const BeamForces b = beam_forces(kc, in[kInModulus][j], in[kInModulusSqrt][j], c[kLargeInvRest][j], u, t1, t2,
-                                     u - pu, t1 - pt1, t2 - pt2,
-                                     valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
+                                     u - pu, t1 - pt1, t2 - pt2, valid * in[kInDampNeg][j], valid * in[kInDampPos][j]);
     const QuatR to_neg{c[kLargeNegW][j], c[kLargeNegX][j], c[kLargeNegY][j], c[kLargeNegZ][j]};
     const QuatR to_pos{c[kLargePosW][j], c[kLargePosX][j], c[kLargePosY][j], c[kLargePosZ][j]};
     store_row(f, j, rotate_inv(to_neg, b.f1), rotate_inv(to_neg, b.m1), rotate_inv(to_pos, b.f2),

@@ -23,8 +23,7 @@ void report_bad_voxel(const Model& m, State& st) {
     const double v2 = dot(p, p) * m.inv_mass[i] * m.inv_mass[i];
     if (!std::isfinite(v2) || !std::isfinite(x.x + x.y + x.z + L.x + L.y + L.z))
       return report_divergence(st, DivergenceCause::NonFiniteVoxel, i, 0.0, 0.0);
-    if (v2 > max_speed2)
-      return report_divergence(st, DivergenceCause::Speed, i, std::sqrt(v2), m.settings.max_speed);
+    if (v2 > max_speed2) return report_divergence(st, DivergenceCause::Speed, i, std::sqrt(v2), m.settings.max_speed);
   }
 }
 
@@ -102,7 +101,7 @@ struct VoxelFlags {
 template <bool kTilted>
 bool translate(const Model& m, State& st) {
   const VoxelArrays a = voxel_arrays(m, st);  // built here: as a by-value parameter, the loop
-                                             // no longer vectorised (GCC 12)
+                                              // no longer vectorised (GCC 12)
   const double dt = m.dt, max_speed2 = m.settings.max_speed * m.settings.max_speed;
   const double g = m.gravity.z, gx = m.gravity.x, gy = m.gravity.y;
   const double floor_on = m.settings.floor ? 1.0 : 0.0;

@@ -12,11 +12,11 @@
 
 namespace evovox::physics {
 
-void stage_actuation(const Model& m, State& st);     // temperatures and rest sizes at time t
-void stage_links(const Model& m, State& st);         // beam forces into the link force columns
-void stage_fluid(const Model& m, State& st);         // buoyancy and drag (docs/model.md §2.7)
-void stage_collisions(const Model& m, State& st);    // voxel-voxel contacts
-void stage_voxels(const Model& m, State& st);        // per voxel: all forces, floor, integration
+void stage_actuation(const Model& m, State& st);   // temperatures and rest sizes at time t
+void stage_links(const Model& m, State& st);       // beam forces into the link force columns
+void stage_fluid(const Model& m, State& st);       // buoyancy and drag (docs/model.md §2.7)
+void stage_collisions(const Model& m, State& st);  // voxel-voxel contacts
+void stage_voxels(const Model& m, State& st);      // per voxel: all forces, floor, integration
 
 // The contact search's reach: surface voxels nearer than this are candidate pairs (but those of one
 // body fewer than 6 hops apart); pairs beyond it cannot touch before some voxel moves by the margin.

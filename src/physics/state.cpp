@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace evovox::physics {
 
 State make_state(const Model& m) {
@@ -74,7 +73,9 @@ Vec3 face_value(const Model& m, const State& st, int v, int face, LinkEndForce::
 }
 }  // namespace
 
-Vec3 face_force(const Model& m, const State& st, int v, int face) { return face_value(m, st, v, face, LinkEndForce::kFx); }
+Vec3 face_force(const Model& m, const State& st, int v, int face) {
+  return face_value(m, st, v, face, LinkEndForce::kFx);
+}
 Vec3 face_moment(const Model& m, const State& st, int v, int face) {
   return face_value(m, st, v, face, LinkEndForce::kMx);
 }

@@ -43,15 +43,42 @@ using LinkForceColumns = Columns<Real, kForceColumns, kLinkBlock>;
 // where the link is left to the scalar path. The forces go into a LinkForceColumns of their own
 // (large_force).
 enum LinkLargeIn : int {
-  kInUx, kInUy, kInUz, kInT1x, kInT1y, kInT1z, kInT2x, kInT2y, kInT2z,
-  kInModulus, kInModulusSqrt, kInDampNeg, kInDampPos, kLargeInColumns
+  kInUx,
+  kInUy,
+  kInUz,
+  kInT1x,
+  kInT1y,
+  kInT1z,
+  kInT2x,
+  kInT2y,
+  kInT2z,
+  kInModulus,
+  kInModulusSqrt,
+  kInDampNeg,
+  kInDampPos,
+  kLargeInColumns
 };
 using LinkLargeInColumns = Columns<Real, kLargeInColumns, kLinkBlock>;
 static_assert(kInT2z - kInUx == kT2z - kUx, "large_in starts with the history's u, theta1, theta2, in its order");
 enum LinkLarge : int {
-  kLargeUx, kLargeT1x, kLargeT1y, kLargeT1z, kLargeT2x, kLargeT2y, kLargeT2z,
-  kLargeNegW, kLargeNegX, kLargeNegY, kLargeNegZ, kLargePosW, kLargePosX, kLargePosY, kLargePosZ,
-  kLargeInvRest, kLargeScalar, kLargeColumns
+  kLargeUx,
+  kLargeT1x,
+  kLargeT1y,
+  kLargeT1z,
+  kLargeT2x,
+  kLargeT2y,
+  kLargeT2z,
+  kLargeNegW,
+  kLargeNegX,
+  kLargeNegY,
+  kLargeNegZ,
+  kLargePosW,
+  kLargePosX,
+  kLargePosY,
+  kLargePosZ,
+  kLargeInvRest,
+  kLargeScalar,
+  kLargeColumns
 };
 using LinkLargeColumns = Columns<Real, kLargeColumns, kLinkBlock>;
 static_assert(kM1x - kF1x == LinkEndForce::kMx && kF2x - kF1x == 6, "a record's fields follow the columns' order");
@@ -75,8 +102,8 @@ struct State {
   long step = 0;
 
   // Per voxel.
-  Vec3Columns position, lin_mom, ang_mom;  // SoA, see vec3_columns.h
-  QuatColumns orientation;  // SoA, as the vectors above
+  Vec3Columns position, lin_mom, ang_mom;    // SoA, see vec3_columns.h
+  QuatColumns orientation;                   // SoA, as the vectors above
   std::vector<double> phase_cos, phase_sin;  // of each voxel's actuation phase (set_phase)
   std::vector<double> temperature, rest_size;
   Vec3Columns force, moment;  // fluid and contact forces of the current step (world)
@@ -86,22 +113,22 @@ struct State {
   // Per link, SoA (the layouts above). The history of the previous step, which stage_links
   // updates in place: a link's row is rewritten only once the path that computes it has read it.
   LinkHistoryColumns history;
-  bool history_valid = false;  // false until the first step: no previous step to difference against
+  bool history_valid = false;                // false until the first step: no previous step to difference against
   std::vector<LinkEndForce> link_end_force;  // this step's beam forces, two per link; then one
-                                              // zero record that faces without a link point at
-  std::vector<Real> link_strain;    // |axial strain| of this step
+                                             // zero record that faces without a link point at
+  std::vector<Real> link_strain;             // |axial strain| of this step
 
   // The stages' scratch (the layouts above).
   LinkGatheredColumns link_gathered;
   LinkLocalColumns link_local;
   LinkForceColumns link_block_force;
   std::vector<int32_t> large_link;  // the large-angle batch (kLinkBlock rows): its links
-  int n_large = 0;                   // and how many it holds
+  int n_large = 0;                  // and how many it holds
   LinkGatheredColumns large_gathered;
   LinkLargeInColumns large_in;
   LinkLargeColumns link_large;
   LinkForceColumns large_force;
-  std::vector<VoxelPose> link_pose;      // per voxel
+  std::vector<VoxelPose> link_pose;    // per voxel
   std::vector<Quat> link_orientation;  // per voxel: the orientations as records, for the gather
   VoxelWorkColumns voxel_work;
 

@@ -43,12 +43,12 @@ bool step_timed(const Model& m, State& st, StageTimes& stage_ns) {
   using Clock = std::chrono::steady_clock;
   int stage = 0;
   Clock::time_point start = Clock::now();
-#define EVOVOX_TIME_STAGE(name)                                                    \
-  {                                                                                \
-    stage_##name(m, st);                                                           \
-    const Clock::time_point end = Clock::now();                                    \
+#define EVOVOX_TIME_STAGE(name)                                                        \
+  {                                                                                    \
+    stage_##name(m, st);                                                               \
+    const Clock::time_point end = Clock::now();                                        \
     stage_ns[stage++] = std::chrono::duration<double, std::nano>(end - start).count(); \
-    start = end;                                                                   \
+    start = end;                                                                       \
   }
   EVOVOX_STAGES(EVOVOX_TIME_STAGE)
 #undef EVOVOX_TIME_STAGE

@@ -114,13 +114,14 @@ std::string heat_map_dat(const std::vector<double>& best, const evolve::MapElite
 std::string heat_map_script(const std::string& name, const std::string& title, const evolve::MapElitesGrid& grid,
                             bool filled) {
   const auto axis = [&](std::size_t d) {
-    return grid.descriptors[d] + " (bins of " + gnuplot_number((grid.max[d] - grid.min[d]) / grid.bins[d]) +
-           " from " + gnuplot_number(grid.min[d]) + ")";
+    return grid.descriptors[d] + " (bins of " + gnuplot_number((grid.max[d] - grid.min[d]) / grid.bins[d]) + " from " +
+           gnuplot_number(grid.min[d]) + ")";
   };
   std::ostringstream body;
   body << "set title " << gnuplot_quoted(title) << "\nset xlabel " << gnuplot_quoted(axis(0)) << "\nset ylabel "
-       << gnuplot_quoted(axis(1)) << "\nset xrange [-0.5:" << grid.bins[0] - 0.5 << "]\nset yrange [-0.5:"
-       << grid.bins[1] - 0.5 << "]\nset cblabel \"best elite fitness\"\nset palette rgb 33,13,10\n"
+       << gnuplot_quoted(axis(1)) << "\nset xrange [-0.5:" << grid.bins[0] - 0.5
+       << "]\nset yrange [-0.5:" << grid.bins[1] - 0.5
+       << "]\nset cblabel \"best elite fitness\"\nset palette rgb 33,13,10\n"
        << "set style fill solid 1.0 noborder\n"
        << gnuplot_plot(filled ? std::vector<std::string>{gnuplot_quoted(name + ".dat") +
                                                          " using 1:2:(0.5):(0.5):3 with boxxyerror lc palette notitle"}

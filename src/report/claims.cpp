@@ -136,8 +136,8 @@ ClaimRow overlap_row(const Results& results, const std::string& claim, const std
   const std::vector<double> v = values_at(results, side, row.generation, value);
   row.measured = interval_text(v, digits);
   row.runs = std::to_string(v.size());
-  row.rule = "consistent when the 95 % interval overlaps " + range_text(lo, hi, digits == 0 ? 1 : digits) +
-             ", else differs";
+  row.rule =
+      "consistent when the 95 % interval overlaps " + range_text(lo, hi, digits == 0 ? 1 : digits) + ", else differs";
   row.verdict = precondition({&v}, row.generation);
   if (!row.verdict.empty()) return row;
   const MeanInterval ci = mean_interval(v);
@@ -153,10 +153,15 @@ ClaimRow approx_row(const Results& results, const std::string& claim, double x, 
 // "fitness > 1": consistent when the interval lies above 1, differs when below, else unresolved.
 ClaimRow above_one_row(const Results& results, const Side& side) {
   ClaimRow row{"the best " + side.env + " robot touches the box (condition " + side.condition + ", Fig. 4)",
-               "fitness > 1", "", "", generation_reached(results, side.condition, side.env), "",
+               "fitness > 1",
+               "",
+               "",
+               generation_reached(results, side.condition, side.env),
+               "",
                "consistent when the 95 % interval's lower end is above 1, differs when its upper end is below 1, "
                "else unresolved",
-               "", {side.env}};
+               "",
+               {side.env}};
   const std::vector<double> v = values_at(results, side, row.generation, best_of);
   row.measured = interval_text(v, 3);
   row.runs = std::to_string(v.size());
@@ -189,11 +194,15 @@ std::vector<std::string> envs_of(const Pair& p) {
 
 ClaimRow pair_row(const std::string& claim, const std::string& paper, const Pair& p, int digits,
                   const std::string& rule) {
-  ClaimRow row{claim, paper,
+  ClaimRow row{claim,
+               paper,
                side_label(p.a, p.b) + ": " + interval_text(p.va, digits) + "; " + side_label(p.b, p.a) + ": " +
                    interval_text(p.vb, digits),
-               std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()), p.generation,
-               p.va.empty() || p.vb.empty() ? "" : test_text(p.mw), rule, precondition({&p.va, &p.vb}, p.generation),
+               std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()),
+               p.generation,
+               p.va.empty() || p.vb.empty() ? "" : test_text(p.mw),
+               rule,
+               precondition({&p.va, &p.vb}, p.generation),
                envs_of(p)};
   return row;
 }
@@ -203,7 +212,8 @@ ClaimRow direction_row(const std::string& claim, const std::string& paper, const
   const std::string way = sign > 0 ? "higher" : "lower";
   ClaimRow row = pair_row(claim, paper, p, digits,
                           "two-sided Mann\u2013Whitney U at the last common generation: consistent when p < 0.05 and " +
-                              side_label(p.a, p.b) + " is " + way + ", differs when p < 0.05 the other way, "
+                              side_label(p.a, p.b) + " is " + way +
+                              ", differs when p < 0.05 the other way, "
                               "else unresolved");
   if (!row.verdict.empty()) return row;
   row.verdict = p.mw.p >= kAlpha ? "unresolved" : p.mw.sign == sign ? "consistent" : "differs";
@@ -224,11 +234,16 @@ ClaimRow similar_row(const std::string& claim, const Pair& p, int digits) {
 
 // "a about half of b": the ratio of the means' interval against [0.35, 0.65].
 ClaimRow half_row(const std::string& claim, const Pair& p) {
-  ClaimRow row{claim, "\u2248 0.5 (ratio)", "no data",
-               std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()), p.generation, "",
+  ClaimRow row{claim,
+               "\u2248 0.5 (ratio)",
+               "no data",
+               std::to_string(p.va.size()) + ", " + std::to_string(p.vb.size()),
+               p.generation,
+               "",
                "consistent when the 95 % interval of the ratio of the means (delta method) overlaps [0.35, 0.65], "
                "else differs",
-               precondition({&p.va, &p.vb}, p.generation), envs_of(p)};
+               precondition({&p.va, &p.vb}, p.generation),
+               envs_of(p)};
   const RatioInterval r = ratio_interval(p.va, p.vb);
   if (r.defined) row.measured = decimals(r.ratio, 2) + " " + range_text(r.lo, r.hi, 2);
   if (!row.verdict.empty()) return row;
@@ -242,9 +257,10 @@ ClaimRow convergence_row(const Results& results) {
   p.va = convergence_at(results, w, p.generation);
   p.vb = convergence_at(results, g, p.generation);
   p.mw = mann_whitney(p.va, p.vb);
-  return direction_row("the search in water converges earlier than on the ground (generation at which a run's best "
-                       "fitness first reaches 95 % of its value at the generation reached; Fig. 4, \u00a74.1)",
-                       "water earlier", p, -1, 1);
+  return direction_row(
+      "the search in water converges earlier than on the ground (generation at which a run's best "
+      "fitness first reaches 95 % of its value at the generation reached; Fig. 4, \u00a74.1)",
+      "water earlier", p, -1, 1);
 }
 
 }  // namespace
@@ -263,12 +279,14 @@ std::vector<ClaimRow> check_claims(const Results& results) {
   std::vector<ClaimRow> rows;
   rows.push_back(above_one_row(results, g));
   rows.push_back(above_one_row(results, w));
-  rows.push_back(direction_row("the multi-objective best is higher than the single-objective best on the ground "
-                               "(final best fitness in ground, Fig. 4)",
-                               "both > ground", pair_of(results, bg, g, best_of), +1, 3));
-  rows.push_back(direction_row("the multi-objective best is higher than the single-objective best in water "
-                               "(final best fitness in water, Fig. 4)",
-                               "both > water", pair_of(results, bw, w, best_of), +1, 3));
+  rows.push_back(
+      direction_row("the multi-objective best is higher than the single-objective best on the ground "
+                    "(final best fitness in ground, Fig. 4)",
+                    "both > ground", pair_of(results, bg, g, best_of), +1, 3));
+  rows.push_back(
+      direction_row("the multi-objective best is higher than the single-objective best in water "
+                    "(final best fitness in water, Fig. 4)",
+                    "both > water", pair_of(results, bw, w, best_of), +1, 3));
   rows.push_back(convergence_row(results));
   rows.push_back(approx_row(results, "voxels of the best ground robot (condition ground, Fig. 5)", 110, g, voxels_of));
   rows.push_back(approx_row(results, "its dynamic (muscle) voxels", 75, g, muscle_of));
@@ -282,9 +300,10 @@ std::vector<ClaimRow> check_claims(const Results& results) {
                              "in water the dynamic and static shares are similar (muscle share of the best water "
                              "robot, %, Fig. 7)",
                              "similar (\u2248 50 %)", w, share, 40, 60, 1));
-  rows.push_back(similar_row("static-voxel counts are similar in both environments (bone + fat of the best robots "
-                             "of conditions ground and water, \u00a74.1)",
-                             pair_of(results, g, w, passive_of), 1));
+  rows.push_back(
+      similar_row("static-voxel counts are similar in both environments (bone + fat of the best robots "
+                  "of conditions ground and water, \u00a74.1)",
+                  pair_of(results, g, w, passive_of), 1));
   return rows;
 }
 
@@ -295,8 +314,8 @@ void compare_where_in_force(std::vector<ClaimRow>& rows, const Settings& setting
     row.verdict = "not compared";
     row.rule = "the paper's setting is not in force:";
     for (std::size_t i = 0; i < blocking.size(); ++i)
-      row.rule += (i ? ", " : " ") + blocking[i].key + " = " + blocking[i].value + " (the paper: " + blocking[i].paper +
-                  ")";
+      row.rule +=
+          (i ? ", " : " ") + blocking[i].key + " = " + blocking[i].value + " (the paper: " + blocking[i].paper + ")";
   }
 }
 

@@ -11,14 +11,14 @@
 namespace evovox::report {
 
 struct ClaimRow {
-  std::string claim;     // what the paper says, and which conditions are compared
-  std::string paper;     // the paper's number or direction
-  std::string measured;  // evovox: mean [95 % interval] (per condition where two are compared)
-  std::string runs;      // runs with a value (per condition where two)
-  int generation = -1;   // the generation reached (the last one every run has); -1: no run
-  std::string test;      // the Mann–Whitney U and p where the rule uses it, else ""
-  std::string rule;      // when the row is "consistent"
-  std::string verdict;   // consistent, differs, unresolved, too early, no data, or not compared
+  std::string claim;              // what the paper says, and which conditions are compared
+  std::string paper;              // the paper's number or direction
+  std::string measured;           // evovox: mean [95 % interval] (per condition where two are compared)
+  std::string runs;               // runs with a value (per condition where two)
+  int generation = -1;            // the generation reached (the last one every run has); -1: no run
+  std::string test;               // the Mann–Whitney U and p where the rule uses it, else ""
+  std::string rule;               // when the row is "consistent"
+  std::string verdict;            // consistent, differs, unresolved, too early, no data, or not compared
   std::vector<std::string> envs;  // the environments the claim is about
 };
 

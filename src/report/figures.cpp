@@ -77,7 +77,8 @@ Figure final_share_figure(const Results& results) {
     p.title = "environment: " + env;
     for (const std::string& c : conditions_with(results, env)) {
       const Band b = final_band(results, c, env, muscle_share);
-      p.series.push_back({c, name_colour(c, results.conditions), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}, {}});
+      p.series.push_back(
+          {c, name_colour(c, results.conditions), b.runs > 0 ? std::vector<Band>{b} : std::vector<Band>{}, {}});
     }
     f.panels.push_back(p);
   }
@@ -223,7 +224,8 @@ std::string interval_note(const Figure& figure) {
     for (const Series& s : p.series)
       for (const Band& b : s.points) (b.interval ? interval : range) = true;
   const std::string what = figure.bars ? "Bars: the mean over the runs of each condition with a value in the "
-                                         "environment; lines on the bars" : "Bands";
+                                         "environment; lines on the bars"
+                                       : "Bands";
   const std::string ci = "the 95 % confidence interval of the mean (Student t)";
   const std::string few = "the range (min–max) of the runs";
   if (interval && range)
@@ -293,7 +295,8 @@ std::vector<Figure> build_figures(const Results& results) {
     f.ylabel = "best fitness";
     Panel p;
     for (const std::string& c : conditions_with(results, env))
-      p.series.push_back(curve(c, name_colour(c, results.conditions), results, c, env, [](const EnvGeneration& g) { return g.best; }));
+      p.series.push_back(
+          curve(c, name_colour(c, results.conditions), results, c, env, [](const EnvGeneration& g) { return g.best; }));
     f.panels.push_back(p);
     if (!p.series.empty()) figures.push_back(f);
   }
@@ -308,9 +311,12 @@ std::vector<Figure> build_figures(const Results& results) {
     for (const std::string& c : conditions_with(results, env)) {
       Panel p;
       p.title = "condition: " + c;
-      p.series.push_back(curve("total", "#000000", results, c, env, [](const EnvGeneration& g) { return g.counts[0]; }));
-      p.series.push_back(curve("muscle", "#d62728", results, c, env, [](const EnvGeneration& g) { return muscle(g.counts); }));
-      p.series.push_back(curve("passive", "#1f77b4", results, c, env, [](const EnvGeneration& g) { return passive(g.counts); }));
+      p.series.push_back(
+          curve("total", "#000000", results, c, env, [](const EnvGeneration& g) { return g.counts[0]; }));
+      p.series.push_back(
+          curve("muscle", "#d62728", results, c, env, [](const EnvGeneration& g) { return muscle(g.counts); }));
+      p.series.push_back(
+          curve("passive", "#1f77b4", results, c, env, [](const EnvGeneration& g) { return passive(g.counts); }));
       f.panels.push_back(p);
     }
     if (!f.panels.empty()) figures.push_back(f);
@@ -348,8 +354,8 @@ std::string dat_text(const Figure& figure) {
       out << "# panel: " << p.title << "; series: " << s.title << "\n";
       out << "# generation mean sd min max runs band_lo band_hi\n";
       for (const Band& b : s.points)
-        out << b.generation << ' ' << num(b.mean) << ' ' << num(b.sd) << ' ' << num(b.min) << ' '
-            << num(b.max) << ' ' << b.runs << ' ' << num(b.lo) << ' ' << num(b.hi) << "\n";
+        out << b.generation << ' ' << num(b.mean) << ' ' << num(b.sd) << ' ' << num(b.min) << ' ' << num(b.max) << ' '
+            << b.runs << ' ' << num(b.lo) << ' ' << num(b.hi) << "\n";
     }
   return out.str();
 }

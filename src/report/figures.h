@@ -41,16 +41,16 @@ struct Panel {
 };
 
 struct Figure {
-  std::string name;   // file stem: NAME.png, NAME.svg, NAME.dat, NAME.gp
+  std::string name;  // file stem: NAME.png, NAME.svg, NAME.dat, NAME.gp
   std::string title, xlabel, ylabel;
-  std::string paper;  // the paper's figure ("Fig. 4"), for the caption
+  std::string paper;          // the paper's figure ("Fig. 4"), for the caption
   std::vector<Panel> panels;  // side by side
   // True: a bar chart of final values (Fig. 7 as the paper draws it), each series with a point one
   // bar, at x = 1, 2, ... in the panel, with an error bar over its band.
   bool bars = false;
   // Fixed ends of the y axis (NaN: from the data, figure_axes): 0 and 100 for shares, 0 below counts.
   double y_min = std::nan(""), y_max = std::nan("");
-  int width() const;          // pixels of the PNG
+  int width() const;  // pixels of the PNG
   int height() const;
 };
 

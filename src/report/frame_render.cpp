@@ -254,8 +254,7 @@ void draw_frame(cairo_t* cr, const TrajectoryFile& t, int frame, const FrameCame
         double pts[4][3];
         const int corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
         for (int k = 0; k < 4; ++k)
-          for (int c = 0; c < 3; ++c)
-            pts[k][c] = p[c] + h * (n[c] + corner[k][0] * e1[c] + corner[k][1] * e2[c]);
+          for (int c = 0; c < 3; ++c) pts[k][c] = p[c] + h * (n[c] + corner[k][0] * e1[c] + corner[k][1] * e2[c]);
         polygon(cr, cam, width, height, pts);
         const double shade = face_shade(n);
         cairo_set_source_rgb(cr, colour.r * shade, colour.g * shade, colour.b * shade);

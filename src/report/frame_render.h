@@ -31,8 +31,8 @@ struct FrameCamera {
 };
 
 // The camera of the given orientation that shows every voxel of frame 0 with a margin.
-FrameCamera fit_camera(const TrajectoryFile& trajectory, int width, int height,
-                       double azimuth = -65.0 * kPi / 180.0, double elevation = 30.0 * kPi / 180.0);
+FrameCamera fit_camera(const TrajectoryFile& trajectory, int width, int height, double azimuth = -65.0 * kPi / 180.0,
+                       double elevation = 30.0 * kPi / 180.0);
 // The same for every voxel of every frame: the whole path of the robot and the boxes (a fixed camera).
 FrameCamera fit_path_camera(const TrajectoryFile& trajectory, int width, int height,
                             double azimuth = -65.0 * kPi / 180.0, double elevation = 30.0 * kPi / 180.0);

@@ -71,9 +71,8 @@ std::vector<std::string> missing_recordings(const Results& results, const std::v
     out.push_back("Fig. 10 (one robot in every environment): no final best robot files of condition " +
                   kMultiObjectiveCondition + " (or another of several environments) in two environments");
   for (const std::string& env : results.environments()) {
-    const bool tested = std::any_of(plan.begin(), plan.end(), [&](const Recording& r) {
-      return r.multi_target && r.env.name == env;
-    });
+    const bool tested =
+        std::any_of(plan.begin(), plan.end(), [&](const Recording& r) { return r.multi_target && r.env.name == env; });
     if (multi_target && !tested)
       out.push_back("Fig. 12 (multi-target test) in " + env + ": no final best " + env + " robot file of condition " +
                     env + ", " + kMultiObjectiveCondition + " or another that has " + env);

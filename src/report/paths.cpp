@@ -90,9 +90,11 @@ std::array<double, 4> union_extent(const std::array<double, 4>& a, const std::ar
 // The plot commands of the schedule's marks: a square at each box's start, its number beside it
 // on a thin leader line (the schedule is in the caption).
 void target_parts(const std::string& block, std::vector<std::string>& parts) {
-  parts.push_back(block + " using 1:2:5:5 with boxxyerror linewidth 1.5 linecolor rgb \"#555555\" "
-                          "title \"targets\"");
-  parts.push_back(block + " using 1:2:($3-$1):($4-$2) with vectors nohead linewidth 0.5 linecolor rgb \"#888888\" notitle");
+  parts.push_back(block +
+                  " using 1:2:5:5 with boxxyerror linewidth 1.5 linecolor rgb \"#555555\" "
+                  "title \"targets\"");
+  parts.push_back(block +
+                  " using 1:2:($3-$1):($4-$2) with vectors nohead linewidth 0.5 linecolor rgb \"#888888\" notitle");
   parts.push_back(block + " using 3:4:6 with labels font \"sans,10\" notitle");
 }
 
@@ -244,7 +246,8 @@ std::string path_gnuplot_script(const PathFigure& figure) {
                       " notitle");
     };
     path(p.robot, "#000000", "robot");
-    for (std::size_t k = 0; k < p.boxes.size(); ++k) path(p.boxes[k], box_colour(static_cast<int>(k)), "box " + std::to_string(k));
+    for (std::size_t k = 0; k < p.boxes.size(); ++k)
+      path(p.boxes[k], box_colour(static_cast<int>(k)), "box " + std::to_string(k));
     if (!p.targets.empty()) target_parts(dat + " index " + std::to_string(index++), parts);
     const PathAxes& a = p.axes;
     body << "set xrange [" << gnuplot_number(a.x0) << ":" << gnuplot_number(a.x1) << "]\nset yrange ["

@@ -11,7 +11,7 @@
 namespace evovox::report {
 
 struct PathPoint {
-  double t = 0.0;     // s
+  double t = 0.0;           // s
   double x = 0.0, y = 0.0;  // voxel lengths, task frame
 };
 using Path = std::vector<PathPoint>;
@@ -23,9 +23,9 @@ Path robot_path(const TrajectoryFile& trajectory, const std::vector<double>& den
 Path box_path(const TrajectoryFile& trajectory, int box);
 
 struct TargetMark {
-  double x = 0.0, y = 0.0;  // the box's centre at t = 0, voxel lengths
-  std::string number;       // its place in the schedule, "1", "2", ...: drawn next to the mark
-  std::string label;        // "1: box k from t s": in the caption
+  double x = 0.0, y = 0.0;              // the box's centre at t = 0, voxel lengths
+  std::string number;                   // its place in the schedule, "1", "2", ...: drawn next to the mark
+  std::string label;                    // "1: box k from t s": in the caption
   double label_x = 0.0, label_y = 0.0;  // where the number is drawn (place_target_labels)
 };
 

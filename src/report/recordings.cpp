@@ -25,7 +25,8 @@ namespace {
 
 constexpr double kPaperDuration = 10.0;  // s, docs/model.md §5: the length the multi-target schedule is made for
 
-physics::Environment environment_of(const experiment::ExperimentConfig& c, const std::string& env, const std::string& source) {
+physics::Environment environment_of(const experiment::ExperimentConfig& c, const std::string& env,
+                                    const std::string& source) {
   return experiment::config_environment(c, env, source);
 }
 
@@ -181,7 +182,8 @@ std::vector<Recording> plan_recordings(const Results& results, const RecordingOp
   for (const BestRobot& b : final_best_robots(results)) plan.push_back(best_recording(results, b));
   add_same_robot(results, plan);
   if (options.multi_target_duration == 0.0) return plan;
-  for (const std::string& env : results.environments()) add_multi_target(results, plan, env, options.multi_target_duration);
+  for (const std::string& env : results.environments())
+    add_multi_target(results, plan, env, options.multi_target_duration);
   return plan;
 }
 
@@ -210,9 +212,8 @@ std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, c
   // The longest first, so that the multi-target test does not start last.
   std::vector<std::size_t> order(plan.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return plan[a].task.duration > plan[b].task.duration;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return plan[a].task.duration > plan[b].task.duration; });
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::mutex error_mutex;

@@ -21,7 +21,7 @@ namespace evovox::report {
 // best fitness there among the runs that have the robot file (ties: the lower run index).
 struct BestRobot {
   std::string condition, env;
-  int run = 0;         // NNN of run-NNN
+  int run = 0;  // NNN of run-NNN
   std::string run_dir;
   int generation = 0;  // the run's last generation
   double fitness = 0.0;
@@ -50,15 +50,15 @@ struct Recording {
   // File stem: "<condition>_<env>"; "<condition>_<best env>_in_<env>" (same_robot);
   // "multi_target_<env>".
   std::string name;
-  std::string title; // for captions and menus
-  BestRobot best;    // the robot, chosen by its fitness in best.env
+  std::string title;  // for captions and menus
+  BestRobot best;     // the robot, chosen by its fitness in best.env
   develop::Robot robot;
   physics::Environment env;  // where it is recorded
   task::TaskConfig task;
   double frame_rate = 60.0;
   std::string config_source;
   bool multi_target = false;
-  bool same_robot = false;  // Fig. 10: recorded in an environment other than best.env
+  bool same_robot = false;              // Fig. 10: recorded in an environment other than best.env
   std::vector<double> density() const;  // per palette entry of the trajectory: robot's, then the boxes'
 };
 
@@ -90,7 +90,6 @@ std::vector<std::size_t> same_robot_recordings(const std::vector<Recording>& pla
 
 // Evaluates each recording with task::evaluate_and_record into dir/<name>.json, on up to
 // `threads` threads (0: the hardware's). Results in the order of `plan`.
-std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, const std::string& dir,
-                                           int threads = 0);
+std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, const std::string& dir, int threads = 0);
 
 }  // namespace evovox::report

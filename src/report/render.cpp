@@ -110,7 +110,8 @@ IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double
   return fit_view(lo, hi, x, y, w, h);
 }
 
-IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w, double h) {
+IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w,
+                     double h) {
   IsoView view = fit_cells(cells, x, y, w, h);
   // fit_cells centres the box at its own scale; the same centre at `scale`.
   const double cu = x + w / 2, cv = y + h / 2;
@@ -260,7 +261,8 @@ bool write_morphology_panel(const Results& results, const std::string& condition
         continue;
       }
       const develop::Robot& robot = robots[next++];
-      draw_body(cr.get(), robot, centre_cells(robot.cells, scale, x + pad, y + pad, cell - 2 * pad, cell - pad - caption));
+      draw_body(cr.get(), robot,
+                centre_cells(robot.cells, scale, x + pad, y + pad, cell - 2 * pad, cell - pad - caption));
       label(cr.get(), std::to_string(robot.cells.size()) + " voxels", x + cell / 2.0, y + cell - 7, 13, true);
     }
   }

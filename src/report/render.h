@@ -36,7 +36,8 @@ IsoView fit_cells(const std::vector<develop::RobotCell>& cells, double x, double
 IsoView fit_design_space(const develop::Robot& robot, double x, double y, double w, double h);
 
 // The view at `scale` with the occupied cells' box centred in the rectangle (x, y, w, h).
-IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w, double h);
+IsoView centre_cells(const std::vector<develop::RobotCell>& cells, double scale, double x, double y, double w,
+                     double h);
 // The largest scale at which every one of `robots` fits a w × h rectangle (robots drawn at it fill
 // their cells as far as the largest allows, and sizes still compare across cells).
 double shared_scale(const std::vector<develop::Robot>& robots, double w, double h);

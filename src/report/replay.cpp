@@ -35,7 +35,6 @@ std::string script_safe_json(const std::string& json) {
   return out;
 }
 
-
 }  // namespace
 
 Replay read_replay(const std::string& path) {
@@ -63,7 +62,7 @@ std::string find_three(const std::string& given) {
   for (const fs::path& p : tried)
     if (fs::is_regular_file(p, ec)) return p.string();
   throw InputError(tried.front().string() +
-                       ": three.js module not found (run `npm ci` in viewer/, or give --three FILE)");
+                   ": three.js module not found (run `npm ci` in viewer/, or give --three FILE)");
 }
 
 std::string replay_section(const std::vector<Replay>& replays, const std::string& three_module_source) {
@@ -76,14 +75,17 @@ std::string replay_section(const std::vector<Replay>& replays, const std::string
        "<option>0.05</option><option selected>0.25</option><option>1</option></select>\n"
        "<input id=\"replay-time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" style=\"width:480px\"> "
        "<span id=\"replay-label\"></span><br>\n"
-       "<canvas id=\"replay-canvas\" width=\"960\" height=\"540\" style=\"border:1px solid #ccc;cursor:grab\"></canvas>\n"
-       "<p>Drag to orbit, scroll to zoom. Colours: hard muscle red, soft muscle orange, bone blue, fat cyan, box yellow.</p>\n"
+       "<canvas id=\"replay-canvas\" width=\"960\" height=\"540\" style=\"border:1px solid "
+       "#ccc;cursor:grab\"></canvas>\n"
+       "<p>Drag to orbit, scroll to zoom. Colours: hard muscle red, soft muscle orange, bone blue, fat cyan, box "
+       "yellow.</p>\n"
        "</div>\n";
   for (std::size_t i = 0; i < replays.size(); ++i)
     h << "<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-" << i << "\">"
       << script_safe_json(replays[i].json) << "</script>\n";
   h << "<script type=\"text/plain\" id=\"three-module\">"
-    << io::base64_encode({reinterpret_cast<const unsigned char*>(three_module_source.data()), three_module_source.size()})
+    << io::base64_encode(
+           {reinterpret_cast<const unsigned char*>(three_module_source.data()), three_module_source.size()})
     << "</script>\n<script type=\"module\">" << kPlayerScript << "</script>\n";
   return h.str();
 }

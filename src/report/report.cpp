@@ -48,8 +48,7 @@ std::string read_binary(const fs::path& p) {
 }
 
 std::string data_uri(const std::string& png) {
-  return "data:image/png;base64," +
-         io::base64_encode({reinterpret_cast<const unsigned char*>(png.data()), png.size()});
+  return "data:image/png;base64," + io::base64_encode({reinterpret_cast<const unsigned char*>(png.data()), png.size()});
 }
 
 // Removes the temporary folder unless release()d.
@@ -84,8 +83,9 @@ void check_replaceable(const fs::path& out) {
   const fs::file_status status = fs::symlink_status(out, ec);
   if (!fs::exists(status)) return;
   if (!fs::is_directory(status) || !fs::exists(out / "report.html"))
-    throw OutputError(out.string() + ": exists and is not a report folder of evovox report (no report.html in "
-                          "it); move it away to write the report");
+    throw OutputError(out.string() +
+                      ": exists and is not a report folder of evovox report (no report.html in "
+                      "it); move it away to write the report");
 }
 
 }  // namespace
@@ -118,10 +118,10 @@ std::string report_html(const Results& results, const PageSections& sections) {
         h << "<td>";
         if (i >= 0 && !run.rows.empty()) {
           const EnvGeneration& g = run.rows.back().env[i];
-          if (pass == 0)
-            h << fixed(g.best, 4);
+          if (pass == 0) h << fixed(g.best, 4);
           else if (std::isfinite(g.counts[0]))
-            h << fixed(g.counts[0], 0) << " (" << fixed(muscle(g.counts), 0) << " / " << fixed(passive(g.counts), 0) << ")";
+            h << fixed(g.counts[0], 0) << " (" << fixed(muscle(g.counts), 0) << " / " << fixed(passive(g.counts), 0)
+              << ")";
         }
         h << "</td>";
       }
@@ -187,11 +187,11 @@ std::string recordings_table(const std::vector<Recording>& plan, const std::vect
     std::snprintf(run, sizeof run, "%03d", r.best.run);
     h << "<tr><td class=\"l\">" << html_escape(r.name) << "</td><td class=\"l\">" << html_escape(r.best.condition)
       << "</td><td class=\"l\">" << html_escape(r.env.name) << (r.multi_target ? " (multi-target)" : "")
-      << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>"
-      << run << "</td><td>" << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(in_results(r.best.robot_path, dir))
+      << (r.same_robot ? " (the best " + html_escape(r.best.env) + " robot)" : "") << "</td><td>" << run << "</td><td>"
+      << r.best.generation << "</td><td class=\"l\"><code>" << html_escape(in_results(r.best.robot_path, dir))
       << "</code></td><td>" << e.voxels << "</td><td>" << fixed(e.t_end, 3) << "</td><td>"
-      << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3)
-      << "</td><td>" << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(in_results(r.config_source, dir))
+      << (e.diverged ? std::string("diverged") : fixed(e.fitness, 4)) << "</td><td>" << fixed(e.d_box, 3) << "</td><td>"
+      << fixed(e.d_robot, 3) << "</td><td class=\"l\"><code>" << html_escape(in_results(r.config_source, dir))
       << "</code></td></tr>\n";
   }
   h << "</table>\n";
@@ -207,10 +207,10 @@ namespace {
 struct Report {
   Results results;
   ReportOptions options;
-  std::vector<Replay> given;      // --replay files
-  std::vector<Recording> plan;    // the report's own recordings (recordings.h)
-  std::string three, no_three;    // the three.js module, or why there is none
-  fs::path tmp;                   // the folder being written
+  std::vector<Replay> given;    // --replay files
+  std::vector<Recording> plan;  // the report's own recordings (recordings.h)
+  std::string three, no_three;  // the three.js module, or why there is none
+  fs::path tmp;                 // the folder being written
   PageSections page;
   ReportFiles files;
   std::vector<task::EvaluationResult> evaluated;  // per entry of plan
@@ -330,9 +330,9 @@ void add_archive_figures(Report& r) {
     const std::string name = "archive_" + c;
     const std::vector<double> best = best_per_cell(r.results, c, cells);
     const bool filled = std::any_of(best.begin(), best.end(), [](double v) { return std::isfinite(v); });
-    draw_gnuplot(r.tmp.string(), name, heat_map_dat(best, *grid),
-                 heat_map_script(name, "MAP-Elites archive, condition " + c + ": best elite fitness per cell", *grid,
-                                 filled));
+    draw_gnuplot(
+        r.tmp.string(), name, heat_map_dat(best, *grid),
+        heat_map_script(name, "MAP-Elites archive, condition " + c + ": best elite fitness per cell", *grid, filled));
     embed_plot(r, r.page.figures, name,
                "The best elite fitness (the lowest over the environments) per cell over the runs' archive.csv; "
                "white: no run filled the cell.");
@@ -416,8 +416,7 @@ void add_same_robot_figure(Report& r) {
   f.name = "same_robot";
   f.title = "One robot in each environment: the final best " + b.env + " robot of condition " + b.condition + " (run " +
             std::to_string(b.run) + ", gen " + std::to_string(b.generation) + "), top view";
-  for (std::size_t i : same)
-    f.panels.push_back(path_panel(r.plan[i].env.name, r.trajectories[i], r.plan[i].density()));
+  for (std::size_t i : same) f.panels.push_back(path_panel(r.plan[i].env.name, r.trajectories[i], r.plan[i].density()));
   f.shared_axes = true;
   f.one_key = true;
   draw_path_figure(f, r.tmp.string());
@@ -463,8 +462,7 @@ void add_frames(Report& r) {
 void add_replay(Report& r) {
   for (Replay& replay : r.given) r.replays.push_back(std::move(replay));
   if (r.replays.empty()) return;
-  if (r.no_three.empty())
-    r.page.replay = replay_section(r.replays, r.three);
+  if (r.no_three.empty()) r.page.replay = replay_section(r.replays, r.three);
   else
     r.page.replay = "<h2>Replay</h2>\n<p>No 3D replay: " + html_escape(r.no_three) +
                     ". The trajectory files are in <code>trajectories/</code>.</p>\n";
@@ -477,9 +475,9 @@ void write_page(Report& r) {
 
 // The page sections in the order they are made.
 using Section = void (*)(Report&);
-constexpr Section kSections[] = {add_missing,      add_experiment, add_comparison,          add_figures, add_morphologies,
-                                 add_recordings,   add_same_robot_figure,   add_path_figures,
-                                 add_multi_target_figure, add_frames, add_replay, write_page};
+constexpr Section kSections[] = {
+    add_missing,           add_experiment,   add_comparison,          add_figures, add_morphologies, add_recordings,
+    add_same_robot_figure, add_path_figures, add_multi_target_figure, add_frames,  add_replay,       write_page};
 
 // Moves the complete folder `tmp` to `out`, replacing an old report as a whole.
 void swap_into_place(const std::string& dir, TempDir& tmp, const fs::path& out) {

@@ -40,11 +40,11 @@ struct PageSections {
 std::string report_html(const Results& results, const PageSections& sections);
 
 struct ReportOptions {
-  std::vector<std::string> replays;  // trajectory files (evovox evaluate --record) to replay in 3D as well
-  std::string three;                 // three.module.min.js to inline; "": find_three's search
-  bool record = true;                // record the final best robots (false: --no-replays)
-  double multi_target_duration = -1; // s of the multi-target test; < 0: the default; 0: none
-  int threads = 0;                   // for the recordings; 0: the hardware's
+  std::vector<std::string> replays;   // trajectory files (evovox evaluate --record) to replay in 3D as well
+  std::string three;                  // three.module.min.js to inline; "": find_three's search
+  bool record = true;                 // record the final best robots (false: --no-replays)
+  double multi_target_duration = -1;  // s of the multi-target test; < 0: the default; 0: none
+  int threads = 0;                    // for the recordings; 0: the hardware's
 };
 
 // Throws InputError for a missing folder, one without runs, a bad robot, config or trajectory

@@ -37,16 +37,16 @@ double number(const std::string& text, const std::string& file, int line, const 
   // from_chars reads "nan" and "inf", which evovox never writes: an empty cell is a missing value.
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
     throw InputError(file + ":" + std::to_string(line) + ": column '" + column +
-                         "': expected a finite number or nothing, got '" + text + "'");
+                     "': expected a finite number or nothing, got '" + text + "'");
   return value;
 }
 
 // The paper's conditions in their order (experiment/condition.h), then any other name.
 int condition_rank(const std::string& c) {
   const std::vector<experiment::Condition> paper = experiment::paper_conditions();
-  return static_cast<int>(std::find_if(paper.begin(), paper.end(), [&c](const experiment::Condition& p) {
-                            return p.name == c;
-                          }) - paper.begin());
+  return static_cast<int>(
+      std::find_if(paper.begin(), paper.end(), [&c](const experiment::Condition& p) { return p.name == c; }) -
+      paper.begin());
 }
 
 }  // namespace
@@ -116,8 +116,8 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     const int line_no = static_cast<int>(li) + 1;
     const std::vector<std::string> cells = split(lines[li]);
     if (cells.size() != header.size())
-      throw InputError(file + ":" + std::to_string(line_no) + ": expected " +
-                           std::to_string(header.size()) + " fields, got " + std::to_string(cells.size()));
+      throw InputError(file + ":" + std::to_string(line_no) + ": expected " + std::to_string(header.size()) +
+                       " fields, got " + std::to_string(cells.size()));
     GenerationRow row;
     const double g = number(cells[gen_col], file, line_no, "generation");
     if (!std::isfinite(g) || g < 0 || g != std::floor(g))
@@ -126,8 +126,8 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     row.population = population_col < 0 ? std::nan("") : number(cells[population_col], file, line_no, "population");
     if (!run.rows.empty() && row.generation <= run.rows.back().generation)
       throw InputError(file + ":" + std::to_string(line_no) + ": generation " + std::to_string(row.generation) +
-                           " after generation " + std::to_string(run.rows.back().generation) +
-                           " (expected one row per generation, in order)");
+                       " after generation " + std::to_string(run.rows.back().generation) +
+                       " (expected one row per generation, in order)");
     for (std::size_t e = 0; e < run.envs.size(); ++e) {
       EnvGeneration eg;
       eg.best = number(cells[env_cols[e].best], file, line_no, header[env_cols[e].best]);
@@ -143,8 +143,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
 
 Results read_results(const std::string& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError(dir + ": no such results folder");
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": no such results folder");
   Results results;
   results.dir = dir;
   std::vector<std::string> conditions;

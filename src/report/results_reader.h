@@ -27,17 +27,17 @@ struct GenerationRow {
 
 struct RunData {
   std::string condition;
-  int index = 0;                   // NNN of run-NNN
-  std::string path;                // the run folder
-  std::vector<std::string> envs;   // in objective order (from the mean_<env> columns)
-  std::vector<GenerationRow> rows; // complete rows, in file order
+  int index = 0;                                // NNN of run-NNN
+  std::string path;                             // the run folder
+  std::vector<std::string> envs;                // in objective order (from the mean_<env> columns)
+  std::vector<GenerationRow> rows;              // complete rows, in file order
   int env_index(const std::string& env) const;  // -1 if not an environment of the run
 };
 
 struct Results {
   std::string dir;
-  std::vector<std::string> conditions;  // ground, water, both first, then others by name
-  std::vector<RunData> runs;            // by condition (in that order), then run index
+  std::vector<std::string> conditions;            // ground, water, both first, then others by name
+  std::vector<RunData> runs;                      // by condition (in that order), then run index
   std::vector<std::string> environments() const;  // every environment of any run, ground and water first
 };
 

@@ -26,5 +26,4 @@ RunScale run_scale(const Results& results) {
 
 RunScale paper_scale() { return scale_of(experiment::ExperimentConfig(), "the paper"); }
 
-
 }  // namespace evovox::report

@@ -18,10 +18,8 @@ namespace {
 void flatten_toml(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
   for (auto&& [k, v] : t) {
     const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (v.is_table())
-      flatten_toml(*v.as_table(), key, out);
-    else
-      out[key] = node_text(v);
+    if (v.is_table()) flatten_toml(*v.as_table(), key, out);
+    else out[key] = node_text(v);
   }
 }
 
@@ -33,7 +31,8 @@ std::map<std::string, std::string> key_values(const experiment::ExperimentConfig
 
 std::string condition_list(const experiment::ExperimentConfig& config) {
   std::string out;
-  for (const experiment::Condition& c : config.conditions) out += (out.empty() ? "" : ", ") + std::string(experiment::to_string(c));
+  for (const experiment::Condition& c : config.conditions)
+    out += (out.empty() ? "" : ", ") + std::string(experiment::to_string(c));
   return out;
 }
 
@@ -51,7 +50,8 @@ Settings read_settings(const Results& results) {
   }
   s.known = true;
   s.conditions = condition_list(config);
-  const std::map<std::string, std::string> ours = key_values(config), paper = key_values(experiment::ExperimentConfig());
+  const std::map<std::string, std::string> ours = key_values(config),
+                                           paper = key_values(experiment::ExperimentConfig());
   for (const experiment::KeyInfo& k : experiment::config_keys()) {
     const auto a = ours.find(k.key), b = paper.find(k.key);
     const std::string value = a == ours.end() ? "" : a->second, fallback = b == paper.end() ? "" : b->second;

@@ -17,10 +17,10 @@ struct SettingDiff {
 };
 
 struct Settings {
-  bool known = false;                 // false: DIR/config.toml absent or unreadable
-  std::string source;                 // DIR/config.toml
-  std::string conditions;             // "ground, water, both"
-  std::vector<SettingDiff> differ;    // every key whose value is not the paper's
+  bool known = false;               // false: DIR/config.toml absent or unreadable
+  std::string source;               // DIR/config.toml
+  std::string conditions;           // "ground, water, both"
+  std::vector<SettingDiff> differ;  // every key whose value is not the paper's
 };
 Settings read_settings(const Results& results);
 

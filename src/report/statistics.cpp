@@ -56,8 +56,8 @@ std::vector<double> u_counts(int m, int n) {
         continue;
       }
       for (int u = 0; u <= i * j; ++u)
-        c[i][j][u] = (u - j >= 0 && u - j <= (i - 1) * j ? c[i - 1][j][u - j] : 0.0) +
-                     (u <= i * (j - 1) ? c[i][j - 1][u] : 0.0);
+        c[i][j][u] =
+            (u - j >= 0 && u - j <= (i - 1) * j ? c[i - 1][j][u - j] : 0.0) + (u <= i * (j - 1) ? c[i][j - 1][u] : 0.0);
     }
   return c[m][n];
 }

@@ -39,9 +39,9 @@ const nlohmann::json& element(const nlohmann::json& v, std::size_t i) {
 int integer(const nlohmann::json& object, const char* key, int fallback, const std::string& source) {
   const auto it = object.find(key);
   if (it == object.end()) return fallback;
-  const bool fits = it->is_number_integer() &&
-                    (it->is_number_unsigned() ? it->get<std::uint64_t>() <= INT_MAX
-                                              : it->get<std::int64_t>() >= INT_MIN && it->get<std::int64_t>() <= INT_MAX);
+  const bool fits = it->is_number_integer() && (it->is_number_unsigned() ? it->get<std::uint64_t>() <= INT_MAX
+                                                                         : it->get<std::int64_t>() >= INT_MIN &&
+                                                                               it->get<std::int64_t>() <= INT_MAX);
   if (!fits) throw InputError(source + ": '" + key + "': expected an integer, got " + io::json_excerpt(*it));
   return it->get<int>();
 }
@@ -71,9 +71,11 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
       t.palette.push_back(out);
     }
     if (j.contains("boxes"))
-      for (const auto& b : j["boxes"]) t.box_centres.push_back({number(element(member(b, "centre"), 0)), number(element(member(b, "centre"), 1))});
+      for (const auto& b : j["boxes"])
+        t.box_centres.push_back({number(element(member(b, "centre"), 0)), number(element(member(b, "centre"), 1))});
     if (j.contains("targets"))
-      for (const auto& e : j["targets"]) t.targets.push_back({number(member(e, "t_start")), integer(e, "box", -1, source)});
+      for (const auto& e : j["targets"])
+        t.targets.push_back({number(member(e, "t_start")), integer(e, "box", -1, source)});
     for (const auto& v : j["voxels"]) {
       const TrajectoryVoxel out{integer(v, "part", -1, source), integer(v, "material", 0, source)};
       if (out.material < 0 || out.material >= static_cast<int>(t.palette.size()))

@@ -73,8 +73,8 @@ int video_frame_count(double t_end, double fps) {
 
 int recorded_frame_at(const TrajectoryFile& t, double time) {
   const auto& f = t.frames;
-  const auto it = std::lower_bound(f.begin(), f.end(), time,
-                                   [](const TrajectoryFrame& a, double v) { return a.t < v; });
+  const auto it =
+      std::lower_bound(f.begin(), f.end(), time, [](const TrajectoryFrame& a, double v) { return a.t < v; });
   if (it == f.begin()) return 0;
   if (it == f.end()) return static_cast<int>(f.size()) - 1;
   const auto before = it - 1;
@@ -173,8 +173,8 @@ int write_video(const TrajectoryFile& trajectory, const std::string& path, const
     if (message.empty() && ::statvfs(dir.c_str(), &space) == 0 && space.f_bavail == 0)
       throw OutputError(path + ": ffmpeg failed: " + std::strerror(ENOSPC));
     throw InputError(path + ": ffmpeg failed" +
-                         (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
-                         (message.empty() ? std::string() : ": " + message));
+                     (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : "") +
+                     (message.empty() ? std::string() : ": " + message));
   }
   // Into place as every output (io/atomic_file.h): a link followed, a device or FIFO written
   // through, never renamed over (docs/reliability.md, "Outputs").

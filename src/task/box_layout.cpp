@@ -32,17 +32,18 @@ void check_boxes_clear(const TaskConfig& config, const std::array<int, 3>& desig
   for (int k = 0; k < static_cast<int>(config.boxes.size()); ++k) {
     const std::array<int, 2> lo = box_corner_cell(config, k, design_space);
     bool overlaps = true;
-    for (int a = 0; a < 2; ++a) overlaps = overlaps && lo[a] <= design_space[a] - 1 && lo[a] + config.box_size[a] - 1 >= 0;
+    for (int a = 0; a < 2; ++a)
+      overlaps = overlaps && lo[a] <= design_space[a] - 1 && lo[a] + config.box_size[a] - 1 >= 0;
     if (!overlaps) continue;
     const auto& c = config.boxes[k].centre;
-    throw InputError(
-        where + "boxes[" + std::to_string(k) + "].centre = [" + format_double(c[0]) + ", " + format_double(c[1]) +
-        "]: the box (cells x " + cells(lo[0], lo[0] + config.box_size[0] - 1) + ", y " +
-        cells(lo[1], lo[1] + config.box_size[1] - 1) + ") overlaps the design space (" + space + ", cells x " +
-        cells(0, design_space[0] - 1) + ", y " + cells(0, design_space[1] - 1) +
-        "), where a robot may grow; expected a centre at least " + std::to_string(clear_distance(config, design_space, 0)) +
-        " voxel lengths from the centre column along x, or " + std::to_string(clear_distance(config, design_space, 1)) +
-        " along y");
+    throw InputError(where + "boxes[" + std::to_string(k) + "].centre = [" + format_double(c[0]) + ", " +
+                     format_double(c[1]) + "]: the box (cells x " + cells(lo[0], lo[0] + config.box_size[0] - 1) +
+                     ", y " + cells(lo[1], lo[1] + config.box_size[1] - 1) + ") overlaps the design space (" + space +
+                     ", cells x " + cells(0, design_space[0] - 1) + ", y " + cells(0, design_space[1] - 1) +
+                     "), where a robot may grow; expected a centre at least " +
+                     std::to_string(clear_distance(config, design_space, 0)) +
+                     " voxel lengths from the centre column along x, or " +
+                     std::to_string(clear_distance(config, design_space, 1)) + " along y");
   }
 }
 

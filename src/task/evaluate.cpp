@@ -65,8 +65,7 @@ struct Hasher {
 // to those tables is part of the cache key with no edit here; one at its neutral value is left
 // out (base/keys.h, Key::neutral), so that old configs keep their keys.
 std::uint64_t task_hash(const physics::Environment& env, const TaskConfig& c) {
-  return key_text_hash(env.name + "\n" + environment_keys().toml(env, false, true) +
-                       task_keys().toml(c, false, true));
+  return key_text_hash(env.name + "\n" + environment_keys().toml(env, false, true) + task_keys().toml(c, false, true));
 }
 
 std::uint64_t key_text_hash(const std::string& text) {
@@ -173,14 +172,14 @@ std::string result_text(const EvaluationResult& r) {
     std::snprintf(buf, sizeof buf, "%s: diverged, no fitness (%s); %d voxels, %ld steps of %.4g s, wall %.2f s",
                   r.env.c_str(), r.reason.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
   } else if (!std::isfinite(r.fitness)) {
-    std::snprintf(buf, sizeof buf, "%s: no box to score; %d voxels, %ld steps of %.4g s, wall %.2f s",
-                  r.env.c_str(), r.voxels, r.steps, r.dt, r.wall_s);
+    std::snprintf(buf, sizeof buf, "%s: no box to score; %d voxels, %ld steps of %.4g s, wall %.2f s", r.env.c_str(),
+                  r.voxels, r.steps, r.dt, r.wall_s);
   } else {
     std::snprintf(buf, sizeof buf,
                   "%s: fitness %.6f (D_box %.4f, D_robot %.4f %s); %d voxels, %.3f s simulated in "
                   "%ld steps of %.4g s, wall %.2f s",
-                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.unit.c_str(), r.voxels, r.t_end, r.steps,
-                  r.dt, r.wall_s);
+                  r.env.c_str(), r.fitness, r.d_box, r.d_robot, r.unit.c_str(), r.voxels, r.t_end, r.steps, r.dt,
+                  r.wall_s);
   }
   return buf;
 }

@@ -21,24 +21,24 @@ namespace evovox::task {
 inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 struct EvaluationResult {
-  std::string env = "ground";        // the environment's name
-  bool diverged = false;           // then fitness, d_box and d_robot are NaN (no fitness)
-  std::string reason;              // why it diverged: step, time and cause; empty otherwise
-  double fitness = kNoValue;       // (1 + d_box) / (1 + d_robot); NaN if diverged or no box
-  double d_box = kNoValue;         // voxel lengths (or metres, fitness_unit): scored box, initial to final centre
-  double d_robot = kNoValue;       // the same unit: robot's final centre to the box's final centre
-  std::string unit = "voxels";     // of d_box and d_robot: kFitnessUnitNames of the task config
-  int scored_box = -1;             // the box scored (-1: none)
+  std::string env = "ground";   // the environment's name
+  bool diverged = false;        // then fitness, d_box and d_robot are NaN (no fitness)
+  std::string reason;           // why it diverged: step, time and cause; empty otherwise
+  double fitness = kNoValue;    // (1 + d_box) / (1 + d_robot); NaN if diverged or no box
+  double d_box = kNoValue;      // voxel lengths (or metres, fitness_unit): scored box, initial to final centre
+  double d_robot = kNoValue;    // the same unit: robot's final centre to the box's final centre
+  std::string unit = "voxels";  // of d_box and d_robot: kFitnessUnitNames of the task config
+  int scored_box = -1;          // the box scored (-1: none)
   long steps = 0;
-  double dt = 0.0;                 // s, the fixed step
-  double t_end = 0.0;              // s, simulated time reached (>= duration unless diverged)
-  int voxels = 0;                  // robot voxels
-  int scene_voxels = 0;            // robot and box voxels
-  long phase_updates = 0;          // sensing recomputations
+  double dt = 0.0;         // s, the fixed step
+  double t_end = 0.0;      // s, simulated time reached (>= duration unless diverged)
+  int voxels = 0;          // robot voxels
+  int scene_voxels = 0;    // robot and box voxels
+  long phase_updates = 0;  // sensing recomputations
   // Mass-weighted centres in the task frame (m): robot, and each box, at the start and the end.
   physics::Vec3 robot_start, robot_end;
   std::vector<physics::Vec3> box_start, box_end;
-  double wall_s = 0.0;             // wall time of the evaluation (machine-dependent)
+  double wall_s = 0.0;  // wall time of the evaluation (machine-dependent)
 };
 
 // The paper's Eq. 10. f > 0 always; f > 1 iff d_box > d_robot.

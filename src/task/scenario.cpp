@@ -69,7 +69,8 @@ void check_across_keys(const TaskConfig& c, const std::string& source, const std
       fail(source, key + ".box", "expected " + boxes + " or -1 (no target), got " + std::to_string(c.targets[i].box));
   }
   if (c.scored_box >= n)
-    fail(source, prefix + "scored_box", "expected -1 (the final target) or " + boxes + ", got " + std::to_string(c.scored_box));
+    fail(source, prefix + "scored_box",
+         "expected -1 (the final target) or " + boxes + ", got " + std::to_string(c.scored_box));
   if (c.box_material.poisson_ratio != 0.0)
     fail(source, prefix + "box.poisson_ratio", "must be 0 (volume effects are not modelled)");
   if (c.box_material.fixed) fail(source, prefix + "box.fixed", "must be false (a box is free)");
@@ -81,7 +82,6 @@ void validate(const TaskConfig& c, const std::string& source, const std::string&
   task_keys().check(c, source, prefix);
   check_across_keys(c, source, prefix);
 }
-
 
 int target_at(const TaskConfig& c, double t) {
   int target = -1;

@@ -51,8 +51,8 @@ struct TaskConfig : physics::SolverSettings {
 
   std::array<int, 3> box_size = {3, 3, 3};  // voxels, every box
   physics::Material box_material = default_box_material();
-  std::vector<BoxSpec> boxes = {BoxSpec{}};                // the paper's box, 15 voxels along +x
-  std::vector<TargetEntry> targets = {TargetEntry{}};      // by t_start, non-decreasing
+  std::vector<BoxSpec> boxes = {BoxSpec{}};            // the paper's box, 15 voxels along +x
+  std::vector<TargetEntry> targets = {TargetEntry{}};  // by t_start, non-decreasing
   // The box whose displacement and distance give the fitness: -1 = the target at the end of the
   // simulation (box 0 if there is none then) [reading: the paper scores its only box].
   int scored_box = -1;

@@ -18,8 +18,7 @@ namespace evovox::task {
 
 // Applies the keys of `table` over `base`; `source` names the file (or file and table) in errors.
 // The result is validated. Throws InputError.
-TaskConfig task_config_from_toml(const toml::table& table, const std::string& source,
-                                 const TaskConfig& base = {});
+TaskConfig task_config_from_toml(const toml::table& table, const std::string& source, const TaskConfig& base = {});
 
 // Reads a scenario file (its `base` key picks the defaults; "paper" if absent).
 TaskConfig read_scenario(const std::string& path);

@@ -76,8 +76,8 @@ TaskScene build_scene(const develop::Robot& robot, const physics::Environment& e
       const int k = out.part[i];
       const std::string other = it->second == kRobotPart ? "the robot" : "box " + std::to_string(it->second);
       throw InputError("task config: box " + std::to_string(k) + " (centre [" +
-                           std::to_string(config.boxes[k].centre[0]) + ", " +
-                           std::to_string(config.boxes[k].centre[1]) + "]) overlaps " + other);
+                       std::to_string(config.boxes[k].centre[0]) + ", " + std::to_string(config.boxes[k].centre[1]) +
+                       "]) overlaps " + other);
     }
   }
   (void)Z;
@@ -111,10 +111,8 @@ TaskModel compile_task(const TaskScene& scene) {
   for (int i = 0; i < m.n_voxels; ++i) {
     const int p = part_at.at(m.lattice_index[i]);
     t.part[i] = p;
-    if (p == kRobotPart)
-      t.robot_voxels.push_back(i);
-    else
-      t.box_voxels[p].push_back(i);
+    if (p == kRobotPart) t.robot_voxels.push_back(i);
+    else t.box_voxels[p].push_back(i);
   }
   t.sensing = sensing_faces(m, t.part);
   return t;

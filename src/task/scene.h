@@ -26,9 +26,9 @@ struct TaskScene {
   // The robot's voxels first (group 0, the robot's palette), then each box's (group k + 1, the box
   // material, palette index robot_materials). Collisions on; the environment applied.
   physics::SceneDef def;
-  std::vector<int> part;              // per def.voxels entry: kRobotPart or the box index
-  std::array<double, 3> origin_cells; // lattice coordinates of the task frame's origin (z = 0)
-  int robot_materials = 0;            // palette entries of the robot
+  std::vector<int> part;                       // per def.voxels entry: kRobotPart or the box index
+  std::array<double, 3> origin_cells;          // lattice coordinates of the task frame's origin (z = 0)
+  int robot_materials = 0;                     // palette entries of the robot
   std::vector<std::array<int, 3>> box_corner;  // lowest lattice cell of each box
 };
 
@@ -48,7 +48,6 @@ struct TaskModel {
 TaskModel compile_task(const TaskScene& scene);
 
 // Mass-weighted centre of the given voxels, physics frame (m).
-physics::Vec3 centre_of(const physics::Model& model, const physics::State& state,
-                        const std::vector<int32_t>& voxels);
+physics::Vec3 centre_of(const physics::Model& model, const physics::State& state, const std::vector<int32_t>& voxels);
 
 }  // namespace evovox::task

@@ -25,8 +25,8 @@ void TaskSimulation::sync() {
   while (cursor_ + 1 < n && config_.targets[cursor_ + 1].t_start <= t) ++cursor_;
   const int target = cursor_ >= 0 ? config_.targets[cursor_].box : -1;
   const double interval = config_.phase_update_interval;
-  const bool periodic_due = interval <= 0.0 ? state_.step != last_update_step_
-                                            : t >= static_cast<double>(next_update_) * interval;
+  const bool periodic_due =
+      interval <= 0.0 ? state_.step != last_update_step_ : t >= static_cast<double>(next_update_) * interval;
   if (!periodic_due && synced_once_ && target == target_) return;
   if (target >= 0) {
     const Vec3 centre = centre_of(task_.model, state_, task_.box_voxels[target]);
@@ -54,10 +54,8 @@ bool TaskSimulation::advance_to(double t_end) {
     // Run to the next event: the end, the next periodic update, or the next target switch; each
     // run stops at the first step at or after it, where sync() applies it.
     double next = t_end;
-    if (interval > 0.0)
-      next = std::min(next, static_cast<double>(next_update_) * interval);
-    else
-      next = std::nextafter(state_.t, std::numeric_limits<double>::infinity());  // one step
+    if (interval > 0.0) next = std::min(next, static_cast<double>(next_update_) * interval);
+    else next = std::nextafter(state_.t, std::numeric_limits<double>::infinity());  // one step
     if (cursor_ + 1 < n) next = std::min(next, config_.targets[cursor_ + 1].t_start);
     physics::run_until(m, state_, next);
   }

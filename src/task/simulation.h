@@ -51,8 +51,8 @@ class TaskSimulation {
   physics::Vec3 robot_start_;
   int target_ = -1;
   bool synced_once_ = false;
-  int cursor_ = -1;             // the last schedule entry whose t_start has been reached
-  long next_update_ = 0;        // the next periodic update is at next_update_ * interval
+  int cursor_ = -1;       // the last schedule entry whose t_start has been reached
+  long next_update_ = 0;  // the next periodic update is at next_update_ * interval
   long phase_updates_ = 0;
   long last_update_step_ = -1;  // the step count of the state the phases were last computed for
 };

@@ -76,12 +76,10 @@ Key<T> boxes_key() {
 
 // targets = [{t_start = s, box = i}, ...]: from t_start on, the target is box i (-1: none).
 Key<T> targets_key() {
-  return table_list_key<TargetEntry>("targets", "array of tables {t_start, box}",
-                                     "t_start >= 0 and sorted; box an index into boxes or -1",
-                                     "from t_start (s) on, the target is box `box` (-1: none)", &T::targets,
-                                     "an array of tables {t_start, box}",
-                                     "{t_start = seconds >= 0, box = an index into boxes or -1}", read_target,
-                                     target_text);
+  return table_list_key<TargetEntry>(
+      "targets", "array of tables {t_start, box}", "t_start >= 0 and sorted; box an index into boxes or -1",
+      "from t_start (s) on, the target is box `box` (-1: none)", &T::targets, "an array of tables {t_start, box}",
+      "{t_start = seconds >= 0, box = an index into boxes or -1}", read_target, target_text);
 }
 
 // box.size, then the material table's keys (develop/material_keys.h) as the box's.

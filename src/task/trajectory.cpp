@@ -91,9 +91,8 @@ std::string frame_json(const TaskSimulation& sim) {
 
 }  // namespace
 
-EvaluationResult evaluate_frames(const develop::Robot& robot, const physics::Environment& env,
-                                 const TaskConfig& config, double frame_rate,
-                                 const std::function<void(const TaskSimulation&)>& frame) {
+EvaluationResult evaluate_frames(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config,
+                                 double frame_rate, const std::function<void(const TaskSimulation&)>& frame) {
   if (!(frame_rate > 0) || !std::isfinite(frame_rate))
     throw InputError("--frame-rate: must be a positive number of frames per second");
   const auto start = std::chrono::steady_clock::now();

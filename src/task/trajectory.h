@@ -25,8 +25,7 @@ EvaluationResult evaluate_and_record(const develop::Robot& robot, const physics:
 // The same run with the frames handed to `frame` (the simulation stopped at the frame's state)
 // instead of written: what evaluate_and_record writes, and the Python module's recorded arrays
 // (docs/python.md). Throws InputError for a frame rate that is not a positive number.
-EvaluationResult evaluate_frames(const develop::Robot& robot, const physics::Environment& env,
-                                 const TaskConfig& config, double frame_rate,
-                                 const std::function<void(const TaskSimulation&)>& frame);
+EvaluationResult evaluate_frames(const develop::Robot& robot, const physics::Environment& env, const TaskConfig& config,
+                                 double frame_rate, const std::function<void(const TaskSimulation&)>& frame);
 
 }  // namespace evovox::task

@@ -29,9 +29,9 @@ double smallest_dt(double max_youngs_modulus, double min_density, double voxel_s
 void check_steps(const WorkEstimate& e, const WorkLimits& limits, const std::string& what) {
   const double steps = e.steps();
   if (!(steps <= limits.max_steps)) {
-    throw InputError(what + ": would take " + short_number(steps) + " steps (dt " + short_number(e.dt) +
-                         " s for " + short_number(e.duration) + " simulated s), beyond the limit of " +
-                         short_number(limits.max_steps) + " steps (--max-steps)");
+    throw InputError(what + ": would take " + short_number(steps) + " steps (dt " + short_number(e.dt) + " s for " +
+                     short_number(e.duration) + " simulated s), beyond the limit of " + short_number(limits.max_steps) +
+                     " steps (--max-steps)");
   }
 }
 
@@ -45,10 +45,10 @@ void check_step_count(double steps, const WorkLimits& limits, const std::string&
 void check_memory(const WorkEstimate& e, const WorkLimits& limits, const std::string& what, int concurrent) {
   const double gib = e.bytes() * concurrent / double(1 << 30);
   if (!(gib <= limits.max_gib)) {
-    throw InputError(what + ": would need about " + short_number(gib) + " GiB (" + short_number(e.voxels) +
-                         " voxels" + (concurrent > 1 ? " x " + std::to_string(concurrent) + " at once" : std::string()) +
-                         ", about " + short_number(kBytesPerVoxel) + " bytes each), beyond the limit of " +
-                         short_number(limits.max_gib) + " GiB (--max-memory)");
+    throw InputError(what + ": would need about " + short_number(gib) + " GiB (" + short_number(e.voxels) + " voxels" +
+                     (concurrent > 1 ? " x " + std::to_string(concurrent) + " at once" : std::string()) + ", about " +
+                     short_number(kBytesPerVoxel) + " bytes each), beyond the limit of " +
+                     short_number(limits.max_gib) + " GiB (--max-memory)");
   }
 }
 

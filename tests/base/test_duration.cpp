@@ -22,8 +22,8 @@ TEST(Duration, HoursMinutesAndSecondsAddUp) {
 }
 
 TEST(Duration, AnythingElseIsRefusedWithWhatWasExpected) {
-  for (const char* bad : {"", "abc", "10x", "h", "5hm", "1e3s", "inf", "nan", "-5m", "0", "0s", "0h0m", "1.2.3s",
-                          ".s", " 5m", "5m "}) {
+  for (const char* bad :
+       {"", "abc", "10x", "h", "5hm", "1e3s", "inf", "nan", "-5m", "0", "0s", "0h0m", "1.2.3s", ".s", " 5m", "5m "}) {
     try {
       parse_duration(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";

@@ -23,15 +23,19 @@ struct Whole {
 const KeyTable<Whole>& table() {
   static const KeyTable<Whole> t([] {
     std::vector<Key<Whole>> k = {
-        int_key<Whole, int>("count", [](Whole& w) -> int& { return w.count; }, 1, 10, "how many"),
-        string_key<Whole>("name", [](Whole& w) -> std::string& { return w.name; }, "what"),
+        int_key<Whole, int>(
+            "count", [](Whole& w) -> int& { return w.count; }, 1, 10, "how many"),
+        string_key<Whole>(
+            "name", [](Whole& w) -> std::string& { return w.name; }, "what"),
     };
     const std::vector<Key<Part>> part = {
-        num_key<Part>("speed", [](Part& p) -> double& { return p.speed; }, positive(), "m/s"),
-        numbers_key<Part, std::array<int, 2>>("size", [](Part& p) -> std::array<int, 2>& { return p.size; },
-                                              closed(1, 9), "cells", true),
+        num_key<Part>(
+            "speed", [](Part& p) -> double& { return p.speed; }, positive(), "m/s"),
+        numbers_key<Part, std::array<int, 2>>(
+            "size", [](Part& p) -> std::array<int, 2>& { return p.size; }, closed(1, 9), "cells", true),
     };
-    for (Key<Whole>& n : nested_keys<Whole, Part>(part, "part", [](Whole& w) -> Part& { return w.part; })) k.push_back(n);
+    for (Key<Whole>& n : nested_keys<Whole, Part>(part, "part", [](Whole& w) -> Part& { return w.part; }))
+      k.push_back(n);
     return k;
   }());
   return t;

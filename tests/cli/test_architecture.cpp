@@ -17,7 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using Graph = std::map<std::string, std::set<std::string>>;
 
-
 std::set<std::string> words(const std::string& text, const std::string& separators) {
   std::set<std::string> out;
   std::string word;

@@ -21,14 +21,12 @@
 namespace evovox::test {
 namespace {
 
-
 nlohmann::json first_json(const std::string& output) {
   std::istringstream in(output);
   for (std::string line; std::getline(in, line);)
     if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
   return {};
 }
-
 
 const std::string kGenome = std::string(EVOVOX_SOURCE_DIR) + "/tests/data/develop/genome_plus_x.json";
 
@@ -50,8 +48,10 @@ TEST(ConfigOptions, DevelopReadsAConfigFileAsSetDoes) {
   const std::string file = dir.file("readings.toml"), a = dir.file("a.json"), b = dir.file("b.json");
   write_file(file, "[develop]\nmaterials = \"when-added\"\n[materials]\nvoxel_size = 0.02\n");
   ASSERT_EQ(run_evovox("develop --seed 3 -o " + a + " --config " + file).exit_code, 0);
-  ASSERT_EQ(run_evovox("develop --seed 3 -o " + b +
-                       " --set develop.materials=when-added --set materials.voxel_size=0.02").exit_code, 0);
+  ASSERT_EQ(
+      run_evovox("develop --seed 3 -o " + b + " --set develop.materials=when-added --set materials.voxel_size=0.02")
+          .exit_code,
+      0);
   EXPECT_EQ(read_text(a), read_text(b));
   EXPECT_EQ(io::read_robot(a).voxel_size, 0.02);
 }
@@ -66,8 +66,9 @@ TEST(ConfigOptions, DevelopRefusesWhatItWouldIgnoreAndBadValues) {
   EXPECT_TRUE(contains(r.output, "only with --evaluate")) << r.output;
   r = run_evovox("develop --seed 1 --set develop.removals=all");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "--set develop.removals=all: develop.removals: expected one of \"one-by-one\", "
-                                 "\"together\", got \"all\""))
+  EXPECT_TRUE(contains(r.output,
+                       "--set develop.removals=all: develop.removals: expected one of \"one-by-one\", "
+                       "\"together\", got \"all\""))
       << r.output;
 }
 
@@ -122,14 +123,17 @@ TEST(ConfigOptions, EvaluateScoresAnyNamedEnvironment) {
   murky.name = "murky", murky.drag_coefficient = 2;
   const develop::Robot grown = io::read_robot(robot.path);
   EXPECT_EQ(results[0]["env"], "ice");
-  EXPECT_EQ(results[0]["fitness"].get<double>(), task::evaluate(grown, physics::environment_preset("ice"), config).fitness);
+  EXPECT_EQ(results[0]["fitness"].get<double>(),
+            task::evaluate(grown, physics::environment_preset("ice"), config).fitness);
   EXPECT_EQ(results[1]["env"], "murky");
   EXPECT_EQ(results[1]["fitness"].get<double>(), task::evaluate(grown, murky, config).fitness);
   // Without the file, murky is no environment: refused before any work, with the names known.
   const CommandResult bad = run_evovox("evaluate " + robot.path + " --env murky --duration 0.2");
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
-  EXPECT_TRUE(contains(bad.output, "--env: unknown environment 'murky' (expected ground, water, ice, slope, moon or "
-                                   "river)")) << bad.output;
+  EXPECT_TRUE(contains(bad.output,
+                       "--env: unknown environment 'murky' (expected ground, water, ice, slope, moon or "
+                       "river)"))
+      << bad.output;
   EXPECT_FALSE(contains(bad.output, "fitness")) << bad.output;
 }
 
@@ -147,8 +151,8 @@ TEST(ConfigOptions, EvaluateInMetresScalesTheDistancesByTheVoxelSize) {
 
 TEST(ConfigOptions, EvaluateKeepsTheScenarioUnderTheSets) {
   const Robot robot;
-  const CommandResult r = run_evovox("evaluate " + robot.path +
-                                     " --env ground --scenario multi-target --set task.duration=0.05 --json");
+  const CommandResult r =
+      run_evovox("evaluate " + robot.path + " --env ground --scenario multi-target --set task.duration=0.05 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = first_json(r.output);
   EXPECT_EQ(j["box_end"].size(), 5u);  // the multi-target scenario's five boxes

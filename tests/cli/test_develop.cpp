@@ -67,8 +67,7 @@ TEST(DevelopCommand, Errors) {
   EXPECT_TRUE(contains(r.output, "--genome FILE.json or --seed N")) << r.output;
   r = run("develop --genome " + kData + "genome_short.json");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_TRUE(contains(r.output, "genome_short.json: \"weights\" has 244 values, expected 245"))
-      << r.output;
+  EXPECT_TRUE(contains(r.output, "genome_short.json: \"weights\" has 244 values, expected 245")) << r.output;
   r = run("develop --genome " + kData + "missing.json");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.output, "missing.json: cannot read the")) << r.output;

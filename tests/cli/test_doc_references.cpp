@@ -18,12 +18,12 @@ namespace fs = std::filesystem;
 
 const fs::path kRoot = EVOVOX_SOURCE_DIR;
 
-
 // The project's text files: sources, scripts and documents, outside build trees and node_modules.
 std::vector<fs::path> text_files() {
   static const std::set<std::string> kExtensions = {".h", ".cpp", ".in", ".md", ".sh", ".py", ".mjs", ".toml", ".txt"};
   std::vector<fs::path> out;
-  for (const char* top : {"src", "apps", "python", "examples", "tests", "bench", "scripts", "docs", "viewer", "configs"}) {
+  for (const char* top :
+       {"src", "apps", "python", "examples", "tests", "bench", "scripts", "docs", "viewer", "configs"}) {
     for (auto it = fs::recursive_directory_iterator(kRoot / top); it != fs::recursive_directory_iterator(); ++it) {
       if (it->is_directory() && it->path().filename() == "node_modules") it.disable_recursion_pending();
       if (it->is_regular_file() && kExtensions.count(it->path().extension().string())) out.push_back(it->path());

@@ -29,7 +29,8 @@ class RunRobot : public ::testing::Test {
     dir_ = new TempDir;
     const CommandResult r = run_evovox(
         "evolve --set experiment.conditions=both --set experiment.runs=1 --set evolution.population=4 "
-        "--set evolution.generations=1 --set task.duration=0.3 --threads 2 --out " + dir_->file("out"));
+        "--set evolution.generations=1 --set task.duration=0.3 --threads 2 --out " +
+        dir_->file("out"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   static void TearDownTestSuite() { delete dir_; }
@@ -71,8 +72,8 @@ TEST_F(RunRobot, ABestRobotReScoredGetsItsRecordedFitnessBitForBit) {
 
 TEST_F(RunRobot, FromItsOwnFolderAndWithRecordTheFitnessIsTheRecordedOne) {
   const double run_fitness = recorded(run_dir(), "best_water");
-  const CommandResult r = run_command("cd " + (run_dir() / "best" / "water").string() + " && " +
-                                      EVOVOX_BINARY + " evaluate gen-0001.json --env water --json");
+  const CommandResult r = run_command("cd " + (run_dir() / "best" / "water").string() + " && " + EVOVOX_BINARY +
+                                      " evaluate gen-0001.json --env water --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(nlohmann::json::parse(r.output).at("fitness").get<double>(), run_fitness);
   EXPECT_EQ(fitness_of(robot("water") + " --env water --record " + dir_->file("water.json")), run_fitness);
@@ -92,7 +93,8 @@ TEST_F(RunRobot, SetAndScenarioChooseOtherSettings) {
   EXPECT_TRUE(contains(set.output, "(the run's config, found from the robot file's folder), --set task.duration=0.2"))
       << set.output;
   EXPECT_NE(fitness_of(robot("ground") + " --env ground --set task.duration=0.2"), run_fitness);
-  const CommandResult paper = run_evovox("evaluate " + robot("ground") + " --env ground --scenario paper --duration 0.3");
+  const CommandResult paper =
+      run_evovox("evaluate " + robot("ground") + " --env ground --scenario paper --duration 0.3");
   EXPECT_TRUE(contains(paper.output, "settings: scenario paper")) << paper.output;
 }
 
@@ -100,7 +102,8 @@ TEST_F(RunRobot, ARobotFileOutsideARunUsesThePapersTask) {
   fs::copy_file(robot("ground"), dir_->file("loose.json"));
   const CommandResult r = run_evovox("evaluate " + dir_->file("loose.json") + " --env ground --duration 0.3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "settings: scenario paper (docs/task.md), docs/model.md's environments, --duration 0.3"))
+  EXPECT_TRUE(
+      contains(r.output, "settings: scenario paper (docs/task.md), docs/model.md's environments, --duration 0.3"))
       << r.output;
 }
 

@@ -24,8 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
-
 bool is_fifo(const std::string& path) {
   struct stat info {};
   return ::lstat(path.c_str(), &info) == 0 && S_ISFIFO(info.st_mode);
@@ -110,10 +108,12 @@ TEST(ReliableOutputs, EveryOutputPathIsCheckedBeforeTheSimulation) {
   const CommandResult voxels = run_evovox(slow + " --record-voxels /nonexistent/v.csv");
   EXPECT_EQ(voxels.exit_code, 3) << voxels.output;
   EXPECT_TRUE(contains(voxels.output, "/nonexistent/v.csv: the folder /nonexistent does not exist")) << voxels.output;
-  const CommandResult video = run_evovox("evaluate " + kRobot + " --env ground --duration 100 --video /nonexistent/v.mp4");
+  const CommandResult video =
+      run_evovox("evaluate " + kRobot + " --env ground --duration 100 --video /nonexistent/v.mp4");
   EXPECT_EQ(video.exit_code, 3) << video.output;
   EXPECT_FALSE(contains(video.output, "fitness")) << video.output;
-  const CommandResult record = run_evovox("evaluate " + kRobot + " --env ground --duration 100 --record " + dir.file(""));
+  const CommandResult record =
+      run_evovox("evaluate " + kRobot + " --env ground --duration 100 --record " + dir.file(""));
   EXPECT_EQ(record.exit_code, 3) << record.output;
   const CommandResult develop = run_evovox("develop --seed 1 --vxa /nonexistent/r.vxa");
   EXPECT_EQ(develop.exit_code, 3) << develop.output;
@@ -146,9 +146,9 @@ TEST(ReliableOutputs, TwoOutputsOnOneFileAreRefused) {
 
 // `--duration ''` was taken as the default (or 0): every number option of every command refuses it.
 TEST(ReliableInputs, AnEmptyNumberIsRefused) {
-  for (const std::string& args : std::vector<std::string>{"evaluate " + kRobot + " --env ground --duration ''",
-                                 "simulate " + kScene + " --duration ''", "simulate " + kScene + " --dt-frac ''",
-                                 "evolve --threads '' --out /nonexistent/o", "bench --seconds ''"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "evaluate " + kRobot + " --env ground --duration ''", "simulate " + kScene + " --duration ''",
+           "simulate " + kScene + " --dt-frac ''", "evolve --threads '' --out /nonexistent/o", "bench --seconds ''"}) {
     const CommandResult r = run_evovox(args);
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, "got an empty value") || contains(r.output, "got ''")) << args << "\n" << r.output;
@@ -157,9 +157,9 @@ TEST(ReliableInputs, AnEmptyNumberIsRefused) {
 
 TEST(ReliableOutputs, SigtermLeavesNoTemporaryFile) {
   ScratchDir dir("rel-term");
-  const CommandResult r = run_command("timeout -s TERM 1 " + std::string(EVOVOX_BINARY) + " simulate " +
-                                      source_file("bench/blob110.vxa") + " --duration 1000 --record " + dir.file("c.csv") +
-                                      " --record-voxels " + dir.file("v.csv"));
+  const CommandResult r =
+      run_command("timeout -s TERM 1 " + std::string(EVOVOX_BINARY) + " simulate " + source_file("bench/blob110.vxa") +
+                  " --duration 1000 --record " + dir.file("c.csv") + " --record-voxels " + dir.file("v.csv"));
   EXPECT_EQ(r.exit_code, 124) << r.output;  // ended by the signal
   EXPECT_TRUE(fs::is_empty(dir.path)) << fs::directory_iterator(dir.path)->path();
 }
@@ -170,10 +170,10 @@ TEST(ReliableOutputs, AVideoWritesNothingThroughALinkPlantedInTmpdir) {
   ScratchDir dir("rel-video-link");
   fs::create_directories(dir.path / "tmp");
   write_file(dir.file("precious"), "precious");
-  const CommandResult r = run_command("TMPDIR=" + dir.file("tmp") + " sh -c 'ln -s " + dir.file("precious") + " " +
-                                      dir.file("tmp") + "/evovox-video-$$.json; exec " + EVOVOX_BINARY +
-                                      " evaluate " + kRobot + " --env ground --duration 0.2 --video-size 32x32" +
-                                      " --video " + dir.file("v.mp4") + "'");
+  const CommandResult r =
+      run_command("TMPDIR=" + dir.file("tmp") + " sh -c 'ln -s " + dir.file("precious") + " " + dir.file("tmp") +
+                  "/evovox-video-$$.json; exec " + EVOVOX_BINARY + " evaluate " + kRobot +
+                  " --env ground --duration 0.2 --video-size 32x32" + " --video " + dir.file("v.mp4") + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read_text(dir.file("precious")), "precious");
   EXPECT_EQ(names_in(dir.path / "tmp").size(), 1u);  // the link only: the trajectory went with its folder
@@ -187,10 +187,10 @@ TEST(ReliableOutputs, SigtermDuringAVideoLeavesNoTemporaryFile) {
   fs::create_directories(dir.path / "out");
   fs::create_directories(dir.path / "tmp");
   const std::string out = dir.file("out");
-  const CommandResult r = run_command(
-      "TMPDIR=" + dir.file("tmp") + " " + EVOVOX_BINARY + " evaluate " + kRobot + " --env ground --duration 10 " +
-      "--video-size 1280x720 --video " + out + "/v.mp4 > /dev/null & pid=$!; for i in $(seq 2400); do " +
-      "ls -A " + out + " | grep -q . && break; sleep 0.05; done; kill -TERM $pid; wait $pid");
+  const CommandResult r = run_command("TMPDIR=" + dir.file("tmp") + " " + EVOVOX_BINARY + " evaluate " + kRobot +
+                                      " --env ground --duration 10 " + "--video-size 1280x720 --video " + out +
+                                      "/v.mp4 > /dev/null & pid=$!; for i in $(seq 2400); do " + "ls -A " + out +
+                                      " | grep -q . && break; sleep 0.05; done; kill -TERM $pid; wait $pid");
   EXPECT_EQ(r.exit_code, 128 + SIGTERM) << r.output;
   EXPECT_TRUE(names_in(dir.path / "out").empty()) << names_in(dir.path / "out")[0];
   EXPECT_TRUE(names_in(dir.path / "tmp").empty()) << names_in(dir.path / "tmp")[0];
@@ -204,16 +204,18 @@ TEST(ReliableInputs, DeeplyNestedJsonIsRefusedNotACrash) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   write_file(dir.file("robot.json"), "{\"format\": " + deep + "}");
   write_file(dir.file("genome.json"), "{\"weights\": [" + deep + "]}");
-  for (const std::string& args : {"evaluate " + dir.file("robot.json") + " --env ground",
-                                  "develop --genome " + dir.file("genome.json")}) {
+  for (const std::string& args :
+       {"evaluate " + dir.file("robot.json") + " --env ground", "develop --genome " + dir.file("genome.json")}) {
     const CommandResult r = run_evovox(args);
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output.substr(0, 400);
     EXPECT_TRUE(contains(r.output, "json: nested deeper than 64 levels (at byte ")) << r.output.substr(0, 400);
   }
   write_file(dir.file("traj.json"), "{\"format\": \"evovox-trajectory\", \"frames\": " + deep + "}");
   fs::create_directories(dir.path / "res/ground/run-000");
-  write_file(dir.file("res/ground/run-000/generations.csv"), read_text(source_file("tests/data/report/experiment/ground/run-000/generations.csv")));
-  const CommandResult replay = run_evovox("report " + dir.file("res") + " --no-replays --replay " + dir.file("traj.json"));
+  write_file(dir.file("res/ground/run-000/generations.csv"),
+             read_text(source_file("tests/data/report/experiment/ground/run-000/generations.csv")));
+  const CommandResult replay =
+      run_evovox("report " + dir.file("res") + " --no-replays --replay " + dir.file("traj.json"));
   EXPECT_EQ(replay.exit_code, 1) << replay.output.substr(0, 400);
   EXPECT_TRUE(contains(replay.output, dir.file("traj.json") + ": nested deeper")) << replay.output.substr(0, 400);
 }
@@ -237,7 +239,8 @@ TEST(ReliableInputs, ATrajectoryWithMissingFieldsIsReadOrRefusedNeverUndefined) 
 
 TEST(ReliableInputs, IntegersAreNotWrappedAndNumbersNameTheFile) {
   ScratchDir dir("rel-int");
-  write_file(dir.file("wide.json"), robot_with("\"cells\": [\n    [", "\"cells\": [\n    [4294967299, 0, 0, 0],\n    ["));
+  write_file(dir.file("wide.json"),
+             robot_with("\"cells\": [\n    [", "\"cells\": [\n    [4294967299, 0, 0, 0],\n    ["));
   CommandResult r = run_evovox("evaluate " + dir.file("wide.json") + " --env ground");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "expected an integer of at most 32 bits, got 4294967299")) << r.output;
@@ -254,7 +257,8 @@ TEST(ReliableInputs, IntegersAreNotWrappedAndNumbersNameTheFile) {
 TEST(ReliableInputs, CommandLineNumbersAreFiniteAndQuotedAsGiven) {
   const CommandResult seed = run_evovox("develop --seed -1");
   EXPECT_EQ(seed.exit_code, 1) << seed.output;
-  EXPECT_TRUE(contains(seed.output, "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'")) << seed.output;
+  EXPECT_TRUE(contains(seed.output, "--seed: expected a whole number from 0 to 18446744073709551615, got '-1'"))
+      << seed.output;
   for (const std::string option : {"--duration", "--dt-frac"}) {
     const CommandResult r = run_evovox("simulate " + kScene + " " + option + " nan");
     EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -279,16 +283,18 @@ TEST(ReliableInputs, AWeightJustOutsideTheRangeIsPrintedExactly) {
 TEST(ReliableInputs, ABoxInTheDesignSpaceIsRefusedWhenTheConfigIsRead) {
   ScratchDir dir("rel-box");
   const std::string set = "--set 'task.boxes=[{centre=[6,0]}]'";
-  const CommandResult evolve = run_evovox("evolve --config " + source_file("configs/quick.toml") + " " + set +
-                                          " --out " + dir.file("out"));
+  const CommandResult evolve =
+      run_evovox("evolve --config " + source_file("configs/quick.toml") + " " + set + " --out " + dir.file("out"));
   EXPECT_EQ(evolve.exit_code, 1) << evolve.output;
-  EXPECT_TRUE(contains(evolve.output, "--set task.boxes=[{centre=[6,0]}]: task.boxes[0].centre = [6, 0]: the box")) << evolve.output;
+  EXPECT_TRUE(contains(evolve.output, "--set task.boxes=[{centre=[6,0]}]: task.boxes[0].centre = [6, 0]: the box"))
+      << evolve.output;
   EXPECT_TRUE(contains(evolve.output, "develop.design_size = ")) << evolve.output;
   EXPECT_FALSE(fs::exists(dir.path / "out"));
   write_file(dir.file("near.toml"), "[[boxes]]\ncentre = [0, 3]\n");
   const CommandResult evaluate = run_evovox("evaluate " + kRobot + " --env ground --scenario " + dir.file("near.toml"));
   EXPECT_EQ(evaluate.exit_code, 1) << evaluate.output;
-  EXPECT_TRUE(contains(evaluate.output, dir.file("near.toml") + ": boxes[0].centre = [0, 3]: the box")) << evaluate.output;
+  EXPECT_TRUE(contains(evaluate.output, dir.file("near.toml") + ": boxes[0].centre = [0, 3]: the box"))
+      << evaluate.output;
   EXPECT_TRUE(contains(evaluate.output, "the design space [11, 11, 11] of " + kRobot)) << evaluate.output;
 }
 
@@ -296,13 +302,15 @@ TEST(ReliableInputs, SetErrorsNameTheSetNotTheConfigFile) {
   const CommandResult r = run_evovox("evolve --config " + source_file("configs/quick.toml") +
                                      " --set develop.design_size=4 --print-config");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "error: --set develop.design_size=4: develop.design_size: expected an odd")) << r.output;
+  EXPECT_TRUE(contains(r.output, "error: --set develop.design_size=4: develop.design_size: expected an odd"))
+      << r.output;
 }
 
 // ---- limits (docs/reliability.md, "Limits") ----------------------------------------------------
 
 TEST(WorkLimits, WorkThatCannotFinishIsRefusedWithTheEstimate) {
-  const CommandResult dt = run_command("timeout 60 " + std::string(EVOVOX_BINARY) + " simulate " + kScene + " --dt-frac 1e-300");
+  const CommandResult dt =
+      run_command("timeout 60 " + std::string(EVOVOX_BINARY) + " simulate " + kScene + " --dt-frac 1e-300");
   EXPECT_EQ(dt.exit_code, 1) << dt.output;
   EXPECT_TRUE(contains(dt.output, kScene + ": would take ")) << dt.output;
   EXPECT_TRUE(contains(dt.output, "beyond the limit of 1e+09 steps (--max-steps)")) << dt.output;
@@ -315,7 +323,8 @@ TEST(WorkLimits, WorkThatCannotFinishIsRefusedWithTheEstimate) {
   const CommandResult evolve = run_evovox("evolve --config " + source_file("configs/quick.toml") +
                                           " --set materials.bone.density=1e-12 --out /nonexistent/never");
   EXPECT_EQ(evolve.exit_code, 1) << evolve.output;
-  EXPECT_TRUE(contains(evolve.output, "evolve: one evaluation (a robot filling the design space): would take")) << evolve.output;
+  EXPECT_TRUE(contains(evolve.output, "evolve: one evaluation (a robot filling the design space): would take"))
+      << evolve.output;
 }
 
 TEST(WorkLimits, TheDefaultsRefuseNoPaperEvaluation) {
@@ -323,12 +332,14 @@ TEST(WorkLimits, TheDefaultsRefuseNoPaperEvaluation) {
   // the bound of one evaluation is 7.4e5 steps (the paper's ~7e5), refused only below that.
   ScratchDir dir("rel-paper");
   write_file(dir.file("file"), "");
-  const std::string paper = "evolve --config " + source_file("configs/paper-both.toml") + " --out " + dir.file("file/x");
+  const std::string paper =
+      "evolve --config " + source_file("configs/paper-both.toml") + " --out " + dir.file("file/x");
   const CommandResult passes = run_evovox(paper);
   EXPECT_EQ(passes.exit_code, 3) << passes.output;
   const CommandResult refused = run_evovox(paper + " --max-steps 1e5");
   EXPECT_EQ(refused.exit_code, 1) << refused.output;
-  EXPECT_TRUE(contains(refused.output, "would take 7.36e+05 steps (dt 1.36e-05 s for 10 simulated s)")) << refused.output;
+  EXPECT_TRUE(contains(refused.output, "would take 7.36e+05 steps (dt 1.36e-05 s for 10 simulated s)"))
+      << refused.output;
 }
 
 // ---- the report of an unfinished run (docs/report.md, "What is missing") -----------------------
@@ -386,8 +397,8 @@ TEST(ExitCodes, OneTableForEveryCommand) {
   EXPECT_EQ(run_evovox("develop --seed 1 -o /nonexistent/r.json").exit_code, 3);
   ScratchDir dir("rel-exit");
   write_file(dir.file("fast.toml"), "[physics]\nmax_speed = 1e-9\n");  // diverges at the first step
-  const CommandResult diverged = run_evovox("evaluate " + kRobot + " --env ground --duration 0.01 --scenario " +
-                                            dir.file("fast.toml"));
+  const CommandResult diverged =
+      run_evovox("evaluate " + kRobot + " --env ground --duration 0.01 --scenario " + dir.file("fast.toml"));
   EXPECT_EQ(diverged.exit_code, 2) << diverged.output;  // as simulate: the result is printed, then 2
   EXPECT_TRUE(contains(diverged.output, "diverged")) << diverged.output;
 }

@@ -47,7 +47,8 @@ TEST(ReliableInputs, DeeplyNestedXmlAndTomlAreRefusedNotACrash) {
   write_file(dir.file("s.vxa"), scene);
   expect_nesting_refused("simulate " + dir.file("s.vxa"), dir.file("s.vxa"));
   write_file(dir.file("config.toml"), dotted_key(kDeep) + " = 1\n");
-  expect_nesting_refused("evaluate " + kRobot + " --env ground --config " + dir.file("config.toml"), dir.file("config.toml"));
+  expect_nesting_refused("evaluate " + kRobot + " --env ground --config " + dir.file("config.toml"),
+                         dir.file("config.toml"));
   write_file(dir.file("header.toml"), "[" + dotted_key(kDeep) + "]\n");
   expect_nesting_refused("develop --config " + dir.file("header.toml"), dir.file("header.toml"));
   write_file(dir.file("scenario.toml"), dotted_key(kDeep) + " = 1\n");
@@ -83,7 +84,8 @@ std::vector<CommandResult> run_together(const std::vector<std::string>& args, co
   run_command(script + "wait");
   std::vector<CommandResult> results;
   for (std::size_t i = 0; i < args.size(); ++i)
-    results.push_back({std::stoi(read_text(dir.file("rc" + std::to_string(i)))), read_text(dir.file("out" + std::to_string(i)))});
+    results.push_back(
+        {std::stoi(read_text(dir.file("rc" + std::to_string(i)))), read_text(dir.file("out" + std::to_string(i)))});
   return results;
 }
 
@@ -94,13 +96,13 @@ TEST(ReliableInputs, AFifoNoOneWritesIsRefusedAfterAWaitAsEveryInput) {
   fs::create_directories(dir.path / "res/ground/run-000");
   ASSERT_EQ(::mkfifo(dir.file("res/ground/run-000/generations.csv").c_str(), 0600), 0);
   const std::vector<std::string> args = {
-      "develop --genome " + fifo,                                  // genome
-      "develop --seed 1 --config " + fifo,                         // config
-      "evaluate " + kRobot + " --env ground --scenario " + fifo,   // scenario
-      "simulate " + fifo,                                          // scene
-      "simulate " + kScene + " --vxd " + fifo,                     // VXD
-      "evaluate " + fifo + " --env ground",                        // robot
-      "report " + dir.file("res") + " --no-replays",               // a report's CSV
+      "develop --genome " + fifo,                                 // genome
+      "develop --seed 1 --config " + fifo,                        // config
+      "evaluate " + kRobot + " --env ground --scenario " + fifo,  // scenario
+      "simulate " + fifo,                                         // scene
+      "simulate " + kScene + " --vxd " + fifo,                    // VXD
+      "evaluate " + fifo + " --env ground",                       // robot
+      "report " + dir.file("res") + " --no-replays",              // a report's CSV
   };
   const std::vector<CommandResult> results = run_together(args, dir);
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -150,8 +152,8 @@ TEST(WorkLimits, DegenerateNumbersArePastTheLimitNotZeroWork) {
 
 TEST(ExitCodes, APathTooLongIsAnOutputErrorAndALongValidNameWorks) {
   ScratchDir dir("in-names");
-  const CommandResult r = run_evovox("evolve --config " + source_file("configs/quick.toml") + " --out " +
-                                     dir.file(std::string(300, 'a')));
+  const CommandResult r =
+      run_evovox("evolve --config " + source_file("configs/quick.toml") + " --out " + dir.file(std::string(300, 'a')));
   EXPECT_EQ(r.exit_code, 3) << r.output.substr(0, 400);
   EXPECT_TRUE(contains(r.output, "File name too long")) << r.output.substr(0, 400);
   // 250 bytes is a valid name; its temporary PATH.tmp-PID-N would pass 255.

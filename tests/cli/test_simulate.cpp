@@ -27,8 +27,9 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
 
 TEST(Simulate, PrintsTheSummaryAndRecordsBodiesAndVoxels) {
   ScratchDir dir("simulate");
-  const CommandResult r = run_evovox("simulate " + source_file("bench/blob110.vxa") + " --duration 0.05 --record " +
-                                     dir.file("com.csv") + " --record-every 0.01 --record-voxels " + dir.file("vox.csv"));
+  const CommandResult r =
+      run_evovox("simulate " + source_file("bench/blob110.vxa") + " --duration 0.05 --record " + dir.file("com.csv") +
+                 " --record-every 0.01 --record-voxels " + dir.file("vox.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* key : {"steps", "dt", "simulated", "wall", "voxel-steps/s"})
     EXPECT_NE(r.output.find(key), std::string::npos) << key << " missing in\n" << r.output;
@@ -104,7 +105,8 @@ TEST(Simulate, AppliesThePhaseOffsetLayer) {
   ASSERT_NE(b, std::string::npos);
   std::ofstream(dir.file("no_phase.vxa")) << text.erase(a, b + 14 - a);
   const CommandResult with = run_evovox("simulate " + scene + " --record " + dir.file("with.csv"));
-  const CommandResult without = run_evovox("simulate " + dir.file("no_phase.vxa") + " --record " + dir.file("without.csv"));
+  const CommandResult without =
+      run_evovox("simulate " + dir.file("no_phase.vxa") + " --record " + dir.file("without.csv"));
   ASSERT_EQ(with.exit_code, 0) << with.output;
   ASSERT_EQ(without.exit_code, 0) << without.output;
   // Voxelyze's last row of antiphase_block.csv; tolerance 2 x its spread + 2e-5 m, as there.

@@ -16,8 +16,8 @@ inline Genome zero_genome() {
 inline Genome constant_genome(int action_bits, int material_bits) {
   Genome g = zero_genome();
   g[hidden_weight_index(0, kInBias)] = 1.0;
-  const int bits[kOutputs] = {(action_bits >> 2) & 1, (action_bits >> 1) & 1, action_bits & 1,
-                              (material_bits >> 1) & 1, material_bits & 1};
+  const int bits[kOutputs] = {(action_bits >> 2) & 1, (action_bits >> 1) & 1, action_bits & 1, (material_bits >> 1) & 1,
+                              material_bits & 1};
   for (int o = 0; o < kOutputs; ++o) g[output_weight_index(o, 0)] = bits[o] ? 1.0 : 0.0;
   return g;
 }

@@ -81,7 +81,7 @@ TEST(Cppn, GenomeWithoutXWeightsPaintsAnXMirroredBody) {
 
 TEST(Cppn, ACellIsPresentOnlyWhenPresenceIsAboveZero) {
   CppnGenome g = zero_cppn();
-  EXPECT_TRUE(cppn_body(g, 11).cells.empty());  // presence exactly 0 everywhere: no voxel
+  EXPECT_TRUE(cppn_body(g, 11).cells.empty());                  // presence exactly 0 everywhere: no voxel
   g[cppn_weight_index(2, kCppnPresence, kCppnHidden)] = 1e-12;  // presence bias just above 0
   EXPECT_EQ(cppn_body(g, 11).cells.size(), 11u * 11u * 11u);
   // presence = x: the cells with i > 5; the centre plane (x = 0) stays empty.
@@ -124,7 +124,7 @@ TEST(CppnValidity, ABodyPaintedInTwoSlabsKeepsTheFirstAndIsOnePiece) {
   const Body body = cppn_body(g, 11);
   EXPECT_EQ(body.cells.size(), 3u * 121u);
   for (const RobotCell& c : body.cells) EXPECT_LE(c.x, 2);
-  EXPECT_EQ(check_validity(body), Validity::Valid);  // every score 0: hard muscle
+  EXPECT_EQ(check_validity(body), Validity::Valid);       // every score 0: hard muscle
   g[cppn_weight_index(2, 1 + kBone, kCppnHidden)] = 0.5;  // bone wins everywhere: no muscle
   EXPECT_EQ(check_validity(cppn_body(g, 11)), Validity::NoMuscle);
 }

@@ -17,15 +17,13 @@ using Cells = std::vector<develop::RobotCell>;
 
 // Decisions for the grower's voxels: `special` by cell, `other` for the rest; materials unchanged
 // unless the decision names one.
-std::vector<Decision> decisions(const Grower& grower,
-                                const std::map<std::array<int, 3>, Decision>& special,
+std::vector<Decision> decisions(const Grower& grower, const std::map<std::array<int, 3>, Decision>& special,
                                 Action other = Action::None) {
   std::vector<Decision> out;
   for (int index : grower.voxels()) {
     const std::array<int, 3> cell = grower.lattice().cell(index);
     auto it = special.find(cell);
-    out.push_back(it != special.end() ? it->second
-                                      : Decision{other, grower.lattice().material(index)});
+    out.push_back(it != special.end() ? it->second : Decision{other, grower.lattice().material(index)});
   }
   return out;
 }
@@ -88,10 +86,9 @@ TEST(Grow, AdditionIntoACellClaimedInTheSameStepIsSkipped) {
   //   A .      y=5     so the new voxel is A's (hard muscle), not B's (bone).
   Grower g;
   g.reset({{4, 5, 5, kFat}, {4, 6, 5, kFat}, {5, 6, 5, kFat}});
-  EXPECT_TRUE(g.apply(decisions(g, {{{4, 5, 5}, {Action::AddPosX, kHardMuscle}},
-                                    {{5, 6, 5}, {Action::AddNegY, kBone}}})));
-  EXPECT_EQ(g.body().cells,
-            (Cells{{4, 5, 5, kHardMuscle}, {5, 5, 5, kHardMuscle}, {4, 6, 5, kFat}, {5, 6, 5, kBone}}));
+  EXPECT_TRUE(
+      g.apply(decisions(g, {{{4, 5, 5}, {Action::AddPosX, kHardMuscle}}, {{5, 6, 5}, {Action::AddNegY, kBone}}})));
+  EXPECT_EQ(g.body().cells, (Cells{{4, 5, 5, kHardMuscle}, {5, 5, 5, kHardMuscle}, {4, 6, 5, kFat}, {5, 6, 5, kBone}}));
 }
 
 TEST(Grow, AdditionOutsideTheDesignSpaceIsSkipped) {
@@ -101,8 +98,7 @@ TEST(Grow, AdditionOutsideTheDesignSpaceIsSkipped) {
   const Action outward_far[] = {Action::AddPosX, Action::AddPosY, Action::AddPosZ};
   for (int a = 0; a < 3; ++a) {
     g.reset(corners);
-    EXPECT_FALSE(g.apply(decisions(g, {{{0, 0, 0}, {outward[a], kFat}},
-                                       {{10, 10, 10}, {outward_far[a], kFat}}})));
+    EXPECT_FALSE(g.apply(decisions(g, {{{0, 0, 0}, {outward[a], kFat}}, {{10, 10, 10}, {outward_far[a], kFat}}})));
     EXPECT_EQ(g.body().cells, corners);
   }
 }
@@ -132,8 +128,9 @@ TEST(Grow, TheCapHolds) {
   g.reset({{5, 5, 5, kFat}, {6, 5, 5, kFat}, {5, 6, 5, kFat}, {6, 6, 5, kFat}});
   EXPECT_TRUE(g.apply(decisions(g, {}, Action::AddPosZ)));
   // The first two parents in ascending order add; the others hit the cap.
-  EXPECT_EQ(g.body().cells, (Cells{{5, 5, 5, kFat}, {6, 5, 5, kFat}, {5, 6, 5, kFat}, {6, 6, 5, kFat},
-                                   {5, 5, 6, kFat}, {6, 5, 6, kFat}}));
+  EXPECT_EQ(
+      g.body().cells,
+      (Cells{{5, 5, 5, kFat}, {6, 5, 5, kFat}, {5, 6, 5, kFat}, {6, 6, 5, kFat}, {5, 5, 6, kFat}, {6, 5, 6, kFat}}));
   // A whole growth never passes it either.
   config.max_voxels = 3;
   const GrowthResult r = grow(constant_genome(0b100, 0b10), config);
@@ -149,7 +146,7 @@ TEST(Grow, ALineGrowsToTheEdgeOfTheDesignSpace) {
   Cells line;
   for (int x = 5; x <= 10; ++x) line.push_back({x, 5, 5, kHardMuscle});
   EXPECT_EQ(r.body.cells, line);
-  EXPECT_EQ(r.settled_at, 5);  // five additions, then the edge
+  EXPECT_EQ(r.settled_at, 5);                                    // five additions, then the edge
   const GrowthResult down = grow(constant_genome(0b110, 0b00));  // always "-z", fat
   EXPECT_EQ(down.body.cells.size(), 6u);
   EXPECT_EQ(down.body.cells.front().z, 0);

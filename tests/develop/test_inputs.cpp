@@ -56,7 +56,7 @@ TEST(Inputs, TimeRisesFromZero) {
 TEST(Inputs, MorphogensOfAHandBuiltNeighbourhood) {
   Lattice l(11);
   const int c = l.index(5, 5, 5);
-  l.set(c, kBone);  // the voxel itself never counts
+  l.set(c, kBone);                       // the voxel itself never counts
   l.set(l.index(6, 5, 5), kHardMuscle);  // face
   l.set(l.index(5, 4, 5), kSoftMuscle);  // face
   l.set(l.index(6, 6, 5), kHardMuscle);  // edge

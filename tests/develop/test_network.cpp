@@ -50,7 +50,7 @@ TEST(Network, HandComputedForwardPass) {
 
 TEST(Network, BitIsSetOnlyAboveThreshold) {
   DevelopConfig config;
-  NetworkOutputs out = {0.5, 0.5000001, 0.0, 0.0, 0.0};  // exactly 0.5 is not "above"
+  NetworkOutputs out = {0.5, 0.5000001, 0.0, 0.0, 0.0};    // exactly 0.5 is not "above"
   EXPECT_EQ(decide(out, config).action, Action::AddPosY);  // bits 010
   config.threshold = 0.0;
   out = {0.1, 0.0, 0.0, 0.0, 0.0};
@@ -63,9 +63,8 @@ TEST(Network, EveryActionTableRow) {
   const struct {
     int bits;
     Action action;
-  } rows[] = {{0b000, Action::None},    {0b111, Action::Remove},  {0b100, Action::AddPosX},
-              {0b010, Action::AddPosY}, {0b001, Action::AddPosZ}, {0b011, Action::AddNegX},
-              {0b101, Action::AddNegY}, {0b110, Action::AddNegZ}};
+  } rows[] = {{0b000, Action::None},    {0b111, Action::Remove},  {0b100, Action::AddPosX}, {0b010, Action::AddPosY},
+              {0b001, Action::AddPosZ}, {0b011, Action::AddNegX}, {0b101, Action::AddNegY}, {0b110, Action::AddNegZ}};
   for (const auto& row : rows) {
     const Decision d = decide(evaluate(constant_genome(row.bits, 0), kSomeInputs), config);
     EXPECT_EQ(d.action, row.action) << "bits " << row.bits;

@@ -85,7 +85,7 @@ TEST(Readings, BiasUnitsInputOnlyIsTheNetworkWithZeroOutputBiases) {
     const Genome g = random_genome(rng);
     Genome zeroed = g;
     for (int o = 0; o < kOutputs; ++o) zeroed[output_weight_index(o, kHidden)] = 0.0;
-    const NetworkInputs in = {rng.uniform(0, 1), rng.uniform(-1, 1), rng.uniform(-1, 1),
+    const NetworkInputs in = {rng.uniform(0, 1),  rng.uniform(-1, 1), rng.uniform(-1, 1),
                               rng.uniform(-1, 1), rng.uniform(0, 1),  rng.uniform(0, 1)};
     EXPECT_EQ(evaluate(g, in, false), evaluate(zeroed, in, true));
   }

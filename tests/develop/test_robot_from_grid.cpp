@@ -30,9 +30,11 @@ TEST(RobotFromGrid, CellsAreTheNonEmptyCodesInRobotFileOrder) {
 }
 
 TEST(RobotFromGrid, UnknownCodesAndInvalidBodiesAreRefusedByName) {
-  EXPECT_EQ(grid_error({1, 1, 2}, {0, 4}), "grid: materials[0, 0, 1]: material 4 is not a palette index (0..3) or -1 (empty)");
+  EXPECT_EQ(grid_error({1, 1, 2}, {0, 4}),
+            "grid: materials[0, 0, 1]: material 4 is not a palette index (0..3) or -1 (empty)");
   EXPECT_EQ(grid_error({1, 1, 1}, {-1}),
-            "grid: materials: the body is not valid: empty (docs/model.md §4.5: one face-connected body with a muscle voxel)");
+            "grid: materials: the body is not valid: empty (docs/model.md §4.5: one face-connected body with a muscle "
+            "voxel)");
   EXPECT_NE(grid_error({1, 1, 1}, {kFat}).find("not valid: no muscle voxel"), std::string::npos);
   EXPECT_NE(grid_error({3, 1, 1}, {0, -1, 0}).find("not valid: more than one body"), std::string::npos);
   EXPECT_EQ(grid_error({256, 1, 1}, {}), "grid: materials: expected 1 to 255 cells per side, got 256");

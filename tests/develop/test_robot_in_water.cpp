@@ -36,9 +36,10 @@ TEST(RobotInWater, RandomRobotInWaterRunsTenSecondsAtDtFrac09) {
   const bool ok = physics::run_until(m, st, 10.0);
   EXPECT_TRUE(ok) << physics::to_string(st.divergence);
   const Vec3 c = physics::centre_of_mass(m, st);
-  std::printf("random robot (%d voxels) in water, 10 s: centre of mass moved (%.4f, %.4f, %.4f) m, "
-              "largest strain %.3g\n",
-              m.n_voxels, c.x - c0.x, c.y - c0.y, c.z - c0.z, physics::largest_link_strain(st));
+  std::printf(
+      "random robot (%d voxels) in water, 10 s: centre of mass moved (%.4f, %.4f, %.4f) m, "
+      "largest strain %.3g\n",
+      m.n_voxels, c.x - c0.x, c.y - c0.y, c.z - c0.z, physics::largest_link_strain(st));
   EXPECT_LT(length(c - c0), 1.0);
 }
 

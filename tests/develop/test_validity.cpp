@@ -13,8 +13,7 @@ TEST(Validity, Rules) {
   EXPECT_EQ(check_validity(Body{11, {{5, 5, 5, kSoftMuscle}}}), Validity::Valid);
   EXPECT_EQ(check_validity(Body{11, {{5, 5, 5, kHardMuscle}, {6, 5, 5, kBone}}}), Validity::Valid);
   // Touching only along an edge is not connected: links join faces.
-  EXPECT_EQ(check_validity(Body{11, {{5, 5, 5, kHardMuscle}, {6, 6, 5, kBone}}}),
-            Validity::Disconnected);
+  EXPECT_EQ(check_validity(Body{11, {{5, 5, 5, kHardMuscle}, {6, 6, 5, kBone}}}), Validity::Disconnected);
 }
 
 TEST(Validity, RandomValidRobotReplacesInvalidGenomes) {

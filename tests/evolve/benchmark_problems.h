@@ -24,7 +24,8 @@ class BenchmarkProblem : public SmoothProblem {
  public:
   using Cost = std::function<double(const Genes&, int)>;
   BenchmarkProblem(int genes, int objectives, Cost cost)
-      : SmoothProblem(genes, std::vector<double>(static_cast<std::size_t>(objectives), 0.0), 2), cost_(std::move(cost)) {}
+      : SmoothProblem(genes, std::vector<double>(static_cast<std::size_t>(objectives), 0.0), 2),
+        cost_(std::move(cost)) {}
   exec::Evaluation evaluate(const Phenotype& phenotype, int k) const override {
     ++evaluations;  // per objective: one ZDT1 evaluation counts twice
     exec::Evaluation e;

@@ -37,7 +37,8 @@ TEST(AfpBenchmarks, RastriginTenDimensionsImprovesSteadily) {
 TEST(AfpBenchmarks, Zdt1HypervolumeGrows) {
   const BenchmarkProblem problem(10, 2, zdt1);
   const auto history = testing::run_afp(problem, 30, 60);
-  const double first = testing::zdt1_hypervolume(history.front()), mid = testing::zdt1_hypervolume(history[30]), last = testing::zdt1_hypervolume(history.back());
+  const double first = testing::zdt1_hypervolume(history.front()), mid = testing::zdt1_hypervolume(history[30]),
+               last = testing::zdt1_hypervolume(history.back());
   std::printf("ZDT1 hypervolume (ref 1, 11): %.3f, %.3f, %.3f at generations 0, 30, 60\n", first, mid, last);
   EXPECT_GT(mid, first);
   EXPECT_GT(last, mid);

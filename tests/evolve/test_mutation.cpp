@@ -84,7 +84,7 @@ TEST(Mutation, ChangesOnlyTheChildrensGenesNotTheBreedingDraws) {
     EXPECT_EQ(ca[i].origin, cb[i].origin);
     changed += ca[i].genes != cb[i].genes;
   }
-  EXPECT_GE(changed, 5);              // the six children, each of 6 genes at rate 0.5
+  EXPECT_GE(changed, 5);                        // the six children, each of 6 genes at rate 0.5
   EXPECT_EQ(ca.back().genes, cb.back().genes);  // the newcomer is not mutated
 }
 

@@ -111,8 +111,10 @@ TEST(Nsga2, ConvergesToTheTrueFrontOfZdt1) {
   const auto history = nsga2_on_zdt1(100);
   const double hv0 = testing::zdt1_hypervolume(history.front()), hv = testing::zdt1_hypervolume(history.back());
   const double d0 = zdt1_front_distance(history.front()), d = zdt1_front_distance(history.back());
-  std::printf("NSGA-II on ZDT1 (10 genes, 40 x 100, seed 7): hypervolume %.3f -> %.3f (true front 10.667), "
-              "distance to the front %.3f -> %.3f\n", hv0, hv, d0, d);
+  std::printf(
+      "NSGA-II on ZDT1 (10 genes, 40 x 100, seed 7): hypervolume %.3f -> %.3f (true front 10.667), "
+      "distance to the front %.3f -> %.3f\n",
+      hv0, hv, d0, d);
   // Measured 10.647 and 0.005 (random points: ~7.9 and 4.5): the limits leave a margin of 0.25 in
   // hypervolume and twenty times the distance, and still fail a search that does not converge.
   EXPECT_GT(hv, 10.4);

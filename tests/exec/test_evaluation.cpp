@@ -74,7 +74,10 @@ TEST(EvaluationService, ResultsLandInSlotsAndEachKeyRunsOnce) {
 TEST(EvaluationService, AFailingJobIsRethrownAndNothingOfTheBatchIsCached) {
   ThreadPool pool(2);
   EvaluationService service(pool);
-  std::vector<Job> jobs = {{1, [] { return Evaluation{{1.0}, false, "", 1}; }},
+  std::vector<Job> jobs = {{1,
+                            [] {
+                              return Evaluation{{1.0}, false, "", 1};
+                            }},
                            {2, []() -> Evaluation { throw std::runtime_error("bad scene"); }}};
   EXPECT_THROW(service.evaluate(jobs), std::runtime_error);
   EXPECT_EQ(service.cache().size(), 0u);

@@ -18,9 +18,12 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 // Doubles whose bits a conversion through text or another type could change.
-const std::vector<double> kAwkward = {0.1, -0.0, std::numeric_limits<double>::quiet_NaN(),
+const std::vector<double> kAwkward = {0.1,
+                                      -0.0,
+                                      std::numeric_limits<double>::quiet_NaN(),
                                       std::numeric_limits<double>::infinity(),
-                                      std::numeric_limits<double>::denorm_min(), -1e308};
+                                      std::numeric_limits<double>::denorm_min(),
+                                      -1e308};
 
 JobMessage a_job() {
   JobMessage m;
@@ -125,8 +128,8 @@ TEST(Wire, AMessageCutShortAnywhereIsRefused) {
 TEST(Wire, AMessageWithBytesLeftOverIsRefused) {
   Bytes job = encode_job(a_job());
   job.push_back('x');
-  EXPECT_EQ(refusal(decode_job, job), "a job message of " + std::to_string(job.size()) +
-                                          " bytes has 1 byte(s) left over after its last field");
+  EXPECT_EQ(refusal(decode_job, job),
+            "a job message of " + std::to_string(job.size()) + " bytes has 1 byte(s) left over after its last field");
   Bytes ready = encode_ready(2);
   ready.push_back('\0');
   EXPECT_NE(refusal(decode_ready, ready), "");

@@ -96,8 +96,9 @@ TEST(MapElitesRun, ArchiveFileHoldsTheCheckpointsEliteOfEachCell) {
   const fs::path run = fs::path(dir.file("r")) / "both" / "run-000";
   const std::vector<std::string> rows = archive_lines(test::read_file(run / "archive.csv"));
   ASSERT_GE(rows.size(), 2u);
-  EXPECT_EQ(rows[0], "cell,bin_voxels,bin_muscle_share,voxels,muscle_share,id,birth,elite_fitness,fitness_ground,"
-                     "fitness_water");
+  EXPECT_EQ(rows[0],
+            "cell,bin_voxels,bin_muscle_share,voxels,muscle_share,id,birth,elite_fitness,fitness_ground,"
+            "fitness_water");
   const Checkpoint cp = read_checkpoint((run / "checkpoint.json").string());
   ASSERT_EQ(rows.size() - 1, cp.population.size());
   std::set<std::string> cells;
@@ -156,8 +157,7 @@ TEST(AlgorithmKeys, BadValuesAreRefusedBeforeAnyWorkNamingTheKey) {
 TEST(AlgorithmKeys, ARunIsNotResumedWithAnotherAlgorithm) {
   const test::TempDir dir;
   ASSERT_EQ(test::run_evovox(algorithm_tiny("afp", 1) + "--out " + dir.file("r")).exit_code, 0);
-  const test::CommandResult r =
-      test::run_evovox(algorithm_tiny("map-elites", 2) + "--resume --out " + dir.file("r"));
+  const test::CommandResult r = test::run_evovox(algorithm_tiny("map-elites", 2) + "--resume --out " + dir.file("r"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "was written with a different config (evolution.algorithm)")) << r.output;
 }

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -18,7 +17,6 @@
 
 namespace evovox::experiment {
 namespace {
-
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -157,9 +155,11 @@ TEST(ResultsFile, AFifoInPlaceOfAResultsFileIsRefusedAtOnce) {
   const std::string path = dir.file("g.csv");
   ASSERT_EQ(::mkfifo(path.c_str(), 0644), 0);
   ResultsFile f;
-  for (const auto& open : std::vector<std::function<void()>>{[&] { f.resume(path, FileMark{4, kFnvOffset}); },
-                                                            [&] { f.resume_rows(path, 1, "a,b\n"); },
-                                                            [&] { f.create(path, "a,b\n"); }}) {
+  for (const auto& open :
+       std::vector<std::function<void()>>{[&] {
+                                            f.resume(path, FileMark{4, kFnvOffset});
+                                          },
+                                          [&] { f.resume_rows(path, 1, "a,b\n"); }, [&] { f.create(path, "a,b\n"); }}) {
     try {
       open();
       ADD_FAILURE() << "a FIFO was opened as a results file";

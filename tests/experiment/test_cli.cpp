@@ -36,15 +36,13 @@ CommandResult run(const std::string& args) { return evovox::test::run_evovox(arg
 
 using test::contains;
 
-
-
 const std::string kConfig = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml";
 
 // A tiny experiment: ground and both, one run, population 4, 0.05 s simulations.
 std::string tiny(int generations, int runs = 1) {
   return "evolve --config " + kConfig + " --set task.duration=0.05 --set evolution.population=4 --set " +
-         "experiment.conditions=ground,both --set evolution.generations=" + std::to_string(generations) +
-         " --runs " + std::to_string(runs);
+         "experiment.conditions=ground,both --set evolution.generations=" + std::to_string(generations) + " --runs " +
+         std::to_string(runs);
 }
 
 // The lines of `output` that hold `part`, in order.
@@ -142,7 +140,8 @@ TEST(EvolveCommand, ARunOfAJobArrayEqualsTheSameRunOfTheWholeExperiment) {
   const CommandResult one = run(args + "--run-index 1 --out " + dir.file("one"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_FALSE(fs::exists(fs::path(dir.file("one")) / "ground" / "run-000"));
-  test::expect_same_results(fs::path(dir.file("whole")) / "ground" / "run-001", fs::path(dir.file("one")) / "ground" / "run-001");
+  test::expect_same_results(fs::path(dir.file("whole")) / "ground" / "run-001",
+                            fs::path(dir.file("one")) / "ground" / "run-001");
   // Runs differ from each other.
   EXPECT_NE(test::read_file(fs::path(dir.file("whole")) / "ground" / "run-000" / "individuals.csv"),
             test::read_file(fs::path(dir.file("whole")) / "ground" / "run-001" / "individuals.csv"));
@@ -159,8 +158,8 @@ TEST(EvolveCommand, AKilledRunResumesToTheSameFiles) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const std::string command = std::string(EVOVOX_BINARY) + " " + args + "--out " + dir.file("killed") +
-                                " > /dev/null 2>&1";
+    const std::string command =
+        std::string(EVOVOX_BINARY) + " " + args + "--out " + dir.file("killed") + " > /dev/null 2>&1";
     ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }

@@ -20,7 +20,6 @@ namespace {
 
 const std::string kConfigs = std::string(EVOVOX_SOURCE_DIR) + "/configs/";
 
-
 // The message of the InputError that parsing `text` (with `sets`) throws, or "" if none.
 std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
@@ -35,7 +34,8 @@ using test::contains;
 
 TEST(Config, DefaultsAreThePapers) {
   const ExperimentConfig c;
-  EXPECT_EQ(c.conditions, (std::vector<Condition>{named_condition("ground"), named_condition("water"), named_condition("both")}));
+  EXPECT_EQ(c.conditions,
+            (std::vector<Condition>{named_condition("ground"), named_condition("water"), named_condition("both")}));
   EXPECT_EQ(c.runs, 30);
   EXPECT_EQ(c.afp.population, 30);
   EXPECT_EQ(c.generations, 200);
@@ -52,16 +52,17 @@ TEST(Config, DefaultsAreThePapers) {
 }
 
 TEST(Condition, NamesReadBackToTheirConditions) {
-  EXPECT_EQ(paper_conditions(), (std::vector<Condition>{{"ground", {"ground"}}, {"water", {"water"}},
-                                                         {"both", {"ground", "water"}}}));
+  EXPECT_EQ(paper_conditions(),
+            (std::vector<Condition>{{"ground", {"ground"}}, {"water", {"water"}}, {"both", {"ground", "water"}}}));
   for (const Condition& c : paper_conditions()) EXPECT_EQ(named_condition(to_string(c)), c);
   try {
     parse_experiment("", "x.toml", {"experiment.conditions=lava"});
     FAIL() << "lava is not a condition";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "--set experiment.conditions=lava: experiment.conditions[0]: expected an environment "
-                           "(ground, water, ice, slope, moon or river), \"both\" or a table {name, environments}, "
-                           "got \"lava\"");
+    EXPECT_STREQ(e.what(),
+                 "--set experiment.conditions=lava: experiment.conditions[0]: expected an environment "
+                 "(ground, water, ice, slope, moon or river), \"both\" or a table {name, environments}, "
+                 "got \"lava\"");
   }
 }
 
@@ -96,25 +97,29 @@ TEST(Config, ResolvedConfigReadsBackToTheSameConfig) {
                                                "develop.neighbourhood=face6", "environment.water.drag_mode=one-sided"});
   const std::string text = resolved_toml(c);
   const ExperimentConfig back = parse_experiment(text, "resolved.toml");
-  EXPECT_EQ(resolved_toml(back).substr(resolved_toml(back).find("[experiment]")), text.substr(text.find("[experiment]")));
+  EXPECT_EQ(resolved_toml(back).substr(resolved_toml(back).find("[experiment]")),
+            text.substr(text.find("[experiment]")));
   EXPECT_EQ(back.afp.population, 7);
   EXPECT_EQ(back.task.duration, 0.25);
   EXPECT_EQ(back.palette[3].density, 950.0);
   EXPECT_EQ(back.conditions, (std::vector<Condition>{named_condition("water"), named_condition("both")}));
   EXPECT_EQ(config_environment(back, "water").drag_mode, physics::DragMode::OneSided);
-  EXPECT_EQ(task::task_hash(config_environment(back, "water"), back.task), task::task_hash(config_environment(c, "water"), c.task));
+  EXPECT_EQ(task::task_hash(config_environment(back, "water"), back.task),
+            task::task_hash(config_environment(c, "water"), c.task));
   // The defaults round-trip too, the task's keys included.
   const ExperimentConfig d;
   const ExperimentConfig d2 = parse_experiment(resolved_toml(d), "resolved.toml");
-  EXPECT_EQ(task::task_hash(config_environment(d2, "ground"), d2.task), task::task_hash(config_environment(d, "ground"), d.task));
+  EXPECT_EQ(task::task_hash(config_environment(d2, "ground"), d2.task),
+            task::task_hash(config_environment(d, "ground"), d.task));
   EXPECT_EQ(incompatible_keys(resolved_toml(d), resolved_toml(d2)), std::vector<std::string>{});
 }
 
 TEST(Config, SetOverridesAndIsRecorded) {
-  const ExperimentConfig c = parse_experiment(
-      "[evolution]\npopulation = 7\n", "x.toml",
-      {"evolution.population=5", "task.duration=0.1", "experiment.conditions=[\"ground\"]", "evolution.crossover_units=output",
-       "output.best_robots=changed", "task.box.size=[2, 2, 2]", "evolution.distinct_parents=false"});
+  const ExperimentConfig c =
+      parse_experiment("[evolution]\npopulation = 7\n", "x.toml",
+                       {"evolution.population=5", "task.duration=0.1", "experiment.conditions=[\"ground\"]",
+                        "evolution.crossover_units=output", "output.best_robots=changed", "task.box.size=[2, 2, 2]",
+                        "evolution.distinct_parents=false"});
   EXPECT_EQ(c.afp.population, 5);
   EXPECT_EQ(c.task.duration, 0.1);
   EXPECT_EQ(c.conditions, std::vector<Condition>{named_condition("ground")});
@@ -134,7 +139,8 @@ TEST(ExperimentConfig, TheResolvedConfigIsTheSameHoweverThePathToTheFileWasWritt
   // An absolute spelling made here, so that no path of any machine is written in the test.
   const std::string path = std::filesystem::absolute("configs/x.toml").string();
   const std::string absolute = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", path));
-  const std::string dotted = resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "./../evovox/configs/x.toml"));
+  const std::string dotted =
+      resolved_toml(parse_experiment("[evolution]\npopulation = 6\n", "./../evovox/configs/x.toml"));
   EXPECT_TRUE(contains(relative, "# config: x.toml\n")) << relative;
   EXPECT_EQ(relative, absolute);
   EXPECT_EQ(relative, dotted);
@@ -246,7 +252,8 @@ TEST(Config, DocsListEveryKeyAsTheKeyTableDeclaresIt) {
   ASSERT_FALSE(docs.empty());
   for (const KeyInfo& k : listed_keys()) {
     // One row per key in the docs' tables, with the table's default, type, range and meaning.
-    const std::string row = "| `" + k.key + "` | `" + k.fallback + "` | " + k.type + ", " + k.range + " | " + k.doc + " |";
+    const std::string row =
+        "| `" + k.key + "` | `" + k.fallback + "` | " + k.type + ", " + k.range + " | " + k.doc + " |";
     EXPECT_TRUE(contains(docs, row)) << "docs/evolve.md lacks the row\n" << row;
   }
 }

@@ -23,9 +23,11 @@ namespace fs = std::filesystem;
 // One ground run of 4 CPPN robots, 0.05 s each: a few seconds of one thread's work (a CPPN body
 // fills about half the design space), so a 1 s limit falls inside it.
 std::string cppn_tiny(int generations) {
-  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --set task.duration=0.05 "
+  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) +
+         "/configs/quick.toml --set task.duration=0.05 "
          "--set evolution.population=4 --set experiment.conditions=ground --runs 1 --threads 1 "
-         "--set develop.encoding=cppn --set evolution.generations=" + std::to_string(generations);
+         "--set develop.encoding=cppn --set evolution.generations=" +
+         std::to_string(generations);
 }
 
 TEST(CppnEvolution, TheProblemHasTheCppnsGenesAndUnits) {

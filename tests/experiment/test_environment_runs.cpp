@@ -27,9 +27,11 @@ using test::contains;
 const fs::path kLegacy = fs::path(EVOVOX_SOURCE_DIR) / "tests/data/experiment/checkpoint-c772532";
 
 std::string legacy_args(int generations) {
-  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --set task.duration=0.05 "
+  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) +
+         "/configs/quick.toml --set task.duration=0.05 "
          "--set evolution.population=4 --set experiment.conditions=both --runs 1 --threads 1 "
-         "--set evolution.generations=" + std::to_string(generations);
+         "--set evolution.generations=" +
+         std::to_string(generations);
 }
 
 TEST(EnvironmentRuns, ACheckpointOfTheFormatBeforeNamedEnvironmentsResumes) {

@@ -64,9 +64,9 @@ TEST(Environments, ExtendsFollowsChainsAndTheConfigsEditsOfItsBase) {
 }
 
 TEST(Environments, SetReachesAnyEnvironmentName) {
-  const ExperimentConfig c = parse_experiment("", "x.toml",
-                                              {"environment.mud.extends=water", "environment.mud.friction_scale=3",
-                                               "environment.river.current=[0, 0.05, 0]"});
+  const ExperimentConfig c = parse_experiment(
+      "", "x.toml",
+      {"environment.mud.extends=water", "environment.mud.friction_scale=3", "environment.river.current=[0, 0.05, 0]"});
   EXPECT_EQ(config_environment(c, "mud").friction_scale, 3.0);
   EXPECT_EQ(config_environment(c, "mud").fluid_density, 995.0);
   EXPECT_EQ(config_environment(c, "river").current, (std::array<double, 3>{0, 0.05, 0}));
@@ -76,8 +76,9 @@ TEST(Environments, CyclesUnknownBasesAndBadSectionsAreRefusedNamingTheKey) {
   EXPECT_EQ(config_refusal("[environment.a]\nextends = \"b\"\n[environment.b]\nextends = \"a\"\n"),
             "x.toml:4: environment.b.extends: expected an environment that does not extend b (a cycle: a -> b -> a), "
             "got \"a\"");
-  EXPECT_EQ(config_refusal("[environment.a]\nextends = \"a\"\n"),
-            "x.toml:2: environment.a.extends: expected an environment that does not extend a (a cycle: a -> a), got \"a\"");
+  EXPECT_EQ(
+      config_refusal("[environment.a]\nextends = \"a\"\n"),
+      "x.toml:2: environment.a.extends: expected an environment that does not extend a (a cycle: a -> a), got \"a\"");
   EXPECT_EQ(config_refusal("[environment.a]\nextends = \"lava\"\n"),
             "x.toml:2: environment.a.extends: expected a preset or an environment of this config (ground, water, ice, "
             "slope, moon or river), got \"lava\"");
@@ -93,7 +94,8 @@ TEST(Environments, CyclesUnknownBasesAndBadSectionsAreRefusedNamingTheKey) {
             "x.toml:1: environment.both: expected a name of letters, digits, '_' and '-', not \"both\", got \"both\"");
   EXPECT_EQ(config_refusal("[environment]\nice = 3\n"),
             "x.toml:2: environment.ice: expected a table ([environment.ice]), got the integer 3");
-  EXPECT_EQ(config_refusal("environment = 3\n"), "x.toml:1: environment: expected a table ([environment.NAME]), got the integer 3");
+  EXPECT_EQ(config_refusal("environment = 3\n"),
+            "x.toml:1: environment: expected a table ([environment.NAME]), got the integer 3");
   EXPECT_EQ(config_refusal("[environment.ice]\nfriction_scale = -1\n"),
             "x.toml:2: environment.ice.friction_scale: expected a number >= 0, got -1");
 }
@@ -119,7 +121,8 @@ TEST(Conditions, AStringIsAnEnvironmentOrBothAndATableAnySet) {
 
 TEST(Conditions, BadNamesDuplicatesAndEmptySetsAreRefusedNamingTheKey) {
   const std::string head = "[experiment]\nconditions = ";
-  EXPECT_EQ(config_refusal(head + "[]\n"), "x.toml:2: experiment.conditions: expected a list of one or more conditions, got an array");
+  EXPECT_EQ(config_refusal(head + "[]\n"),
+            "x.toml:2: experiment.conditions: expected a list of one or more conditions, got an array");
   EXPECT_EQ(config_refusal(head + "[\"ice\", \"ice\"]\n"),
             "x.toml:2: experiment.conditions[1]: expected distinct condition names, got \"ice\" twice");
   EXPECT_EQ(config_refusal(head + "[{name = \"a\", environments = []}]\n"),
@@ -157,7 +160,8 @@ TEST(Environments, TheResolvedConfigWritesTheEnvironmentsTheConditionsUseFlatten
       "[environment.murky]\nextends = \"water\"\ndrag_coefficient = 2\n[environment.sand]\nfriction_scale = 2\n",
       "x.toml");
   const std::string text = resolved_toml(c);
-  for (const char* section : {"[environment.ground]", "[environment.water]", "[environment.murky]", "[environment.river]"})
+  for (const char* section :
+       {"[environment.ground]", "[environment.water]", "[environment.murky]", "[environment.river]"})
     EXPECT_TRUE(contains(text, section)) << section;
   EXPECT_FALSE(contains(text, "[environment.sand]")) << "unused";
   EXPECT_FALSE(contains(text, "[environment.ice]")) << "unused";
@@ -167,9 +171,11 @@ TEST(Environments, TheResolvedConfigWritesTheEnvironmentsTheConditionsUseFlatten
   EXPECT_EQ(back.conditions, c.conditions);
   for (const char* name : {"murky", "river"}) {
     EXPECT_EQ(keys_text(config_environment(back, name)), keys_text(config_environment(c, name))) << name;
-    EXPECT_EQ(task::task_hash(config_environment(back, name), back.task), task::task_hash(config_environment(c, name), c.task));
+    EXPECT_EQ(task::task_hash(config_environment(back, name), back.task),
+              task::task_hash(config_environment(c, name), c.task));
   }
-  EXPECT_EQ(resolved_toml(back).substr(resolved_toml(back).find("[experiment]")), text.substr(text.find("[experiment]")));
+  EXPECT_EQ(resolved_toml(back).substr(resolved_toml(back).find("[experiment]")),
+            text.substr(text.find("[experiment]")));
 }
 
 TEST(Environments, TodaysConfigsResolveAndHashGroundAndWaterAsBefore) {
@@ -196,8 +202,8 @@ TEST(Environments, AnEnvironmentOnlyOneConfigUsesIsNoIncompatibility) {
   const std::string old = resolved_toml(parse_experiment("", "x.toml", {"experiment.conditions=ground,both"}));
   const std::string added = resolved_toml(parse_experiment("", "x.toml", {"experiment.conditions=ground,both,ice"}));
   EXPECT_EQ(incompatible_keys(old, added), std::vector<std::string>{});
-  const std::string changed =
-      resolved_toml(parse_experiment("", "x.toml", {"experiment.conditions=ground,both", "environment.water.fluid=false"}));
+  const std::string changed = resolved_toml(
+      parse_experiment("", "x.toml", {"experiment.conditions=ground,both", "environment.water.fluid=false"}));
   EXPECT_EQ(incompatible_keys(old, changed), std::vector<std::string>{"environment.water.fluid"});
 }
 

@@ -137,8 +137,8 @@ TEST(EvolveLock, AReaderThatGoesAwayStopsThePrintingNotTheRun) {
 TEST(EvolveLock, AThreadTheSystemRefusesIsAResourceErrorBeforeAnyFolder) {
   const test::TempDir dir;
   const std::string out = dir.file("out");
-  const CommandResult r = evovox::test::run_command("ulimit -s 1000000000 && " + std::string(EVOVOX_BINARY) + " " +
-                                                    tiny_at(1, out, 1, 8));
+  const CommandResult r =
+      evovox::test::run_command("ulimit -s 1000000000 && " + std::string(EVOVOX_BINARY) + " " + tiny_at(1, out, 1, 8));
   EXPECT_EQ(r.exit_code, 5) << r.output;
   EXPECT_TRUE(contains(r.output, "cannot start 8 evaluation threads: the system refused thread 1 of 8")) << r.output;
   EXPECT_FALSE(fs::exists(out));
@@ -196,8 +196,7 @@ TEST(EvolveLock, ResumeRefusesAMissingBestRobotFile) {
   ASSERT_EQ(evovox::test::run_evovox(tiny(2, out)).exit_code, 0);
   const std::string best = out + "/ground/run-000/best/ground/gen-0001.json";
   ASSERT_TRUE(fs::remove(best));
-  const CommandResult r =
-      evovox::test::run_evovox(tiny(3, out) + " --set experiment.conditions=ground,water --resume");
+  const CommandResult r = evovox::test::run_evovox(tiny(3, out) + " --set experiment.conditions=ground,water --resume");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, best + ": missing, but generations.csv has its best robot (the best robot of "
                                         "generation 1); cannot resume"))

@@ -29,11 +29,11 @@ const std::string kQuickToml = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.
 // Two runs of 60 generations of 4 robots, 0.05 s each: several seconds of one thread's work, so a
 // 1 s limit always falls inside them, even on a fast machine.
 std::string long_tiny(int generations) {
-  return "evolve --config " + kQuickToml + " --set task.duration=0.05 --set evolution.population=4 --set "
+  return "evolve --config " + kQuickToml +
+         " --set task.duration=0.05 --set evolution.population=4 --set "
          "experiment.conditions=ground,both --runs 1 --threads 1 --set evolution.generations=" +
          std::to_string(generations);
 }
-
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -47,7 +47,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 // an empty row); now it is left out of the mean and resumed later like the first.
 TEST(LongRuns, ARunThatStopAfterKeptFromStartingIsLeftOutOfTheSummaryAndResumes) {
   const test::TempDir dir;
-  const std::string args = "evolve --config " + kQuickToml + " --set task.duration=0.2 --set evolution.population=4 "
+  const std::string args = "evolve --config " + kQuickToml +
+                           " --set task.duration=0.2 --set evolution.population=4 "
                            "--set experiment.conditions=ground --runs 2 --parallel-runs 1 --threads 1 "
                            "--set evolution.generations=2 --out ";
   const test::CommandResult whole = test::run_evovox(args + dir.file("whole"));
@@ -157,8 +158,7 @@ TEST(LongRuns, TemporariesAKilledWriterLeftAreGoneAfterTheResume) {
 TEST(LongRuns, BadStopAfterValuesAreRefusedBeforeAnyWork) {
   const test::TempDir dir;
   for (const char* bad : {"''", "10x", "0", "-5m", "inf", "1e3s"}) {
-    const test::CommandResult r =
-        test::run_evovox(long_tiny(2) + " --stop-after " + bad + " --out " + dir.file("x"));
+    const test::CommandResult r = test::run_evovox(long_tiny(2) + " --stop-after " + bad + " --out " + dir.file("x"));
     EXPECT_EQ(r.exit_code, 1) << bad << ": " << r.output;
     EXPECT_TRUE(contains(r.output, "--stop-after: expected a duration such as 2h30m, 90m, 600s")) << r.output;
     EXPECT_FALSE(fs::exists(dir.file("x"))) << bad;

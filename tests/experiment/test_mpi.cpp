@@ -68,7 +68,6 @@ Result mpirun(const test::TempDir& dir, int ranks, const std::string& args, cons
   return r;
 }
 
-
 const std::string kConfig = std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml";
 
 // Under AddressSanitizer a simulation is about ten times slower: shorter ones keep the tests fast.
@@ -81,8 +80,8 @@ const std::string kDuration = "0.2";
 // A tiny experiment: conditions ground and both, population 4, short simulations, one thread a rank.
 std::string tiny(int generations, int runs, int threads = 1) {
   return "evolve --config " + kConfig + " --set task.duration=" + kDuration + " --set evolution.population=4 --set " +
-         "experiment.conditions=ground,both --set evolution.generations=" + std::to_string(generations) +
-         " --runs " + std::to_string(runs) + " --threads " + std::to_string(threads);
+         "experiment.conditions=ground,both --set evolution.generations=" + std::to_string(generations) + " --runs " +
+         std::to_string(runs) + " --threads " + std::to_string(threads);
 }
 
 TEST(MpiEvolve, ResultsAreByteIdenticalToAThreadedRunForAnyRankCount) {
@@ -122,9 +121,12 @@ TEST(MpiEvolve, EachAlgorithmGivesTheThreadedResultsUnderMpi) {
 TEST(MpiEvolve, NamedEnvironmentsReachTheWorkersByIndexIntoTheResolvedConfig) {
   const test::TempDir dir;
   const std::string config = dir.file("envs.toml");
-  std::ofstream(config) << "[experiment]\nruns = 1\nconditions = [{name = \"wet\", environments = [\"ice\", \"murky\"]}]\n"
-                           "[evolution]\npopulation = 4\ngenerations = 1\n[task]\nduration = " + kDuration + "\n"
-                           "[environment.murky]\nextends = \"water\"\ncurrent = [0, 0.05, 0]\n";
+  std::ofstream(config)
+      << "[experiment]\nruns = 1\nconditions = [{name = \"wet\", environments = [\"ice\", \"murky\"]}]\n"
+         "[evolution]\npopulation = 4\ngenerations = 1\n[task]\nduration = " +
+             kDuration +
+             "\n"
+             "[environment.murky]\nextends = \"water\"\ncurrent = [0, 0.05, 0]\n";
   const std::string args = "evolve --threads 1 --config " + config;
   const Result ref = threaded(dir, args + " --out " + dir.file("threaded"));
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
@@ -180,8 +182,8 @@ TEST(MpiEvolve, AResultThatNeverComesBackTimesOutAndResumeCompletesTheRuns) {
   // Rank 2 never answers the first job of batch 3 or later it gets (after a checkpoint, as above):
   // rank 0 names it after --mpi-timeout and aborts the job. (The timeout is well above the time of
   // one job, even under the sanitizers on a busy machine.)
-  const Result hung = mpirun(dir, 3, args + " --mpi-timeout 4 --out " + dir.file("hung"),
-                             "EVOVOX_MPI_TEST_FAULT=hang:2:3");
+  const Result hung =
+      mpirun(dir, 3, args + " --mpi-timeout 4 --out " + dir.file("hung"), "EVOVOX_MPI_TEST_FAULT=hang:2:3");
   EXPECT_NE(hung.exit_code, 0) << hung.out << hung.err;
   EXPECT_TRUE(contains(hung.err, "evovox: error: MPI rank 2 did not return its job (condition ")) << hung.err;
   EXPECT_TRUE(contains(hung.err, "within 4 s (--mpi-timeout)")) << hung.err;
@@ -233,11 +235,16 @@ TEST(MpiEvolve, ASingleRankEndedBySigtermSaysItsCheckpointsAreIntact) {
   // Far more generations than run before the first checkpoint is seen and the rank is ended.
   const std::string args = tiny(100000, 1) + " --set experiment.conditions=ground --out " + out;
   const std::string prefix = "sh -c 'echo $$ > " + pid + "; exec \"$0\" \"$@\"' ";
-  const std::string rank = "(" + std::string("env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
-                           "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none "
-                           "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 ") + EVOVOX_MPIEXEC + " -np 1 " + prefix;
-  const std::string watch = " & m=$!; i=0; while [ ! -f " + cp + " ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; "
-                            "kill -TERM $(cat " + pid + "); wait $m)";
+  const std::string rank = "(" +
+                           std::string(
+                               "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                               "OMPI_MCA_btl=self,vader OMPI_MCA_btl_vader_single_copy_mechanism=none "
+                               "ASAN_OPTIONS=detect_leaks=0 timeout -k 5 90 ") +
+                           EVOVOX_MPIEXEC + " -np 1 " + prefix;
+  const std::string watch = " & m=$!; i=0; while [ ! -f " + cp +
+                            " ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; "
+                            "kill -TERM $(cat " +
+                            pid + "); wait $m)";
   const Result r = shell(dir, rank, args + " 2> " + dir.file("rank0.err") + watch);
   EXPECT_NE(r.exit_code, 0);  // mpirun: its rank ended by a signal
   const std::string err = test::read_file(dir.file("rank0.err"));

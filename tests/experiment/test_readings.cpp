@@ -60,8 +60,10 @@ TEST(Readings, SetChoosesAReadingAndTheResolvedConfigSaysSo) {
   EXPECT_EQ(c.develop.bias_units, develop::BiasUnits::Input);
   EXPECT_EQ(c.task.fitness_unit, task::FitnessUnit::Metres);
   EXPECT_EQ(config_environment(c, "water").global_damper, physics::GlobalDamper::Viscosity);
-  EXPECT_FALSE(config_environment(c, "water").gravity || config_environment(c, "water").floor || config_environment(c, "water").friction);
-  EXPECT_TRUE(config_environment(c, "ground").gravity && config_environment(c, "ground").floor && config_environment(c, "ground").friction);
+  EXPECT_FALSE(config_environment(c, "water").gravity || config_environment(c, "water").floor ||
+               config_environment(c, "water").friction);
+  EXPECT_TRUE(config_environment(c, "ground").gravity && config_environment(c, "ground").floor &&
+              config_environment(c, "ground").friction);
   const std::string resolved = resolved_toml(c);
   for (const char* line : {"removals = \"together\"", "materials = \"when-added\"", "bias_units = \"input\"",
                            "global_damper = \"viscosity\"", "fitness_unit = \"metres\""}) {

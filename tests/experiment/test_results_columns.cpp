@@ -67,7 +67,8 @@ TEST(ResultsColumns, PopulationAndTimingRowsFollowTheirHeaders) {
   evolve::GenerationCounts counts;
   counts.simulations = 10;
   counts.voxel_steps = 5000;
-  EXPECT_EQ(timing_columns().header(), "generation,wall_s,simulations,simulations_per_s,voxel_steps_per_s,threads,host\n");
+  EXPECT_EQ(timing_columns().header(),
+            "generation,wall_s,simulations,simulations_per_s,voxel_steps_per_s,threads,host\n");
   EXPECT_EQ(timing_columns().line({4, 2.0, counts, 2, "a,b"}), "4,2.000,10,5.000,2500,2,\"a,b\"\n");
   EXPECT_EQ(timing_columns().line({0, 0.0, counts, 1, "h"}), "0,0.000,10,0.000,0,1,h\n");
 }

@@ -24,7 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using evolve::testing::SmoothProblem;
 
-
 RunSpec spec_for(const std::string& dir, int generations, const std::string& config = "") {
   RunSpec s;
   s.dir = dir;

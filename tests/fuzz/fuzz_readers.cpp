@@ -50,11 +50,50 @@ struct Random {
   std::size_t below(std::size_t n) { return n ? static_cast<std::size_t>(next() % n) : 0; }
 };
 
-const std::vector<std::string> kTokens = {
-    "[", "]", "{", "}", "\"", ",", ":", "=", "<", ">", "/", "\n", "\\", "\\u0000", "nan", "inf", "-inf", "1e400",
-    "-1", "0", "4294967299", "9223372036854775808", "-2147483649", "1.0000001", "null", "true", "[[[[[[[[", "]]]]",
-    "<Voxel>", "</Voxel>", "<Layer><![CDATA[", "]]></Layer>", "[task]", "[[boxes]]", "centre = [0, 0]", "base = ",
-    "\"cells\": [[", "\"weights\": [", "0.000000000000000000001", "1e308", "\xff\xfe", "'''", "\"\"\"", "#"};
+const std::vector<std::string> kTokens = {"[",
+                                          "]",
+                                          "{",
+                                          "}",
+                                          "\"",
+                                          ",",
+                                          ":",
+                                          "=",
+                                          "<",
+                                          ">",
+                                          "/",
+                                          "\n",
+                                          "\\",
+                                          "\\u0000",
+                                          "nan",
+                                          "inf",
+                                          "-inf",
+                                          "1e400",
+                                          "-1",
+                                          "0",
+                                          "4294967299",
+                                          "9223372036854775808",
+                                          "-2147483649",
+                                          "1.0000001",
+                                          "null",
+                                          "true",
+                                          "[[[[[[[[",
+                                          "]]]]",
+                                          "<Voxel>",
+                                          "</Voxel>",
+                                          "<Layer><![CDATA[",
+                                          "]]></Layer>",
+                                          "[task]",
+                                          "[[boxes]]",
+                                          "centre = [0, 0]",
+                                          "base = ",
+                                          "\"cells\": [[",
+                                          "\"weights\": [",
+                                          "0.000000000000000000001",
+                                          "1e308",
+                                          "\xff\xfe",
+                                          "'''",
+                                          "\"\"\"",
+                                          "#"};
 
 // What nests once per copy: JSON and TOML brackets, XML elements, TOML dotted keys.
 const std::vector<std::string> kNesting = {"[", "{", "<a>", "a.", "x = {"};
@@ -79,7 +118,9 @@ std::string mutate(std::string s, const std::string& other, Random& rng) {
   for (int k = 0; k < n; ++k) {
     const std::size_t at = rng.below(s.size() + 1);
     switch (rng.below(7)) {
-      case 0: if (!s.empty()) s[rng.below(s.size())] ^= static_cast<char>(1u << rng.below(8)); break;
+      case 0:
+        if (!s.empty()) s[rng.below(s.size())] ^= static_cast<char>(1u << rng.below(8));
+        break;
       case 1: s.insert(at, 1, static_cast<char>(rng.below(256))); break;
       case 2: s.erase(at, rng.below(64)); break;
       case 3: s.insert(at, s.substr(rng.below(s.size() + 1), rng.below(128))); break;
@@ -94,7 +135,7 @@ std::string mutate(std::string s, const std::string& other, Random& rng) {
 
 struct Reader {
   std::string name;
-  std::vector<std::string> seeds;  // paths under the source folder
+  std::vector<std::string> seeds;                                              // paths under the source folder
   std::function<void(const std::string& text, const std::string& file)> read;  // file: the text, on disk
   std::vector<std::string> seed_texts = {};  // seeds made here (no such file in the tree)
 };
@@ -131,7 +172,8 @@ std::vector<Reader> readers(const fs::path& source) {
        {"configs/scenario-multi-target.toml"},
        [](const std::string&, const std::string& file) { task::read_scenario(file); }},
       {"vxd",
-       {"tests/data/vxa/overlay_settings.vxd", "tests/data/vxa/overlay_structure.vxd", "tests/data/vxa/overlay_dtfrac.vxd"},
+       {"tests/data/vxa/overlay_settings.vxd", "tests/data/vxa/overlay_structure.vxd",
+        "tests/data/vxa/overlay_dtfrac.vxd"},
        [source](const std::string&, const std::string& file) {
          io::read_vxa((source / "tests/data/vxa/ascii.vxa").string(), {file});
        }},
@@ -141,7 +183,9 @@ std::vector<Reader> readers(const fs::path& source) {
        {checkpoint_seed()}},
       {"set",
        {},
-       [](const std::string& text, const std::string&) { experiment::parse_experiment("", "fuzz", {"task.duration=" + text}); },
+       [](const std::string& text, const std::string&) {
+         experiment::parse_experiment("", "fuzz", {"task.duration=" + text});
+       },
        {"1.5", "[1, 2.5]", "{a = 1}", "\"s\"", "[[1], [2, [3]]]"}},
       {"results",
        {"tests/data/report/experiment/ground/run-000/generations.csv"},

@@ -50,8 +50,8 @@ TEST(AtomicOutput, DirectoriesAndMissingFoldersAreRefusedByName) {
     check_output_path((dir.path / "no/x.json").string(), "-o");
     ADD_FAILURE() << "no error";
   } catch (const OutputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir.path / "no/x.json").string() + ": the folder " + (dir.path / "no").string() +
-                                         " does not exist");
+    EXPECT_EQ(std::string(e.what()),
+              (dir.path / "no/x.json").string() + ": the folder " + (dir.path / "no").string() + " does not exist");
   }
   EXPECT_NO_THROW(check_output_path("/dev/null", "-o"));  // written through, never replaced
   EXPECT_NO_THROW(check_output_path((dir.path / "new.json").string(), "-o"));

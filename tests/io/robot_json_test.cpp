@@ -54,8 +54,7 @@ TEST(RobotJson, RoundTripOfAGrownRobot) {
   const std::string again = dir.file("robot2.json");
   io::write_robot(back, again);
   std::ifstream a(path), b(again);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}),
-            std::string(std::istreambuf_iterator<char>(b), {}));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
 }
 
 TEST(RobotJson, FileHoldsTheSummaries) {
@@ -153,15 +152,12 @@ TEST(RobotJson, ErrorsNameTheKeyAndWhatWasExpected) {
   expect_message(with([](json& j) { j.erase("voxel_size"); }), "voxel_size: missing");
   expect_message(with([](json& j) { j["voxel_size"] = -1; }), "positive");
   expect_message(with([](json& j) { j["design_space"] = {11, 11}; }), "design_space");
-  expect_message(with([](json& j) { j["cells"].push_back({11, 5, 5, 0}); }),
-                 "cells[1]: cell [11,5,5,0] lies outside");
+  expect_message(with([](json& j) { j["cells"].push_back({11, 5, 5, 0}); }), "cells[1]: cell [11,5,5,0] lies outside");
   expect_message(with([](json& j) { j["cells"].push_back({5, 5, 5, 1}); }), "listed twice");
   expect_message(with([](json& j) { j["cells"][0][3] = 4; }), "not a palette index");
   expect_message(with([](json& j) { j["cells"][0] = {5, 5}; }), "[x, y, z, material]");
-  expect_message(with([](json& j) { j["palette"][1]["poisson_ratio"] = 0.3; }),
-                 "palette[1].poisson_ratio: must be 0");
-  expect_message(with([](json& j) { j["palette"][2].erase("density"); }),
-                 "palette[2].density: missing");
+  expect_message(with([](json& j) { j["palette"][1]["poisson_ratio"] = 0.3; }), "palette[1].poisson_ratio: must be 0");
+  expect_message(with([](json& j) { j["palette"][2].erase("density"); }), "palette[2].density: missing");
   expect_message(with([](json& j) { j["palette"][2]["name"] = "hard muscle"; }), "earlier material");
   expect_message(with([](json& j) { j["palette"][0]["period"] = 0; }), "period > 0");
   expect_message(with([](json& j) { j["genome"] = {0.5, "x"}; }), "genome: expected numbers");

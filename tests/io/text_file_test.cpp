@@ -24,7 +24,8 @@ TEST(TextFile, ReadsAWholeFile) {
 
 TEST(TextFile, ADirectoryIsRefused) {
   const std::string dir = std::filesystem::temp_directory_path().string();
-  EXPECT_EQ(input_error([&] { read_text_file(dir, "the config file"); }), dir + ": is a directory, not the config file");
+  EXPECT_EQ(input_error([&] { read_text_file(dir, "the config file"); }),
+            dir + ": is a directory, not the config file");
 }
 
 TEST(TextFile, AMissingFileNamesTheReason) {

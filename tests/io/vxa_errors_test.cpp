@@ -20,32 +20,24 @@ void expect_error(const std::string& name, const std::string& element_and_what) 
   EXPECT_EQ(error_reading(name), vxa_data(name) + ": " + element_and_what);
 }
 
-TEST(VxaErrors, MissingStructure) {
-  expect_error("bad_missing_structure.vxa", "VXA/VXC/Structure: missing");
-}
+TEST(VxaErrors, MissingStructure) { expect_error("bad_missing_structure.vxa", "VXA/VXC/Structure: missing"); }
 
-TEST(VxaErrors, MissingData) {
-  expect_error("bad_missing_data.vxa", "VXA/VXC/Structure/Data: missing");
-}
+TEST(VxaErrors, MissingData) { expect_error("bad_missing_data.vxa", "VXA/VXC/Structure/Data: missing"); }
 
 TEST(VxaErrors, MissingLayer) {
-  expect_error("bad_missing_layer.vxa",
-               "VXA/VXC/Structure/Data: expected 2 Layer elements (Z_Voxels), got 1");
+  expect_error("bad_missing_layer.vxa", "VXA/VXC/Structure/Data: expected 2 Layer elements (Z_Voxels), got 1");
 }
 
 TEST(VxaErrors, ExtraLayer) {
-  expect_error("bad_extra_layer.vxa",
-               "VXA/VXC/Structure/Data: expected 2 Layer elements (Z_Voxels), got 3");
+  expect_error("bad_extra_layer.vxa", "VXA/VXC/Structure/Data: expected 2 Layer elements (Z_Voxels), got 3");
 }
 
 TEST(VxaErrors, WrongLayerLength) {
-  expect_error("bad_layer_length.vxa",
-               "VXA/VXC/Structure/Data/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 5");
+  expect_error("bad_layer_length.vxa", "VXA/VXC/Structure/Data/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 5");
 }
 
 TEST(VxaErrors, CharacterBelowZero) {
-  expect_error("bad_layer_character.vxa",
-               "VXA/VXC/Structure/Data/Layer[2]: invalid character '-' at position 5");
+  expect_error("bad_layer_character.vxa", "VXA/VXC/Structure/Data/Layer[2]: invalid character '-' at position 5");
 }
 
 TEST(VxaErrors, MaterialBeyondThePalette) {
@@ -74,20 +66,16 @@ TEST(VxaErrors, NegativeVoxelSize) {
   expect_error("bad_negative.vxa", "VXA/VXC/Lattice/Lattice_Dim: must be > 0, got -0.01");
 }
 
-TEST(VxaErrors, BadBase64) {
-  expect_error("bad_base64.vxa", "VXA/VXC/Structure/Data/Layer[2]: invalid base64 data");
-}
+TEST(VxaErrors, BadBase64) { expect_error("bad_base64.vxa", "VXA/VXC/Structure/Data/Layer[2]: invalid base64 data"); }
 
 TEST(VxaErrors, BadZlib) {
   const std::string message = error_reading("bad_zlib.vxa");
-  EXPECT_PRED2(
-      testing::contains, message,
-      (vxa_data("bad_zlib.vxa") + ": VXA/VXC/Structure/Data/Layer[2]: invalid zlib data: "));
+  EXPECT_PRED2(testing::contains, message,
+               (vxa_data("bad_zlib.vxa") + ": VXA/VXC/Structure/Data/Layer[2]: invalid zlib data: "));
 }
 
 TEST(VxaErrors, ZlibLayerOfTheWrongLength) {
-  expect_error("bad_zlib_length.vxa",
-               "VXA/VXC/Structure/Data/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 3");
+  expect_error("bad_zlib_length.vxa", "VXA/VXC/Structure/Data/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 3");
 }
 
 TEST(VxaErrors, UnknownCompression) {
@@ -97,8 +85,7 @@ TEST(VxaErrors, UnknownCompression) {
 }
 
 TEST(VxaErrors, ZeroDimension) {
-  expect_error("bad_dimension.vxa",
-               "VXA/VXC/Structure/Y_Voxels: must be between 1 and 16777216, got 0");
+  expect_error("bad_dimension.vxa", "VXA/VXC/Structure/Y_Voxels: must be between 1 and 16777216, got 0");
 }
 
 TEST(VxaErrors, HugeLatticeIsRefused) {
@@ -109,14 +96,12 @@ TEST(VxaErrors, HugeLatticeIsRefused) {
 }
 
 TEST(VxaErrors, PhaseOffsetLayerOfTheWrongLength) {
-  expect_error(
-      "bad_phase_count.vxa",
-      "VXA/VXC/Structure/PhaseOffset/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 5");
+  expect_error("bad_phase_count.vxa",
+               "VXA/VXC/Structure/PhaseOffset/Layer[2]: expected 6 values (X_Voxels*Y_Voxels), got 5");
 }
 
 TEST(VxaErrors, PhaseOffsetNotANumber) {
-  expect_error("bad_phase_value.vxa",
-               "VXA/VXC/Structure/PhaseOffset/Layer[2]: value 3: expected a number, got 'x'");
+  expect_error("bad_phase_value.vxa", "VXA/VXC/Structure/PhaseOffset/Layer[2]: value 3: expected a number, got 'x'");
 }
 
 TEST(VxaErrors, UnsupportedStopFormula) {
@@ -137,22 +122,18 @@ TEST(VxaErrors, UnknownDragMode) {
                "'sideways'");
 }
 
-TEST(VxaErrors, WrongRoot) {
-  expect_error("bad_root.vxa", "root element is <VXD>, expected <VXA>");
-}
+TEST(VxaErrors, WrongRoot) { expect_error("bad_root.vxa", "root element is <VXD>, expected <VXA>"); }
 
 TEST(VxaErrors, MalformedXml) {
   const std::string message = error_reading("malformed.vxa");
-  EXPECT_PRED2(testing::contains, message,
-               (vxa_data("malformed.vxa") + ": malformed XML at offset "));
+  EXPECT_PRED2(testing::contains, message, (vxa_data("malformed.vxa") + ": malformed XML at offset "));
   EXPECT_PRED2(testing::contains, message, ("(line 5, column "));
   EXPECT_PRED2(testing::contains, message, ("Start-end tags mismatch"));
 }
 
 TEST(VxaErrors, UnreadableFile) {
   const std::string path = vxa_data("no_such_scene.vxa");
-  EXPECT_EQ(input_error([&] { read_vxa(path); }),
-            path + ": cannot read the scene file: No such file or directory");
+  EXPECT_EQ(input_error([&] { read_vxa(path); }), path + ": cannot read the scene file: No such file or directory");
 }
 
 TEST(VxaErrors, DirectoryIsUnreadable) {
@@ -161,8 +142,7 @@ TEST(VxaErrors, DirectoryIsUnreadable) {
 }
 
 TEST(VxaErrors, EmptyInput) {
-  EXPECT_PRED2(testing::contains, input_error([&] { read_vxa_string("", "empty.vxa"); }),
-               ("empty.vxa: "));
+  EXPECT_PRED2(testing::contains, input_error([&] { read_vxa_string("", "empty.vxa"); }), ("empty.vxa: "));
 }
 
 }  // namespace

@@ -135,8 +135,7 @@ double com_velocity_z(const Sim& r) {
 // Distance between the outermost voxel centres along x.
 double length_x(const Sim& r) {
   double lo = HUGE_VAL, hi = -HUGE_VAL;
-  for (int i = 0; i < r.m.n_voxels; ++i)
-    lo = std::min(lo, r.st.position[i].x), hi = std::max(hi, r.st.position[i].x);
+  for (int i = 0; i < r.m.n_voxels; ++i) lo = std::min(lo, r.st.position[i].x), hi = std::max(hi, r.st.position[i].x);
   return hi - lo;
 }
 
@@ -283,7 +282,8 @@ const FieldCase kCases[] = {
     {"StopConditionFormula",
      {"<StopConditionType>2</StopConditionType><StopConditionValue>0.1</StopConditionValue>",
       "<StopConditionFormula><mtSUB><mtVAR>t</mtVAR><mtCONST>0.05</mtCONST></mtSUB></StopConditionFormula>"},
-     steps_to_duration, kLess},
+     steps_to_duration,
+     kLess},
     {"MaxSpeed", {"<MaxSpeed>100<", "<MaxSpeed>0.01<"}, diverges, kMore},
     {"MaxStrain", {"<MaxStrain>100<", "<MaxStrain>1e-6<"}, diverges, kMore},
     // Gravity
@@ -313,9 +313,15 @@ const FieldCase kCases[] = {
     {"FluidDragMode", {"two-sided", "one-sided"}, final_height, kMore, {kFluid}},
     // evosoro's flag: fresh water lifts a 500 kg/m^3 block.
     {"FluidEnvironment", kFluidEnvironment, final_height, kMore, {kLightBody}},
-    {"FluidEnvironmentFluidDensity", {"<FluidEnvironment>1<", "<FluidEnvironment><FluidDensity>2000</FluidDensity><"},
-     final_height, kMore, {kLightBody, kFluidEnvironment}},
-    {"FluidWinsOverFluidEnvironment", add_to_environment("<Fluid><Enabled>0</Enabled></Fluid>"), final_height, kLess,
+    {"FluidEnvironmentFluidDensity",
+     {"<FluidEnvironment>1<", "<FluidEnvironment><FluidDensity>2000</FluidDensity><"},
+     final_height,
+     kMore,
+     {kLightBody, kFluidEnvironment}},
+    {"FluidWinsOverFluidEnvironment",
+     add_to_environment("<Fluid><Enabled>0</Enabled></Fluid>"),
+     final_height,
+     kLess,
      {kLightBody, kFluidEnvironment}},
     // Lattice and materials
     {"LatticeDim", {"<Lattice_Dim>0.01<", "<Lattice_Dim>0.02<"}, com_x, kMore},
@@ -329,15 +335,22 @@ const FieldCase kCases[] = {
     {"PaletteOrder", {"11111111", "22222222"}, swing, kLess, {kSecondMaterial}},
     // Structure: the same 8 values per layer as 8 x 1 instead of 4 x 2; four layers instead of two
     {"XYVoxels", {"<X_Voxels>4</X_Voxels><Y_Voxels>2<", "<X_Voxels>8</X_Voxels><Y_Voxels>1<"}, com_x, kMore},
-    {"ZVoxels", {kBlock, structure("ASCII_READABLE", {"11111111", "11111111", "11111111", "11111111"})},
-     final_height, kMore},
+    {"ZVoxels",
+     {kBlock, structure("ASCII_READABLE", {"11111111", "11111111", "11111111", "11111111"})},
+     final_height,
+     kMore},
     {"DataEmptyCells", {"11111111", "11110000"}, weight, kLess},
     {"PhaseOffset", kAntiphase, swing, kLess},
     {"PhaseOffsetIsInCycles",  // 0.5 cycles is pi radians exactly
      {kAntiphaseCycles, number_layers("PhaseRadians", "0,0," + kPi + "," + kPi + ",0,0," + kPi + "," + kPi)},
-     swing, kSame, {kAntiphase}},
+     swing,
+     kSame,
+     {kAntiphase}},
     {"PhaseRadians", add_to_structure(number_layers("PhaseRadians", "0,0,3,3,0,0,3,3")), swing, kLess},
-    {"PhaseRadiansOverPhaseOffset", add_to_structure(number_layers("PhaseRadians", "0,0,0,0,0,0,0,0")), swing, kMore,
+    {"PhaseRadiansOverPhaseOffset",
+     add_to_structure(number_layers("PhaseRadians", "0,0,0,0,0,0,0,0")),
+     swing,
+     kMore,
      {kAntiphase}},
     {"Amplitude", add_to_structure(number_layers("Amplitude", "20,20,20,20,20,20,20,20")), swing, kMore},
 };

@@ -31,21 +31,12 @@ std::string mutate(std::string text, std::mt19937& rng) {
       const std::size_t tag_end = text.find('>', at);
       if (tag_end != std::string::npos && tag_end + 1 < text.size()) at = tag_end + 1;
     }
-    const char c =
-        rng() % 4 == 0 ? static_cast<char>(rng() % 256) : kAlphabet[rng() % kAlphabet.size()];
+    const char c = rng() % 4 == 0 ? static_cast<char>(rng() % 256) : kAlphabet[rng() % kAlphabet.size()];
     switch (rng() % 4) {
-      case 0:
-        text[at] = c;
-        break;
-      case 1:
-        text.erase(at, 1 + rng() % 8);
-        break;
-      case 2:
-        text.insert(at, 1, c);
-        break;
-      default:
-        text.insert(at, text.substr(at, rng() % 64));
-        break;
+      case 0: text[at] = c; break;
+      case 1: text.erase(at, 1 + rng() % 8); break;
+      case 2: text.insert(at, 1, c); break;
+      default: text.insert(at, text.substr(at, rng() % 64)); break;
     }
   }
   return text;

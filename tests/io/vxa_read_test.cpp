@@ -29,8 +29,7 @@ std::string joined(const std::vector<std::string>& lines) {
 
 TEST(VxaRead, Blob110MatchesTheReferenceCells) {
   std::vector<std::string> warnings;
-  const auto scene =
-      read_vxa(std::string(EVOVOX_TEST_DATA) + "/voxelyze/blob110.vxa", {}, &warnings);
+  const auto scene = read_vxa(std::string(EVOVOX_TEST_DATA) + "/voxelyze/blob110.vxa", {}, &warnings);
   EXPECT_TRUE(warnings.empty()) << joined(warnings);
 
   EXPECT_EQ(scene.voxels.size(), 110u);
@@ -86,9 +85,7 @@ TEST(VxaRead, Blob110MatchesTheReferenceCells) {
 
 TEST(VxaRead, VoxelsComeInAscendingGlobalIndex) {
   const auto scene = read_vxa(std::string(EVOVOX_TEST_DATA) + "/voxelyze/blob110.vxa");
-  const auto index = [&](const physics::VoxelDef& v) {
-    return v.cell[0] + 11 * (v.cell[1] + 11 * v.cell[2]);
-  };
+  const auto index = [&](const physics::VoxelDef& v) { return v.cell[0] + 11 * (v.cell[1] + 11 * v.cell[2]); };
   EXPECT_TRUE(std::is_sorted(scene.voxels.begin(), scene.voxels.end(),
                              [&](const auto& a, const auto& b) { return index(a) < index(b); }));
 }
@@ -222,8 +219,7 @@ TEST(VxaRead, VoxcraftFormulaAndIgnoredTagsAreSilent) {
 
 TEST(VxaRead, StopValueWinsOverADifferentFormula) {
   std::vector<std::string> warnings;
-  const auto scene =
-      read_vxa(std::string(EVOVOX_TEST_DATA) + "/voxelyze/blob110.vxa", {}, &warnings);
+  const auto scene = read_vxa(std::string(EVOVOX_TEST_DATA) + "/voxelyze/blob110.vxa", {}, &warnings);
   EXPECT_EQ(scene.settings.duration, 1.0);
   std::string xml = R"(<VXA><Simulator><StopCondition><StopConditionType>2</StopConditionType>
     <StopConditionValue>4</StopConditionValue><StopConditionFormula><mtSUB><mtVAR>t</mtVAR>
@@ -232,8 +228,7 @@ TEST(VxaRead, StopValueWinsOverADifferentFormula) {
     <Data><Layer>0</Layer></Data></Structure></VXC></VXA>)";
   const auto other = read_vxa_string(xml, "mem.vxa", {}, &warnings);
   EXPECT_EQ(other.settings.duration, 4.0);
-  EXPECT_TRUE(has_warning(warnings, "mem.vxa: VXA/Simulator/StopCondition/StopConditionFormula:"))
-      << joined(warnings);
+  EXPECT_TRUE(has_warning(warnings, "mem.vxa: VXA/Simulator/StopCondition/StopConditionFormula:")) << joined(warnings);
 }
 
 TEST(VxaRead, OurFluid) {

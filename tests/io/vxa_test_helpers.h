@@ -11,9 +11,7 @@
 
 namespace evovox::io::testing {
 
-inline std::string vxa_data(const std::string& name) {
-  return std::string(EVOVOX_TEST_DATA) + "/vxa/" + name;
-}
+inline std::string vxa_data(const std::string& name) { return std::string(EVOVOX_TEST_DATA) + "/vxa/" + name; }
 
 using test::contains;
 

@@ -23,9 +23,7 @@ constexpr double kG = 9.80665;
 constexpr double kS = 0.01;
 constexpr double kWater = 995.0;
 
-double vz(const physics::Model& m, const physics::State& st, int i = 0) {
-  return st.lin_mom[i].z * m.inv_mass[i];
-}
+double vz(const physics::Model& m, const physics::State& st, int i = 0) { return st.lin_mom[i].z * m.inv_mass[i]; }
 
 constexpr const char* kWaterVxa = R"(<VXA Version="1.1">
   <Simulator><Integration><DtFrac>0.9</DtFrac></Integration>
@@ -56,13 +54,12 @@ TEST(VxaWater, AVoxelSinksAtTheTerminalSpeed) {
 }
 
 TEST(VxaWater, EvovoxSimulateRunsAWaterScene) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("evovox-fluid-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("evovox-fluid-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto vxa = dir / "water.vxa", csv = dir / "com.csv", log = dir / "log.txt";
   std::ofstream(vxa) << kWaterVxa;
-  const std::string cmd = std::string(EVOVOX_BINARY) + " simulate " + vxa.string() + " --record " +
-                          csv.string() + " --record-every 0.1 > " + log.string() + " 2>&1";
+  const std::string cmd = std::string(EVOVOX_BINARY) + " simulate " + vxa.string() + " --record " + csv.string() +
+                          " --record-every 0.1 > " + log.string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   // The last row: t = 0.5 s; the voxel sank (global damping on, so slower than the drag alone).
   std::ifstream in(csv);

@@ -88,8 +88,8 @@ TEST(VxaWrite, RoundTripsTheReferenceRobot) {
 }
 
 TEST(VxaWrite, RoundTripsEachTestScene) {
-  for (const char* name : {"ascii.vxa", "legacy.vxa", "constant_temperature.vxa", "voxcraft.vxa",
-                           "fluid.vxa", "evosoro_fluid.vxa", "ascii_many_materials.vxa"}) {
+  for (const char* name : {"ascii.vxa", "legacy.vxa", "constant_temperature.vxa", "voxcraft.vxa", "fluid.vxa",
+                           "evosoro_fluid.vxa", "ascii_many_materials.vxa"}) {
     SCOPED_TRACE(name);
     const auto scene = read_vxa(vxa_data(name));
     expect_same_scene(round_trip(scene), scene);
@@ -184,13 +184,10 @@ TEST(VxaWrite, GroupsBecomeOneLattice) {
 TEST(VxaWrite, WritesWhatVoxcadAndVoxcraftRead) {
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_string(write_vxa_string(rich_scene()).c_str()));
-  const auto text = [&](const char* xpath) {
-    return std::string(doc.select_node(xpath).node().text().get());
-  };
+  const auto text = [&](const char* xpath) { return std::string(doc.select_node(xpath).node().text().get()); };
   EXPECT_STREQ(doc.document_element().attribute("Version").value(), "1.1");
   EXPECT_STREQ(doc.select_node("/VXA/VXC").node().attribute("Version").value(), "0.94");
-  EXPECT_STREQ(doc.select_node("/VXA/VXC/Structure").node().attribute("Compression").value(),
-               "ASCII_READABLE");
+  EXPECT_STREQ(doc.select_node("/VXA/VXC/Structure").node().attribute("Compression").value(), "ASCII_READABLE");
   EXPECT_EQ(text("/VXA/Simulator/Collisions/SelfColEnabled"), "1");
   EXPECT_EQ(text("/VXA/Simulator/AttachDetach/EnableCollision"), "1");
   EXPECT_EQ(text("/VXA/Simulator/StopCondition/StopConditionType"), "2");
@@ -202,8 +199,7 @@ TEST(VxaWrite, WritesWhatVoxcadAndVoxcraftRead) {
   // PhaseOffset is in cycles.
   const std::string first_phase = text("/VXA/VXC/Structure/PhaseOffset/Layer[1]");
   EXPECT_EQ(first_phase.substr(0, first_phase.find(',')), "0");
-  EXPECT_NEAR(std::stod(first_phase.substr(first_phase.find(',') + 1)),
-              0.1 / (2 * std::numbers::pi), 1e-15);
+  EXPECT_NEAR(std::stod(first_phase.substr(first_phase.find(',') + 1)), 0.1 / (2 * std::numbers::pi), 1e-15);
   EXPECT_FALSE(doc.select_node("/VXA/VXC/Structure/Amplitude"));  // one amplitude for all
 }
 
@@ -216,8 +212,7 @@ TEST(VxaWrite, WritesNoWarningsForItsOwnElements) {
 TEST(VxaWrite, RefusesScenesVxaCannotHold) {
   physics::SceneDef scene = rich_scene();
   scene.voxels[1].cell = scene.voxels[0].cell;
-  EXPECT_EQ(input_error([&] { write_vxa_string(scene, "out.vxa"); }),
-            "out.vxa: voxels 0 and 1 share a cell");
+  EXPECT_EQ(input_error([&] { write_vxa_string(scene, "out.vxa"); }), "out.vxa: voxels 0 and 1 share a cell");
   scene = rich_scene();
   scene.voxels[2].material = 2;
   EXPECT_EQ(input_error([&] { write_vxa_string(scene, "out.vxa"); }),
@@ -228,16 +223,14 @@ TEST(VxaWrite, RefusesScenesVxaCannotHold) {
             "out.vxa: voxel 0 has cell coordinate -1 out of range");
   scene = rich_scene();
   scene.materials.resize(256);
-  EXPECT_EQ(input_error([&] { write_vxa_string(scene, "out.vxa"); }),
-            "out.vxa: 256 materials; VXA holds at most 255");
+  EXPECT_EQ(input_error([&] { write_vxa_string(scene, "out.vxa"); }), "out.vxa: 256 materials; VXA holds at most 255");
 }
 
 class VxaWriteFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("evovox_vxa_write_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("evovox_vxa_write_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

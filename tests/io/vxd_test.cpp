@@ -23,11 +23,9 @@ TEST(Vxd, ReplacesAndCreatesPaths) {
 }
 
 TEST(Vxd, OverlaysApplyInOrder) {
-  const auto a = read_vxa(vxa_data("ascii.vxa"),
-                          {vxa_data("overlay_settings.vxd"), vxa_data("overlay_dtfrac.vxd")});
+  const auto a = read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_settings.vxd"), vxa_data("overlay_dtfrac.vxd")});
   EXPECT_EQ(a.settings.dt_frac, 0.125);
-  const auto b = read_vxa(vxa_data("ascii.vxa"),
-                          {vxa_data("overlay_dtfrac.vxd"), vxa_data("overlay_settings.vxd")});
+  const auto b = read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_dtfrac.vxd"), vxa_data("overlay_settings.vxd")});
   EXPECT_EQ(b.settings.dt_frac, 0.25);
 }
 
@@ -50,31 +48,27 @@ TEST(Vxd, ReplacesTheStructure) {
 }
 
 TEST(Vxd, ErrorsInOverlaidElementsNameTheVxd) {
-  const std::string message =
-      input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_layer.vxd")}); });
+  const std::string message = input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_layer.vxd")}); });
   EXPECT_EQ(message, vxa_data("overlay_bad_layer.vxd") +
                          ": VXA/VXC/Structure/Data/Layer[1]: expected 6 values "
                          "(X_Voxels*Y_Voxels), got 5");
 }
 
 TEST(Vxd, ErrorsOutsideOverlaysNameTheVxa) {
-  const std::string message = input_error(
-      [] { read_vxa(vxa_data("bad_poisson.vxa"), {vxa_data("overlay_settings.vxd")}); });
-  EXPECT_EQ(message.rfind(vxa_data("bad_poisson.vxa") + ": VXA/VXC/Palette/Material[2]", 0), 0u)
-      << message;
+  const std::string message =
+      input_error([] { read_vxa(vxa_data("bad_poisson.vxa"), {vxa_data("overlay_settings.vxd")}); });
+  EXPECT_EQ(message.rfind(vxa_data("bad_poisson.vxa") + ": VXA/VXC/Palette/Material[2]", 0), 0u) << message;
 }
 
 TEST(Vxd, PathMustStartAtVxa) {
-  EXPECT_EQ(
-      input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_path.vxd")}); }),
-      vxa_data("overlay_bad_path.vxd") +
-          ": VXD/DtFrac: replace='Simulator.Integration.DtFrac': the path must start with VXA");
+  EXPECT_EQ(input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_path.vxd")}); }),
+            vxa_data("overlay_bad_path.vxd") +
+                ": VXD/DtFrac: replace='Simulator.Integration.DtFrac': the path must start with VXA");
 }
 
 TEST(Vxd, RootMustBeVxd) {
-  EXPECT_EQ(
-      input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_root.vxd")}); }),
-      vxa_data("overlay_bad_root.vxd") + ": root element is <VXA>, expected <VXD>");
+  EXPECT_EQ(input_error([] { read_vxa(vxa_data("ascii.vxa"), {vxa_data("overlay_bad_root.vxd")}); }),
+            vxa_data("overlay_bad_root.vxd") + ": root element is <VXA>, expected <VXD>");
 }
 
 TEST(Vxd, UnreadableVxd) {
@@ -84,18 +78,15 @@ TEST(Vxd, UnreadableVxd) {
 }
 
 TEST(Vxd, MalformedVxd) {
-  const std::string message = input_error([] {
-    read_vxa_string("<VXA/>", "a.vxa", {{"b.vxd", "<VXD><x></VXD>"}});
-  });
+  const std::string message = input_error([] { read_vxa_string("<VXA/>", "a.vxa", {{"b.vxd", "<VXD><x></VXD>"}}); });
   EXPECT_EQ(message.rfind("b.vxd: malformed XML at offset ", 0), 0u) << message;
 }
 
 TEST(Vxd, EmptyPathComponent) {
-  EXPECT_EQ(
-      input_error([] {
-        read_vxa_string("<VXA/>", "a.vxa", {{"b.vxd", R"(<VXD><x replace="VXA..x"/></VXD>)"}});
-      }),
-      "b.vxd: VXD/x: replace='VXA..x': empty path component");
+  EXPECT_EQ(input_error([] {
+              read_vxa_string("<VXA/>", "a.vxa", {{"b.vxd", R"(<VXD><x replace="VXA..x"/></VXD>)"}});
+            }),
+            "b.vxd: VXD/x: replace='VXA..x': empty path component");
 }
 
 TEST(Vxd, LaterOverlayReplacesAnEarlierOne) {

@@ -21,8 +21,9 @@ void* counted_malloc(std::size_t size, std::size_t alignment) {
   if (g_counting) ++g_allocations;
   if (size == 0) size = 1;
   // aligned_alloc wants a size that is a multiple of the alignment.
-  void* p = alignment <= alignof(std::max_align_t) ? std::malloc(size)
-                                                    : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+  void* p = alignment <= alignof(std::max_align_t)
+                ? std::malloc(size)
+                : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }

@@ -60,7 +60,10 @@ double mean_after(const Trace& tr, double t_from) {
   double sum = 0;
   int n = 0;
   for (size_t i = 0; i < tr.t.size(); ++i)
-    if (tr.t[i] >= t_from) { sum += tr.z[i]; ++n; }
+    if (tr.t[i] >= t_from) {
+      sum += tr.z[i];
+      ++n;
+    }
   return sum / n;
 }
 

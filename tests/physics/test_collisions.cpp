@@ -184,7 +184,9 @@ std::set<std::pair<int, int>> candidates_by_brute_force(const physics::Model& m,
 void place_overflowing_voxel(const physics::Model& m, physics::State& st) {
   const double cell = physics::contact_candidate_cutoff(m);
   const int a = m.surface_voxels.front();
-  const auto other = [&](auto differs) { return *std::find_if(m.surface_voxels.begin(), m.surface_voxels.end(), differs); };
+  const auto other = [&](auto differs) {
+    return *std::find_if(m.surface_voxels.begin(), m.surface_voxels.end(), differs);
+  };
   const int b = other([&](int v) { return m.body[v] != m.body[a]; });
   const int f = other([&](int v) { return v != a && v != b; });
   st.position[f] = physics::Vec3{(std::ldexp(1.0, 21) + 5.5) * cell, 1.5 * cell, 0.5 * cell};

@@ -24,7 +24,8 @@ TEST(CollisionsNonFinite, AnInfiniteOrNanPositionIsSearchedWithoutOverflow) {
     scene.voxels.push_back(v);
   }
   const physics::Model model = physics::compile_model(scene);
-  for (const double bad : {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), -1e300}) {
+  for (const double bad :
+       {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN(), -1e300}) {
     physics::State st = physics::make_state(model);
     st.position.x()[0] = bad;
     physics::stage_collisions(model, st);

@@ -10,7 +10,6 @@
 namespace evovox::test {
 namespace {
 
-
 physics::Model drop_model(double zeta_col) {
   physics::Settings s = reference_settings();
   s.gravity = true;
@@ -146,8 +145,7 @@ TEST(Floor, StaticFrictionHoldsBelowTheLimit) {
     ASSERT_TRUE(physics::run_until(settle, st, 0.05));
     ASSERT_TRUE(st.stuck[0]);
     ASSERT_TRUE(physics::run_until(m, st, 0.15));
-    if (push < 0.6)
-      EXPECT_EQ(st.position[0].x, 0.0);
+    if (push < 0.6) EXPECT_EQ(st.position[0].x, 0.0);
     else  // breaks loose. (Just above the limit the model's stick test re-sticks it within a
           // few steps, so it creeps rather than sliding at (push - mu_k) g, as in Voxelyze.)
       EXPECT_GT(st.position[0].x, 1e-6);

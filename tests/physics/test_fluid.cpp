@@ -41,9 +41,7 @@ physics::Model lone_voxel(double density, const physics::Settings& settings) {
   return physics::compile_model(physics::block_scene(1, 1, 1, material(1e7, density), settings, 4));
 }
 
-double vz(const physics::Model& m, const physics::State& st, int i = 0) {
-  return st.lin_mom[i].z * m.inv_mass[i];
-}
+double vz(const physics::Model& m, const physics::State& st, int i = 0) { return st.lin_mom[i].z * m.inv_mass[i]; }
 
 // ---------------------------------------------------------------------------------------------
 // Presets (docs/model.md §3)
@@ -82,13 +80,15 @@ TEST(Fluid, PresetNamesReadBackToTheirPresets) {
 
 // Each new preset is its base with the one key that makes it (docs/environments.md, "Presets").
 TEST(Fluid, PresetsAreTheirBaseWithTheirKey) {
-  const physics::Environment ground = physics::environment_preset("ground"), water = physics::environment_preset("water");
+  const physics::Environment ground = physics::environment_preset("ground"),
+                             water = physics::environment_preset("water");
   physics::Environment ice = ground, slope = ground, moon = ground, river = water;
   ice.name = "ice", ice.friction_scale = 0.1;
   slope.name = "slope", slope.floor_slope = 10.0;
   moon.name = "moon", moon.gravity_acc = 1.62, moon.fluid = false;
   river.name = "river", river.current = {-0.05, 0.0, 0.0};
-  for (const physics::Environment& e : {ice, slope, moon, river}) EXPECT_TRUE(physics::environment_preset(e.name) == e) << e.name;
+  for (const physics::Environment& e : {ice, slope, moon, river})
+    EXPECT_TRUE(physics::environment_preset(e.name) == e) << e.name;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -116,8 +116,7 @@ double terminal_speed(DragMode mode, double density) {
 TEST(Fluid, BoneVoxelSinksAtTheTwoSidedTerminalSpeed) {
   const double v = terminal_speed(DragMode::TwoSided, 2000.0);
   const double expected = std::sqrt((2000.0 - kWater) * kS * kG / (kWater * 1.0));  // 0.31473
-  std::printf("two-sided terminal speed %.6f m/s, analytical %.6f m/s (%+.1e)\n", -v, expected,
-              -v / expected - 1);
+  std::printf("two-sided terminal speed %.6f m/s, analytical %.6f m/s (%+.1e)\n", -v, expected, -v / expected - 1);
   EXPECT_LT(v, 0.0);
   EXPECT_NEAR(-v, expected, 0.01 * expected);
   EXPECT_NEAR(-v, expected, 1e-4 * expected);  // in fact much closer than the 1 % asked
@@ -126,8 +125,7 @@ TEST(Fluid, BoneVoxelSinksAtTheTwoSidedTerminalSpeed) {
 TEST(Fluid, OneSidedTerminalSpeedIsThatOfOneFace) {
   const double v = terminal_speed(DragMode::OneSided, 2000.0);
   const double expected = std::sqrt(2.0 * (2000.0 - kWater) * kS * kG / (kWater * 1.0));
-  std::printf("one-sided terminal speed %.6f m/s, analytical %.6f m/s (%+.1e)\n", -v, expected,
-              -v / expected - 1);
+  std::printf("one-sided terminal speed %.6f m/s, analytical %.6f m/s (%+.1e)\n", -v, expected, -v / expected - 1);
   EXPECT_NEAR(-v, expected, 0.01 * expected);
   EXPECT_NEAR(-v, expected, 1e-4 * expected);
 }
@@ -135,8 +133,7 @@ TEST(Fluid, OneSidedTerminalSpeedIsThatOfOneFace) {
 TEST(Fluid, FatVoxelRises) {
   const double v = terminal_speed(DragMode::TwoSided, 900.0);
   const double expected = std::sqrt((kWater - 900.0) * kS * kG / kWater);
-  std::printf("fat voxel rises at %.6f m/s, analytical %.6f m/s (%+.1e)\n", v, expected,
-              v / expected - 1);
+  std::printf("fat voxel rises at %.6f m/s, analytical %.6f m/s (%+.1e)\n", v, expected, v / expected - 1);
   EXPECT_GT(v, 0.0);
   EXPECT_NEAR(v, expected, 0.01 * expected);
 }
@@ -255,8 +252,7 @@ TEST(Fluid, DragOnATranslatingBlockIsTheSumOverItsExposedFaces) {
 
 TEST(Fluid, DragOnASpinningBlockIsTheSumOverItsExposedFaces) {
   for (DragMode mode : {DragMode::TwoSided, DragMode::OneSided})
-    check_block_drag(mode, normalized(physics::Quat{0.7, -0.1, 0.5, 0.3}), {0.05, 0.1, -0.02},
-                     {4.0, -7.0, 11.0});
+    check_block_drag(mode, normalized(physics::Quat{0.7, -0.1, 0.5, 0.3}), {0.05, 0.1, -0.02}, {4.0, -7.0, 11.0});
 }
 
 TEST(Fluid, InteriorFacesHaveNoDrag) {
@@ -361,8 +357,7 @@ TEST(Fluid, BarWithMusclesInPhaseDoesNotSwim) {
   // By symmetry the bar only breathes; what is left is round-off. 50 cycles in 1 s. With the
   // beams in float the forces on mirror voxels differ by their last bit, which the nonlinear drag
   // turns into a net push: the round-off is then ~1e-12 m (measured 1.04e-12; 8.7e-17 in double).
-  std::printf("in-phase bar: largest centre-of-mass offset %.3e m, %.3e m per cycle\n",
-              r.max_offset, r.speed * 0.02);
+  std::printf("in-phase bar: largest centre-of-mass offset %.3e m, %.3e m per cycle\n", r.max_offset, r.speed * 0.02);
   EXPECT_LT(r.max_offset, sizeof(physics::Real) == 8 ? 1e-12 : 1e-11);
   EXPECT_LT(std::abs(r.speed) * 0.02, 1e-13);  // per cycle
 }
@@ -370,8 +365,8 @@ TEST(Fluid, BarWithMusclesInPhaseDoesNotSwim) {
 TEST(Fluid, BarWithAPhaseWaveSwims) {
   // Half a wavelength along the bar (lag pi/6 per voxel).
   const Swim r = swim(std::numbers::pi / 6, swim_settings());
-  std::printf("phase-wave bar: %.3e m in the first 0.2 s, then %.3e m/s (%.3e m per cycle)\n",
-              r.start_drift, r.speed, r.speed * 0.02);
+  std::printf("phase-wave bar: %.3e m in the first 0.2 s, then %.3e m/s (%.3e m per cycle)\n", r.start_drift, r.speed,
+              r.speed * 0.02);
   EXPECT_GT(std::abs(r.speed), 1e-4);  // measured -3.1e-4 m/s (towards -x)
   EXPECT_LT(r.speed, 0.0);
   // One-sided drag: the faces only resist moving outwards; the bar swims faster.
@@ -390,8 +385,7 @@ TEST(Fluid, GlobalDampingAloneCannotPropel) {
   ASSERT_GT(s.global_damping, 0.0);
   for (double lag : {0.0, std::numbers::pi / 6, std::numbers::pi / 3}) {
     const Swim r = swim(lag, s);
-    std::printf("global damping only, lag %.3f: largest centre-of-mass offset %.3e m\n", lag,
-                r.max_offset);
+    std::printf("global damping only, lag %.3f: largest centre-of-mass offset %.3e m\n", lag, r.max_offset);
     EXPECT_LT(r.max_offset, 1e-12);
   }
 }
@@ -425,8 +419,7 @@ TEST(Fluid, DragNeverAddsKineticEnergy) {
     worst = std::max(worst, (e - last) / e0);
     last = e;
   }
-  std::printf("kinetic energy %.4e J -> %.4e J; largest one-step rise %.3e of the start\n", e0, last,
-              worst);
+  std::printf("kinetic energy %.4e J -> %.4e J; largest one-step rise %.3e of the start\n", e0, last, worst);
   EXPECT_LE(worst, 0.0);
   EXPECT_LT(last, 0.5 * e0);
 }

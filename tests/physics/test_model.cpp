@@ -19,7 +19,8 @@ namespace evovox::test {
 namespace {
 
 TEST(Model, LinksAreGroupedByAxis) {
-  const physics::Model m = physics::compile_model(physics::block_scene(2, 3, 4, material(1e6, 1000), reference_settings()));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(2, 3, 4, material(1e6, 1000), reference_settings()));
   EXPECT_EQ(m.n_voxels, 24);
   EXPECT_EQ(m.axis_begin[1] - m.axis_begin[0], 1 * 3 * 4);  // x-links
   EXPECT_EQ(m.axis_begin[2] - m.axis_begin[1], 2 * 2 * 4);  // y-links
@@ -115,7 +116,8 @@ void rotate_rigidly(const physics::Model& m, physics::State& st, physics::Quat q
 }
 
 TEST(Links, RigidRotationGivesNoForceInEitherMode) {
-  const physics::Model m = physics::compile_model(physics::block_scene(2, 2, 2, material(1e6, 1000), reference_settings()));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(2, 2, 2, material(1e6, 1000), reference_settings()));
   const physics::Quat q = physics::from_rotation_vector({0.7, -1.1, 0.4});
   for (physics::Flag mode : {1, 0}) {
     for (int l = 0; l < m.n_links(); ++l) {
@@ -182,8 +184,8 @@ struct LinkPaths {
 // m's initial state with each voxel displaced by up to `shift` of the pitch and turned by up to
 // `turn` rad about each axis, and each link's previous mode random (small-angle with probability
 // `small_share`), returned in was_small.
-physics::State perturbed_state(const physics::Model& m, double shift, double turn, std::vector<physics::Flag>& was_small,
-                               double small_share = 0.8) {
+physics::State perturbed_state(const physics::Model& m, double shift, double turn,
+                               std::vector<physics::Flag>& was_small, double small_share = 0.8) {
   physics::State st = physics::make_state(m);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset_of(-shift * m.s, shift * m.s), turn_of(-turn, turn), coin(0, 1);
@@ -217,7 +219,8 @@ ReferenceLink loads_of_frame(const physics::Model& m, int l, const physics::Link
       physics::BeamConstants(m.s), m.link_modulus[l], m.link_modulus_sqrt[l], static_cast<physics::Real>(1 / rest),
       physics::cast<physics::Real>(f.u), physics::cast<physics::Real>(f.theta1), physics::cast<physics::Real>(f.theta2),
       {}, {}, {}, 0, 0);
-  const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame), to_pos = physics::cast<physics::Real>(f.to_pos_frame);
+  const physics::QuatR to_neg = physics::cast<physics::Real>(f.to_neg_frame),
+                       to_pos = physics::cast<physics::Real>(f.to_pos_frame);
   const physics::Vec3R in_voxel[4] = {physics::rotate_inv(to_neg, b.f1), physics::rotate_inv(to_neg, b.m1),
                                       physics::rotate_inv(to_pos, b.f2), physics::rotate_inv(to_pos, b.m2)};
   for (int e = 0; e < 4; ++e) r.force[e] = physics::cast<double>(from_axis(in_voxel[e]));
@@ -234,10 +237,12 @@ ReferenceLink reference_link(const physics::Model& m, const physics::State& st, 
 
 // docs/model.md's words for the y- and z-link frames, (x,y,z) -> (y,-x,z) and (z,y,-x), and their
 // inverses; the engine turns them a quarter turn further about the link axis (link_frame.h).
-template <class T> physics::Vec3T<T> model_to_axis(int axis, physics::Vec3T<T> v) {
+template <class T>
+physics::Vec3T<T> model_to_axis(int axis, physics::Vec3T<T> v) {
   return axis == 1 ? physics::Vec3T<T>{v.y, -v.x, v.z} : physics::Vec3T<T>{v.z, v.y, -v.x};
 }
-template <class T> physics::Vec3T<T> model_from_axis(int axis, physics::Vec3T<T> v) {
+template <class T>
+physics::Vec3T<T> model_from_axis(int axis, physics::Vec3T<T> v) {
   return axis == 1 ? physics::Vec3T<T>{-v.y, v.x, v.z} : physics::Vec3T<T>{-v.z, v.y, v.x};
 }
 physics::Quat model_to_axis(int axis, physics::Quat q) {
@@ -329,7 +334,8 @@ TEST(Links, ScalarPathMatchesTheDoubleFrame) {
 // (measured 1.7e-16); 1e-14 allows for 50. Returns how many links were compared in large- and
 // small-angle mode.
 std::array<int, 2> cyclic_against_model_axes(double shift, double turn) {
-  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
   std::vector<physics::Flag> was_small;
   const physics::State st = perturbed_state(m, shift, turn, was_small);
   const bool in_float = std::is_same_v<physics::Real, float>;
@@ -359,7 +365,8 @@ TEST(Links, CyclicAxesGiveTheModelsLoads) {
 // in face order in double, exactly: both add the same six numbers in the same order. The
 // records' pad fields, and the zero record that faces without a link read, must stay 0.
 TEST(Voxels, FaceSumsAreTheSixFacesRecords) {
-  const physics::Model m = physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(3, 3, 3, material(1e6, 1000), reference_settings()));
   std::vector<physics::Flag> was_small;
   physics::State st = perturbed_state(m, 0.15, 0.2, was_small);  // both link paths
   physics::step(m, st);

@@ -27,8 +27,8 @@ physics::Settings medium(double density, double viscosity) {
 double volume_radius() { return kS * std::cbrt(3.0 / (4.0 * std::numbers::pi)); }
 
 TEST(ViscousDrag, ALoneVoxelFeelsTheStokesDragOfItsVolumeSphere) {
-  const physics::Model m = physics::compile_model(
-      physics::block_scene(1, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(1, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
   const double r = volume_radius();
   EXPECT_DOUBLE_EQ(m.global_damp_lin[0], 6 * std::numbers::pi * kWaterViscosity * r);
   EXPECT_DOUBLE_EQ(m.global_damp_ang[0], 8 * std::numbers::pi * kWaterViscosity * r * r * r);
@@ -36,8 +36,8 @@ TEST(ViscousDrag, ALoneVoxelFeelsTheStokesDragOfItsVolumeSphere) {
 
 TEST(ViscousDrag, EachExposedFaceCarriesASixth) {
   // A 3x1x1 bar: the end voxels have 5 exposed faces, the middle one 4.
-  const physics::Model m = physics::compile_model(
-      physics::block_scene(3, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(3, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
   const double lone = 6 * std::numbers::pi * kWaterViscosity * volume_radius();
   EXPECT_DOUBLE_EQ(m.global_damp_lin[0], lone * 5 / 6);
   EXPECT_DOUBLE_EQ(m.global_damp_lin[1], lone * 4 / 6);
@@ -54,8 +54,8 @@ TEST(ViscousDrag, NoneWithoutTheMedium) {
 
 TEST(ViscousDrag, AVoxelCoastingInItSlowsExponentially) {
   // Linear drag c v alone: each semi-implicit step multiplies v by (1 - c dt / m).
-  const physics::Model m = physics::compile_model(
-      physics::block_scene(1, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
+  const physics::Model m =
+      physics::compile_model(physics::block_scene(1, 1, 1, material(1e6, 1100), medium(0.0, kWaterViscosity), 4));
   physics::State st = physics::make_state(m);
   const double v0 = 0.02;
   st.lin_mom[0] = {v0 * m.mass[0], 0, 0};

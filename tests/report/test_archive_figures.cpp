@@ -16,7 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kHeader = "cell,bin_voxels,bin_muscle_share,voxels,muscle_share,id,birth,elite_fitness,fitness_ground\n";
+const char* const kHeader =
+    "cell,bin_voxels,bin_muscle_share,voxels,muscle_share,id,birth,elite_fitness,fitness_ground\n";
 
 RunData archive_run(const fs::path& dir, const std::string& condition, int index, const std::string& rows) {
   RunData run;
@@ -33,7 +34,8 @@ TEST(ArchiveFigures, EachCellShowsTheBestEliteOverTheRunsOfItsCondition) {
   Results results;
   results.dir = dir.file("");
   results.conditions = {"ground"};
-  results.runs.push_back(archive_run(dir.file(""), "ground", 0, "0,0,0,10,0.5,3,1,0.25,0.25\n5,1,1,150,0.5,4,2,0.5,0.5\n"));
+  results.runs.push_back(
+      archive_run(dir.file(""), "ground", 0, "0,0,0,10,0.5,3,1,0.25,0.25\n5,1,1,150,0.5,4,2,0.5,0.5\n"));
   results.runs.push_back(archive_run(dir.file(""), "ground", 1, "5,1,1,160,0.5,9,3,0.75,0.75\n"));
   results.runs.push_back(archive_run(dir.file(""), "water", 0, "1,0,1,10,0.5,3,1,9.0,9.0\n"));
   const std::vector<double> best = best_per_cell(results, "ground", 6);

@@ -37,7 +37,8 @@ const char* const kClaims[] = {
 
 // A copy of the row: callers pass check_claims' rows as a temporary (a reference into them dangled).
 ClaimRow row(const std::vector<ClaimRow>& rows, const std::string& start) {
-  const auto it = std::find_if(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.claim.rfind(start, 0) == 0; });
+  const auto it =
+      std::find_if(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.claim.rfind(start, 0) == 0; });
   if (it == rows.end()) throw std::runtime_error("no claim " + start);
   return *it;
 }
@@ -138,10 +139,8 @@ TEST(Claims, OverlappingSamplesLeaveDirectionsAndSimilarityUnresolved) {
 }
 
 TEST(Claims, FewRunsOrEarlyGenerationsAreTooEarly) {
-  for (const ClaimRow& r : check_claims(paper_like(2, 150)))
-    EXPECT_EQ(r.verdict, "too early") << r.claim;
-  for (const ClaimRow& r : check_claims(paper_like(5, 99)))
-    EXPECT_EQ(r.verdict, "too early") << r.claim;
+  for (const ClaimRow& r : check_claims(paper_like(2, 150))) EXPECT_EQ(r.verdict, "too early") << r.claim;
+  for (const ClaimRow& r : check_claims(paper_like(5, 99))) EXPECT_EQ(r.verdict, "too early") << r.claim;
   for (const ClaimRow& r : check_claims(paper_like(5, 100)))
     EXPECT_EQ(r.verdict, "consistent") << r.claim;  // half the paper's 200 is enough
   // Too early still shows the numbers.
@@ -175,7 +174,9 @@ TEST(Claims, ValuesAreTakenAtTheLastGenerationEveryRunHas) {
   EXPECT_EQ(voxels.runs, "6");
   EXPECT_EQ(voxels.verdict, "consistent");  // the 300 voxels of generation 160 are not used
   // A run that stopped earlier lowers the generation reached of its condition.
-  test::add_run(r, "ground", {"ground"}, 90, [](int, const std::string&) { return SyntheticBest{2.0, 40, 35, 20, 15}; });
+  test::add_run(r, "ground", {"ground"}, 90, [](int, const std::string&) {
+    return SyntheticBest{2.0, 40, 35, 20, 15};
+  });
   EXPECT_EQ(row(check_claims(r), "voxels of the best ground robot").generation, 90);
   EXPECT_EQ(row(check_claims(r), "voxels of the best ground robot").verdict, "too early");
 }
@@ -200,7 +201,10 @@ TEST(Claims, ThePageShowsTheTableWithItsRules) {
   // The same rows as Markdown, for docs/reproduction.md: one line a claim under the header.
   const std::string md = test::read_file(dir / "report" / "claims.md");
   EXPECT_EQ(md.rfind("| claim (paper) | paper | evovox: mean [95 % interval] | runs | generation reached | test | "
-                     "verdict |\n|---|---|---|---|---|---|---|\n", 0), 0u) << md;
+                     "verdict |\n|---|---|---|---|---|---|---|\n",
+                     0),
+            0u)
+      << md;
   EXPECT_NE(md.find(" | \u2248 110 | 114.0 [110.1, 117.9] | 5 | 150 |  | consistent |\n"), std::string::npos) << md;
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 2 + static_cast<long>(check_claims(paper_like()).size()));
 }

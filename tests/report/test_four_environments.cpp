@@ -24,7 +24,8 @@ using test::contains;
 const std::vector<std::string> kFour = {"ground", "water", "ice", "river"};
 
 std::string four_args() {
-  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) + "/configs/quick.toml --runs 1 --threads 1 "
+  return "evolve --config " + std::string(EVOVOX_SOURCE_DIR) +
+         "/configs/quick.toml --runs 1 --threads 1 "
          "--set evolution.population=4 --set evolution.generations=2 --set task.duration=0.2 "
          "--set 'experiment.conditions=[{name = \"all\", environments = [\"ground\", \"water\", \"ice\", \"river\"]}]'";
 }
@@ -37,7 +38,8 @@ TEST(FourEnvironments, AConditionOverFourRunsResumesToTheSameFilesAndReportsEach
   // generation 1's checkpoint (exit status 6); resumed again, it ends as the uninterrupted run.
   const std::string to_1 = four_args() + " --set evolution.generations=1 --out " + dir.file("cut");
   ASSERT_EQ(test::run_evovox(to_1).exit_code, 0);
-  const test::CommandResult cut = test::run_evovox(four_args() + " --resume --stop-after 0.001s --out " + dir.file("cut"));
+  const test::CommandResult cut =
+      test::run_evovox(four_args() + " --resume --stop-after 0.001s --out " + dir.file("cut"));
   ASSERT_EQ(cut.exit_code, 6) << cut.output;
   EXPECT_TRUE(contains(cut.output, "stopped by --stop-after")) << cut.output;
   const test::CommandResult rest = test::run_evovox(four_args() + " --resume --out " + dir.file("cut"));

@@ -19,8 +19,11 @@ TrajectoryFile posed(const std::vector<std::pair<int, std::array<double, 3>>>& v
   t.source = "test";
   t.env = "ground";
   t.voxel_size = kS;
-  t.palette = {{"hard muscle", {1, 0, 0, 1}, false}, {"soft muscle", {1, 0.5, 0, 1}, false},
-               {"bone", {0, 0, 1, 1}, false}, {"fat", {0, 1, 1, 1}, false}, {"box", {1, 0.85, 0, 1}, true}};
+  t.palette = {{"hard muscle", {1, 0, 0, 1}, false},
+               {"soft muscle", {1, 0.5, 0, 1}, false},
+               {"bone", {0, 0, 1, 1}, false},
+               {"fat", {0, 1, 1, 1}, false},
+               {"box", {1, 0.85, 0, 1}, true}};
   TrajectoryFrame f;
   for (const auto& [material, p] : voxels) {
     t.voxels.push_back({material == 4 ? 0 : -1, material});
@@ -93,7 +96,8 @@ TEST(FrameRender, TheOrientationTurnsTheCube) {
   write_frame_png(t, 0, cam, 200, 160, "", path);
   const test::Pixels px = test::read_png(path);
   const double top = 0.5 * kS;
-  EXPECT_TRUE(test::near(pixel_at(px, cam, 0.62 * kS, 0, top), 0, 0, 255)) << std::hex << pixel_at(px, cam, 0.62 * kS, 0, top);
+  EXPECT_TRUE(test::near(pixel_at(px, cam, 0.62 * kS, 0, top), 0, 0, 255))
+      << std::hex << pixel_at(px, cam, 0.62 * kS, 0, top);
   EXPECT_TRUE(test::near(pixel_at(px, cam, 0, -0.62 * kS, top), 0, 0, 255));
   EXPECT_FALSE(test::near(pixel_at(px, cam, 0.45 * kS, 0.45 * kS, top), 0, 0, 255, 60));
   EXPECT_FALSE(test::near(pixel_at(px, cam, -0.45 * kS, -0.45 * kS, top), 0, 0, 255, 60));

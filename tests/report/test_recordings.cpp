@@ -30,7 +30,8 @@ TEST(Recordings, TheFinalBestRobotComesFromTheRunWithTheHighestFinalFitness) {
 
   // A run without its robot file is passed over for the next best one that has it.
   fs::create_directories(dir.path / "ground/run-001/best/ground");
-  fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0000.json", dir.path / "ground/run-001/best/ground/gen-0001.json");
+  fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0000.json",
+                dir.path / "ground/run-001/best/ground/gen-0001.json");
   fs::remove_all(dir.path / "ground/run-000/best");
   const std::vector<BestRobot> other = final_best_robots(read_results(dir.str()));
   ASSERT_EQ(other.size(), 1u);
@@ -99,7 +100,8 @@ TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
   // Condition both: robot files in both environments (those of ground/run-000), and one run config.
   for (const char* env : {"ground", "water"}) {
     fs::create_directories(dir.path / "both/run-000/best" / env);
-    fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0002.json", dir.path / "both/run-000/best" / env / "gen-0002.json");
+    fs::copy_file(dir.path / "ground/run-000/best/ground/gen-0002.json",
+                  dir.path / "both/run-000/best" / env / "gen-0002.json");
   }
   std::ofstream(dir.path / "both/run-000/config.toml") << "[task]\nduration = 0.2\n";
   const std::vector<Recording> plan = plan_recordings(read_results(dir.str()));
@@ -124,7 +126,6 @@ TEST(Recordings, PlansFig10sRobotInBothEnvironmentsAndFig12InEach) {
   EXPECT_EQ(plan[5].env.name, "water");
   EXPECT_NEAR(plan[5].task.duration, 1.8, 1e-12);  // 90 s × 0.2 s / 10 s
   EXPECT_EQ(plan[5].task.targets.size(), 5u);
-
 }
 
 TEST(Paths, TargetNumbersOverlapNoNumberAndNoSquare) {
@@ -136,8 +137,11 @@ TEST(Paths, TargetNumbersOverlapNoNumberAndNoSquare) {
     EXPECT_TRUE(test::labels_clear(marks, scale)) << scale;
   }
   // The multi-target layout: box 0 at (15, 0), boxes 1-4 around the origin.
-  std::vector<TargetMark> five = {{15, 0, "1", "", 0, 0}, {5, 14, "2", "", 0, 0}, {-14, 5, "3", "", 0, 0},
-                                  {-14, -5, "4", "", 0, 0}, {5, -14, "5", "", 0, 0}};
+  std::vector<TargetMark> five = {{15, 0, "1", "", 0, 0},
+                                  {5, 14, "2", "", 0, 0},
+                                  {-14, 5, "3", "", 0, 0},
+                                  {-14, -5, "4", "", 0, 0},
+                                  {5, -14, "5", "", 0, 0}};
   place_target_labels(five, 1.5);
   EXPECT_TRUE(test::labels_clear(five, 1.5));
   // Far apart, each number sits just outside its square, away from the others.

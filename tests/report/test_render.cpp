@@ -56,7 +56,7 @@ TEST(Render, TwoVoxelBodyHasTheExpectedColoursAtTheExpectedPixels) {
   EXPECT_TRUE(test::near(at(2.0, 0.5, 0.5), 0, 0, 191)) << std::hex << at(2.0, 0.5, 0.5);  // bone +x: 75 %
   EXPECT_TRUE(test::near(at(0.5, 1.0, 0.5), 140, 0, 0)) << std::hex << at(0.5, 1.0, 0.5);  // muscle +y: 55 %
   EXPECT_TRUE(test::near(at(1.5, 1.0, 0.5), 0, 0, 140)) << std::hex << at(1.5, 1.0, 0.5);  // bone +y: 55 %
-  EXPECT_EQ(px.at(2, 2), 0xffffffu);      // background
+  EXPECT_EQ(px.at(2, 2), 0xffffffu);                                                       // background
   EXPECT_EQ(px.at(197, 157), 0xffffffu);
   // The picture fills the image: the body spans most of its width.
   double u0 = 0, v0 = 0, u1 = 0, v1 = 0;
@@ -100,8 +100,8 @@ TEST(Render, MorphologyPanelShowsTheBestRobotsOfEachRun) {
   EXPECT_EQ(px.height, 84 + 170 * 2 + 10);  // the key, runs 000, 001
   // The robots fill their cells (2- and 3-voxel bodies at the scale of the largest, not of the
   // 11³ design space): hundreds of pixels of each top colour.
-  EXPECT_GT(px.count(0xff0000), 1000u);     // hard muscle tops
-  EXPECT_GT(px.count(0x0000ff), 1000u);     // bone tops
+  EXPECT_GT(px.count(0xff0000), 1000u);  // hard muscle tops
+  EXPECT_GT(px.count(0x0000ff), 1000u);  // bone tops
   // The key's swatches (14 × 14 px each) in the four colours, above the cells.
   for (std::uint32_t colour : {0xff0000u, 0xff8000u, 0x0000ffu, 0x00ffffu}) {
     std::size_t in_key = 0;

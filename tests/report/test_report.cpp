@@ -24,8 +24,8 @@ using test::Command;
 using test::run_evovox;
 using test::ScratchResults;
 
-const std::vector<std::string> kFigures = {"fitness_ground", "fitness_water", "voxels_ground", "voxels_water",
-                                           "muscle_share", "muscle_share_final"};
+const std::vector<std::string> kFigures = {"fitness_ground", "fitness_water", "voxels_ground",
+                                           "voxels_water",   "muscle_share",  "muscle_share_final"};
 
 TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
   const Results results = read_results(std::string(EVOVOX_TEST_DATA) + "/report/experiment");
@@ -51,10 +51,10 @@ TEST(Figures, BuildsThePapersFiguresWithTheirNumbers) {
 
   const Figure& vox = figures[2];
   ASSERT_EQ(vox.panels.size(), 2u);
-  EXPECT_DOUBLE_EQ(vox.panels[0].series[0].points[2].mean, 6.5);  // total: (3 + 10) / 2
-  EXPECT_DOUBLE_EQ(vox.panels[0].series[1].points[2].mean, 4.0);  // muscle: (2 + 6) / 2
-  EXPECT_DOUBLE_EQ(vox.panels[0].series[2].points[2].mean, 2.5);  // passive: (1 + 4) / 2
-  EXPECT_DOUBLE_EQ(vox.panels[1].series[0].points[0].mean, 25.0); // both: (20 + 30) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[0].points[2].mean, 6.5);   // total: (3 + 10) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[1].points[2].mean, 4.0);   // muscle: (2 + 6) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[0].series[2].points[2].mean, 2.5);   // passive: (1 + 4) / 2
+  EXPECT_DOUBLE_EQ(vox.panels[1].series[0].points[0].mean, 25.0);  // both: (20 + 30) / 2
 
   const Figure& share = figures[4];
   ASSERT_EQ(share.panels.size(), 2u);
@@ -115,12 +115,18 @@ TEST(Figures, BandsAreTheConfidenceIntervalOfTheMeanFromThreeRuns) {
   EXPECT_FALSE(w.interval);
   EXPECT_DOUBLE_EQ(w.lo, 1.0);
   EXPECT_DOUBLE_EQ(w.hi, 2.0);
-  EXPECT_EQ(band_note(figures[1]), "Bands: the range (min–max) of the runs (fewer than 3 runs: no confidence interval).");
+  EXPECT_EQ(band_note(figures[1]),
+            "Bands: the range (min–max) of the runs (fewer than 3 runs: no confidence interval).");
   // Fig. 7's panels hold both kinds.
-  EXPECT_EQ(band_note(figures[4]), "Bands: the 95 % confidence interval of the mean (Student t) where 3 or more runs "
-                                   "have a value, else the range (min–max) of the runs.");
-  EXPECT_EQ(band_note(figures[5]).rfind("Bars: the mean over the runs of each condition with a value in the "
-                                        "environment; lines on the bars: ", 0), 0u) << band_note(figures[5]);
+  EXPECT_EQ(band_note(figures[4]),
+            "Bands: the 95 % confidence interval of the mean (Student t) where 3 or more runs "
+            "have a value, else the range (min–max) of the runs.");
+  EXPECT_EQ(band_note(figures[5])
+                .rfind("Bars: the mean over the runs of each condition with a value in the "
+                       "environment; lines on the bars: ",
+                       0),
+            0u)
+      << band_note(figures[5]);
   EXPECT_NE(gnuplot_script(figures[0]).find("using 1:7:8 with filledcurves"), std::string::npos);
 }
 
@@ -140,8 +146,9 @@ TEST(Figures, CurvesEndWhereTheShortestRunOfTheirConditionEnds) {
   EXPECT_DOUBLE_EQ(fitness.points.back().mean, 6.0);
   EXPECT_EQ(fitness.cut.at, 3);
   EXPECT_EQ(fitness.cut.longest, 5);
-  EXPECT_NE(band_note(figures[0]).find("Curves end at generation 3, the last all of their runs reached (the longest "
-                                       "reached 5)."),
+  EXPECT_NE(band_note(figures[0])
+                .find("Curves end at generation 3, the last all of their runs reached (the longest "
+                      "reached 5)."),
             std::string::npos)
       << band_note(figures[0]);
   // Runs that end together: no cut, no note.
@@ -238,7 +245,7 @@ TEST(Report, WritesFiguresDataAndAPage) {
     const int panels = name == "fitness_ground" || name == "fitness_water" || name == "voxels_water" ? 1 : 2;
     EXPECT_EQ(px.width, panels == 1 ? 800 : 840) << name;
     EXPECT_EQ(px.height, 480) << name;
-    EXPECT_GT(px.distinct(), 20u) << name;                              // lines, bands, text
+    EXPECT_GT(px.distinct(), 20u) << name;                                // lines, bands, text
     EXPECT_GT(px.not_background(), std::size_t(800 * 480 / 50)) << name;  // more than 2 %
     const std::string svg = test::read_file(dir.report(name + ".svg"));
     EXPECT_NE(svg.find("<svg"), std::string::npos) << name;
@@ -248,7 +255,8 @@ TEST(Report, WritesFiguresDataAndAPage) {
   // Kept for people to look at, next to the browser test's screenshots.
   const fs::path artifacts = fs::path(EVOVOX_BINARY).parent_path() / "test-artifacts";
   fs::create_directories(artifacts);
-  fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png", fs::copy_options::overwrite_existing);
+  fs::copy_file(dir.report("fitness_ground.png"), artifacts / "fitness_ground.png",
+                fs::copy_options::overwrite_existing);
   // The data behind Fig. 4: block 0 is condition ground, block 1 both; columns gen mean sd min max
   // runs band_lo band_hi (2 runs: the band is the range).
   const auto fit = test::dat_blocks(test::read_file(dir.report("fitness_ground.dat")));
@@ -283,9 +291,12 @@ TEST(Report, WritesFiguresDataAndAPage) {
   EXPECT_NE(html.find("<table id=\"runs\">"), std::string::npos);
   // Rows: condition, run, generations, final best ground, final best water, voxels per environment.
   EXPECT_NE(html.find("<tr><td class=\"l\">ground</td><td>000</td><td>2</td><td>0.3000</td><td></td>"
-                      "<td>3 (2 / 1)</td><td></td></tr>"), std::string::npos) << html.substr(0, 3000);
+                      "<td>3 (2 / 1)</td><td></td></tr>"),
+            std::string::npos)
+      << html.substr(0, 3000);
   EXPECT_NE(html.find("<tr><td class=\"l\">both</td><td>001</td><td>2</td><td>0.1000</td><td>0.3000</td>"
-                      "<td>30 (12 / 18)</td><td>4 (2 / 2)</td></tr>"), std::string::npos);
+                      "<td>30 (12 / 18)</td><td>4 (2 / 2)</td></tr>"),
+            std::string::npos);
   for (const fs::directory_entry& e : fs::directory_iterator(dir.path))
     EXPECT_EQ(e.path().filename().string().rfind(".report", 0), std::string::npos) << e.path();
 }
@@ -298,23 +309,27 @@ TEST(Report, SetsTheClaimsAgainstTheRunsAndSaysWhatTheExperimentWas) {
   EXPECT_NE(html.find("No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims "
                       "below are compared as if they were the paper's. The paper: 30 runs per condition, population "
                       "30, 200 generations, 10 s simulated per evaluation."),
-            std::string::npos) << html;
+            std::string::npos)
+      << html;
   EXPECT_NE(html.find("config.toml: no such file; the comparison with the paper has no run scale"), std::string::npos);
   // Ground runs end at generation 2 with 3 and 10 voxels: 6.5, too early with 2 runs.
   EXPECT_NE(html.find("<tr><td class=\"l\">voxels of the best ground robot (condition ground, Fig. 5)</td>"
                       "<td class=\"l\">\u2248 110</td><td class=\"l\">6.5 [-38.0, 51.0]</td><td>2</td><td>2</td>"
                       "<td class=\"l\"></td><td class=\"l\">too early</td>"),
             std::string::npos);
-  EXPECT_NE(html.find("<td class=\"l\">no data</td><td>0</td><td></td><td class=\"l\"></td><td class=\"l\">no data</td>"),
-            std::string::npos);  // no condition water
+  EXPECT_NE(
+      html.find("<td class=\"l\">no data</td><td>0</td><td></td><td class=\"l\"></td><td class=\"l\">no data</td>"),
+      std::string::npos);  // no condition water
 
   std::ofstream(dir.path / "config.toml") << "[experiment]\nconditions = [\"ground\", \"both\"]\nruns = 2\n"
                                              "[evolution]\ngenerations = 2\npopulation = 4\n[task]\nduration = 0.5\n";
   make_report(dir.str(), no_recordings());
   html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<p>Conditions ground, both; 2 runs per condition, population 4, 2 generations, 0.5 s simulated "
-                      "per evaluation (<code>" + (dir.path / "config.toml").string() + "</code>)."),
-            std::string::npos) << html;
+                      "per evaluation (<code>" +
+                      (dir.path / "config.toml").string() + "</code>)."),
+            std::string::npos)
+      << html;
   EXPECT_EQ(html.find("has no run scale"), std::string::npos);
   // Every key not the paper's, in the key tables' order, at the top of the page.
   const std::size_t settings = html.find("<table id=\"settings\">");
@@ -331,11 +346,13 @@ TEST(Report, SetsTheClaimsAgainstTheRunsAndSaysWhatTheExperimentWas) {
                       "<td class=\"l\">200</td></tr>\n"
                       "<tr><td class=\"l\"><code>task.duration</code></td><td class=\"l\">0.5</td>"
                       "<td class=\"l\">10.0</td></tr>\n</table>"),
-            std::string::npos) << html;
+            std::string::npos)
+      << html;
   // The population and the task are not the paper's: no claim is compared, each says why.
   EXPECT_NE(html.find("<td class=\"l\">not compared</td><td class=\"l\">the paper's setting is not in force: "
                       "evolution.population = 4 (the paper: 30), task.duration = 0.5 (the paper: 10.0)</td>"),
-            std::string::npos) << html;
+            std::string::npos)
+      << html;
 }
 
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
@@ -370,7 +387,8 @@ TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
   EXPECT_NE(html.find("<canvas id=\"replay-canvas\""), std::string::npos);
   EXPECT_NE(html.find("trajectory.json (ground, 4 frames)"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-0\">"
-                      "{\"format\":\"evovox-trajectory\""), std::string::npos);
+                      "{\"format\":\"evovox-trajectory\""),
+            std::string::npos);
   const std::string three = test::read_file(options.three);
   const std::string b64 = io::base64_encode({reinterpret_cast<const unsigned char*>(three.data()), three.size()});
   EXPECT_NE(html.find("<script type=\"text/plain\" id=\"three-module\">" + b64 + "</script>"), std::string::npos);
@@ -394,14 +412,16 @@ TEST(Report, ReplayInputErrorsNameTheFileAndWriteNothing) {
   ReportOptions o = no_recordings();
   o.three = std::string(EVOVOX_TEST_DATA) + "/report/fake_three.js";
   o.replays = {"/nonexistent/traj.json"};
-  EXPECT_NE(message(o).find("/nonexistent/traj.json: cannot read the trajectory file"), std::string::npos) << message(o);
+  EXPECT_NE(message(o).find("/nonexistent/traj.json: cannot read the trajectory file"), std::string::npos)
+      << message(o);
   const std::string robot = (dir.path / "ground/run-000/best/ground/gen-0000.json").string();
   o.replays = {robot};
   EXPECT_NE(message(o).find(robot + ": not a trajectory file"), std::string::npos) << message(o);
   o.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
   o.three = "/nonexistent/three.module.min.js";
   EXPECT_NE(message(o).find("/nonexistent/three.module.min.js: three.js module not found (run `npm ci` in viewer/)"),
-            std::string::npos) << message(o);
+            std::string::npos)
+      << message(o);
   EXPECT_FALSE(fs::exists(dir.path / "report"));
 }
 
@@ -411,9 +431,13 @@ TEST(ReportCommand, WritesTheReportAndSaysWhere) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Only condition ground has robot files: no Fig. 10, and no robot for the test in water.
   EXPECT_NE(r.output.find("missing: Fig. 10 (one robot in every environment): no final best robot files of condition "
-                          "both (or another of several environments) in two environments"), std::string::npos) << r.output;
+                          "both (or another of several environments) in two environments"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("missing: Fig. 12 (multi-target test) in water: no final best water robot file of "
-                          "condition water, both or another that has water"), std::string::npos) << r.output;
+                          "condition water, both or another that has water"),
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(r.output.find("Fig. 12 (multi-target test) in ground"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("open " + dir.report("report.html")), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir.report("report.html")));
@@ -436,7 +460,8 @@ TEST(ReportCommand, BadInputsGiveAClearError) {
   const Command missing = run_evovox("report /nonexistent/evovox-results");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("evovox: error: /nonexistent/evovox-results: no such results folder"),
-            std::string::npos) << missing.output;
+            std::string::npos)
+      << missing.output;
   ScratchResults dir("cli-empty");
   fs::remove_all(dir.path / "ground");
   fs::remove_all(dir.path / "both");

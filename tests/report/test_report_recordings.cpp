@@ -50,8 +50,8 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   ReportOptions options = quick();
   options.replays = {std::string(EVOVOX_TEST_DATA) + "/report/trajectory.json"};
   const ReportFiles files = make_report(dir.str(), options);
-  const char* const recordings[] = {"ground_ground", "both_ground", "both_water", "both_ground_in_water",
-                                    "multi_target_ground", "multi_target_water"};
+  const char* const recordings[] = {"ground_ground",        "both_ground",         "both_water",
+                                    "both_ground_in_water", "multi_target_ground", "multi_target_water"};
   for (const char* name : recordings)
     EXPECT_TRUE(fs::is_regular_file(dir.report(std::string("trajectories/") + name + ".json"))) << name;
 
@@ -136,7 +136,9 @@ TEST(ReportRecordings, RecordsTheBestRobotsDrawsTheirPathsAndEmbedsTheReplays) {
   for (const std::string& m : files.missing) EXPECT_EQ(m.rfind("Fig. ", 0), std::string::npos) << m;  // all recorded
   for (int i = 0; i < 7; ++i)
     EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-" +
-                        std::to_string(i) + "\">{\"format\":\"evovox-trajectory\""), std::string::npos) << i;
+                        std::to_string(i) + "\">{\"format\":\"evovox-trajectory\""),
+              std::string::npos)
+        << i;
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_TRUE(files.warnings.empty());
 }

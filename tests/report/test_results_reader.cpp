@@ -61,7 +61,8 @@ TEST(ResultsReader, ErrorsNameThePath) {
     read_results("/nonexistent/evovox-results");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/evovox-results: no such results folder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/evovox-results: no such results folder"), std::string::npos)
+        << e.what();
   }
   const fs::path empty = fs::temp_directory_path() / ("evovox-report-empty-" + std::to_string(getpid()));
   fs::create_directories(empty / "ground");
@@ -82,8 +83,10 @@ TEST(ResultsReader, ErrorsNameThePath) {
     read_results(dir.str());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(file + ":3: column 'best_ground': expected a finite number or nothing, got 'abc'"),
-              std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find(file + ":3: column 'best_ground': expected a finite number or nothing, got 'abc'"),
+        std::string::npos)
+        << e.what();
   }
 
   std::ofstream(file, std::ios::binary) << "generation,population\n0,4\n";

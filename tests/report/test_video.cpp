@@ -21,12 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kRobot = std::string(EVOVOX_TEST_DATA) + "/report/experiment/ground/run-000/best/ground/gen-0002.json";
+const std::string kRobot =
+    std::string(EVOVOX_TEST_DATA) + "/report/experiment/ground/run-000/best/ground/gen-0002.json";
 
 // ffprobe's frame count and duration (s) of the video stream; {-1, -1} if it cannot read it.
 std::pair<int, double> probe(const std::string& path) {
-  const test::Command r = test::run("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                                    "stream=nb_read_frames,duration -of csv=p=0 '" + path + "'");
+  const test::Command r = test::run(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,duration -of csv=p=0 '" +
+      path + "'");
   double duration = -1;
   int frames = -1;
   // "duration,nb_read_frames", e.g. "0.500000,15"
@@ -47,8 +50,10 @@ TrajectoryFile moving_robot() {
   t.source = "test";
   t.env = "ground";
   t.duration = 1.0;
-  t.palette = {{"hard muscle", {1, 0, 0, 1}, false}, {"soft muscle", {1, 0.5, 0, 1}, false},
-               {"bone", {0, 0, 1, 1}, false}, {"box", {1, 0.85, 0, 1}, true}};
+  t.palette = {{"hard muscle", {1, 0, 0, 1}, false},
+               {"soft muscle", {1, 0.5, 0, 1}, false},
+               {"bone", {0, 0, 1, 1}, false},
+               {"box", {1, 0.85, 0, 1}, true}};
   t.voxels = {{-1, 0}, {-1, 2}, {0, 3}};
   for (double x : {0.0, 0.2}) {
     TrajectoryFrame f;
@@ -150,17 +155,17 @@ TEST(VideoCommand, EvaluateWritesAVideo) {
   EXPECT_EQ(probe(out).first, 15);
   // From a --record file at another rate: the video keeps its own rate.
   const std::string traj = (dir.path / "t.json").string();
-  const test::Command both = test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot +
-                                       " --env water --duration 0.5 --record " + traj + " --video " + out +
-                                       " --video-fps 10 --video-size 160x120");
+  const test::Command both =
+      test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot + " --env water --duration 0.5 --record " + traj +
+                " --video " + out + " --video-fps 10 --video-size 160x120");
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_TRUE(fs::exists(traj));
   const auto [frames, duration] = probe(out);
   EXPECT_EQ(frames, 5);
   EXPECT_NEAR(duration, 0.5, 0.02);
-  const test::Command follow = test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot +
-                                         " --env ground --duration 0.2 --video " + out +
-                                         " --video-size 160x120 --camera follow");
+  const test::Command follow =
+      test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot + " --env ground --duration 0.2 --video " + out +
+                " --video-size 160x120 --camera follow");
   EXPECT_EQ(follow.exit_code, 0) << follow.output;
   const test::Command bad = test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot +
                                       " --env ground --duration 0.2 --video " + out + " --camera orbit");
@@ -190,8 +195,8 @@ TEST(VideoCommand, ErrorsAreClearAndLeaveNoFile) {
   EXPECT_NE(folder.output.find("/nonexistent/dir/x.mp4"), std::string::npos) << folder.output;
   // ffmpeg itself fails (no container for the extension): its message, and nothing left behind.
   const std::string odd = (dir.path / "x.nosuchformat").string();
-  const test::Command failed = test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot +
-                                         " --duration 0.1 --env ground --video " + odd);
+  const test::Command failed =
+      test::run(std::string(EVOVOX_BINARY) + " evaluate " + kRobot + " --duration 0.1 --env ground --video " + odd);
   EXPECT_EQ(failed.exit_code, 1);
   EXPECT_NE(failed.output.find(odd + ": ffmpeg failed"), std::string::npos) << failed.output;
   EXPECT_FALSE(fs::exists(odd));

@@ -31,7 +31,9 @@ inline CommandResult run_command(const std::string& command_line) {
   return r;
 }
 
-inline CommandResult run_evovox(const std::string& args) { return run_command(std::string(EVOVOX_BINARY) + " " + args); }
+inline CommandResult run_evovox(const std::string& args) {
+  return run_command(std::string(EVOVOX_BINARY) + " " + args);
+}
 
 // A fresh folder for one test, removed when the test ends.
 struct ScratchDir {

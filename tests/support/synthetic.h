@@ -67,7 +67,8 @@ class SmoothProblem : public Problem {
       return e;
     }
     double d2 = 0;
-    for (double g : p.genes) d2 += (g - targets_[static_cast<std::size_t>(k)]) * (g - targets_[static_cast<std::size_t>(k)]);
+    for (double g : p.genes)
+      d2 += (g - targets_[static_cast<std::size_t>(k)]) * (g - targets_[static_cast<std::size_t>(k)]);
     e.values = {1.0 / (1.0 + d2)};
     return e;
   }

@@ -41,15 +41,16 @@ TEST(EvaluateCommand, JsonOnGroundAndInWater) {
   EXPECT_EQ(lines[0]["env"], "ground");
   EXPECT_EQ(lines[1]["env"], "water");
   for (const auto& j : lines) {
-    for (const char* key : {"env", "fitness", "d_box", "d_robot", "diverged", "reason", "steps", "dt", "voxels", "wall_s"})
+    for (const char* key :
+         {"env", "fitness", "d_box", "d_robot", "diverged", "reason", "steps", "dt", "voxels", "wall_s"})
       EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_GT(j["fitness"].get<double>(), 0.0);
     EXPECT_FALSE(j["diverged"].get<bool>());
     EXPECT_EQ(j["voxels"].get<size_t>(), testing::seed_robot(3).cells.size());
   }
   // The same numbers as the library gives.
-  const EvaluationResult lib = evaluate(testing::seed_robot(3), physics::environment_preset("water"),
-                                        testing::short_config(0.02));
+  const EvaluationResult lib =
+      evaluate(testing::seed_robot(3), physics::environment_preset("water"), testing::short_config(0.02));
   EXPECT_EQ(lines[1]["fitness"].get<double>(), lib.fitness);
   EXPECT_EQ(lines[1]["steps"].get<long>(), lib.steps);
 }
@@ -57,8 +58,8 @@ TEST(EvaluateCommand, JsonOnGroundAndInWater) {
 TEST(EvaluateCommand, TextRecordAndScenario) {
   const RobotFile robot(testing::seed_robot(3));
   const std::string traj = robot.dir.file("traj.json");
-  const test::CommandResult r = run_evovox("evaluate " + robot.path + " --env water --duration 0.05 --record " +
-                                           traj + " --frame-rate 100 --scenario multi-target");
+  const test::CommandResult r = run_evovox("evaluate " + robot.path + " --env water --duration 0.05 --record " + traj +
+                                           " --frame-rate 100 --scenario multi-target");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "water: fitness ")) << r.output;
   EXPECT_TRUE(contains(r.output, "wrote " + traj)) << r.output;

@@ -84,10 +84,14 @@ TEST(CacheKey, ChangesWithEveryTaskAndEnvironmentSetting) {
       [](auto& c) { c.box_material.rgba[1] = 0.5f; },
       [](auto& c) { c.boxes[0].centre[0] = 16; },
       [](auto& c) { c.boxes[0].centre[1] = 1; },
-      [](auto& c) { c.boxes.push_back(BoxSpec{{-15, 0}}); },
+      [](auto& c) {
+        c.boxes.push_back(BoxSpec{{-15, 0}});
+      },
       [](auto& c) { c.targets[0].t_start = 0.5; },
       [](auto& c) { c.targets[0].box = -1; },
-      [](auto& c) { c.targets.push_back({5.0, -1}); },
+      [](auto& c) {
+        c.targets.push_back({5.0, -1});
+      },
       [](auto& c) { c.targets.clear(); },
       [](auto& c) { c.scored_box = 0; },
       [](auto& c) { c.dt_frac = 0.8; },

@@ -29,8 +29,7 @@ std::uint64_t hash_of_before(const std::string& name, const E& env, const TaskCo
     if (std::find(kKeysOfBefore.begin(), kKeysOfBefore.end(), k.name) != kKeysOfBefore.end()) old.push_back(k);
   }
   EXPECT_EQ(old.size(), kKeysOfBefore.size());
-  return key_text_hash(name + "\n" + KeyTable<E>(old).toml(env, false) +
-                       task_keys().toml(c, false));
+  return key_text_hash(name + "\n" + KeyTable<E>(old).toml(env, false) + task_keys().toml(c, false));
 }
 
 // `env` with `text` (TOML of environment keys) applied.
@@ -56,8 +55,10 @@ TEST(EnvironmentKeys, GroundAndWaterPresetsHashAsTheRecordsOfBefore) {
   E ground, water;
   ground.fluid_density = 1.2, ground.global_damping = 1.8e-5;
   water.fluid_density = 995.0, water.global_damping = 8.9e-4;
-  EXPECT_EQ(task_hash(physics::environment_preset("ground"), TaskConfig{}), hash_of_before("ground", ground, TaskConfig{}));
-  EXPECT_EQ(task_hash(physics::environment_preset("water"), TaskConfig{}), hash_of_before("water", water, TaskConfig{}));
+  EXPECT_EQ(task_hash(physics::environment_preset("ground"), TaskConfig{}),
+            hash_of_before("ground", ground, TaskConfig{}));
+  EXPECT_EQ(task_hash(physics::environment_preset("water"), TaskConfig{}),
+            hash_of_before("water", water, TaskConfig{}));
 }
 
 TEST(EnvironmentKeys, AnEnvironmentSectionOfBeforeReadsAsTheSamePhysics) {
@@ -83,8 +84,8 @@ TEST(EnvironmentKeys, EachNewKeySetAwayFromNeutralChangesTheCacheKey) {
 
 TEST(EnvironmentKeys, TheResolvedConfigWritesEveryNewKey) {
   const std::string text = environment_keys().toml(physics::environment_preset("ground"), false);
-  for (const char* key : {"\ngravity_acc = ", "\nfloor_slope = ", "\nfloor_slope_direction = ",
-                          "\nfriction_scale = ", "\ncurrent = ["}) {
+  for (const char* key :
+       {"\ngravity_acc = ", "\nfloor_slope = ", "\nfloor_slope_direction = ", "\nfriction_scale = ", "\ncurrent = ["}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
   // And reads back to the same environment.

@@ -35,9 +35,9 @@ TEST(Fitness, FormulaProperties) {
     const double f = fitness_value(d_box, d_robot);
     EXPECT_GT(f, 0.0);
     EXPECT_EQ(f > 1.0, d_box > d_robot) << d_box << " " << d_robot;
-    EXPECT_LE(f, 1.0 + d_box);                              // at best the robot is at the box
-    EXPECT_GT(fitness_value(d_box + 0.1, d_robot), f);      // pushing further is better
-    EXPECT_LT(fitness_value(d_box, d_robot + 0.1), f);      // ending further away is worse
+    EXPECT_LE(f, 1.0 + d_box);                          // at best the robot is at the box
+    EXPECT_GT(fitness_value(d_box + 0.1, d_robot), f);  // pushing further is better
+    EXPECT_LT(fitness_value(d_box, d_robot + 0.1), f);  // ending further away is worse
   }
   EXPECT_EQ(fitness_value(3.0, 3.0), 1.0);
   EXPECT_EQ(fitness_value(0.0, 0.0), 1.0);
@@ -68,8 +68,8 @@ TEST(Fitness, PassiveBodyDoesNotMove) {
 TEST(Evaluation, DivergedHasNoFitness) {
   TaskConfig config = testing::short_config(0.05);
   config.max_speed = 1e-9;  // anything that moves diverges
-  const EvaluationResult r = evaluate(testing::centre_cube(develop::kHardMuscle),
-                                      physics::environment_preset("ground"), config);
+  const EvaluationResult r =
+      evaluate(testing::centre_cube(develop::kHardMuscle), physics::environment_preset("ground"), config);
   EXPECT_TRUE(r.diverged);
   EXPECT_FALSE(r.reason.empty());
   EXPECT_NE(r.reason.find("step"), std::string::npos) << r.reason;
@@ -85,10 +85,11 @@ TEST(Evaluation, DivergedHasNoFitness) {
 }
 
 TEST(Evaluation, JsonHasTheDocumentedKeys) {
-  const EvaluationResult r = evaluate(testing::centre_cube(develop::kBone), physics::environment_preset("water"),
-                                      testing::short_config(0.01));
+  const EvaluationResult r =
+      evaluate(testing::centre_cube(develop::kBone), physics::environment_preset("water"), testing::short_config(0.01));
   const nlohmann::json j = nlohmann::json::parse(result_json(r));
-  for (const char* key : {"env", "fitness", "d_box", "d_robot", "diverged", "reason", "steps", "dt", "voxels", "wall_s"})
+  for (const char* key :
+       {"env", "fitness", "d_box", "d_robot", "diverged", "reason", "steps", "dt", "voxels", "wall_s"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["env"], "water");
   EXPECT_DOUBLE_EQ(j["fitness"].get<double>(), r.fitness);
@@ -101,8 +102,8 @@ TEST(Evaluation, NoBoxNoFitness) {
   TaskConfig config = testing::short_config(0.01);
   config.boxes.clear();
   config.targets.clear();
-  const EvaluationResult r = evaluate(testing::centre_cube(develop::kHardMuscle),
-                                      physics::environment_preset("ground"), config);
+  const EvaluationResult r =
+      evaluate(testing::centre_cube(develop::kHardMuscle), physics::environment_preset("ground"), config);
   EXPECT_FALSE(r.diverged);
   EXPECT_EQ(r.scored_box, -1);
   EXPECT_TRUE(std::isnan(r.fitness));

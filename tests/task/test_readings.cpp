@@ -127,8 +127,8 @@ TEST(Readings, AFrictionlessBoxSlidesFartherThanThePapersBox) {
 
 TEST(Readings, EveryReadingIsAKeyOfItsTable) {
   for (const char* key : {"fitness_unit"}) EXPECT_NE(task_keys().find(key), nullptr) << key;
-  for (const char* key : {"global_damper", "gravity", "floor", "friction", "fluid", "fluid_density",
-                          "drag_mode", "drag_coefficient", "global_damping"}) {
+  for (const char* key : {"global_damper", "gravity", "floor", "friction", "fluid", "fluid_density", "drag_mode",
+                          "drag_coefficient", "global_damping"}) {
     EXPECT_NE(environment_keys().find(key), nullptr) << key;
   }
 }

@@ -63,8 +63,8 @@ struct CubeScene {
   CubeScene() {
     TaskConfig config;
     config.boxes = {BoxSpec{{15.0, 1.0}}};
-    task = compile_task(build_scene(testing::centre_cube(develop::kHardMuscle),
-                                    physics::environment_preset("ground"), config));
+    task = compile_task(
+        build_scene(testing::centre_cube(develop::kHardMuscle), physics::environment_preset("ground"), config));
     state = physics::make_state(task.model);
     target = centre_of(task.model, state, task.box_voxels[0]);
   }
