@@ -58,22 +58,7 @@ TEST_P(Algorithms, AKilledRunResumesToTheSameFiles) {
   const test::CommandResult whole = test::run_evovox(args + "--out " + dir.file("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
   const fs::path cp = fs::path(dir.file("killed")) / "ground" / "run-000" / "checkpoint.json";
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string command =
-        std::string(EVOVOX_BINARY) + " " + args + "--out " + dir.file("killed") + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(cp) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(fs::exists(cp));
+  ASSERT_TRUE(test::run_evovox_until_then_kill(args + "--out " + dir.file("killed"), cp).reached);
   const test::CommandResult resumed = test::run_evovox(args + "--resume --out " + dir.file("killed"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   test::expect_same_results(dir.file("whole"), dir.file("killed"));

@@ -1,14 +1,17 @@
 // Running the evovox program from a test: exit code and combined output, in a scratch folder.
 #pragma once
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace evovox::test {
 
@@ -33,6 +36,32 @@ inline CommandResult run_command(const std::string& command_line) {
 
 inline CommandResult run_evovox(const std::string& args) {
   return run_command(std::string(EVOVOX_BINARY) + " " + args);
+}
+
+// What run_evovox_until_then_kill saw: whether `file` was there, and whether the kill ended the
+// program (false: it had finished before).
+struct Killed {
+  bool reached = false, killed = false;
+};
+
+// Starts `evovox ARGS` (its output dropped) and kills it with SIGKILL once `file` exists (a first
+// checkpoint, say) or after 60 s: a crash at an arbitrary moment of the work.
+inline Killed run_evovox_until_then_kill(const std::string& args, const std::filesystem::path& file) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return {};
+  if (pid == 0) {
+    const std::string command = std::string(EVOVOX_BINARY) + " " + args + " > /dev/null 2>&1";
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(file) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return {std::filesystem::exists(file), WIFSIGNALED(status)};
 }
 
 // A fresh folder for one test, removed when the test ends.
