@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
-# Compares the algorithms (and, once it lands, the encodings) at one small fixed scale on one
+# Compares the algorithms and the encodings at one small fixed scale on one
 # condition (docs/algorithms.md, "The comparison"): every pairing below is run as its own evovox
 # experiment in OUT/<pairing>/ (resumable: run the script again to continue), then the best
 # ground fitness per generation (mean over the runs) and MAP-Elites' coverage are printed, written as
 # OUT/best_fitness.dat and OUT/coverage.dat, and drawn in OUT/compare.png with gnuplot.
 #   scripts/compare_algorithms.sh [BUILD_DIR (build)] [OUT (compare)]
-# The scale: environment variables GENERATIONS (20), POPULATION (16), DURATION (2 s), RUNS (3: the
+# The scale: environment variables GENERATIONS (10), POPULATION (10), DURATION (2 s), RUNS (3: the
 # runs 0, 1, 2 of experiment seed SEED (1), the same initial populations for every pairing),
 # THREADS (all).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="$(cd "${1:-$root/build}" && pwd)/evovox"
 out="${2:-compare}"
-generations="${GENERATIONS:-20}" population="${POPULATION:-16}" duration="${DURATION:-2}"
+generations="${GENERATIONS:-10}" population="${POPULATION:-10}" duration="${DURATION:-2}"
 runs="${RUNS:-3}" seed="${SEED:-1}" threads="${THREADS:-0}"
 
 # One pairing a line: its name and the --set settings that make it. A new encoding or algorithm
@@ -21,6 +21,8 @@ pairings=(
   "developmental-afp         evolution.algorithm=afp"
   "developmental-nsga2       evolution.algorithm=nsga2"
   "developmental-map-elites  evolution.algorithm=map-elites"
+  "cppn-afp                  develop.encoding=cppn evolution.algorithm=afp"
+  "cppn-map-elites           develop.encoding=cppn evolution.algorithm=map-elites"
 )
 
 mkdir -p "$out"
