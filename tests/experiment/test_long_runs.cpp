@@ -67,12 +67,16 @@ TEST(LongRuns, StopAfterEndsEveryRunAtAGenerationBoundaryAndResumeGivesTheUninte
   const test::CommandResult whole = test::run_evovox(long_tiny(60) + " --out " + dir.file("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
-  const test::CommandResult stopped = test::run_evovox(long_tiny(60) + " --stop-after 1s --out " + dir.file("cut"));
+  // To generation 1, then resumed under a limit shorter than a generation: every run stops at its
+  // next boundary whatever the machine's speed.
+  ASSERT_EQ(test::run_evovox(long_tiny(1) + " --out " + dir.file("cut")).exit_code, 0);
+  const test::CommandResult stopped =
+      test::run_evovox(long_tiny(60) + " --resume --stop-after 0.001s --out " + dir.file("cut"));
   ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
-  EXPECT_TRUE(contains(stopped.output, "stopped by --stop-after 1s at a generation boundary")) << stopped.output;
+  EXPECT_TRUE(contains(stopped.output, "stopped by --stop-after 0.001s at a generation boundary")) << stopped.output;
   EXPECT_TRUE(contains(stopped.output, "best fitness so far")) << stopped.output;
   EXPECT_TRUE(contains(stopped.output, "continue with --resume")) << stopped.output;
-  // Each run that started is at a checkpoint short of the end, and holds no lock.
+  // Each run is at a checkpoint short of the end, and holds no lock.
   int checkpoints = 0;
   for (const char* condition : {"ground", "both"}) {
     const fs::path run = fs::path(dir.file("cut")) / condition / "run-000";
@@ -81,7 +85,7 @@ TEST(LongRuns, StopAfterEndsEveryRunAtAGenerationBoundaryAndResumeGivesTheUninte
     ++checkpoints;
     EXPECT_LT(read_checkpoint((run / "checkpoint.json").string()).generation, 60);
   }
-  EXPECT_GE(checkpoints, 1);
+  EXPECT_EQ(checkpoints, 2);
 
   const test::CommandResult rest = test::run_evovox(long_tiny(60) + " --resume --out " + dir.file("cut"));
   ASSERT_EQ(rest.exit_code, 0) << rest.output;
