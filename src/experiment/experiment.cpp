@@ -420,6 +420,10 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   for (std::size_t j = 0; j < outcomes.size(); ++j) {
     const RunOutcome& out = outcomes[j];
     if (!started[j] || out.stopped) ++summary.runs_incomplete;
+    if (!started[j]) {  // kept from starting by --stop-after: neither new nor resumed
+      finals.emplace_back();
+      continue;
+    }
     if (out.start == RunStart::Complete) ++summary.runs_complete;
     else if (out.start == RunStart::Resumed) ++summary.runs_resumed;
     else ++summary.runs_computed;

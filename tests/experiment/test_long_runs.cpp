@@ -56,6 +56,7 @@ TEST(LongRuns, ARunThatStopAfterKeptFromStartingIsLeftOutOfTheSummaryAndResumes)
   const test::CommandResult stopped = test::run_evovox(args + dir.file("cut") + " --stop-after 0.001s");
   ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
   EXPECT_TRUE(contains(stopped.output, "of 2 run(s) incomplete")) << stopped.output;
+  EXPECT_FALSE(contains(stopped.output, "(2 run(s) new")) << stopped.output;  // run 1 did not start
   EXPECT_FALSE(fs::exists(fs::path(dir.file("cut")) / "ground" / "run-001" / "checkpoint.json"));
   const test::CommandResult rest = test::run_evovox(args + dir.file("cut") + " --resume");
   ASSERT_EQ(rest.exit_code, 0) << rest.output;
