@@ -39,17 +39,8 @@ class Algorithms : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Algorithms, StopAfterAndResumeGiveTheUninterruptedFiles) {
   const test::TempDir dir;
-  const std::string args = algorithm_tiny(GetParam(), 30);
-  const test::CommandResult whole = test::run_evovox(args + "--out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  // To generation 1, then resumed under a limit shorter than a generation: it stops at generation
-  // 2's boundary whatever the machine's speed (exit status 6).
-  ASSERT_EQ(test::run_evovox(algorithm_tiny(GetParam(), 1) + "--out " + dir.file("cut")).exit_code, 0);
-  const test::CommandResult stopped = test::run_evovox(args + "--resume --stop-after 0.001s --out " + dir.file("cut"));
-  ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
-  const test::CommandResult rest = test::run_evovox(args + "--resume --out " + dir.file("cut"));
-  ASSERT_EQ(rest.exit_code, 0) << rest.output;
-  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+  test::run_whole_and_stopped_at_generation_1(algorithm_tiny(GetParam(), 30), algorithm_tiny(GetParam(), 1),
+                                              dir.file("whole"), dir.file("cut"));
 }
 
 TEST_P(Algorithms, AKilledRunResumesToTheSameFiles) {

@@ -42,20 +42,11 @@ TEST(CppnEvolution, TheProblemHasTheCppnsGenesAndUnits) {
 
 TEST(CppnEvolution, StopAfterAndResumeGiveTheUninterruptedFiles) {
   const test::TempDir dir;
-  const test::CommandResult whole = test::run_evovox(cppn_tiny(16) + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  // To generation 1, then resumed under a limit shorter than a generation: it stops at generation
-  // 2's boundary whatever the machine's speed (exit status 6).
-  ASSERT_EQ(test::run_evovox(cppn_tiny(1) + " --out " + dir.file("cut")).exit_code, 0);
-  const test::CommandResult stopped =
-      test::run_evovox(cppn_tiny(16) + " --resume --stop-after 0.001s --out " + dir.file("cut"));
-  ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
-  const fs::path run = fs::path(dir.file("cut")) / "ground" / "run-000";
-  ASSERT_TRUE(fs::exists(run / "checkpoint.json"));
-  EXPECT_LT(read_checkpoint((run / "checkpoint.json").string()).generation, 16);
-  const test::CommandResult rest = test::run_evovox(cppn_tiny(16) + " --resume --out " + dir.file("cut"));
-  ASSERT_EQ(rest.exit_code, 0) << rest.output;
-  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+  const fs::path checkpoint = fs::path(dir.file("cut")) / "ground" / "run-000" / "checkpoint.json";
+  test::run_whole_and_stopped_at_generation_1(cppn_tiny(16), cppn_tiny(1), dir.file("whole"), dir.file("cut"), [&] {
+    ASSERT_TRUE(fs::exists(checkpoint));
+    EXPECT_LT(read_checkpoint(checkpoint.string()).generation, 16);
+  });
 }
 
 TEST(CppnEvolution, BestRobotsArePaintedByTheirGenomesAndTheFolderReports) {

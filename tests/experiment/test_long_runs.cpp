@@ -65,32 +65,24 @@ TEST(LongRuns, ARunThatStopAfterKeptFromStartingIsLeftOutOfTheSummaryAndResumes)
 
 TEST(LongRuns, StopAfterEndsEveryRunAtAGenerationBoundaryAndResumeGivesTheUninterruptedFiles) {
   const test::TempDir dir;
-  const test::CommandResult whole = test::run_evovox(long_tiny(60) + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-
-  // To generation 1, then resumed under a limit shorter than a generation: every run stops at its
-  // next boundary whatever the machine's speed.
-  ASSERT_EQ(test::run_evovox(long_tiny(1) + " --out " + dir.file("cut")).exit_code, 0);
-  const test::CommandResult stopped =
-      test::run_evovox(long_tiny(60) + " --resume --stop-after 0.001s --out " + dir.file("cut"));
-  ASSERT_EQ(stopped.exit_code, 6) << stopped.output;
-  EXPECT_TRUE(contains(stopped.output, "stopped by --stop-after 0.001s at a generation boundary")) << stopped.output;
-  EXPECT_TRUE(contains(stopped.output, "best fitness so far")) << stopped.output;
-  EXPECT_TRUE(contains(stopped.output, "continue with --resume")) << stopped.output;
-  // Each run is at a checkpoint short of the end, and holds no lock.
-  int checkpoints = 0;
-  for (const char* condition : {"ground", "both"}) {
-    const fs::path run = fs::path(dir.file("cut")) / condition / "run-000";
-    EXPECT_FALSE(fs::exists(run / ".lock")) << run;
-    if (!fs::exists(run / "checkpoint.json")) continue;
-    ++checkpoints;
-    EXPECT_LT(read_checkpoint((run / "checkpoint.json").string()).generation, 60);
-  }
-  EXPECT_EQ(checkpoints, 2);
-
-  const test::CommandResult rest = test::run_evovox(long_tiny(60) + " --resume --out " + dir.file("cut"));
-  ASSERT_EQ(rest.exit_code, 0) << rest.output;
-  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+  // Each run is at a checkpoint short of the end after the stop, and holds no lock.
+  const auto each_run_at_a_checkpoint = [&] {
+    int checkpoints = 0;
+    for (const char* condition : {"ground", "both"}) {
+      const fs::path run = fs::path(dir.file("cut")) / condition / "run-000";
+      EXPECT_FALSE(fs::exists(run / ".lock")) << run;
+      if (!fs::exists(run / "checkpoint.json")) continue;
+      ++checkpoints;
+      EXPECT_LT(read_checkpoint((run / "checkpoint.json").string()).generation, 60);
+    }
+    EXPECT_EQ(checkpoints, 2);
+  };
+  const test::StoppedAndResumed r = test::run_whole_and_stopped_at_generation_1(
+      long_tiny(60), long_tiny(1), dir.file("whole"), dir.file("cut"), each_run_at_a_checkpoint);
+  EXPECT_TRUE(contains(r.stopped.output, "stopped by --stop-after 0.001s at a generation boundary"))
+      << r.stopped.output;
+  EXPECT_TRUE(contains(r.stopped.output, "best fitness so far")) << r.stopped.output;
+  EXPECT_TRUE(contains(r.stopped.output, "continue with --resume")) << r.stopped.output;
 }
 
 TEST(LongRuns, EverySegmentRecordsItsFirstGenerationMachineAndBuild) {

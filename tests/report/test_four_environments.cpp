@@ -32,20 +32,11 @@ std::string four_args() {
 
 TEST(FourEnvironments, AConditionOverFourRunsResumesToTheSameFilesAndReportsEachEnvironment) {
   const test::TempDir dir;
-  const test::CommandResult whole = test::run_evovox(four_args() + " --out " + dir.file("whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
-  // To generation 1, then resumed under a limit shorter than any generation: it stops at once, at
-  // generation 1's checkpoint (exit status 6); resumed again, it ends as the uninterrupted run.
-  const std::string to_1 = four_args() + " --set evolution.generations=1 --out " + dir.file("cut");
-  ASSERT_EQ(test::run_evovox(to_1).exit_code, 0);
-  const test::CommandResult cut =
-      test::run_evovox(four_args() + " --resume --stop-after 0.001s --out " + dir.file("cut"));
-  ASSERT_EQ(cut.exit_code, 6) << cut.output;
-  EXPECT_TRUE(contains(cut.output, "stopped by --stop-after")) << cut.output;
-  const test::CommandResult rest = test::run_evovox(four_args() + " --resume --out " + dir.file("cut"));
-  ASSERT_EQ(rest.exit_code, 0) << rest.output;
-  EXPECT_TRUE(contains(rest.output, "resuming after generation 1")) << rest.output;
-  test::expect_same_results(dir.file("whole"), dir.file("cut"));
+  // Stopped, then resumed, it ends as the uninterrupted run.
+  const test::StoppedAndResumed r = test::run_whole_and_stopped_at_generation_1(
+      four_args(), four_args() + " --set evolution.generations=1", dir.file("whole"), dir.file("cut"));
+  EXPECT_TRUE(contains(r.stopped.output, "stopped by --stop-after")) << r.stopped.output;
+  EXPECT_TRUE(contains(r.rest.output, "resuming after generation 1")) << r.rest.output;
 
   const fs::path run = fs::path(dir.file("whole")) / "all" / "run-000";
   const std::string gens = test::read_file(run / "generations.csv");

@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
+
+#include "run_command.h"
 
 namespace evovox::test {
 
@@ -42,6 +45,36 @@ inline void expect_same_results(const std::filesystem::path& a, const std::files
     ASSERT_TRUE(fb.count(name)) << name << " is in " << a << " but not in " << b;
     EXPECT_TRUE(text == fb.at(name)) << name << " differs between " << a << " and " << b;
   }
+}
+
+// What the interrupted copy of a run said: the pass stopped by --stop-after and the last resume.
+struct StoppedAndResumed {
+  CommandResult stopped, rest;
+};
+
+// Runs the evolve command line `args` (without --out) whole into `whole`; and into `cut` first
+// `to_generation_1` (the same experiment ended at generation 1), then `args` resumed under a limit
+// shorter than any generation, which stops at the next boundary whatever the machine's speed (exit
+// status 6), then `args` resumed to the end. `after_stop` checks the folder in between. Expects
+// each exit status and, when all are right, the files of `whole` in `cut`.
+inline StoppedAndResumed run_whole_and_stopped_at_generation_1(
+    const std::string& args, const std::string& to_generation_1, const std::filesystem::path& whole,
+    const std::filesystem::path& cut, const std::function<void()>& after_stop = [] {}) {
+  const std::string into_whole = " --out '" + whole.string() + "'", into_cut = " --out '" + cut.string() + "'";
+  const CommandResult w = run_evovox(args + into_whole);
+  EXPECT_EQ(w.exit_code, 0) << w.output;
+  const CommandResult first = run_evovox(to_generation_1 + into_cut);
+  EXPECT_EQ(first.exit_code, 0) << first.output;
+  StoppedAndResumed r;
+  r.stopped = run_evovox(args + " --resume --stop-after 0.001s" + into_cut);
+  EXPECT_EQ(r.stopped.exit_code, 6) << r.stopped.output;
+  after_stop();
+  r.rest = run_evovox(args + " --resume" + into_cut);
+  EXPECT_EQ(r.rest.exit_code, 0) << r.rest.output;
+  if (w.exit_code == 0 && first.exit_code == 0 && r.stopped.exit_code == 6 && r.rest.exit_code == 0) {
+    expect_same_results(whole, cut);
+  }
+  return r;
 }
 
 }  // namespace evovox::test
