@@ -67,6 +67,7 @@ std::string bracketed(const std::vector<std::string>& items) { return enclosed("
 
 std::string Bounds::text() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi && lo == hi && !lo_open && !hi_open) return "equal to " + format_double(lo);
   if (has_lo && has_hi) {
     return std::string("in ") + (lo_open ? "(" : "[") + format_double(lo) + ", " + format_double(hi) +
            (hi_open ? ")" : "]");

@@ -33,6 +33,20 @@ Key<R> as_robot_key(const Key<M>& k) {
   return r;
 }
 
+// A muscle's period is > 0; a passive material's is 0 (or anything >= 0) and only hashed.
+// `actuated` comes before it in the table, so a record read key by key knows which it is.
+Key<R> period_key() {
+  Key<R> k = num_key<R>(
+      "period", [](R& m) -> double& { return m.period; }, non_negative(),
+      "s, actuation period (the same for every muscle)");
+  k.range = ">= 0, > 0 for an actuated material";
+  k.set = [plain = k.set](R& m, const toml::node& n, const Site& site) {
+    plain(m, n, site);
+    if (m.actuated && !(m.period > 0)) fail_key(site, "a number > 0 for an actuated material", format_double(m.period));
+  };
+  return k;
+}
+
 std::vector<Key<R>> build_robot_material_keys() {
   std::vector<Key<R>> k;
   for (const Key<M>& key : material_keys().keys()) k.push_back(as_robot_key(key));
@@ -40,10 +54,7 @@ std::vector<Key<R>> build_robot_material_keys() {
       "actuated", [](R& m) -> bool& { return m.actuated; }, "a muscle: its temperature oscillates"));
   k.push_back(num_key<R>(
       "amplitude", [](R& m) -> double& { return m.amplitude; }, non_negative(), "degC, actuation amplitude"));
-  // > 0 as a config sets it (muscles only); a passive material's period is 0 and only hashed.
-  k.push_back(num_key<R>(
-      "period", [](R& m) -> double& { return m.period; }, positive(),
-      "s, actuation period (the same for every muscle)"));
+  k.push_back(period_key());
   return k;
 }
 

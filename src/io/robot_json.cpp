@@ -11,9 +11,12 @@
 
 #include "io/atomic_file.h"
 #include "base/error.h"
+#include "base/keys.h"
 #include "base/text.h"
+#include "io/json_keys.h"
 #include "io/json_text.h"
 #include "io/text_file.h"
+#include "develop/material_keys.h"
 
 namespace evovox::io {
 
@@ -23,21 +26,25 @@ using develop::RobotMaterial;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
+namespace {
+
+// A palette entry from the material table (develop/material_keys.h): what names and draws the
+// material first (name, rgba), then its physics in the table's order.
+ordered_json material_to_json(const RobotMaterial& m) {
+  ordered_json entry = ordered_json::object();
+  for (const bool appearance : {true, false}) {
+    for (const Key<RobotMaterial>& k : develop::robot_material_keys().keys()) {
+      if (develop::is_appearance_key(k.name) == appearance) entry[k.name] = json_of_toml_text(k.get(m));
+    }
+  }
+  return entry;
+}
+
+}  // namespace
+
 ordered_json robot_to_json(const Robot& robot) {
   ordered_json palette = ordered_json::array();
-  for (const RobotMaterial& m : robot.palette) {
-    palette.push_back({{"name", m.name},
-                       {"rgba", m.rgba},
-                       {"youngs_modulus", m.youngs_modulus},
-                       {"density", m.density},
-                       {"poisson_ratio", m.poisson_ratio},
-                       {"cte", m.cte},
-                       {"mu_static", m.mu_static},
-                       {"mu_kinetic", m.mu_kinetic},
-                       {"actuated", m.actuated},
-                       {"amplitude", m.amplitude},
-                       {"period", m.period}});
-  }
+  for (const RobotMaterial& m : robot.palette) palette.push_back(material_to_json(m));
   std::vector<RobotCell> cells = robot.cells;
   sort_cells(cells, robot.design_space);
   ordered_json cell_rows = ordered_json::array();
@@ -69,6 +76,7 @@ class Reader {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw InputError(source_ + ": " + where(key) + ": " + what);
   }
+  Site site(const std::string& key) const { return {source_, where(key)}; }
   std::string where(const std::string& key) const {
     if (path_.empty()) return key;
     if (key.empty()) return path_;
@@ -91,11 +99,6 @@ class Reader {
     if (!(d > 0)) fail(key, "expected a positive number, got " + format_double(d));
     return d;
   }
-  double non_negative(const json& object, const std::string& key) const {
-    const double d = number(object, key);
-    if (d < 0) fail(key, "expected a number >= 0, got " + format_double(d));
-    return d;
-  }
   int integer(const json& v, const std::string& key) const {
     if (!v.is_number_integer()) fail(key, "expected an integer, got " + json_excerpt(v));
     // nlohmann keeps 64 bits, and get<int> would wrap 4294967299 to 3.
@@ -103,11 +106,6 @@ class Reader {
                                              : v.get<std::int64_t>() >= INT_MIN && v.get<std::int64_t>() <= INT_MAX;
     if (!fits) fail(key, "expected an integer of at most 32 bits, got " + v.dump());
     return v.get<int>();
-  }
-  bool boolean(const json& object, const std::string& key) const {
-    const json& v = field(object, key);
-    if (!v.is_boolean()) fail(key, "expected true or false, got " + json_excerpt(v));
-    return v.get<bool>();
   }
   std::string string(const json& object, const std::string& key) const {
     const json& v = field(object, key);
@@ -125,32 +123,19 @@ class Reader {
   std::string path_;
 };
 
+// A palette entry read key by key through the material table, with its checks and messages
+// ("FILE: palette[2].density: expected a number > 0, got -1.0"). The colour may be left out.
 RobotMaterial material_from_json(const json& j, const Reader& r) {
   if (!j.is_object()) r.fail("", "expected an object");
   RobotMaterial m;
-  m.name = r.string(j, "name");
-  if (m.name.empty()) r.fail("name", "expected a non-empty name");
-  if (j.contains("rgba")) {
-    const json& rgba = r.array(j, "rgba");
-    if (rgba.size() != 4) r.fail("rgba", "expected 4 numbers in [0, 1]");
-    for (std::size_t i = 0; i < 4; ++i) {
-      if (!rgba[i].is_number() || rgba[i].get<double>() < 0 || rgba[i].get<double>() > 1) {
-        r.fail("rgba", "expected 4 numbers in [0, 1]");
-      }
-      m.rgba[i] = rgba[i].get<float>();
-    }
+  for (const Key<RobotMaterial>& k : develop::robot_material_keys().keys()) {
+    const auto it = j.find(k.name);
+    if (it == j.end() && k.name == "rgba") continue;
+    const json& v = r.field(j, k.name);
+    if (v.is_null() || v.is_object()) r.fail(k.name, "expected a " + k.type + ", got " + json_excerpt(v));
+    k.set(m, TomlOfJson(v).node(), r.site(k.name));
   }
-  m.youngs_modulus = r.positive(j, "youngs_modulus");
-  m.density = r.positive(j, "density");
-  m.poisson_ratio = r.number(j, "poisson_ratio");
-  if (m.poisson_ratio != 0.0) r.fail("poisson_ratio", "must be 0 (volume effects are not modelled)");
-  m.cte = r.number(j, "cte");
-  m.mu_static = r.non_negative(j, "mu_static");
-  m.mu_kinetic = r.non_negative(j, "mu_kinetic");
-  m.actuated = r.boolean(j, "actuated");
-  m.amplitude = r.non_negative(j, "amplitude");
-  m.period = r.non_negative(j, "period");
-  if (m.actuated && !(m.period > 0)) r.fail("period", "an actuated material needs a period > 0");
+  if (m.name.empty()) r.fail("name", "expected a non-empty name");
   return m;
 }
 

@@ -57,7 +57,7 @@ std::optional<T> parse_number(std::string_view s) {
 }
 
 // For messages: the value in quotes, shortened if long.
-std::string quoted(std::string_view s) {
+std::string in_quotes(std::string_view s) {
   constexpr std::size_t kMax = 40;
   std::string out = "'" + std::string(s.substr(0, kMax));
   if (s.size() > kMax) out += "...";
@@ -160,7 +160,7 @@ class Reader {
   double number_at(pugi::xml_node node, Range range = Range::Any) const {
     const std::string text = element_text(node);
     const auto value = parse_number<double>(text);
-    if (!value) fail(node, "expected a number, got " + quoted(trim(text)));
+    if (!value) fail(node, "expected a number, got " + in_quotes(trim(text)));
     if (range == Range::Positive && !(*value > 0)) fail(node, "must be > 0, got " + std::string(trim(text)));
     if (range == Range::NonNegative && !(*value >= 0)) fail(node, "must be >= 0, got " + std::string(trim(text)));
     return *value;
@@ -168,13 +168,13 @@ class Reader {
   float float_at(pugi::xml_node node) const {
     const std::string text = element_text(node);
     const auto value = parse_number<float>(text);
-    if (!value) fail(node, "expected a number, got " + quoted(trim(text)));
+    if (!value) fail(node, "expected a number, got " + in_quotes(trim(text)));
     return *value;
   }
   long long integer_at(pugi::xml_node node) const {
     const std::string text = element_text(node);
     const auto value = parse_number<long long>(text);
-    if (!value) fail(node, "expected an integer, got " + quoted(trim(text)));
+    if (!value) fail(node, "expected an integer, got " + in_quotes(trim(text)));
     return *value;
   }
   // VoxCAD writes 0/1; "true"/"false" are accepted too. Any non-zero number is true.
@@ -184,7 +184,7 @@ class Reader {
     if (word == "true") return true;
     if (word == "false") return false;
     const auto value = parse_number<double>(word);
-    if (!value) fail(node, "expected 0 or 1, got " + quoted(word));
+    if (!value) fail(node, "expected 0 or 1, got " + in_quotes(word));
     return *value != 0;
   }
 
@@ -269,7 +269,7 @@ void apply_replacement(Reader& reader, pugi::xml_document& vxa, pugi::xml_node s
   const std::string path = source.attribute("replace").value();
   const std::vector<std::string> parts = split_replace_path(path);
   const auto bad = [&](const std::string& why) {
-    throw InputError(vxd_name + ": " + element_path(source) + ": replace=" + quoted(path) + ": " + why);
+    throw InputError(vxd_name + ": " + element_path(source) + ": replace=" + in_quotes(path) + ": " + why);
   };
   if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); }))
     bad("empty path component");
@@ -419,7 +419,7 @@ physics::DragMode read_drag_mode(Reader& reader, pugi::xml_node node) {
   const std::vector<std::string> names = physics::kDragModeNames.list();
   for (std::size_t i = 0; i < names.size(); ++i)  // a name, or its number
     if (word == names[i] || word == std::to_string(i)) return static_cast<physics::DragMode>(i);
-  reader.fail(node, "expected two-sided or one-sided (or 0 or 1), got " + quoted(word));
+  reader.fail(node, "expected two-sided or one-sided (or 0 or 1), got " + in_quotes(word));
 }
 
 void read_fluid_fields(Reader& reader, pugi::xml_node node, double default_density, physics::Fluid& fluid) {
@@ -525,7 +525,7 @@ Compression read_compression(Reader& reader, pugi::xml_node structure) {
   if (value == "ASCII_READABLE") return Compression::Ascii;
   if (value == "BASE64") return Compression::Base64;
   if (value == "ZLIB") return Compression::Zlib;
-  reader.fail(structure, "Compression=" + quoted(value) + " is not supported (ASCII_READABLE, BASE64 or ZLIB)");
+  reader.fail(structure, "Compression=" + in_quotes(value) + " is not supported (ASCII_READABLE, BASE64 or ZLIB)");
 }
 
 int read_dimension(Reader& reader, pugi::xml_node structure, const char* name) {
@@ -573,7 +573,8 @@ std::vector<int> decode_layer(Reader& reader, pugi::xml_node layer, Compression 
     for (std::size_t i = 0; i < chars.size(); ++i) {
       const int value = static_cast<unsigned char>(chars[i]) - '0';
       if (value < 0)
-        reader.fail(layer, "invalid character " + quoted(chars.substr(i, 1)) + " at position " + std::to_string(i + 1));
+        reader.fail(layer,
+                    "invalid character " + in_quotes(chars.substr(i, 1)) + " at position " + std::to_string(i + 1));
       values.push_back(value);
     }
     return values;
@@ -604,7 +605,7 @@ std::vector<double> parse_number_list(Reader& reader, pugi::xml_node layer) {
     const bool last = comma == std::string_view::npos;
     if (item.empty() && last && field > 1) break;  // trailing comma
     const auto value = parse_number<double>(item);
-    if (!value) reader.fail(layer, "value " + std::to_string(field) + ": expected a number, got " + quoted(item));
+    if (!value) reader.fail(layer, "value " + std::to_string(field) + ": expected a number, got " + in_quotes(item));
     values.push_back(*value);
     if (last) break;
     rest.remove_prefix(comma + 1);
@@ -848,7 +849,7 @@ void warn_unrecognised(Reader& reader, pugi::xml_node node, const std::string& p
     if (feature.path != path) continue;
     const std::string value = element_text(node);
     if (!is_neutral(value, feature.neutral))
-      reader.warn(node, "not modelled, ignored (value " + quoted(trim(value)) + "; only " +
+      reader.warn(node, "not modelled, ignored (value " + in_quotes(trim(value)) + "; only " +
                             std::string(feature.neutral) + " has no effect)");
     return;
   }

@@ -156,10 +156,19 @@ TEST(RobotJson, ErrorsNameTheKeyAndWhatWasExpected) {
   expect_message(with([](json& j) { j["cells"].push_back({5, 5, 5, 1}); }), "listed twice");
   expect_message(with([](json& j) { j["cells"][0][3] = 4; }), "not a palette index");
   expect_message(with([](json& j) { j["cells"][0] = {5, 5}; }), "[x, y, z, material]");
-  expect_message(with([](json& j) { j["palette"][1]["poisson_ratio"] = 0.3; }), "palette[1].poisson_ratio: must be 0");
+  expect_message(with([](json& j) { j["palette"][1]["poisson_ratio"] = 0.3; }),
+                 "palette[1].poisson_ratio: expected a number equal to 0, got 0.3");
   expect_message(with([](json& j) { j["palette"][2].erase("density"); }), "palette[2].density: missing");
   expect_message(with([](json& j) { j["palette"][2]["name"] = "hard muscle"; }), "earlier material");
-  expect_message(with([](json& j) { j["palette"][0]["period"] = 0; }), "period > 0");
+  // A palette entry is read through the material table, with a config's messages.
+  expect_message(with([](json& j) { j["palette"][0]["period"] = 0; }),
+                 "palette[0].period: expected a number > 0 for an actuated material, got 0");
+  expect_message(with([](json& j) { j["palette"][2]["density"] = -1; }),
+                 "palette[2].density: expected a number > 0, got -1");
+  expect_message(with([](json& j) { j["palette"][3]["rgba"] = {0, 0, 2, 1}; }), "palette[3].rgba: expected");
+  expect_message(with([](json& j) { j["palette"][3]["actuated"] = 1; }), "palette[3].actuated: expected");
+  expect_message(with([](json& j) { j["palette"][1]["cte"] = nullptr; }),
+                 "palette[1].cte: expected a number, got null");
   expect_message(with([](json& j) { j["genome"] = {0.5, "x"}; }), "genome: expected numbers");
 }
 

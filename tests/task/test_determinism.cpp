@@ -192,7 +192,7 @@ TEST(CacheKey, EveryPhysicalFieldOfTheMaterialTableChangesTheRobotHash) {
     for (std::size_t i = 0; i < robot.palette.size(); ++i) {
       const std::string text = other_accepted_value(key, robot.palette[i]);
       if (text.empty()) {
-        EXPECT_EQ(key.range, "in [0, 0]") << key.name << ": only a key fixed to one value cannot change";
+        EXPECT_EQ(key.range, "equal to 0") << key.name << ": only a key fixed to one value cannot change";
         continue;
       }
       develop::Robot other = robot;
