@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include <toml++/toml.h>
 
@@ -9,6 +10,7 @@
 #include "base/keys.h"
 #include "experiment/condition.h"
 #include "experiment/config.h"
+#include "physics/environment.h"
 
 namespace evovox::report {
 
@@ -36,6 +38,22 @@ std::string condition_list(const experiment::ExperimentConfig& config) {
   return out;
 }
 
+bool is_preset(const std::string& env) {
+  for (const physics::Environment& e : physics::environment_presets())
+    if (e.name == env) return true;
+  return false;
+}
+
+// The paper's settings over the environments `config` writes: a preset as evovox defines it, and an
+// environment the config defines as itself (listed once as new, not key by key).
+experiment::ExperimentConfig reference_for(const experiment::ExperimentConfig& config) {
+  experiment::ExperimentConfig reference;
+  reference.conditions = config.conditions;
+  for (const physics::Environment& e : config.environments)
+    if (!is_preset(e.name)) reference.environments.push_back(e);
+  return reference;
+}
+
 }  // namespace
 
 Settings read_settings(const Results& results) {
@@ -50,13 +68,24 @@ Settings read_settings(const Results& results) {
   }
   s.known = true;
   s.conditions = condition_list(config);
-  const std::map<std::string, std::string> ours = key_values(config),
-                                           paper = key_values(experiment::ExperimentConfig());
-  for (const experiment::KeyInfo& k : experiment::config_keys()) {
-    const auto a = ours.find(k.key), b = paper.find(k.key);
-    const std::string value = a == ours.end() ? "" : a->second, fallback = b == paper.end() ? "" : b->second;
-    if (value != fallback) s.differ.push_back({k.key, value, fallback});
+  const experiment::ExperimentConfig reference = reference_for(config);
+  const std::map<std::string, std::string> ours = key_values(config);
+  std::map<std::string, std::string> paper = key_values(reference);
+  // The reference borrows the conditions only to write the same environments; they are the paper's.
+  paper["experiment.conditions"] = key_values(experiment::ExperimentConfig()).at("experiment.conditions");
+  for (const std::string& env : experiment::written_environments(config)) {
+    if (!is_preset(env)) s.differ.push_back({"environment." + env, "defined by this config", "no such environment"});
   }
+  // The default table's keys in its order, then the others (the environments beyond ground and
+  // water) in the resolved file's sorted order.
+  std::set<std::string> listed;
+  const auto compare = [&](const std::string& key) {
+    if (!listed.insert(key).second) return;
+    const std::string value = ours.count(key) ? ours.at(key) : "", fallback = paper.count(key) ? paper.at(key) : "";
+    if (value != fallback) s.differ.push_back({key, value, fallback});
+  };
+  for (const experiment::KeyInfo& k : experiment::config_keys()) compare(k.key);
+  for (const auto& [key, value] : ours) compare(key);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "report/claims.h"
@@ -258,6 +259,32 @@ TEST(Settings, ListsEveryKeyOfTheConfigThatIsNotThePapers) {
   EXPECT_FALSE(read_settings(read_results((dir / "ground" / "..").string())).differ.empty());
   std::filesystem::remove(dir / "config.toml");
   EXPECT_FALSE(read_settings(read_results(dir.string())).known);
+}
+
+// A preset beyond ground and water is compared with the preset, key by key; an environment the
+// config defines is one row, not one per key.
+TEST(Settings, ListPresetEditsAndNewEnvironmentsBeyondGroundAndWater) {
+  test::TempDir tmp;
+  const std::filesystem::path dir = tmp.file("results");
+  test::write_results(paper_like(1, 2), dir);
+  std::ofstream(dir / "config.toml") << "[experiment]\nconditions = [\"ground\", \"ice\", \"river\", \"murky\"]\n"
+                                        "[environment.ice]\nfriction_scale = 0.2\n"
+                                        "[environment.murky]\nextends = \"water\"\nfluid_density = 1100.0\n";
+  const Settings s = read_settings(read_results(dir.string()));
+  ASSERT_TRUE(s.known);
+  std::map<std::string, SettingDiff> by_key;
+  for (const SettingDiff& d : s.differ) by_key[d.key] = d;
+  ASSERT_TRUE(by_key.count("experiment.conditions"));
+  ASSERT_TRUE(by_key.count("environment.ice.friction_scale"));
+  EXPECT_EQ(by_key["environment.ice.friction_scale"].value, "0.2");
+  EXPECT_NE(by_key["environment.ice.friction_scale"].paper, "0.2");
+  ASSERT_TRUE(by_key.count("environment.murky"));
+  EXPECT_EQ(by_key["environment.murky"].value, "defined by this config");
+  for (const SettingDiff& d : s.differ) {
+    EXPECT_NE(d.key.rfind("environment.river.", 0), 0u) << d.key << ": the river preset is unedited";
+    EXPECT_NE(d.key.rfind("environment.murky.", 0), 0u) << d.key << ": a new environment is one row";
+  }
+  EXPECT_EQ(s.differ.size(), 3u);
 }
 
 }  // namespace
