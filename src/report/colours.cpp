@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 #include "physics/environment.h"
@@ -40,10 +41,14 @@ std::string name_colour(const std::string& name, const std::vector<std::string>&
   return kSpare[k % kSpare.size()];
 }
 
-bool drawn_as_water(const std::string& env) {
+// kg/m^3: denser than this is a liquid (water 995), lighter a gas (air 1.2).
+constexpr double kLiquidDensity = 100.0;
+
+bool drawn_as_water(const std::string& env, double fluid_density) {
+  if (!std::isnan(fluid_density)) return fluid_density > kLiquidDensity;
   const std::vector<physics::Environment>& presets = physics::environment_presets();
   return std::any_of(presets.begin(), presets.end(), [&env](const physics::Environment& e) {
-    return e.name == env && e.fluid && e.fluid_density > 100.0;  // a liquid, not air
+    return e.name == env && e.fluid && e.fluid_density > kLiquidDensity;
   });
 }
 

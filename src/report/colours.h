@@ -11,7 +11,8 @@ namespace evovox::report {
 // order (after the spares, they repeat; the series' line styles still tell them apart).
 std::string name_colour(const std::string& name, const std::vector<std::string>& names);
 
-// Whether an environment is drawn as water (a bluish floor and sky): a preset with a liquid medium.
-bool drawn_as_water(const std::string& env);
+// Whether an environment is drawn as water (a bluish floor and sky): a liquid medium, of
+// `fluid_density` kg/m^3 as the recording says, or (NaN: an older recording) a preset's.
+bool drawn_as_water(const std::string& env, double fluid_density);
 
 }  // namespace evovox::report

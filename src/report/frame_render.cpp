@@ -90,7 +90,7 @@ void draw_floor(cairo_t* cr, const TrajectoryFile& t, const FrameCamera& cam, in
              i1 = std::lround(std::ceil((cam.look_at[0] + reach) / tile));
   const long j0 = std::lround(std::floor((cam.look_at[1] - reach) / tile)),
              j1 = std::lround(std::ceil((cam.look_at[1] + reach) / tile));
-  const bool water = drawn_as_water(t.env);
+  const bool water = drawn_as_water(t.env, t.fluid_density);
   const Rgb light = water ? Rgb{0.74, 0.84, 0.90} : Rgb{0.86, 0.86, 0.84};
   const Rgb dark = water ? Rgb{0.66, 0.78, 0.86} : Rgb{0.76, 0.76, 0.74};
   // Tiles are aligned with the voxel grid (x = (i - 1/2) s): the robot's cells start on tile edges.
@@ -221,7 +221,7 @@ void draw_frame(cairo_t* cr, const TrajectoryFile& t, int frame, const FrameCame
   if (frame < 0 || frame >= static_cast<int>(t.frames.size()))
     throw std::out_of_range(t.source + ": no frame " + std::to_string(frame));
   const TrajectoryFrame& f = t.frames[static_cast<std::size_t>(frame)];
-  const Rgb sky = drawn_as_water(t.env) ? Rgb{0.84, 0.91, 0.96} : Rgb{0.97, 0.97, 0.97};
+  const Rgb sky = drawn_as_water(t.env, t.fluid_density) ? Rgb{0.84, 0.91, 0.96} : Rgb{0.97, 0.97, 0.97};
   cairo_set_source_rgb(cr, sky.r, sky.g, sky.b);
   cairo_paint(cr);
   draw_floor(cr, t, cam, width, height);

@@ -60,6 +60,7 @@ TrajectoryFile parse_trajectory(const std::string& json, const std::string& sour
   t.source = source;
   try {
     t.env = j.value("env", std::string("?"));
+    if (j.contains("fluid_density")) t.fluid_density = number(j["fluid_density"]);
     t.voxel_size = j.value("voxel_size", 0.01);
     t.duration = j.value("duration", 0.0);
     for (const auto& m : j["palette"]) {

@@ -2,6 +2,7 @@
 // numbers: what the frame renderer, the videos and the top-view path figures need.
 #pragma once
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct TrajectoryTarget {
 struct TrajectoryFile {
   std::string source;  // the file, for messages
   std::string env;
+  // kg/m^3 of the medium (0: none); NaN in a file written before the field was (then the name tells).
+  double fluid_density = std::numeric_limits<double>::quiet_NaN();
   double voxel_size = 0.01;
   double duration = 0.0;
   std::vector<TrajectoryMaterial> palette;

@@ -35,6 +35,9 @@ std::string header_json(const TaskSimulation& sim, const TaskScene& scene, const
   j["format"] = "evovox-trajectory";
   j["version"] = 1;
   j["env"] = env_name;
+  // The medium, so that a render draws a liquid as one whatever the environment is called.
+  const physics::Fluid& fluid = scene.def.settings.fluid;
+  j["fluid_density"] = fluid.enabled ? fluid.density : 0.0;
   j["voxel_size"] = m.s;
   j["dt"] = m.dt;
   j["frame_rate"] = frame_rate;

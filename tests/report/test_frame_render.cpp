@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "report/colours.h"
 #include "report/frame_render.h"
 #include "report/trajectory_file.h"
 #include "report_test_util.h"
@@ -101,6 +102,40 @@ TEST(FrameRender, TheOrientationTurnsTheCube) {
   EXPECT_TRUE(test::near(pixel_at(px, cam, 0, -0.62 * kS, top), 0, 0, 255));
   EXPECT_FALSE(test::near(pixel_at(px, cam, 0.45 * kS, 0.45 * kS, top), 0, 0, 255, 60));
   EXPECT_FALSE(test::near(pixel_at(px, cam, -0.45 * kS, -0.45 * kS, top), 0, 0, 255, 60));
+}
+
+// The floor's colour at a pixel of bare floor, as (r, g, b).
+std::array<int, 3> floor_colour(const TrajectoryFile& t) {
+  const FrameCamera cam = top_down();
+  const std::string rgb = frame_rgb(t, 0, cam, 200, 200, "");
+  double u = 0, v = 0, d = 0;
+  const double p[3] = {0.03, 0.03, -0.5 * kS};  // away from the voxel at the origin
+  cam.project(p, 200, 200, u, v, d);
+  const std::size_t i = 3 * (static_cast<std::size_t>(v) * 200 + static_cast<std::size_t>(u));
+  return {static_cast<unsigned char>(rgb[i]), static_cast<unsigned char>(rgb[i + 1]),
+          static_cast<unsigned char>(rgb[i + 2])};
+}
+
+// A liquid is drawn as water (a bluish floor) by the medium the recording names, whatever the
+// environment is called; an older recording without it falls back to the presets' names.
+TEST(FrameRender, ALiquidIsDrawnAsWaterByItsDensityNotItsName) {
+  TrajectoryFile murky = posed({{0, {0, 0, 0}}}, {1, 0, 0, 0});
+  murky.env = "murky";
+  murky.fluid_density = 1100.0;
+  const std::array<int, 3> liquid = floor_colour(murky);
+  EXPECT_GT(liquid[2], liquid[0] + 20) << "bluish";
+  TrajectoryFile foggy = murky;
+  foggy.fluid_density = 1.2;
+  const std::array<int, 3> gas = floor_colour(foggy);
+  EXPECT_LT(std::abs(gas[2] - gas[0]), 10) << "grey";
+  TrajectoryFile old_water = murky;  // no fluid_density: the name decides
+  old_water.env = "water";
+  old_water.fluid_density = std::nan("");
+  EXPECT_EQ(floor_colour(old_water), liquid);
+  old_water.env = "murky";
+  EXPECT_EQ(floor_colour(old_water), gas);
+  EXPECT_TRUE(drawn_as_water("ground", 995.0));
+  EXPECT_FALSE(drawn_as_water("water", 0.0));
 }
 
 TEST(FrameRender, TheDefaultCameraShowsRobotBoxAndFloorAndTheText) {

@@ -68,6 +68,7 @@ TEST(EvaluateCommand, TextRecordAndScenario) {
   EXPECT_EQ(j["boxes"].size(), 5u);
   EXPECT_EQ(j["frames"].size(), 6u);  // 0, 0.01, ..., 0.04 and the end
   EXPECT_EQ(j["result"]["env"], "water");
+  EXPECT_EQ(j["fluid_density"], 995.0);  // the medium, for renders (docs/task.md)
 }
 
 TEST(EvaluateCommand, ClearErrors) {
