@@ -16,7 +16,8 @@ std::string toml_text(const nlohmann::json& value) {
     case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
     case json::value_t::number_integer: return std::to_string(value.get<std::int64_t>());
     case json::value_t::number_unsigned:
-      if (value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX)) return std::to_string(value.get<std::uint64_t>());
+      if (value.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT64_MAX))
+        return std::to_string(value.get<std::uint64_t>());
       return toml_double(value.get<double>());  // beyond a TOML integer: the number, for the key to judge
     case json::value_t::number_float: return toml_double(value.get<double>());
     case json::value_t::string: return toml_string(value.get<std::string>());
