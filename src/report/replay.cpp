@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -35,6 +39,30 @@ std::string script_safe_json(const std::string& json) {
   return out;
 }
 
+// "#rrggbb" of a recorded colour.
+std::string hex_colour(const std::array<double, 4>& rgba) {
+  char buf[8];
+  const auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(rgba[0]), byte(rgba[1]), byte(rgba[2]));
+  return buf;
+}
+
+// Each material the replays draw, once, by name in the order first met: a swatch of its recorded
+// colour and its name (a box material as "box"), so a config's own colours are told right.
+std::string colour_legend(const std::vector<Replay>& replays) {
+  std::vector<std::string> seen;
+  std::string out;
+  for (const Replay& r : replays)
+    for (const TrajectoryMaterial& m : r.palette) {
+      const std::string name = m.box ? "box" : m.name;
+      if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+      seen.push_back(name);
+      out += std::string(out.empty() ? "" : ", ") + "<span class=\"swatch\" style=\"background:" + hex_colour(m.rgba) +
+             "\">&nbsp;&nbsp;&nbsp;</span> " + html_escape(name);
+    }
+  return out;
+}
+
 }  // namespace
 
 Replay read_replay(const std::string& path) {
@@ -44,6 +72,7 @@ Replay read_replay(const std::string& path) {
   const TrajectoryFile checked = parse_trajectory(r.json, path);  // one reader checks every field
   r.env = checked.env;
   r.frames = static_cast<int>(checked.frames.size());
+  r.palette = checked.palette;
   return r;
 }
 
@@ -77,9 +106,8 @@ std::string replay_section(const std::vector<Replay>& replays, const std::string
        "<span id=\"replay-label\"></span><br>\n"
        "<canvas id=\"replay-canvas\" width=\"960\" height=\"540\" style=\"border:1px solid "
        "#ccc;cursor:grab\"></canvas>\n"
-       "<p>Drag to orbit, scroll to zoom. Colours: hard muscle red, soft muscle orange, bone blue, fat cyan, box "
-       "yellow.</p>\n"
-       "</div>\n";
+       "<p>Drag to orbit, scroll to zoom. Colours: "
+    << colour_legend(replays) << ".</p>\n</div>\n";
   for (std::size_t i = 0; i < replays.size(); ++i)
     h << "<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-" << i << "\">"
       << script_safe_json(replays[i].json) << "</script>\n";

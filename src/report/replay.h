@@ -5,13 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "report/trajectory_file.h"
+
 namespace evovox::report {
 
 struct Replay {
   std::string name;  // the file name, for the menu
   std::string env;
   int frames = 0;
-  std::string json;  // the trajectory, as read
+  std::vector<TrajectoryMaterial> palette;  // the recorded colours, for the legend
+  std::string json;                         // the trajectory, as read
 };
 
 // Reads and checks a trajectory file (format, version, voxels, frames); InputError naming it.

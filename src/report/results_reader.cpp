@@ -99,7 +99,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
 
   struct EnvCols {
     int best, mean;
-    std::array<int, 5> counts;
+    std::array<int, std::tuple_size_v<Counts>> counts;
   };
   static const std::vector<std::string> kTraits = develop::body_traits();
   std::vector<EnvCols> env_cols;
@@ -107,7 +107,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
     EnvCols c{};
     c.best = need("best_" + e);
     c.mean = need("mean_" + e);
-    for (int t = 0; t < 5; ++t) c.counts[t] = need("best_" + e + "_" + kTraits[t]);
+    for (std::size_t t = 0; t < c.counts.size(); ++t) c.counts[t] = need("best_" + e + "_" + kTraits[t]);
     env_cols.push_back(c);
   }
 
@@ -132,7 +132,7 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
       EnvGeneration eg;
       eg.best = number(cells[env_cols[e].best], file, line_no, header[env_cols[e].best]);
       eg.mean = number(cells[env_cols[e].mean], file, line_no, header[env_cols[e].mean]);
-      for (int t = 0; t < 5; ++t)
+      for (std::size_t t = 0; t < eg.counts.size(); ++t)
         eg.counts[t] = number(cells[env_cols[e].counts[t]], file, line_no, header[env_cols[e].counts[t]]);
       row.env.push_back(eg);
     }

@@ -5,12 +5,22 @@
 #include <string>
 #include <vector>
 
+#include "develop/materials.h"
+
 namespace evovox::report {
 
-// Voxel counts of a robot, in the order of the CSV columns: total, hard muscle, soft muscle, bone, fat.
-using Counts = std::array<double, 5>;
-inline double muscle(const Counts& c) { return c[1] + c[2]; }
-inline double passive(const Counts& c) { return c[3] + c[4]; }
+// Voxel counts of a robot, in the order of the CSV columns (develop::body_traits()): the total, then
+// each material of the palette (develop/materials.h).
+using Counts = std::array<double, 1 + develop::kMaterialCount>;
+// The voxels of the materials that are (or are not) muscles.
+inline double voxels_where(const Counts& c, bool muscles) {
+  double sum = 0.0;
+  for (int m = 0; m < develop::kMaterialCount; ++m)
+    if (develop::is_muscle(m) == muscles) sum += c[1 + static_cast<std::size_t>(m)];
+  return sum;
+}
+inline double muscle(const Counts& c) { return voxels_where(c, true); }
+inline double passive(const Counts& c) { return voxels_where(c, false); }
 
 // One environment's columns of one generations.csv row; NaN where the field is empty.
 struct EnvGeneration {

@@ -386,6 +386,10 @@ TEST(Report, EmbedsA3DReplayWithThreeJsInlined) {
   const std::string html = test::read_file(dir.report("report.html"));
   EXPECT_NE(html.find("<canvas id=\"replay-canvas\""), std::string::npos);
   EXPECT_NE(html.find("trajectory.json (ground, 4 frames)"), std::string::npos);
+  // The legend is the recording's palette: each material's recorded colour beside its name.
+  EXPECT_NE(html.find("background:#ff0000\">&nbsp;&nbsp;&nbsp;</span> hard muscle"), std::string::npos);
+  EXPECT_NE(html.find("background:#ff8000\">&nbsp;&nbsp;&nbsp;</span> soft muscle"), std::string::npos);
+  EXPECT_NE(html.find("background:#ffd900\">&nbsp;&nbsp;&nbsp;</span> box"), std::string::npos);
   EXPECT_NE(html.find("<script type=\"application/json\" class=\"replay-data\" id=\"replay-data-0\">"
                       "{\"format\":\"evovox-trajectory\""),
             std::string::npos);
