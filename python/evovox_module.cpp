@@ -36,6 +36,7 @@ PYBIND11_MODULE(evovox, m) {
   bind_robot(m);
   bind_evaluate(m);
   bind_experiment(m);
+  bind_statistics(m);
   m.attr("__version__") = EVOVOX_VERSION;
 }
 // clang-format on

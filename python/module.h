@@ -38,6 +38,7 @@ void bind_scene(py::module_& m);       // Scene, read_vxa, Simulation (bind_scen
 void bind_robot(py::module_& m);       // Genome, Cppn, random_genome, develop, Robot (bind_robot.cpp)
 void bind_evaluate(py::module_& m);    // Result, evaluate, evaluate_many (bind_evaluate.cpp)
 void bind_experiment(py::module_& m);  // evolve, report (bind_experiment.cpp)
+void bind_statistics(py::module_& m);  // mean_interval, mann_whitney (bind_statistics.cpp)
 
 // Runs work() in the library, the GIL released, on a thread of its own, while the calling thread
 // takes the GIL every 50 ms to run Python's signal handlers (PyErr_CheckSignals): Ctrl-C raises
