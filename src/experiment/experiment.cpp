@@ -345,6 +345,9 @@ ExperimentSummary run_experiment(const ExperimentConfig& config, const Experimen
   }
 
   lock_runs(run_dirs, true, locks);
+  for (Planned& p : plan)
+    for (const io::FolderLock& lock : locks)
+      if (lock.folder() == p.spec.dir) p.spec.lock = &lock;
   // Jobs of a job array (--run-index) write DIR/config.toml at the same time: each through a
   // temporary file of its own (io/atomic_file.h), renamed over the (identical) file.
   io::write_file_atomic((fs::path(options.out) / "config.toml").string(), resolved, io::Links::Refuse);

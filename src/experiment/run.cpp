@@ -204,6 +204,7 @@ class Run {
     return {{{kGenerationsCsv, &generations_}, {kIndividualsCsv, &individuals_}, {kPopulationCsv, &population_}}};
   }
   void write_checkpoint_now();
+  void check_still_ours(int g) const;
   void record_segment(int first) const;
 
   const RunSpec& spec_;
@@ -350,6 +351,14 @@ void Run::write_rows(int g, const std::vector<evolve::Individual>& candidates, c
   report.front = static_cast<int>(front.size());
 }
 
+// A folder deleted, moved or replaced under a run is no longer its own: writing on would recreate
+// it (best/<env>/ is made as needed) beside, or mixed with, another process's run of the same name.
+void Run::check_still_ours(int g) const {
+  if (!spec_.lock || spec_.lock->held()) return;
+  throw OutputError(spec_.dir + ": the run's lock (.lock) is gone: the folder was deleted, moved or replaced while " +
+                    "the run ran; generation " + std::to_string(g) + " is not written there");
+}
+
 void Run::generation(int g) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<evolve::Individual> candidates = g == 0 ? algorithm_->initial() : algorithm_->breed();
@@ -360,6 +369,7 @@ void Run::generation(int g) {
   report.counts = evolve::evaluate_candidates(candidates, g, *algorithm_, problem_, service_);
   report.selection = algorithm_->select(candidates);
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  check_still_ours(g);
   write_rows(g, candidates, report.counts, report.wall_s, report);
   write_archive_file(spec_.dir, *algorithm_, problem_);
   write_checkpoint_now();

@@ -22,6 +22,7 @@
 #include "evolve/generation.h"
 #include "evolve/objectives.h"
 #include "exec/evaluation.h"
+#include "io/folder_lock.h"
 
 namespace evovox::experiment {
 
@@ -46,6 +47,8 @@ struct RunSpec {
   bool population_csv = true;
   std::string config_text;  // the resolved config: compared with a checkpoint's on resume
   OptionNames names;        // for messages
+  // The run folder's lock, checked before each generation's files are written (null: none).
+  const io::FolderLock* lock = nullptr;
 };
 
 struct GenerationReport {

@@ -83,6 +83,8 @@ FolderLock::~FolderLock() {
   ::close(fd_);
 }
 
+bool FolderLock::held() const { return fd_ >= 0 && still_linked(fd_, lock_path(folder_)); }
+
 long lock_holder(const std::string& folder) {
   const int fd = ::open(lock_path(folder).c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return 0;

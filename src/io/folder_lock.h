@@ -19,6 +19,11 @@ class FolderLock {
   FolderLock& operator=(const FolderLock&) = delete;
   FolderLock& operator=(FolderLock&&) = delete;
 
+  const std::string& folder() const { return folder_; }
+  // Whether FOLDER/.lock is still the file this lock holds: false once the folder (or the file)
+  // was deleted, moved or replaced, after which the folder is no longer this process's to write.
+  bool held() const;
+
  private:
   [[noreturn]] void refuse_held();
   std::string folder_;

@@ -99,6 +99,34 @@ TEST(EvolveLock, SigtermLeavesNeitherLockNorTemporaryFiles) {
   }
 }
 
+// A run whose folder is deleted under it (or moved, or replaced) stops with an OutputError naming
+// it, exit status 3, instead of recreating it (best/<env>/ is made as needed) beside, or mixed
+// with, another process's run of the same name. The program is stopped (SIGSTOP) while the folder
+// goes, so that no write of its is in flight then; one that was (a file open, a rename to come)
+// fails on the missing folder, also with status 3 and the folder named.
+TEST(EvolveLock, ARunWhoseFolderIsDeletedUnderItStopsInsteadOfRecreatingIt) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out"), log = dir.file("log.txt");
+  const fs::path run = fs::path(out) / "ground" / "run-000";
+  const test::Interrupted r = test::run_evovox_until(
+      tiny(100000, out), run / "checkpoint.json",
+      [&](pid_t pid) {
+        int status = 0;
+        ::kill(pid, SIGSTOP);
+        ::waitpid(pid, &status, WUNTRACED);
+        std::error_code ec;
+        fs::remove_all(run, ec);
+        ::kill(pid, SIGCONT);
+      },
+      log);
+  const std::string output = test::read_text(log);
+  ASSERT_TRUE(r.reached) << output;
+  ASSERT_TRUE(r.ended) << "the run went on writing into the folder it recreated";
+  EXPECT_TRUE(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 3) << output;
+  EXPECT_TRUE(contains(output, run.string())) << output;
+  EXPECT_TRUE(contains(output, "the run's lock (.lock) is gone")) << output;
+}
+
 // `evolve ... | head -1`: SIGPIPE ended the process (status 141) without cleanup. Here the pipe's
 // reader is gone before the first line (deterministic), with SIGPIPE at its default for the child.
 TEST(EvolveLock, AReaderThatGoesAwayStopsThePrintingNotTheRun) {

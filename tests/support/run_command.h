@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -38,6 +39,45 @@ inline CommandResult run_evovox(const std::string& args) {
   return run_command(std::string(EVOVOX_BINARY) + " " + args);
 }
 
+// What run_evovox_until saw: whether `file` appeared, whether the program ended by itself within
+// 60 s of the action (else it was killed), and how it ended (a waitpid status).
+struct Interrupted {
+  bool reached = false, ended = false;
+  int status = 0;
+};
+
+// Starts `evovox ARGS` (its output into `log`), waits until `file` exists (a first checkpoint, say)
+// or 60 s have passed, does `act(pid)` and waits for the program to end, killing it after 60 s.
+inline Interrupted run_evovox_until(const std::string& args, const std::filesystem::path& file,
+                                    const std::function<void(pid_t)>& act, const std::string& log = "/dev/null") {
+  const pid_t pid = ::fork();
+  if (pid < 0) return {};
+  if (pid == 0) {
+    const std::string command = std::string(EVOVOX_BINARY) + " " + args + " > '" + log + "' 2>&1";
+    ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Polls `done` (each call may consume what it sees, as waitpid does) until true or the deadline.
+  const auto waited = [](std::chrono::steady_clock::time_point deadline, const std::function<bool()>& done) {
+    for (;;) {
+      if (done()) return true;
+      if (std::chrono::steady_clock::now() >= deadline) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  };
+  Interrupted r;
+  r.reached = waited(std::chrono::steady_clock::now() + std::chrono::seconds(60),
+                     [&] { return std::filesystem::exists(file); });
+  act(pid);
+  r.ended = waited(std::chrono::steady_clock::now() + std::chrono::seconds(60),
+                   [&] { return ::waitpid(pid, &r.status, WNOHANG) == pid; });
+  if (!r.ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &r.status, 0);
+  }
+  return r;
+}
+
 // What run_evovox_until_then_kill saw: whether `file` was there, and whether the kill ended the
 // program (false: it had finished before).
 struct Killed {
@@ -47,21 +87,8 @@ struct Killed {
 // Starts `evovox ARGS` (its output dropped) and kills it with SIGKILL once `file` exists (a first
 // checkpoint, say) or after 60 s: a crash at an arbitrary moment of the work.
 inline Killed run_evovox_until_then_kill(const std::string& args, const std::filesystem::path& file) {
-  const pid_t pid = ::fork();
-  if (pid < 0) return {};
-  if (pid == 0) {
-    const std::string command = std::string(EVOVOX_BINARY) + " " + args + " > /dev/null 2>&1";
-    ::execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!std::filesystem::exists(file) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ::kill(pid, SIGKILL);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return {std::filesystem::exists(file), WIFSIGNALED(status)};
+  const Interrupted r = run_evovox_until(args, file, [](pid_t pid) { ::kill(pid, SIGKILL); });
+  return {r.reached, WIFSIGNALED(r.status)};
 }
 
 // A fresh folder for one test, removed when the test ends.
