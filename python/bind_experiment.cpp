@@ -36,7 +36,7 @@ double stop_after_of(const py::object& v) {
   if (v.is_none()) return 0.0;
   if (py::isinstance<py::str>(v)) return experiment::stop_after_seconds(v.cast<std::string>(), what);
   if (!py::isinstance<py::bool_>(v) && (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v))) {
-    return experiment::stop_after_seconds(std::string(py::str(v)) + "s", what);
+    return experiment::stop_after_seconds(v.cast<double>(), py::repr(v), what);
   }
   throw InputError(what + ": expected a duration such as '2h30m' or a number of seconds, got a " +
                    std::string(py::str(v.get_type().attr("__name__"))));

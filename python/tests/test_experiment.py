@@ -89,7 +89,11 @@ LONG = dict(TINY, **{"evolution.generations": 60, "task.duration": 0.05,
 def test_stop_after_leaves_runs_that_resume_to_the_uninterrupted_files(tmp_path):
     whole = evovox.evolve(str(QUICK), out=str(tmp_path / "whole"), set=LONG, threads=1)
     assert whole["complete"] and whole["runs_incomplete"] == 0
-    cut = evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set=LONG, threads=1, stop_after="1s")
+    # To generation 1, then resumed under a limit shorter than any generation, given as a number of
+    # seconds that Python prints in exponent form: it stops at the next boundary whatever the
+    # machine's speed.
+    evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set={**LONG, "evolution.generations": 1}, threads=1)
+    cut = evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set=LONG, threads=1, resume=True, stop_after=1e-05)
     assert not cut["complete"] and cut["runs_incomplete"] >= 1
     rest = evovox.evolve(str(QUICK), out=str(tmp_path / "cut"), set=LONG, threads=1, resume=True, stop_after=3600)
     assert rest["complete"]
@@ -105,6 +109,15 @@ def test_a_bad_stop_after_is_the_programs_message(tmp_path, bad):
     assert not (tmp_path / "x").exists()
     with pytest.raises(ValueError, match="stop_after: expected a duration"):
         evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=TINY, stop_after=[1])
+
+
+@pytest.mark.parametrize("bad", [0, -1.5, float("nan"), float("inf")])
+def test_a_number_of_seconds_that_is_no_duration_is_refused_as_the_programs_are(tmp_path, bad):
+    with pytest.raises(ValueError) as e:
+        evovox.evolve(str(QUICK), out=str(tmp_path / "x"), set=TINY, stop_after=bad)
+    assert str(e.value) == ("evovox.evolve: stop_after: expected a duration such as 2h30m, 90m, 600s or 45 "
+                            f"(seconds) (more than 0 s), got '{bad!r}'")
+    assert not (tmp_path / "x").exists()
 
 
 def test_a_set_that_would_corrupt_config_toml_is_refused_before_anything_is_written(tmp_path):

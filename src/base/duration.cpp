@@ -40,10 +40,14 @@ double parse_duration(const std::string& text) {
     total += std::strtod(number.c_str(), nullptr) * unit;
     i = last ? end : end + 1;
   }
-  if (!std::isfinite(total) || total <= 0.0) {
-    throw std::invalid_argument(std::string(kExpected) + " (more than 0 s), got '" + text + "'");
+  return duration_seconds(total, text);
+}
+
+double duration_seconds(double seconds, const std::string& shown) {
+  if (!std::isfinite(seconds) || seconds <= 0.0) {
+    throw std::invalid_argument(std::string(kExpected) + " (more than 0 s), got '" + shown + "'");
   }
-  return total;
+  return seconds;
 }
 
 std::string format_duration(double seconds) {

@@ -26,6 +26,14 @@ double stop_after_seconds(const std::string& text, const std::string& what) {
   }
 }
 
+double stop_after_seconds(double seconds, const std::string& shown, const std::string& what) {
+  try {
+    return duration_seconds(seconds, shown);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(what + ": " + e.what());
+  }
+}
+
 void check_evaluation_work(const ExperimentConfig& c, int threads, const task::WorkLimits& limits) {
   double stiffest = c.task.box_material.youngs_modulus, lightest = c.task.box_material.density;
   for (const develop::RobotMaterial& m : c.palette) {

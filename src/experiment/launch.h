@@ -25,6 +25,8 @@ NamedConfig load_config_or_quick(const std::string& path, const std::vector<std:
 // The seconds of a --stop-after value (base/duration.h: "2h30m", "90m", "600s"); `what` names the
 // option or argument in the InputError of a bad one ("--stop-after", "evovox.evolve: stop_after").
 double stop_after_seconds(const std::string& text, const std::string& what);
+// A number of seconds (Python's stop_after=90.0), checked as a text's total is; `shown` quotes it.
+double stop_after_seconds(double seconds, const std::string& shown, const std::string& what);
 
 void check_evaluation_work(const ExperimentConfig& config, int threads, const task::WorkLimits& limits);
 
