@@ -316,7 +316,7 @@ void Run::write_best_robot(int g, std::size_t k, const evolve::Individual* best)
   const std::string text = problem_.phenotype_file(best->genes);
   if (text.empty()) return;
   const fs::path folder = fs::path(spec_.dir) / "best" / objectives_[k];
-  fs::create_directories(folder);
+  io::make_folders_without_links(spec_.dir, (fs::path("best") / objectives_[k]).string());
   char name[32];
   std::snprintf(name, sizeof name, "gen-%04d.json", g);
   io::write_file_atomic((folder / name).string(), text, io::Links::Refuse);

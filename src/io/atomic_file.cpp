@@ -97,6 +97,18 @@ void refuse_link(const std::string& path) {
   refuse_output(path, "is a symbolic link; a file inside a results folder is not written through a link (remove it)");
 }
 
+void make_folders_without_links(const std::string& base, const std::string& relative) {
+  std::filesystem::path folder = base;
+  for (const std::filesystem::path& part : std::filesystem::path(relative)) {
+    folder /= part;
+    std::error_code ec;
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(folder, ec))) refuse_link(folder.string());
+    if (!std::filesystem::create_directory(folder, ec) && ec) {
+      throw OutputError(folder.string() + ": cannot create the folder: " + ec.message());
+    }
+  }
+}
+
 namespace {
 
 // NAME.tmp-PID-N as temp_name() makes it.

@@ -60,6 +60,11 @@ void check_distinct_outputs(const std::vector<std::pair<std::string, std::string
 // results files and locks, opened with O_NOFOLLOW, give ELOOP).
 [[noreturn]] void refuse_link(const std::string& path);
 
+// Makes the folders of `relative` under `base` (which exists) one by one, refusing (refuse_link) a
+// symbolic link in the place of any of them: a link planted as a results folder's subfolder
+// (best/ground) would carry its files elsewhere.
+void make_folders_without_links(const std::string& base, const std::string& relative);
+
 // Checks, before any work, that `path` can be written as above: throws OutputError if it names a
 // directory or a block device or socket, or if its folder is missing or not writable. `what`
 // names the option in the message (e.g. "--record").

@@ -70,6 +70,19 @@ TEST(EvolveLock, ALinkPlantedAsTheLockIsRefusedAndItsTargetKept) {
   EXPECT_EQ(evovox::test::read_text(dir.file("precious")), "precious");
 }
 
+// A link planted as a best robots' folder would carry the robot files elsewhere.
+TEST(EvolveLock, ALinkPlantedAsABestRobotsFolderIsRefusedAndItsTargetLeftEmpty) {
+  const test::TempDir dir;
+  const std::string out = dir.file("out");
+  fs::create_directories(out + "/ground/run-000/best");
+  fs::create_directories(dir.file("elsewhere"));
+  fs::create_directory_symlink(dir.file("elsewhere"), out + "/ground/run-000/best/ground");
+  const CommandResult r = evovox::test::run_evovox(tiny(1, out));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_TRUE(contains(r.output, out + "/ground/run-000/best/ground: is a symbolic link")) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir.file("elsewhere")));
+}
+
 TEST(EvolveLock, ALockedRunIsRefusedAndNothingIsTouched) {
   const test::TempDir dir;
   const std::string out = dir.file("out");
