@@ -126,7 +126,7 @@ evovox_module(experiment evovox_evolve evovox_exec evovox_task evovox_develop ev
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # The report's statistics take the t and normal distributions from Boost.Math (headers only).
 find_package(Boost 1.74 REQUIRED)
-evovox_module(report evovox_io evovox_develop evovox_task evovox_experiment PkgConfig::CAIRO Boost::headers)
+evovox_module(report evovox_io evovox_develop evovox_task evovox_exec evovox_experiment PkgConfig::CAIRO Boost::headers)
 # The replay's player script is viewer/replay.mjs (a file the browser test and editors see as
 # JavaScript), compiled into the report library.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/replay.mjs)

@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <map>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "experiment/config.h"
 #include "base/error.h"
+#include "exec/thread_pool.h"
 #include "io/robot_json.h"
 #include "task/scenario_toml.h"
 #include "task/trajectory.h"
@@ -208,34 +205,19 @@ std::vector<task::EvaluationResult> record(const std::vector<Recording>& plan, c
   std::vector<task::EvaluationResult> results(plan.size());
   for (const Recording& r : plan)  // every one before any work (docs/reliability.md, "Limits")
     task::check_evaluation(r.robot, r.env, r.task, task::WorkLimits{}, "recording " + r.name);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads <= 0) threads = exec::hardware_threads();
   // The longest first, so that the multi-target test does not start last.
   std::vector<std::size_t> order(plan.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return plan[a].task.duration > plan[b].task.duration; });
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto work = [&] {
-    for (std::size_t k; (k = next++) < order.size();) {
-      const Recording& r = plan[order[k]];
-      try {
-        results[order[k]] = task::evaluate_and_record(r.robot, r.env, r.task,
-                                                      (fs::path(dir) / (r.name + ".json")).string(), r.frame_rate);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = order.size();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  const int n = std::min<int>(threads, static_cast<int>(plan.size()));
-  for (int i = 1; i < n; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  // A failure is the first recording's in `order` whatever the thread count (exec::ThreadPool::run).
+  exec::ThreadPool pool(std::max(1, std::min<int>(threads, static_cast<int>(plan.size()))));
+  pool.run(order.size(), [&](std::size_t k) {
+    const Recording& r = plan[order[k]];
+    results[order[k]] =
+        task::evaluate_and_record(r.robot, r.env, r.task, (fs::path(dir) / (r.name + ".json")).string(), r.frame_rate);
+  });
   return results;
 }
 
