@@ -66,6 +66,18 @@ def score(evovox_bin, robot, envs):
     return rows
 
 
+def summary(conditions, values_of):
+    """Each condition's mean [95 % t interval] (n), then the Mann-Whitney test of every two."""
+    parts, tests = [], []
+    for c in conditions:
+        m = evovox.mean_interval(values_of(c))
+        parts.append(f"{c} {m['mean']:.3f} [{m['lo']:.3f}, {m['hi']:.3f}] (n {m['n']})")
+    for a, b in itertools.combinations(conditions, 2):
+        t = evovox.mann_whitney(values_of(a), values_of(b))
+        tests.append(f"{a} vs {b}: U {t['u']:g}, p {t['p']:.3g}{'' if t['exact'] else ' (ties: normal approx.)'}")
+    return "; ".join(parts) + " | " + "; ".join(tests)
+
+
 def draw(figure, conditions, envs, sample):
     """Panels of fitness and robot_dx per environment: runs as points, means as bars."""
     blocks, plots = [], []
@@ -131,22 +143,12 @@ def main():
     for env in envs:
         print(f"== scored in {env}")
         for measure in MEASURES:
-            parts = []
-            for c in conditions:
-                m = evovox.mean_interval(sample(c, env, measure))
-                parts.append(f"{c} {m['mean']:.3f} [{m['lo']:.3f}, {m['hi']:.3f}] (n {m['n']})")
-            tests = []
-            for a, b in itertools.combinations(conditions, 2):
-                t = evovox.mann_whitney(sample(a, env, measure), sample(b, env, measure))
-                tests.append(f"{a} vs {b}: U {t['u']:g}, p {t['p']:.3g}{'' if t['exact'] else ' (normal approx.)'}")
-            print(f"  {measure}: " + "; ".join(parts) + " | " + "; ".join(tests))
+            print(f"  {measure}: " + summary(conditions, lambda c: sample(c, env, measure)))
     if args.figure:
         draw(args.figure, conditions, envs, sample)
-    print("bodies: " + "; ".join(
-        f"{c} voxels {evovox.mean_interval(sample(c, envs[0], 'voxels'))['mean']:.1f}, "
-        f"bone {evovox.mean_interval(sample(c, envs[0], 'bone'))['mean']:.1f}, "
-        f"fat {evovox.mean_interval(sample(c, envs[0], 'fat'))['mean']:.1f}, "
-        f"muscle share {evovox.mean_interval(sample(c, envs[0], 'muscle_share'))['mean']:.2f}" for c in conditions))
+    print("== bodies (the robots scored above)")
+    for measure in ["voxels", "bone", "fat", "muscle_share"]:
+        print(f"  {measure}: " + summary(conditions, lambda c: sample(c, envs[0], measure)))
 
 
 if __name__ == "__main__":
