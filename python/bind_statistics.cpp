@@ -17,7 +17,8 @@ namespace {
 std::vector<double> finite_values(const std::vector<double>& values, const std::string& what) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
-      throw InputError(what + "[" + std::to_string(i) + "]: expected a finite number, got " + std::to_string(values[i]));
+      throw InputError(what + "[" + std::to_string(i) + "]: expected a finite number, got " +
+                       std::to_string(values[i]));
     }
   }
   return values;
