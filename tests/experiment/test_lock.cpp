@@ -115,14 +115,14 @@ TEST(EvolveLock, SigtermLeavesNeitherLockNorTemporaryFiles) {
 // A run whose folder is deleted under it (or moved, or replaced) stops with an OutputError naming
 // it, exit status 3, instead of recreating it (best/<env>/ is made as needed) beside, or mixed
 // with, another process's run of the same name. The program is stopped (SIGSTOP) while the folder
-// goes, so that no write of its is in flight then; one that was (a file open, a rename to come)
-// fails on the missing folder, also with status 3 and the folder named.
+// goes, just after its first checkpoint appears: then it is computing generation 1 (0.5 s
+// simulations, far longer than the 2 ms the test takes to see the file), with no write in flight.
 TEST(EvolveLock, ARunWhoseFolderIsDeletedUnderItStopsInsteadOfRecreatingIt) {
   const test::TempDir dir;
   const std::string out = dir.file("out"), log = dir.file("log.txt");
   const fs::path run = fs::path(out) / "ground" / "run-000";
   const test::Interrupted r = test::run_evovox_until(
-      tiny(100000, out), run / "checkpoint.json",
+      tiny(100000, out) + " --set task.duration=0.5", run / "checkpoint.json",
       [&](pid_t pid) {
         int status = 0;
         ::kill(pid, SIGSTOP);
