@@ -14,7 +14,7 @@ namespace evovox::python {
 namespace {
 
 // Every value finite, or ValueError naming the argument.
-std::vector<double> finite_values(const std::vector<double>& values, const std::string& what) {
+const std::vector<double>& finite_values(const std::vector<double>& values, const std::string& what) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       throw InputError(what + "[" + std::to_string(i) + "]: expected a finite number, got " +

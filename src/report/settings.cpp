@@ -1,5 +1,6 @@
 #include "report/settings.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -39,9 +40,8 @@ std::string condition_list(const experiment::ExperimentConfig& config) {
 }
 
 bool is_preset(const std::string& env) {
-  for (const physics::Environment& e : physics::environment_presets())
-    if (e.name == env) return true;
-  return false;
+  const std::vector<std::string> names = physics::preset_names();
+  return std::find(names.begin(), names.end(), env) != names.end();
 }
 
 // The paper's settings over the environments `config` writes: a preset as evovox defines it, and an
