@@ -237,3 +237,26 @@ def test_evolve_runs_each_algorithm_as_the_program_does(tmp_path, algorithm):
     assert archive.is_file() == (algorithm == "map-elites")
     report = evovox.report(str(tmp_path / "python"), record=False)
     assert ("map_elites_coverage.png" in report["files"]) == (algorithm == "map-elites")
+
+
+def test_resolved_config_is_the_programs_print_config():
+    text = evovox.resolved_config(str(QUICK), set={"evolution.population": 6, "experiment.conditions": ["water"]})
+    code, printed, err = run_cli("evolve", "--config", QUICK, "--set", "evolution.population=6", "--set",
+                                 'experiment.conditions=["water"]', "--print-config")
+    assert code == 0, err
+    assert text == printed and "population = 6" in text
+    with pytest.raises(ValueError) as e:
+        evovox.resolved_config(str(QUICK), set={"evolution.population": 0})
+    assert str(e.value) == cli_error("evolve", "--config", QUICK, "--set", "evolution.population=0", "--print-config")
+
+
+@pytest.mark.parametrize("text, seconds", [("2h30m", 9000.0), ("90m", 5400.0), ("1.5h", 5400.0), ("45", 45.0), (7, 7.0)])
+def test_duration_seconds_reads_a_duration_as_stop_after_does(text, seconds):
+    assert evovox.duration_seconds(text) == seconds
+
+
+def test_a_bad_duration_is_the_programs_message(tmp_path):
+    with pytest.raises(ValueError) as e:
+        evovox.duration_seconds("10x")
+    cli = cli_error("evolve", "--config", QUICK, "--out", tmp_path / "y", "--stop-after", "10x")
+    assert str(e.value) == cli.replace("--stop-after", "evovox.duration_seconds")
