@@ -29,6 +29,10 @@ OUT/summary.tsv and OUT/summary.md: each variant's mean with its 95 % t interval
 the two-sided Mann-Whitney U test against the baseline (evovox.mean_interval, evovox.mann_whitney).
 A measure with a [paper] value also says whether the variant moves it towards the paper's: its
 mean is nearer the paper's than the baseline's, and p < 0.05.
+
+Exit status, as `evovox evolve`'s (README, "Exit codes"): 0 done, 1 a study file or setting
+refused (nothing run), 3 a results folder that could not be written or is in use, 6 stopped by
+--stop-after, 130 interrupted (Ctrl-C); finished generations are kept in each case.
 Needs the evovox Python module (docs/python.md).
 """
 import argparse
@@ -169,6 +173,13 @@ def fmt(v):
     return f"{v:.4g}" if isinstance(v, float) else str(v)
 
 
+def write_whole(path, text):
+    """path holds text or what it held before, never a part (written beside it, then renamed)."""
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text)
+    os.replace(partial, path)
+
+
 def write_summary(out, rows):
     """OUT/summary.tsv (every column) and OUT/summary.md (a table for the docs), both printed."""
     columns = list(rows[0])
@@ -180,8 +191,8 @@ def write_summary(out, rows):
         md.append(f"| {r['variant']} | {r['condition']} | {r['env']} | {r['measure']} | {fmt(r['mean'])} "
                   f"[{fmt(r['lo'])}, {fmt(r['hi'])}] | {r['n']} | {r['generation']} | {test} | {fmt(r['paper'])} "
                   f"| {r['towards']} |")
-    (out / "summary.tsv").write_text(tsv)
-    (out / "summary.md").write_text("\n".join(md) + "\n")
+    write_whole(out / "summary.tsv", tsv)
+    write_whole(out / "summary.md", "\n".join(md) + "\n")
     print("\n".join(md))
 
 
@@ -202,6 +213,12 @@ def main():
     except (StudyError, ValueError) as e:
         print(f"evolve_variants.py: error: {e}", file=sys.stderr)
         return 1
+    except OSError as e:  # a results folder that cannot be written, or is in use by another process
+        print(f"evolve_variants.py: error: {e}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:  # evovox.evolve raises it within a second; every finished generation is kept
+        print("evolve_variants.py: interrupted; run the same command to continue", file=sys.stderr)
+        return 130
     return 0
 
 

@@ -3,8 +3,10 @@ summary's numbers those of the runs' generations.csv, a stopped study continued 
 a bad study refused before anything runs."""
 import csv
 import os
+import signal
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -28,14 +30,20 @@ TINY = f'''config = "{QUICK}"
 '''
 
 
-def study(tmp_path, text=TINY, *args):
-    """Runs the script on `text` as a study file; returns (exit status, stdout, stderr)."""
+def start(tmp_path, text, *args):
+    """The script started on `text` as a study file."""
     path = tmp_path / "study.toml"
     path.write_text(text)
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
-    done = subprocess.run([sys.executable, str(SCRIPT), str(path), *map(str, args)], capture_output=True, text=True,
-                          env=env)
-    return done.returncode, done.stdout, done.stderr
+    return subprocess.Popen([sys.executable, str(SCRIPT), str(path), *map(str, args)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env)
+
+
+def study(tmp_path, text=TINY, *args):
+    """Runs the script on `text` as a study file; returns (exit status, stdout, stderr)."""
+    p = start(tmp_path, text, *args)
+    out, err = p.communicate()
+    return p.returncode, out, err
 
 
 def run_files(folder):
@@ -136,3 +144,34 @@ def test_the_ground_readings_study_is_the_reproductions_ground_condition_with_on
     for name, settings in study["variants"].items():
         changed = [b for a, b in zip(default, keys(name)) if a != b]
         assert len(changed) == len(settings), (name, changed)
+
+
+def test_a_results_folder_that_cannot_be_made_is_status_3(tmp_path):
+    (tmp_path / "file").write_text("")
+    code, _, err = study(tmp_path, TINY, tmp_path / "file" / "out")
+    assert code == 3, err
+    assert err.startswith("evolve_variants.py: error: ") and "file/out" in err, err
+
+
+def test_ctrl_c_is_status_130_and_the_same_command_continues_to_the_uninterrupted_files(tmp_path):
+    long = TINY.replace('"evolution.generations" = 2', '"evolution.generations" = 100000')
+    p = start(tmp_path, long, tmp_path / "cut", "--threads", 1)
+    run = tmp_path / "cut" / "default" / "ground" / "run-000"
+    for _ in range(1200):  # up to 2 minutes, until the first generation is kept
+        if (run / "checkpoint.json").exists() or p.poll() is not None:
+            break
+        time.sleep(0.1)
+    assert (run / "checkpoint.json").exists(), p.communicate()
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130, err
+    assert "interrupted; run the same command to continue" in err
+    assert [f for f in (tmp_path / "cut").rglob("*") if f.name == ".lock" or ".tmp-" in f.name] == []
+    # Continued to a few generations, the files are those of a study never interrupted.
+    done = max(len(r.read_text().splitlines()) - 2 for r in (tmp_path / "cut").rglob("generations.csv"))
+    upto = TINY.replace('"evolution.generations" = 2', f'"evolution.generations" = {done + 1}')
+    code, _, err = study(tmp_path, upto, tmp_path / "cut", "--threads", 1)
+    assert code == 0, err
+    code, _, err = study(tmp_path, upto, tmp_path / "whole", "--threads", 1)
+    assert code == 0, err
+    assert run_files(tmp_path / "cut") == run_files(tmp_path / "whole")
