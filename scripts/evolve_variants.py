@@ -39,6 +39,7 @@ import argparse
 import csv
 import os
 import pathlib
+import re
 import sys
 import time
 import tomllib
@@ -73,6 +74,9 @@ def read_study(path):
             raise StudyError(f"{path}: {key}: missing")
     variants = study["variants"]
     for name, settings in variants.items():
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]*", name):  # it names a folder in OUT, and only there
+            raise StudyError(f"{path}: variants.{name}: expected a name of letters, digits, '-' and '_' (it names "
+                             "the variant's results folder)")
         if not isinstance(settings, dict):
             raise StudyError(f"{path}: variants.{name}: expected a table of settings, got {settings!r}")
     baseline = study.get("baseline", next(iter(variants), ""))

@@ -121,6 +121,9 @@ def test_a_study_stopped_by_stop_after_exits_6_and_continues_to_the_uninterrupte
     (("[variants.default]\n", '[variants.default]\n"evolution.populatio" = 3\n'),
      "study.toml: variants.default: --set evolution.populatio=3: unknown key 'evolution.populatio'"),
     (("[set]", "[set\n"), "study.toml: "),
+    (("[variants.occupied]", '[variants."../x"]'),
+     "study.toml: variants.../x: expected a name of letters, digits, '-' and '_' (it names the variant's results "
+     "folder)"),
 ])
 def test_a_bad_study_is_refused_naming_the_file_and_key_before_anything_runs(tmp_path, edit, message):
     code, _, err = study(tmp_path, TINY.replace(*edit), tmp_path / "out")
