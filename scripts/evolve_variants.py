@@ -73,6 +73,8 @@ def read_study(path):
         if key not in study:
             raise StudyError(f"{path}: {key}: missing")
     variants = study["variants"]
+    if not variants:
+        raise StudyError(f"{path}: variants: expected at least one variant ([variants.NAME])")
     for name, settings in variants.items():
         if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_-]*", name):  # it names a folder in OUT, and only there
             raise StudyError(f"{path}: variants.{name}: expected a name of letters, digits, '-' and '_' (it names "
@@ -87,8 +89,9 @@ def read_study(path):
         if not condition or measure not in MEASURES or isinstance(value, bool) or not isinstance(value, (int, float)):
             raise StudyError(f"{path}: paper.{key}: expected CONDITION.MEASURE = a number, MEASURE one of "
                              f"{', '.join(MEASURES)}")
-    study = dict(config=pathlib.Path(os.path.normpath(path.parent / study["config"])), baseline=baseline, set=study.get("set", {}),
-                 variants=variants, paper=study.get("paper", {}))
+    config = pathlib.Path(os.path.normpath(path.parent / study["config"]))
+    study = dict(config=config, baseline=baseline, set=study.get("set", {}), variants=variants,
+                 paper=study.get("paper", {}))
     # Every variant's settings checked by the program before any runs.
     for name in variants:
         try:

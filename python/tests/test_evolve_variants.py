@@ -110,7 +110,8 @@ def test_a_study_stopped_by_stop_after_exits_6_and_continues_to_the_uninterrupte
 
 
 @pytest.mark.parametrize("edit, message", [
-    (("config =", "colour = 1\nconfig ="), "study.toml: colour: expected one of baseline, config, paper, set, variants"),
+    (("config =", "colour = 1\nconfig ="),
+     "study.toml: colour: expected one of baseline, config, paper, set, variants"),
     (("config =", 'baseline = "none"\nconfig ='),
      "study.toml: baseline: expected one of the variants (default, occupied), got 'none'"),
     (('"ground.voxels" = 110', '"ground.size" = 110'),
@@ -121,6 +122,8 @@ def test_a_study_stopped_by_stop_after_exits_6_and_continues_to_the_uninterrupte
     (("[variants.default]\n", '[variants.default]\n"evolution.populatio" = 3\n'),
      "study.toml: variants.default: --set evolution.populatio=3: unknown key 'evolution.populatio'"),
     (("[set]", "[set\n"), "study.toml: "),
+    (("[variants.default]\n[variants.occupied]\n\"develop.morphogen_divisor\" = \"occupied\"\n", "[variants]\n"),
+     "study.toml: variants: expected at least one variant ([variants.NAME])"),
     (("[variants.occupied]", '[variants."../x"]'),
      "study.toml: variants.../x: expected a name of letters, digits, '-' and '_' (it names the variant's results "
      "folder)"),
