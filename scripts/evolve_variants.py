@@ -40,6 +40,7 @@ import csv
 import os
 import pathlib
 import re
+import statistics
 import sys
 import time
 import tomllib
@@ -170,7 +171,7 @@ def compare(study, generation, values):
             if paper is not None:
                 row["paper"] = paper
                 if row["p"] != "":
-                    nearer = abs(m["mean"] - paper) < abs(evovox.mean_interval(base[measure])["mean"] - paper)
+                    nearer = abs(m["mean"] - paper) < abs(statistics.fmean(base[measure]) - paper)
                     row["towards"] = "yes" if nearer and row["p"] < 0.05 else "no"
             rows.append(row)
     return rows
