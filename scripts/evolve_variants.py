@@ -3,7 +3,7 @@
 and compares the variants' final best robots with the report's statistics (docs/reproduction.md,
 "The readings study").
 
-    scripts/evolve_variants.py STUDY.toml OUT [--threads N] [--stop-after D]
+    scripts/evolve_variants.py STUDY.toml OUT [--threads N] [--stop-after D] [--compare-only]
 
 STUDY.toml names the experiment and its variants:
 
@@ -22,7 +22,8 @@ Each variant is `evovox evolve --config CONFIG --set KEY=VALUE... --resume` in O
 script again continues where it stopped; --stop-after bounds the whole study's time, and a study
 stopped by it exits with 6, as `evovox evolve` does ("incomplete, resume").
 
-Once every variant's runs are complete it compares them at their last common generation: for each
+Once every variant's runs are complete (or at once, with --compare-only, which evolves nothing:
+for a study whose folders are kept without their checkpoints) it compares them at their last common generation: for each
 condition and each objective environment E of it, the best robot's fitness, voxels, muscle share
 (%) and static voxels (bone + fat), from the runs' generations.csv. Printed, and written as
 OUT/summary.tsv and OUT/summary.md: each variant's mean with its 95 % t interval over the runs, and
@@ -31,7 +32,7 @@ A measure with a [paper] value also says whether the variant moves it towards th
 mean is nearer the paper's than the baseline's, and p < 0.05.
 
 Exit status, as `evovox evolve`'s (README, "Exit codes"): 0 done, 1 a study file or setting
-refused (nothing run), 3 a results folder that could not be written or is in use, 6 stopped by
+refused (nothing run), 3 a results folder that could not be written, read or is in use, 6 stopped by
 --stop-after, 130 interrupted (Ctrl-C); finished generations are kept in each case.
 Needs the evovox Python module (docs/python.md).
 """
@@ -144,6 +145,8 @@ def samples(out, study):
         for condition in sorted(p for p in (out / name).iterdir() if p.is_dir()):
             for run in sorted(condition.glob("run-*")):
                 runs.setdefault((name, condition.name), []).append(rows_of(run))
+        if not any(variant == name for variant, _ in runs):
+            raise FileNotFoundError(f"{out / name}: no runs (RESULTS/CONDITION/run-NNN/generations.csv)")
     generation = min(int(rows[-1]["generation"]) for all_rows in runs.values() for rows in all_rows)
     values = {}
     for (name, condition), all_rows in runs.items():
@@ -210,11 +213,12 @@ def main():
     parser.add_argument("out", type=pathlib.Path)
     parser.add_argument("--threads", type=int, default=0, help="as evovox evolve's (default 0: every core)")
     parser.add_argument("--stop-after", help="as evovox evolve's, for the whole study ('2h30m', '90m', '600s')")
+    parser.add_argument("--compare-only", action="store_true", help="compare the results in OUT, evolving nothing")
     args = parser.parse_args()
     try:
         study = read_study(args.study)
         stop_after = None if args.stop_after is None else evovox.duration_seconds(args.stop_after)
-        if not evolve_all(study, args.out, args.threads, stop_after):
+        if not args.compare_only and not evolve_all(study, args.out, args.threads, stop_after):
             print(f"stopped by --stop-after: the study is incomplete; run the same command to continue", flush=True)
             return INCOMPLETE
         write_summary(args.out, compare(study, *samples(args.out, study)))

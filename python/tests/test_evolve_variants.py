@@ -94,6 +94,29 @@ def test_every_variant_is_evolved_and_tested_against_the_baseline(tmp_path):
     assert "0 generation(s) computed" in out and (tmp_path / "out" / "summary.tsv").read_text() == before
 
 
+def test_compare_only_summarises_a_study_kept_without_its_checkpoints_and_evolves_nothing(tmp_path):
+    code, _, err = study(tmp_path, TINY, tmp_path / "out", "--threads", 2)
+    assert code == 0, err
+    before = (tmp_path / "out" / "summary.tsv").read_text()
+    for path in [*(tmp_path / "out").rglob("checkpoint.json"), tmp_path / "out" / "summary.tsv"]:
+        path.unlink()
+    runs = run_files(tmp_path / "out")
+    code, out, err = study(tmp_path, TINY, tmp_path / "out", "--compare-only")
+    assert code == 0, err
+    assert (tmp_path / "out" / "summary.tsv").read_text() == before
+    # Without its checkpoint a run would start afresh; here none is evolved, nothing rewritten.
+    assert "generation(s) computed" not in out and run_files(tmp_path / "out") == runs
+    assert not list((tmp_path / "out").rglob("checkpoint.json"))
+
+
+def test_compare_only_without_results_is_status_3_naming_the_folder(tmp_path):
+    (tmp_path / "out" / "default").mkdir(parents=True)
+    code, _, err = study(tmp_path, TINY, tmp_path / "out", "--compare-only")
+    assert code == 3
+    assert err.startswith("evolve_variants.py: error: ") and "out/default: no runs" in err, err
+    assert not (tmp_path / "out" / "summary.tsv").exists() and not (tmp_path / "out" / "occupied").exists()
+
+
 def test_a_study_stopped_by_stop_after_exits_6_and_continues_to_the_uninterrupted_files(tmp_path):
     code, _, err = study(tmp_path, TINY, tmp_path / "whole", "--threads", 1)
     assert code == 0, err
@@ -135,21 +158,22 @@ def test_a_bad_study_is_refused_naming_the_file_and_key_before_anything_runs(tmp
     assert not (tmp_path / "out").exists()
 
 
-def test_the_ground_readings_study_is_the_reproductions_ground_condition_with_one_reading_changed_a_variant():
+@pytest.mark.parametrize("name", sorted(path.stem for path in (SOURCE_DIR / "configs" / "studies").glob("*.toml")))
+def test_every_study_file_is_the_reproductions_ground_condition_with_one_reading_changed_a_variant(name):
     sys.path.insert(0, str(SCRIPT.parent))
     import evolve_variants
-    path = SOURCE_DIR / "configs" / "studies" / "ground-readings.toml"
+    path = SOURCE_DIR / "configs" / "studies" / f"{name}.toml"
     study = evolve_variants.read_study(path)
     assert study["config"] == SOURCE_DIR / "configs" / "reproduction.toml"  # relative to the study file
 
-    def keys(name):  # the resolved config's key lines (its header lists the settings)
-        text = evovox.resolved_config(str(study["config"]), set=evolve_variants.settings_of(study, name))
+    def keys(variant):  # the resolved config's key lines (its header lists the settings)
+        text = evovox.resolved_config(str(study["config"]), set=evolve_variants.settings_of(study, variant))
         return [line for line in text.splitlines() if line and not line.startswith("#")]
     default = keys("default")
     assert 'conditions = ["ground"]' in "\n".join(default) and "population = 16" in "\n".join(default)
-    for name, settings in study["variants"].items():
-        changed = [b for a, b in zip(default, keys(name)) if a != b]
-        assert len(changed) == len(settings), (name, changed)
+    for variant, settings in study["variants"].items():
+        changed = [b for a, b in zip(default, keys(variant)) if a != b]
+        assert len(changed) == len(settings), (variant, changed)
 
 
 def test_a_results_folder_that_cannot_be_made_is_status_3(tmp_path):
