@@ -78,10 +78,15 @@ std::string resolved_config(const std::optional<std::string>& config, const py::
 double duration_seconds(const py::object& duration) { return seconds_of(duration, "evovox.duration_seconds"); }
 
 py::dict report(const std::string& folder, const std::vector<std::string>& replays, bool record,
-                std::optional<double> multi_target_duration) {
+                std::optional<double> multi_target_duration, std::optional<long long> up_to) {
   report::ReportOptions options;
   options.replays = replays;
   options.record = record;
+  if (up_to) {
+    if (*up_to < 0 || *up_to > 2000000000)  // as the CLI's --up-to
+      throw InputError("evovox.report: up_to: expected a whole number >= 0, got " + std::to_string(*up_to));
+    options.up_to = static_cast<int>(*up_to);
+  }
   if (multi_target_duration) {
     const double v = *multi_target_duration;
     if (!(std::isfinite(v) && v >= 0))  // as the CLI's --multi-target-duration
@@ -120,9 +125,10 @@ void bind_experiment(py::module_& m) {
         "The seconds of a duration as evolve's stop_after and `evovox evolve --stop-after` take it: '2h30m', '90m', "
         "'600s', or a number of seconds; a bad one raises ValueError with the CLI's message.");
   m.def("report", &report, py::arg("folder"), py::arg("replays") = std::vector<std::string>{},
-        py::arg("record") = true, py::arg("multi_target_duration") = py::none(),
+        py::arg("record") = true, py::arg("multi_target_duration") = py::none(), py::arg("up_to") = py::none(),
         "Write the report of a results folder, as `evovox report FOLDER` (docs/report.md); record=False is "
-        "--no-replays. Returns dir, files, missing and warnings.");
+        "--no-replays, up_to=N is --up-to N (the results as they stood at generation N). Returns dir, files, "
+        "missing and warnings.");
 }
 // clang-format on
 

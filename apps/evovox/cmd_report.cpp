@@ -29,6 +29,10 @@ void add_report_command(CLI::App& app) {
                   "simulated seconds of the multi-target test, its schedule scaled to fit (default: 90 s x the run's "
                   "task.duration / 10 s; 0: no test)")
       ->check(finite_non_negative());
+  cmd->add_option("--up-to", options->up_to,
+                  "report the results as they stood at this generation: later generations are left out (e.g. a "
+                  "100-generation verdict of an experiment extended to 200)")
+      ->check(non_negative_integer());
   cmd->callback([dir, options, no_replays] {
     options->record = !*no_replays;
     const report::ReportFiles r = report::make_report(*dir, *options);

@@ -260,3 +260,20 @@ def test_a_bad_duration_is_the_programs_message(tmp_path):
         evovox.duration_seconds("10x")
     cli = cli_error("evolve", "--config", QUICK, "--out", tmp_path / "y", "--stop-after", "10x")
     assert str(e.value) == cli.replace("--stop-after", "evovox.duration_seconds")
+
+
+def test_report_up_to_is_the_programs_up_to(tmp_path):
+    settings = dict(TINY, **{"evolution.generations": 2})
+    evovox.evolve(str(QUICK), out=str(tmp_path / "python"), set=settings, threads=2)
+    code, _, err = run_cli("evolve", "--config", QUICK, "--out", tmp_path / "cli", "--threads", 2, *[
+        arg for key, value in settings.items()
+        for arg in ("--set", f"{key}={value}".replace("'", '"'))])
+    assert code == 0, err
+    evovox.report(str(tmp_path / "python"), record=False, up_to=1)
+    code, _, err = run_cli("report", tmp_path / "cli", "--no-replays", "--up-to", 1)
+    assert code == 0, err
+    claims = (tmp_path / "python" / "report" / "claims.md").read_text()
+    assert claims == (tmp_path / "cli" / "report" / "claims.md").read_text() and "| 1 | 1 |" in claims
+    with pytest.raises(ValueError) as e:
+        evovox.report(str(tmp_path / "python"), record=False, up_to=-1)
+    assert str(e.value) == "evovox.report: up_to: expected a whole number >= 0, got -1"

@@ -211,6 +211,7 @@ struct Report {
   std::vector<Recording> plan;  // the report's own recordings (recordings.h)
   std::string three, no_three;  // the three.js module, or why there is none
   fs::path tmp;                 // the folder being written
+  bool cut = false;             // --up-to left out later generations
   PageSections page;
   ReportFiles files;
   std::vector<task::EvaluationResult> evaluated;  // per entry of plan
@@ -236,6 +237,7 @@ Report read_inputs(const std::string& dir, const ReportOptions& options) {
   Report r;
   r.results = read_results(dir);
   r.options = options;
+  if (options.up_to >= 0) r.cut = keep_up_to(r.results, options.up_to);
   for (const std::string& path : options.replays) r.given.push_back(read_replay(path));
   RecordingOptions recording_options;
   recording_options.multi_target_duration = options.multi_target_duration;
@@ -308,6 +310,9 @@ void add_experiment(Report& r) {
     h << "No readable <code>config.toml</code>: the settings of these runs are unknown, and the claims below are "
          "compared as if they were the paper's. ";
   h << "The paper: " << scale_text(paper) << ".</p>\n";
+  if (r.cut)
+    h << "<p>As the results stood at generation " << r.options.up_to
+      << " (<code>--up-to</code>): the later generations are left out of every figure and table.</p>\n";
   if (settings.known) h << settings_table(settings);
   r.page.experiment = h.str();
 }
@@ -326,7 +331,10 @@ void add_archive_figures(Report& r) {
   const std::optional<evolve::MapElitesGrid> grid = map_elites_grid(r.results);
   if (!grid) return;
   const int cells = grid->bins[0] * grid->bins[1];
-  for (const std::string& c : r.results.conditions) {
+  if (r.cut)  // archive.csv is a run's archive at its last generation, not at generation --up-to
+    r.files.warnings.push_back("no MAP-Elites heat maps: archive.csv holds the runs' last generation, after --up-to " +
+                               std::to_string(r.options.up_to));
+  for (const std::string& c : r.cut ? std::vector<std::string>{} : r.results.conditions) {
     const std::string name = "archive_" + c;
     const std::vector<double> best = best_per_cell(r.results, c, cells);
     const bool filled = std::any_of(best.begin(), best.end(), [](double v) { return std::isfinite(v); });

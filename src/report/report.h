@@ -45,10 +45,12 @@ struct ReportOptions {
   bool record = true;                 // record the final best robots (false: --no-replays)
   double multi_target_duration = -1;  // s of the multi-target test; < 0: the default; 0: none
   int threads = 0;                    // for the recordings; 0: the hardware's
+  int up_to = -1;                     // the last generation reported (--up-to); < 0: every one
 };
 
 // Throws InputError for a missing folder, one without runs, a bad robot, config or trajectory
-// file, or a missing three.js (when --replay or --three is given), naming the path. Without
+// file, or a missing three.js (when --replay or --three is given), naming the path. With up_to,
+// every figure, table and recording is of the results as they stood at that generation. Without
 // three.js the recordings are still made and drawn, and the page says why it has no replay.
 ReportFiles make_report(const std::string& dir, const ReportOptions& options = {});
 

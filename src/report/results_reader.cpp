@@ -177,6 +177,17 @@ Results read_results(const std::string& dir) {
   return results;
 }
 
+bool keep_up_to(Results& results, int last) {
+  bool cut = false;
+  for (RunData& run : results.runs) {
+    const auto later = std::find_if(run.rows.begin(), run.rows.end(),
+                                    [last](const GenerationRow& row) { return row.generation > last; });
+    cut = cut || later != run.rows.end();
+    run.rows.erase(later, run.rows.end());
+  }
+  return cut;
+}
+
 std::string best_robot_path(const RunData& run, const std::string& env, int generation) {
   for (int g = generation; g >= 0; --g) {
     char name[32];

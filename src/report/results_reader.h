@@ -58,6 +58,10 @@ RunData read_run(const std::string& run_dir, const std::string& condition, int i
 // not a folder or holds no run.
 Results read_results(const std::string& dir);
 
+// Every run's rows up to generation `last`: the results as they stood then (`evovox report
+// --up-to`). True if it left out any row.
+bool keep_up_to(Results& results, int last);
+
 // The best robot file of `generation` in `env`: best/<env>/gen-NNNN.json, or, where the run wrote
 // only changes (output.best_robots = "changed"), the latest one before it; "" if there is none.
 std::string best_robot_path(const RunData& run, const std::string& env, int generation);

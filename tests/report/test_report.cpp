@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "io/base64.h"
 #include "base/error.h"
@@ -355,6 +357,40 @@ TEST(Report, SetsTheClaimsAgainstTheRunsAndSaysWhatTheExperimentWas) {
       << html;
 }
 
+// Each generations.csv of `dir` without its rows after generation `last`: the runs as they were then.
+void cut_after(const fs::path& dir, int last) {
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename() != "generations.csv") continue;
+    std::istringstream in(test::read_file(e.path().string()));
+    std::string kept, line;
+    for (int n = 0; std::getline(in, line); ++n)
+      if (n == 0 || std::stoi(line.substr(0, line.find(','))) <= last) kept += line + "\n";
+    std::ofstream(e.path()) << kept;
+  }
+}
+
+TEST(Report, UpToIsTheReportOfTheResultsAsTheyStoodAtThatGeneration) {
+  ScratchResults whole("up-to-whole"), then("up-to-then");
+  cut_after(then.path, 1);
+  ReportOptions up_to = no_recordings();
+  up_to.up_to = 1;
+  make_report(whole.str(), up_to);
+  make_report(then.str(), no_recordings());
+  for (const std::string& name : kFigures)
+    EXPECT_EQ(test::read_file(whole.report(name + ".dat")), test::read_file(then.report(name + ".dat"))) << name;
+  EXPECT_EQ(test::read_file(whole.report("claims.md")), test::read_file(then.report("claims.md")));
+  EXPECT_NE(test::read_file(whole.report("claims.md")).find("| 2 | 1 |"), std::string::npos);  // 2 runs, generation 1
+  const std::string note = "As the results stood at generation 1 (<code>--up-to</code>)";
+  EXPECT_NE(test::read_file(whole.report("report.html")).find(note), std::string::npos);
+  EXPECT_EQ(test::read_file(then.report("report.html")).find("--up-to"), std::string::npos);
+  // At or past every run's last generation nothing is left out, and the page says nothing of it.
+  up_to.up_to = 2;
+  make_report(whole.str(), up_to);
+  make_report(then.str(), no_recordings());
+  EXPECT_NE(test::read_file(whole.report("fitness_ground.dat")), test::read_file(then.report("fitness_ground.dat")));
+  EXPECT_EQ(test::read_file(whole.report("report.html")).find("--up-to"), std::string::npos);
+}
+
 TEST(Report, ReplacesAnOldReportAndLeavesItAloneOnFailure) {
   ScratchResults dir("replace");
   make_report(dir.str(), no_recordings());
@@ -473,6 +509,12 @@ TEST(ReportCommand, BadInputsGiveAClearError) {
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.output.find(dir.str() + ": no runs found"), std::string::npos) << empty.output;
   EXPECT_FALSE(fs::exists(dir.path / "report"));
+  ScratchResults kept("cli-up-to");
+  const Command negative = run_evovox("report " + kept.str() + " --up-to -1");
+  EXPECT_NE(negative.exit_code, 0);
+  EXPECT_NE(negative.output.find("--up-to: expected a whole number >= 0, got '-1'"), std::string::npos)
+      << negative.output;
+  EXPECT_FALSE(fs::exists(kept.path / "report"));
   const Command none = run_evovox("report");
   EXPECT_NE(none.exit_code, 0);
   EXPECT_NE(none.output.find("DIR"), std::string::npos) << none.output;
