@@ -78,12 +78,12 @@ std::string resolved_config(const std::optional<std::string>& config, const py::
 double duration_seconds(const py::object& duration) { return seconds_of(duration, "evovox.duration_seconds"); }
 
 py::dict report(const std::string& folder, const std::vector<std::string>& replays, bool record,
-                std::optional<double> multi_target_duration, std::optional<long long> up_to) {
+                std::optional<double> multi_target_duration, std::optional<int> up_to) {
   report::ReportOptions options;
   options.replays = replays;
   options.record = record;
   if (up_to) {
-    if (*up_to < 0 || *up_to > 2000000000)  // as the CLI's --up-to
+    if (*up_to < 0)  // as the CLI's --up-to
       throw InputError("evovox.report: up_to: expected a whole number >= 0, got " + std::to_string(*up_to));
     options.up_to = static_cast<int>(*up_to);
   }

@@ -23,9 +23,10 @@ script again continues where it stopped; --stop-after bounds the whole study's t
 stopped by it exits with 6, as `evovox evolve` does ("incomplete, resume").
 
 Once every variant's runs are complete (or at once, with --compare-only, which evolves nothing:
-for a study whose folders are kept without their checkpoints) it compares them at their last common generation: for each
-condition and each objective environment E of it, the best robot's fitness, voxels, muscle share
-(%) and static voxels (bone + fat), from the runs' generations.csv. Printed, and written as
+for a study whose folders are kept without their checkpoints) it compares them at their last
+common generation: for each condition and each objective environment E of it, the best robot's
+fitness, voxels, muscle share (%) and static voxels (bone + fat), from the runs' generations.csv.
+Printed, and written as
 OUT/summary.tsv and OUT/summary.md: each variant's mean with its 95 % t interval over the runs, and
 the two-sided Mann-Whitney U test against the baseline (evovox.mean_interval, evovox.mann_whitney).
 A measure with a [paper] value also says whether the variant moves it towards the paper's: its

@@ -265,9 +265,9 @@ def test_a_bad_duration_is_the_programs_message(tmp_path):
 def test_report_up_to_is_the_programs_up_to(tmp_path):
     settings = dict(TINY, **{"evolution.generations": 2})
     evovox.evolve(str(QUICK), out=str(tmp_path / "python"), set=settings, threads=2)
-    code, _, err = run_cli("evolve", "--config", QUICK, "--out", tmp_path / "cli", "--threads", 2, *[
-        arg for key, value in settings.items()
-        for arg in ("--set", f"{key}={value}".replace("'", '"'))])
+    sets = ["--set", 'experiment.conditions=["ground"]', "--set", "experiment.runs=1", "--set",
+            "evolution.generations=2", "--set", "evolution.population=4", "--set", "task.duration=0.2"]
+    code, _, err = run_cli("evolve", "--config", QUICK, "--out", tmp_path / "cli", "--threads", 2, *sets)
     assert code == 0, err
     evovox.report(str(tmp_path / "python"), record=False, up_to=1)
     code, _, err = run_cli("report", tmp_path / "cli", "--no-replays", "--up-to", 1)

@@ -326,24 +326,31 @@ void add_comparison(Report& r) {
   r.files.files.push_back("claims.md");
 }
 
+// Each condition's heat map of the best elite fitness per cell of its runs' archive.csv.
+void add_heat_maps(Report& r, const evolve::MapElitesGrid& grid, int cells) {
+  for (const std::string& c : r.results.conditions) {
+    const std::string name = "archive_" + c;
+    const std::vector<double> best = best_per_cell(r.results, c, cells);
+    const bool filled = std::any_of(best.begin(), best.end(), [](double v) { return std::isfinite(v); });
+    draw_gnuplot(
+        r.tmp.string(), name, heat_map_dat(best, grid),
+        heat_map_script(name, "MAP-Elites archive, condition " + c + ": best elite fitness per cell", grid, filled));
+    embed_plot(r, r.page.figures, name,
+               "The best elite fitness (the lowest over the environments) per cell over the runs' archive.csv; "
+               "white: no run filled the cell.");
+  }
+}
+
 // A MAP-Elites experiment's heat map of each condition's archive and its coverage (archive_figures.h).
 void add_archive_figures(Report& r) {
   const std::optional<evolve::MapElitesGrid> grid = map_elites_grid(r.results);
   if (!grid) return;
   const int cells = grid->bins[0] * grid->bins[1];
-  if (r.cut)  // archive.csv is a run's archive at its last generation, not at generation --up-to
+  if (r.cut) {  // archive.csv is a run's archive at its last generation, not at generation --up-to
     r.files.warnings.push_back("no MAP-Elites heat maps: archive.csv holds the runs' last generation, after --up-to " +
                                std::to_string(r.options.up_to));
-  for (const std::string& c : r.cut ? std::vector<std::string>{} : r.results.conditions) {
-    const std::string name = "archive_" + c;
-    const std::vector<double> best = best_per_cell(r.results, c, cells);
-    const bool filled = std::any_of(best.begin(), best.end(), [](double v) { return std::isfinite(v); });
-    draw_gnuplot(
-        r.tmp.string(), name, heat_map_dat(best, *grid),
-        heat_map_script(name, "MAP-Elites archive, condition " + c + ": best elite fitness per cell", *grid, filled));
-    embed_plot(r, r.page.figures, name,
-               "The best elite fitness (the lowest over the environments) per cell over the runs' archive.csv; "
-               "white: no run filled the cell.");
+  } else {
+    add_heat_maps(r, *grid, cells);
   }
   const Figure coverage = coverage_figure(r.results, cells);
   draw_figure(coverage, r.tmp.string());
